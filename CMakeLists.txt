@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(crystals VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(CRYSTALS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# Every first-party target links this: warnings are errors, sanitizers when asked.
+add_library(crystals_options INTERFACE)
+target_compile_options(crystals_options INTERFACE -Wall -Wextra -Werror)
+if(CRYSTALS_SANITIZE)
+  target_compile_options(crystals_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined)
+  target_link_options(crystals_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glslang REQUIRED)
+find_package(glm REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(GTest REQUIRED)
+
+# stb ships headers only, without a CMake config: wrap them in a SYSTEM target.
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+add_library(stb INTERFACE)
+target_include_directories(stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
+
+include(cmake/ResgenArchive.cmake)
+include(cmake/Testing.cmake)
+enable_testing()
+
+# scripts/test builds this under the asan preset: the GPU-free unit tests only.
+add_custom_target(asan_tests)
+
+add_subdirectory(resgen)
+add_subdirectory(shaders)
+add_subdirectory(assets)
+add_subdirectory(engine)
+add_subdirectory(tests)

@@ -1,0 +1,68 @@
+// The command line of `crystals`, table-driven: every option, its value syntax, its range and
+// its help line live in one table (options.cpp), from which parsing and --help are generated.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace crystals {
+
+// A bad option or value: the message names the option and what was expected. Exit code 2.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct KeyEvent {
+    char key;  // upper case: 'F', 'G', 'H'
+    uint32_t frame;
+};
+
+struct CameraPose {
+    glm::vec3 position;
+    glm::vec3 direction;  // non-zero
+};
+
+struct Options {
+    bool help = false;
+    bool version = false;
+    bool listGpus = false;
+    bool validate = false;
+    bool headless = false;
+    bool benchmark = false;
+    int logLevel = 1;                      // -l N, 0..5
+    uint32_t width = 1280, height = 720;   // --size WxH, each >= 1
+    uint32_t frames = 1;                   // --frames N, >= 1
+    std::string out = "crystals.png";      // --out PATH: one PNG, or a printf-style %d pattern
+    std::vector<KeyEvent> events;          // --events "F@0,G@12"
+    std::vector<std::string> effects;      // --effects a,b (validated names); "none" = empty
+    std::optional<CameraPose> camera;      // --camera X,Y,Z:DX,DY,DZ
+    float fovDegrees = 58.3f;              // --fov DEG, in (0, 180)
+    uint32_t msaa = 1;                     // --msaa N / -a N: power of two; 0 and 1 mean off
+    std::optional<std::string> gpu;        // --gpu INDEX|NAME
+    std::optional<std::string> assets;     // --assets ARCHIVE
+    // Window mode (desktop demo).
+    bool fullscreen = false;               // -f
+    int sensitivity = 100;                 // -s N, 0..100
+    bool vsync = true;                     // --vsync on|off
+};
+
+// The built-in post-processing effects, in the order --help lists them.
+std::span<const char* const> builtinEffectNames();
+
+// args excludes argv[0]. Throws UsageError.
+Options parseOptions(std::span<const char* const> args);
+std::string usageText();
+
+// True when `out` holds one printf-style frame-number conversion such as %04d.
+bool isFramePattern(const std::string& out);
+// The file name for frame `frame` (the pattern expanded, or `out` itself).
+std::string framePath(const std::string& out, uint32_t frame);
+
+}  // namespace crystals

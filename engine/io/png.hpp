@@ -1,0 +1,20 @@
+// PNG output, written atomically: a temporary file beside the target, then a rename, so a
+// failed or interrupted write never leaves a half-written picture.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+
+namespace crystals {
+
+// rgba: width * height * 4 bytes, rows top to bottom unless `bottomUp` (then the first row in
+// memory is the bottom of the picture, as Vulkan images in GL layout are). Throws crystals::Error
+// naming the path on failure.
+void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+              std::span<const uint8_t> rgba, bool bottomUp);
+
+// Fails early (crystals::Error naming the path) when `path` cannot be created in its folder.
+void checkWritable(const std::filesystem::path& path);
+
+}  // namespace crystals

@@ -1,0 +1,59 @@
+# Shared by scripts/run, scripts/test and scripts/bench: the Debian packages the project needs,
+# their installation when missing, and the CMake configure-and-build step.
+# shellcheck shell=bash
+
+CRYSTALS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+
+CRYSTALS_PACKAGES=(
+    cmake ninja-build g++ pkg-config
+    libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
+    glslang-tools glslang-dev spirv-tools
+    libglm-dev libglfw3-dev libtinyobjloader-dev libstb-dev libgtest-dev
+    xvfb xdotool
+)
+
+# Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.
+crystals_install_missing() {
+    local missing=() pkg
+    if ! command -v dpkg-query >/dev/null 2>&1; then
+        echo "crystals: this system has no dpkg/apt-get. Install the equivalents of these Debian" >&2
+        echo "packages, then run again: ${CRYSTALS_PACKAGES[*]}" >&2
+        return 1
+    fi
+    for pkg in "${CRYSTALS_PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' ||
+            missing+=("$pkg")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    echo "crystals: installing missing packages: ${missing[*]}" >&2
+    if ! command -v apt-get >/dev/null 2>&1; then
+        echo "crystals: apt-get not found; install these packages by hand: ${missing[*]}" >&2
+        return 1
+    fi
+    local sudo=()
+    if [ "$(id -u)" -ne 0 ]; then
+        if ! command -v sudo >/dev/null 2>&1; then
+            echo "crystals: not root and no sudo; as root run: apt-get install ${missing[*]}" >&2
+            return 1
+        fi
+        sudo=(sudo)
+    fi
+    "${sudo[@]}" apt-get update -q >&2 || return 1
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends \
+        "${missing[@]}" >&2 || return 1
+}
+
+# crystals_build PRESET [TARGET...]: configure (once) and build with a CMake preset.
+crystals_build() {
+    local preset=$1
+    shift
+    cd "$CRYSTALS_ROOT" || return 1
+    if [ ! -f "build/$preset/build.ninja" ]; then
+        cmake --preset "$preset" >&2 || return 1
+    fi
+    if [ $# -gt 0 ]; then
+        cmake --build --preset "$preset" --target "$@" >&2
+    else
+        cmake --build --preset "$preset" >&2
+    fi
+}
