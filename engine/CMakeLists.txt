@@ -9,4 +9,4 @@ add_library(crystals_base STATIC
 )
 target_include_directories(crystals_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crystals_base PUBLIC crystals_options glm::glm PRIVATE stb)
-target_compile_definitions(crystals_base PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_compile_definitions(crystals_base PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
