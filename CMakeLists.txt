@@ -6,10 +6,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(CRYSTALS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(CRYSTALS_BUILD_TESTS "Build the test suite" ON)
 
 # Every first-party target links this: warnings are errors, sanitizers when asked.
 add_library(crystals_options INTERFACE)
-target_compile_options(crystals_options INTERFACE -Wall -Wextra -Werror)
+# Vulkan structs are filled in place from `{VK_STRUCTURE_TYPE_X}`, the rest zeroed on purpose:
+# that idiom is what -Wmissing-field-initializers (part of -Wextra) would flag.
+target_compile_options(crystals_options INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
 if(CRYSTALS_SANITIZE)
   target_compile_options(crystals_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)
@@ -40,4 +43,6 @@ add_subdirectory(resgen)
 add_subdirectory(shaders)
 add_subdirectory(assets)
 add_subdirectory(engine)
-add_subdirectory(tests)
+if(CRYSTALS_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

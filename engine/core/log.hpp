@@ -10,7 +10,7 @@ namespace crystals {
 enum class LogLevel { Debug = 0, Normal = 1, Info = 2, Warning = 3, Error = 4, Critical = 5 };
 
 class Log {
-public:
+  public:
     explicit Log(LogLevel threshold = LogLevel::Normal, std::FILE* out = stderr);
 
     void write(LogLevel level, std::string_view message) const;
@@ -23,7 +23,7 @@ public:
     bool enabled(LogLevel level) const { return level >= threshold_; }
     LogLevel threshold() const { return threshold_; }
 
-private:
+  private:
     LogLevel threshold_;
     std::FILE* out_;
     bool colour_;

@@ -13,28 +13,46 @@ namespace crystals {
 enum class AnimationKind { Translate, Scale, Rotate };
 
 struct CrystalDesc {
-    std::string_view name;      // "emerald", "polyhedron", "torus_knot"
-    std::string_view mesh;      // archive entry, e.g. "meshes/emerald.obj"
-    glm::vec3 position;         // base position (world)
-    glm::vec3 ambient;          // Phong ambient colour
-    float refractionMix;        // k in: lit * refracted * k + reflected * (1 - k)
+    std::string_view name;  // "emerald", "polyhedron", "torus_knot"
+    std::string_view mesh;  // archive entry, e.g. "meshes/emerald.obj"
+    glm::vec3 position;     // base position (world)
+    glm::vec3 ambient;      // Phong ambient colour
+    float refractionMix;    // k in: lit * refracted * k + reflected * (1 - k)
     AnimationKind animation;
-    char key;                   // 'F', 'G', 'H'
+    char key;  // 'F', 'G', 'H'
 };
 
 inline constexpr glm::vec3 kLightPosition{2.0f, 3.0f, 1.0f};
 inline constexpr float kRefractionRatio = 1.0f / 1.33f;
 
 inline constexpr std::array<CrystalDesc, 3> kCrystals{{
-    {"emerald", "meshes/emerald.obj", {0, 0, 0}, {0.2f, 0.8f, 0.2f}, 0.9f, AnimationKind::Translate, 'F'},
-    {"polyhedron", "meshes/polyhedron.obj", {1, 0, 0}, {0.2f, 0.2f, 0.8f}, 0.9f, AnimationKind::Scale, 'G'},
-    {"torus_knot", "meshes/torus_knot.obj", {-1, 0, 0}, {0.8f, 0.1f, 0.1f}, 0.8f, AnimationKind::Rotate, 'H'},
+    {"emerald",
+     "meshes/emerald.obj",
+     {0, 0, 0},
+     {0.2f, 0.8f, 0.2f},
+     0.9f,
+     AnimationKind::Translate,
+     'F'},
+    {"polyhedron",
+     "meshes/polyhedron.obj",
+     {1, 0, 0},
+     {0.2f, 0.2f, 0.8f},
+     0.9f,
+     AnimationKind::Scale,
+     'G'},
+    {"torus_knot",
+     "meshes/torus_knot.obj",
+     {-1, 0, 0},
+     {0.8f, 0.1f, 0.1f},
+     0.8f,
+     AnimationKind::Rotate,
+     'H'},
 }};
 
 inline constexpr std::string_view kSkyboxMesh = "meshes/skybox_cube.obj";
 // Cubemap faces in +X, -X, +Y, -Y, +Z, -Z order.
 inline constexpr std::array<std::string_view, 6> kSkyboxFaces{
-    "textures/skybox/right.png", "textures/skybox/left.png",  "textures/skybox/top.png",
+    "textures/skybox/right.png",  "textures/skybox/left.png",  "textures/skybox/top.png",
     "textures/skybox/bottom.png", "textures/skybox/front.png", "textures/skybox/back.png"};
 
 }  // namespace crystals

@@ -1,0 +1,71 @@
+// crystals: parse the options, run the headless renderer or the desktop demo, and turn every
+// error into one clear line and a non-zero exit.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "app/headless.hpp"
+#include "app/options.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "vk/instance.hpp"
+
+#ifndef CRYSTALS_VERSION
+#define CRYSTALS_VERSION "unknown"
+#endif
+
+namespace {
+// Exit codes: 1 error, 2 usage, 3 validation messages, 4 no window could be opened.
+constexpr int kExitNoWindow = 4;
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace crystals;
+    Options options;
+    try {
+        options = parseOptions(std::span<const char* const>(argv + 1, argc - 1));
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "crystals: %s\nTry 'crystals --help'.\n", e.what());
+        return 2;
+    }
+    if (options.help) {
+        std::cout << usageText();
+        return 0;
+    }
+    if (options.version) {
+        std::cout << "crystals " CRYSTALS_VERSION "\n";
+        return 0;
+    }
+    Log log(static_cast<LogLevel>(options.logLevel));
+    vk::ValidationReport report;
+    int status = 1;
+    try {
+        if (options.listGpus) {
+            status = listDevices(options, log, report);
+        } else if (options.headless || options.benchmark) {
+            status = runHeadless(options, log, report);
+        } else {
+            const char* display = std::getenv("DISPLAY");
+            const char* wayland = std::getenv("WAYLAND_DISPLAY");
+            if ((!display || !*display) && (!wayland || !*wayland)) {
+                log.error(
+                    "no display found (DISPLAY and WAYLAND_DISPLAY are unset); --headless "
+                    "renders off screen to a PNG");
+                return kExitNoWindow;
+            }
+            log.error(
+                "the desktop window is not available in this build yet; --headless renders "
+                "off screen to a PNG");
+            return kExitNoWindow;
+        }
+    } catch (const std::exception& e) {
+        log.error(e.what());
+        status = 1;
+    }
+    if (report.messages > 0) {
+        log.error("validation reported " + std::to_string(report.messages) +
+                  " warning(s) or error(s)");
+        return 3;
+    }
+    return status;
+}

@@ -1,0 +1,33 @@
+// Where the engine's resources come from: the archive embedded in the executable, with the
+// entries of an optional user archive (--assets) replacing those of the same name.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "res/archive.hpp"
+
+namespace crystals {
+
+class AssetSource {
+  public:
+    // Throws crystals::Error naming the archive when --assets cannot be opened or verified.
+    explicit AssetSource(const std::optional<std::string>& overridePath);
+
+    // The entry's bytes, in place (no copy). Throws crystals::Error naming the entry and the
+    // archives searched when it is missing.
+    std::span<const std::byte> get(std::string_view name) const;
+    // The archive `name` is read from, for messages.
+    const std::string& origin(std::string_view name) const;
+
+  private:
+    res::Archive embedded_;
+    std::optional<res::Archive> override_;
+};
+
+std::string_view asText(std::span<const std::byte> bytes);
+
+}  // namespace crystals

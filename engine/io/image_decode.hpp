@@ -1,0 +1,20 @@
+// PNG (and other stb_image formats) decoding to RGBA8, from bytes in memory.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace crystals {
+
+struct DecodedImage {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;  // rows top to bottom, as stored in the file
+};
+
+// Throws crystals::Error naming `label` when the bytes are not a decodable image.
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label);
+
+}  // namespace crystals

@@ -1,0 +1,34 @@
+// Descriptor sets for the GL-dialect programs, written from their reflection: the uniform
+// block's binding gets the uniform ring, each sampler the image named like it.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "render/program.hpp"
+#include "vk/handle.hpp"
+
+namespace crystals {
+
+class DescriptorPool {
+  public:
+    DescriptorPool(const vk::Device& device, uint32_t maxSets);
+    VkDescriptorSet allocate(VkDescriptorSetLayout layout);
+
+  private:
+    const vk::Device* device_;
+    vk::UniqueDescriptorPool pool_;
+};
+
+struct SamplerBinding {
+    std::string_view name;  // the sampler uniform's name in GLSL
+    VkImageView view;
+    VkSampler sampler;
+};
+
+// Throws crystals::Error naming the program and the sampler when the program declares a
+// sampler that `samplers` does not provide.
+void writeProgramSet(const vk::Device& device, VkDescriptorSet set, const GpuProgram& program,
+                     VkBuffer uniformRing, std::span<const SamplerBinding> samplers);
+
+}  // namespace crystals

@@ -1,0 +1,71 @@
+#include "render/program.hpp"
+
+#include <cstring>
+
+#include "assets/asset_source.hpp"
+#include "core/error.hpp"
+#include "vk/check.hpp"
+#include "vk/pipeline.hpp"
+
+namespace crystals {
+namespace {
+
+std::vector<uint32_t> spirvWords(const AssetSource& assets, const std::string& entry) {
+    auto bytes = assets.get(entry);
+    if (bytes.size() < 20 || bytes.size() % 4 != 0)
+        throw Error(assets.origin(entry) + ": " + entry + " is not SPIR-V (size " +
+                    std::to_string(bytes.size()) + ", expected a multiple of 4, at least 20)");
+    std::vector<uint32_t> words(bytes.size() / 4);
+    std::memcpy(words.data(), bytes.data(), bytes.size());
+    if (words[0] != 0x07230203u)
+        throw Error(assets.origin(entry) + ": " + entry + " is not SPIR-V (bad magic number)");
+    return words;
+}
+
+}  // namespace
+
+ProgramBinary loadProgram(const AssetSource& assets, std::string_view name) {
+    const std::string base = "programs/" + std::string(name);
+    ProgramBinary binary;
+    binary.name = std::string(name);
+    binary.vertex = spirvWords(assets, base + ".vert.spv");
+    binary.fragment = spirvWords(assets, base + ".frag.spv");
+    const std::string reflectEntry = base + ".reflect";
+    try {
+        binary.reflection = glsl::parseReflection(asText(assets.get(reflectEntry)),
+                                                  assets.origin(reflectEntry) + ":" + reflectEntry);
+    } catch (const std::runtime_error& e) {
+        throw Error(e.what());
+    }
+    return binary;
+}
+
+GpuProgram::GpuProgram(const vk::Device& device, ProgramBinary binary)
+    : name_(std::move(binary.name)), reflection_(std::move(binary.reflection)) {
+    vertex_ = vk::createShaderModule(device, binary.vertex);
+    fragment_ = vk::createShaderModule(device, binary.fragment);
+
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    if (reflection_.uniformBlockSize > 0)
+        bindings.push_back({reflection_.uniformBlockBinding,
+                            VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr});
+    for (const auto& sampler : reflection_.samplers)
+        bindings.push_back(
+            {sampler.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr});
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = static_cast<uint32_t>(bindings.size());
+    setInfo.pBindings = bindings.data();
+    VkDescriptorSetLayout setLayout;
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
+    setLayout_ = vk::UniqueDescriptorSetLayout(device, setLayout);
+
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout;
+    VkPipelineLayout layout;
+    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    layout_ = vk::UniquePipelineLayout(device, layout);
+}
+
+}  // namespace crystals

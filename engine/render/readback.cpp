@@ -1,0 +1,73 @@
+#include "render/readback.hpp"
+
+#include "vk/check.hpp"
+#include "vk/sync.hpp"
+
+namespace crystals {
+
+OffscreenFrames::OffscreenFrames(const vk::Device& device, VkExtent2D extent)
+    : device_(&device),
+      extent_(extent),
+      pool_(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT) {
+    for (auto& slot : slots_) {
+        slot.cmd = pool_.allocate();
+        slot.done = vk::createFence(device, true);
+        slot.pixels = vk::createBuffer(device, VkDeviceSize(extent.width) * extent.height * 4,
+                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
+    }
+}
+
+OffscreenFrames::~OffscreenFrames() {
+    // Nothing may be destroyed while the GPU still runs a frame.
+    vkDeviceWaitIdle(*device_);
+}
+
+void OffscreenFrames::submit(uint32_t slot, Renderer& renderer, const FrameState& state,
+                             bool readback) {
+    Slot& s = slots_[slot];
+    VkFence fence = s.done;
+    VK_CHECK(vkWaitForFences(*device_, 1, &fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkResetFences(*device_, 1, &fence));
+    VK_CHECK(vkResetCommandBuffer(s.cmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(s.cmd, &begin));
+
+    const vk::Image& image = renderer.record(s.cmd, slot, state);
+
+    // Output: the final image copied into the slot's host buffer.
+    if (readback) {
+        vk::transitionImage(
+            s.cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+            {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+             VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+             VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT});
+        VkBufferImageCopy copy{};
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        copy.imageExtent = {extent_.width, extent_.height, 1};
+        vkCmdCopyImageToBuffer(s.cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               s.pixels.buffer, 1, &copy);
+        VkBufferMemoryBarrier toHost{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+        toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        toHost.srcQueueFamilyIndex = toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        toHost.buffer = s.pixels.buffer;
+        toHost.size = VK_WHOLE_SIZE;
+        vkCmdPipelineBarrier(s.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0,
+                             0, nullptr, 1, &toHost, 0, nullptr);
+    }
+    VK_CHECK(vkEndCommandBuffer(s.cmd));
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &s.cmd;
+    VK_CHECK(vkQueueSubmit(device_->queue(), 1, &submit, fence));
+}
+
+std::span<const uint8_t> OffscreenFrames::wait(uint32_t slot) {
+    Slot& s = slots_[slot];
+    VkFence fence = s.done;
+    VK_CHECK(vkWaitForFences(*device_, 1, &fence, VK_TRUE, UINT64_MAX));
+    return {static_cast<const uint8_t*>(s.pixels.mapped), static_cast<size_t>(s.pixels.size)};
+}
+
+}  // namespace crystals

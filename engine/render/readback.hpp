@@ -1,0 +1,38 @@
+// Render pass 3 for headless runs, the output: frames in flight, each rendered and, when
+// asked, its final image copied into host memory for the PNG writer. Rows come back
+// bottom-up (GL order; see gl_conventions.hpp).
+#pragma once
+
+#include <array>
+#include <span>
+
+#include "render/frame_state.hpp"
+#include "render/renderer.hpp"
+#include "vk/commands.hpp"
+#include "vk/memory.hpp"
+
+namespace crystals {
+
+class OffscreenFrames {
+  public:
+    OffscreenFrames(const vk::Device& device, VkExtent2D extent);
+    ~OffscreenFrames();
+
+    // Waits for the slot's previous frame, then records and submits this one.
+    void submit(uint32_t slot, Renderer& renderer, const FrameState& state, bool readback);
+    // Waits for the slot's frame; returns its pixels (valid until the slot is submitted again).
+    std::span<const uint8_t> wait(uint32_t slot);
+
+  private:
+    struct Slot {
+        VkCommandBuffer cmd;
+        vk::UniqueFence done;
+        vk::Buffer pixels;
+    };
+    const vk::Device* device_;
+    VkExtent2D extent_;
+    vk::CommandPool pool_;
+    std::array<Slot, kFramesInFlight> slots_;
+};
+
+}  // namespace crystals

@@ -1,0 +1,63 @@
+// The frame, recorded in one place: the scene pass (crystals, then skybox) and the post chain,
+// over targets of one size. The output stage (readback to PNG, or presentation) reads the
+// image record() returns.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/cubemap.hpp"
+#include "render/descriptors.hpp"
+#include "render/mesh_buffers.hpp"
+#include "render/post_chain.hpp"
+#include "render/scene_draws.hpp"
+#include "render/scene_pass.hpp"
+#include "render/targets.hpp"
+#include "render/uniform_ring.hpp"
+
+namespace crystals {
+
+class Log;
+
+inline constexpr uint32_t kFramesInFlight = 2;
+
+struct RendererConfig {
+    VkExtent2D extent{1280, 720};
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    std::vector<std::string> effects;  // program names, in chain order
+};
+
+// The sample count to use for `requested` (a power of two; 1 = off): the largest supported
+// one not above it, with a warning naming the supported counts when it had to be lowered.
+VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested,
+                                        const Log& log);
+
+// Throws crystals::Error naming --size when the device cannot render that size.
+void checkExtent(const vk::Device& device, VkExtent2D extent);
+
+class Renderer {
+  public:
+    Renderer(const vk::Device& device, const AssetSource& assets, const RendererConfig& config);
+
+    // Records the frame into `cmd` using uniform region `slot` (< kFramesInFlight; the caller
+    // waits until the GPU is done with that slot's previous frame). Returns the final image,
+    // left in SHADER_READ_ONLY_OPTIMAL layout.
+    const vk::Image& record(VkCommandBuffer cmd, uint32_t slot, const FrameState& state);
+    // New target size; the device must be idle.
+    void resize(VkExtent2D extent);
+    VkExtent2D extent() const { return targets_.extent; }
+
+  private:
+    const vk::Device* device_;
+    vk::CommandPool uploadPool_;
+    UniformRing ring_;
+    DescriptorPool descriptors_;
+    MeshBuffers meshes_;
+    Cubemap cubemap_;
+    ScenePass scenePass_;
+    SceneDraws sceneDraws_;
+    PostChain post_;
+    RenderTargets targets_;
+};
+
+}  // namespace crystals

@@ -1,0 +1,99 @@
+#include "render/scene_draws.hpp"
+
+#include "core/error.hpp"
+#include "render/gl_conventions.hpp"
+#include "scene/scene.hpp"
+#include "vk/pipeline.hpp"
+
+namespace crystals {
+namespace {
+
+// The mesh vertex layout by attribute name: the GLSL inputs are matched to it by reflection.
+std::vector<vk::VertexAttribute> vertexAttributes(const GpuProgram& program) {
+    std::vector<vk::VertexAttribute> out;
+    for (const auto& input : program.reflection().vertexInputs) {
+        if (input.name == "position")
+            out.push_back({input.location, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)});
+        else if (input.name == "texCoord")
+            out.push_back({input.location, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)});
+        else if (input.name == "normal")
+            out.push_back({input.location, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)});
+        else
+            throw Error("program " + program.name() + ": vertex input " + input.name +
+                        " is none of the mesh attributes position, texCoord, normal");
+    }
+    return out;
+}
+
+}  // namespace
+
+SceneDraws::Draw SceneDraws::makeDraw(const vk::Device& device, const AssetSource& assets,
+                                      std::string_view name, VkRenderPass pass,
+                                      VkSampleCountFlagBits samples, const Cubemap& cubemap,
+                                      DescriptorPool& pool, const UniformRing& ring,
+                                      bool isSkybox) {
+    auto program = std::make_unique<GpuProgram>(device, loadProgram(assets, name));
+    vk::PipelineDesc desc;
+    desc.vertex = program->vertex();
+    desc.fragment = program->fragment();
+    desc.layout = program->layout();
+    desc.renderPass = pass;
+    desc.samples = samples;
+    desc.vertexStride = sizeof(Vertex);
+    desc.attributes = vertexAttributes(*program);
+    desc.depthTest = true;
+    desc.depthWrite = !isSkybox;
+    desc.depthCompare = isSkybox ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_LESS;
+    desc.frontFace = gl::kFrontFace;
+    vk::UniquePipeline pipeline = vk::createGraphicsPipeline(device, desc);
+    VkDescriptorSet set = pool.allocate(program->setLayout());
+    const SamplerBinding samplers[] = {{"skybox", cubemap.image.view, cubemap.sampler}};
+    writeProgramSet(device, set, *program, ring.buffer(), samplers);
+    UniformBlock uniforms(program->reflection(), program->name());
+    return Draw{std::move(program), std::move(pipeline), set, std::move(uniforms)};
+}
+
+SceneDraws::SceneDraws(const vk::Device& device, const AssetSource& assets, VkRenderPass scenePass,
+                       VkSampleCountFlagBits samples, const Cubemap& cubemap, DescriptorPool& pool,
+                       const UniformRing& ring)
+    : crystal_(makeDraw(device, assets, "crystal", scenePass, samples, cubemap, pool, ring, false)),
+      skybox_(makeDraw(device, assets, "skybox", scenePass, samples, cubemap, pool, ring, true)) {}
+
+void SceneDraws::bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring) {
+    uint32_t offset = ring.push(draw.uniforms.bytes());
+    const uint32_t offsets = draw.program->reflection().uniformBlockSize ? 1 : 0;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.program->layout(), 0, 1,
+                            &draw.set, offsets, &offset);
+}
+
+void SceneDraws::record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
+                        const FrameState& state) {
+    meshes.bind(cmd);
+
+    // Crystals first, writing depth.
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, crystal_.pipeline);
+    UniformBlock& u = crystal_.uniforms;
+    u.set("view", state.view);
+    u.set("proj", state.projection);
+    u.set("lightPosition", kLightPosition);
+    u.set("eyePosition", state.eye);
+    u.set("refractionRatio", kRefractionRatio);
+    for (size_t i = 0; i < kCrystals.size(); ++i) {
+        const glm::mat4& model = state.models[i];
+        u.set("model", model);
+        u.set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(model))));
+        u.set("ambient", kCrystals[i].ambient);
+        u.set("refractionMix", kCrystals[i].refractionMix);
+        bind(cmd, crystal_, ring);
+        meshes.draw(cmd, i);
+    }
+
+    // Then the skybox, behind everything.
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skybox_.pipeline);
+    skybox_.uniforms.set("view", state.skyView);
+    skybox_.uniforms.set("proj", state.projection);
+    bind(cmd, skybox_, ring);
+    meshes.draw(cmd, kSkyboxMeshIndex);
+}
+
+}  // namespace crystals

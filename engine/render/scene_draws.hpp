@@ -1,0 +1,45 @@
+// The draws of the scene pass: the three crystals (Phong, reflection and refraction of the
+// skybox) and then the skybox, drawn last at depth 1 with a LESS_OR_EQUAL test so that it
+// never covers a crystal and no skybox fragment is shaded behind one.
+#pragma once
+
+#include <memory>
+
+#include "render/cubemap.hpp"
+#include "render/descriptors.hpp"
+#include "render/frame_state.hpp"
+#include "render/mesh_buffers.hpp"
+#include "render/program.hpp"
+#include "render/uniform_ring.hpp"
+#include "render/uniforms.hpp"
+
+namespace crystals {
+
+// Mesh indices in the MeshBuffers the scene is built with.
+inline constexpr size_t kSkyboxMeshIndex = 3;  // after the three crystals
+
+class SceneDraws {
+  public:
+    SceneDraws(const vk::Device& device, const AssetSource& assets, VkRenderPass scenePass,
+               VkSampleCountFlagBits samples, const Cubemap& cubemap, DescriptorPool& pool,
+               const UniformRing& ring);
+    // Records inside the scene pass.
+    void record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
+                const FrameState& state);
+
+  private:
+    struct Draw {
+        std::unique_ptr<GpuProgram> program;  // stable: the uniform block points at it
+        vk::UniquePipeline pipeline;
+        VkDescriptorSet set;
+        UniformBlock uniforms;
+    };
+    Draw makeDraw(const vk::Device& device, const AssetSource& assets, std::string_view name,
+                  VkRenderPass pass, VkSampleCountFlagBits samples, const Cubemap& cubemap,
+                  DescriptorPool& pool, const UniformRing& ring, bool isSkybox);
+    void bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring);
+
+    Draw crystal_, skybox_;
+};
+
+}  // namespace crystals

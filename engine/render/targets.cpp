@@ -1,0 +1,40 @@
+#include "render/targets.hpp"
+
+#include "core/error.hpp"
+
+namespace crystals {
+
+VkFormat chooseDepthFormat(const vk::Device& device) {
+    for (VkFormat format :
+         {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D16_UNORM}) {
+        VkFormatProperties props;
+        vkGetPhysicalDeviceFormatProperties(device.physical(), format, &props);
+        if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)
+            return format;
+    }
+    throw Error(std::string(device.properties().deviceName) + " offers no depth format");
+}
+
+RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
+                            VkSampleCountFlagBits samples, VkFormat depthFormat) {
+    RenderTargets t;
+    t.extent = extent;
+    t.samples = samples;
+    t.depthFormat = depthFormat;
+    const VkImageUsageFlags colorUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                         VK_IMAGE_USAGE_SAMPLED_BIT |
+                                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    if (samples != VK_SAMPLE_COUNT_1_BIT)
+        t.sceneMsaa = vk::createImage(
+            device, {kColorFormat, extent,
+                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                     VK_IMAGE_ASPECT_COLOR_BIT, samples});
+    t.depth =
+        vk::createImage(device, {depthFormat, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                 VK_IMAGE_ASPECT_DEPTH_BIT, samples});
+    t.scene = vk::createImage(device, {kColorFormat, extent, colorUsage});
+    for (auto& image : t.post) image = vk::createImage(device, {kColorFormat, extent, colorUsage});
+    return t;
+}
+
+}  // namespace crystals

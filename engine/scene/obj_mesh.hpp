@@ -1,0 +1,31 @@
+// OBJ meshes (the original's subset) read through tinyobjloader, with identical corners
+// deduplicated so the mesh is drawn indexed.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace crystals {
+
+// The original's interleaved vertex: position, uv, normal; 32 bytes.
+struct Vertex {
+    glm::vec3 position;
+    glm::vec2 uv;
+    glm::vec3 normal;
+};
+static_assert(sizeof(Vertex) == 32);
+
+struct MeshData {
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices;
+};
+
+// `label` names the source in errors (archive and entry). Throws crystals::Error on malformed
+// input, non-triangular faces or an empty mesh.
+MeshData parseObj(std::string_view text, const std::string& label);
+
+}  // namespace crystals

@@ -1,0 +1,20 @@
+// VK_CHECK: always on, in every build. A failing call throws crystals::Error carrying the
+// call's text, file:line and the VkResult's name. Expected non-success codes (OUT_OF_DATE,
+// SUBOPTIMAL, TIMEOUT) are handled where they occur, not here.
+#pragma once
+
+#include "vk/loader.hpp"
+
+namespace crystals::vk {
+
+const char* resultName(VkResult result);
+[[noreturn]] void throwResult(const char* call, VkResult result, const char* file, int line);
+
+}  // namespace crystals::vk
+
+#define VK_CHECK(call)                                                                \
+    do {                                                                              \
+        VkResult crystals_result_ = (call);                                           \
+        if (crystals_result_ != VK_SUCCESS)                                           \
+            ::crystals::vk::throwResult(#call, crystals_result_, __FILE__, __LINE__); \
+    } while (false)

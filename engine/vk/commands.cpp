@@ -1,0 +1,59 @@
+#include "vk/commands.hpp"
+
+#include "vk/check.hpp"
+#include "vk/sync.hpp"
+
+namespace crystals::vk {
+
+CommandPool::CommandPool(const Device& device, VkCommandPoolCreateFlags flags) : device_(&device) {
+    VkCommandPoolCreateInfo info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    info.flags = flags;
+    info.queueFamilyIndex = device.queueFamily();
+    VkCommandPool pool;
+    VK_CHECK(vkCreateCommandPool(device, &info, nullptr, &pool));
+    pool_ = UniqueCommandPool(device, pool);
+}
+
+VkCommandBuffer CommandPool::allocate() {
+    VkCommandBufferAllocateInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    info.commandPool = pool_;
+    info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    info.commandBufferCount = 1;
+    VkCommandBuffer cmd;
+    VK_CHECK(vkAllocateCommandBuffers(*device_, &info, &cmd));
+    return cmd;
+}
+
+void CommandPool::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
+    VkCommandBuffer cmd = allocate();
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    record(cmd);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    UniqueFence fence = createFence(*device_, false);
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd;
+    VK_CHECK(vkQueueSubmit(device_->queue(), 1, &submit, fence));
+    VkFence f = fence;
+    VK_CHECK(vkWaitForFences(*device_, 1, &f, VK_TRUE, UINT64_MAX));
+    vkFreeCommandBuffers(*device_, pool_, 1, &cmd);
+}
+
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                     const ImageTransition& t, uint32_t baseMip, uint32_t mipCount,
+                     uint32_t layerCount) {
+    VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    barrier.srcAccessMask = t.srcAccess;
+    barrier.dstAccessMask = t.dstAccess;
+    barrier.oldLayout = t.from;
+    barrier.newLayout = t.to;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image;
+    barrier.subresourceRange = {aspect, baseMip, mipCount, 0, layerCount};
+    vkCmdPipelineBarrier(cmd, t.srcStage, t.dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
+}
+
+}  // namespace crystals::vk

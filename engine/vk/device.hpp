@@ -1,0 +1,38 @@
+// The logical device and its one queue: graphics, and presentation when a surface is given.
+#pragma once
+
+#include "vk/physical_device.hpp"
+
+namespace crystals::vk {
+
+class Device {
+  public:
+    // `surface` may be VK_NULL_HANDLE (headless): then no swapchain extension is enabled.
+    Device(const GpuInfo& gpu, VkSurfaceKHR surface);
+    ~Device();
+    Device(const Device&) = delete;
+    Device& operator=(const Device&) = delete;
+
+    VkDevice get() const { return device_; }
+    operator VkDevice() const { return device_; }  // NOLINT
+    VkPhysicalDevice physical() const { return physical_; }
+    const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+
+    // A memory type allowed by `typeBits` with all of `required`; throws when there is none.
+    uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
+    // Sample counts usable for both colour and depth framebuffer attachments.
+    VkSampleCountFlags framebufferSampleCounts() const;
+
+  private:
+    VkPhysicalDevice physical_;
+    VkPhysicalDeviceProperties properties_;
+    VkPhysicalDeviceMemoryProperties memory_;
+    uint32_t queueFamily_ = 0;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+};
+
+}  // namespace crystals::vk

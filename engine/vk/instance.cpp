@@ -1,0 +1,143 @@
+#include "vk/instance.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "vk/check.hpp"
+
+namespace crystals::vk {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                              void* user) {
+    auto* counter = static_cast<Instance::Counter*>(user);
+    std::string text = std::string("vulkan: ") + (data->pMessage ? data->pMessage : "");
+    if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+        ++counter->report->messages;
+        counter->log->write(severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT
+                                ? LogLevel::Error
+                                : LogLevel::Warning,
+                            text);
+    } else {
+        counter->log->debug(text);
+    }
+    return VK_FALSE;
+}
+
+bool hasLayer(const char* name) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+    std::vector<VkLayerProperties> layers(count);
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+    return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+        return std::strcmp(l.layerName, name) == 0;
+    });
+}
+
+std::vector<VkExtensionProperties> instanceExtensions() {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr));
+    std::vector<VkExtensionProperties> extensions(count);
+    VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()));
+    return extensions;
+}
+
+}  // namespace
+
+Instance::Instance(const InstanceConfig& config, const Log& log, ValidationReport& report)
+    : counter_(std::make_unique<Counter>(Counter{&log, &report})) {
+    loadLoader();
+    uint32_t version = 0;
+    VK_CHECK(vkEnumerateInstanceVersion(&version));
+    if (version < VK_API_VERSION_1_1) {
+        throw Error("the Vulkan loader offers version " +
+                    std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
+                    std::to_string(VK_API_VERSION_MINOR(version)) +
+                    "; crystals needs Vulkan 1.1 (update libvulkan1)");
+    }
+
+    const auto available = instanceExtensions();
+    auto offered = [&](const char* name) {
+        return std::any_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) {
+            return std::strcmp(e.extensionName, name) == 0;
+        });
+    };
+    std::vector<const char*> extensions;
+    for (const auto& name : config.extensions) {
+        if (!offered(name.c_str()))
+            throw Error("the Vulkan loader lacks the instance extension " + name);
+        extensions.push_back(name.c_str());
+    }
+    VkInstanceCreateFlags flags = 0;
+    // Portability drivers (MoltenVK) are listed only when the application asks for them.
+    if (offered(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+        extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
+        flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
+    }
+    std::vector<const char*> layers;
+    if (config.validation) {
+        if (!hasLayer(kValidationLayer))
+            throw Error(
+                "--validate: the Khronos validation layer is not installed (Debian package "
+                "vulkan-validationlayers)");
+        if (!offered(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
+            throw Error("--validate: the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        layers.push_back(kValidationLayer);
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo{
+        VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_VERBOSE_BIT_EXT |
+                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    messengerInfo.pfnUserCallback = onDebugMessage;
+    messengerInfo.pUserData = counter_.get();
+
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "crystals";
+    app.pEngineName = "crystals";
+    app.apiVersion = VK_API_VERSION_1_1;
+
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    // Chained so that instance creation and destruction are validated too.
+    info.pNext = config.validation ? &messengerInfo : nullptr;
+    info.flags = flags;
+    info.pApplicationInfo = &app;
+    info.enabledLayerCount = static_cast<uint32_t>(layers.size());
+    info.ppEnabledLayerNames = layers.data();
+    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
+    VkResult result = vkCreateInstance(&info, nullptr, &instance_);
+    if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
+        throw Error(
+            "no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER): install a "
+            "driver, e.g. the mesa-vulkan-drivers package for lavapipe");
+    VK_CHECK(result);
+    loadInstanceFunctions(instance_);
+
+    if (config.validation) {
+        VkResult r =
+            vkCreateDebugUtilsMessengerEXT(instance_, &messengerInfo, nullptr, &messenger_);
+        if (r != VK_SUCCESS) {
+            vkDestroyInstance(instance_, nullptr);
+            throwResult("vkCreateDebugUtilsMessengerEXT", r, __FILE__, __LINE__);
+        }
+    }
+}
+
+Instance::~Instance() {
+    if (messenger_) vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
+    vkDestroyInstance(instance_, nullptr);
+}
+
+}  // namespace crystals::vk

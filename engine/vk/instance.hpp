@@ -1,0 +1,51 @@
+// The Vulkan instance, with Khronos validation and a debug messenger when asked. Every
+// validation message at warning level or above is logged and counted: tests and --validate
+// runs fail when the count is not zero at the end.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vk/loader.hpp"
+
+namespace crystals {
+class Log;
+}
+
+namespace crystals::vk {
+
+struct InstanceConfig {
+    bool validation = false;
+    std::vector<std::string> extensions;  // e.g. what GLFW needs for a surface
+};
+
+// Outlives the Instance, so that messages sent while it is destroyed (leaked objects) count.
+struct ValidationReport {
+    uint32_t messages = 0;  // warnings and errors
+};
+
+class Instance {
+  public:
+    Instance(const InstanceConfig& config, const Log& log, ValidationReport& report);
+    ~Instance();
+    Instance(const Instance&) = delete;
+    Instance& operator=(const Instance&) = delete;
+
+    VkInstance get() const { return instance_; }
+    operator VkInstance() const { return instance_; }  // NOLINT
+    bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+
+    struct Counter {
+        const Log* log;
+        ValidationReport* report;
+    };
+
+  private:
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    std::unique_ptr<Counter> counter_;  // stable address for the messenger's user data
+};
+
+}  // namespace crystals::vk

@@ -1,0 +1,112 @@
+#include "vk/memory.hpp"
+
+#include <cstring>
+
+#include "vk/check.hpp"
+#include "vk/commands.hpp"
+
+namespace crystals::vk {
+
+Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                    HostAccess host) {
+    Buffer out;
+    out.size = size;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkBuffer buffer;
+    VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer));
+    out.buffer = UniqueBuffer(device, buffer);
+
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device, buffer, &req);
+    uint32_t type;
+    if (host == HostAccess::None) {
+        type = device.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    } else {
+        const VkMemoryPropertyFlags visible =
+            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+        type = device.memoryType(req.memoryTypeBits, visible);
+        if (host == HostAccess::Read) {
+            // Reading uncached memory is slow on discrete GPUs; take cached memory if offered.
+            for (uint32_t i = 0; i < device.memory().memoryTypeCount; ++i) {
+                auto flags = device.memory().memoryTypes[i].propertyFlags;
+                if ((req.memoryTypeBits & (1u << i)) &&
+                    (flags & (visible | VK_MEMORY_PROPERTY_HOST_CACHED_BIT)) ==
+                        (visible | VK_MEMORY_PROPERTY_HOST_CACHED_BIT)) {
+                    type = i;
+                    break;
+                }
+            }
+        }
+    }
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = type;
+    VkDeviceMemory memory;
+    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+    out.memory = UniqueMemory(device, memory);
+    VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
+    if (host != HostAccess::None)
+        VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &out.mapped));
+    return out;
+}
+
+Image createImage(const Device& device, const ImageDesc& desc) {
+    Image out;
+    out.desc = desc;
+    const uint32_t layers = desc.cube ? 6 : 1;
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.flags = desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = desc.format;
+    info.extent = {desc.extent.width, desc.extent.height, 1};
+    info.mipLevels = desc.mipLevels;
+    info.arrayLayers = layers;
+    info.samples = desc.samples;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = desc.usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImage image;
+    VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
+    out.image = UniqueImage(device, image);
+
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device, image, &req);
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex =
+        device.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    VkDeviceMemory memory;
+    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+    out.memory = UniqueMemory(device, memory);
+    VK_CHECK(vkBindImageMemory(device, image, memory, 0));
+
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = image;
+    view.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
+    view.format = desc.format;
+    view.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, layers};
+    VkImageView handle;
+    VK_CHECK(vkCreateImageView(device, &view, nullptr, &handle));
+    out.view = UniqueImageView(device, handle);
+    return out;
+}
+
+Buffer createDeviceBuffer(const Device& device, CommandPool& pool, VkBufferUsageFlags usage,
+                          std::span<const std::byte> data) {
+    Buffer staging =
+        createBuffer(device, data.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, HostAccess::Write);
+    std::memcpy(staging.mapped, data.data(), data.size());
+    Buffer out = createBuffer(device, data.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              HostAccess::None);
+    pool.submitAndWait([&](VkCommandBuffer cmd) {
+        VkBufferCopy region{0, 0, data.size()};
+        vkCmdCopyBuffer(cmd, staging.buffer, out.buffer, 1, &region);
+    });
+    return out;
+}
+
+}  // namespace crystals::vk

@@ -1,0 +1,49 @@
+// Buffers and images with their own dedicated allocations (plenty at this scale: a few dozen
+// objects), and the staging upload used at start-up.
+#pragma once
+
+#include <span>
+
+#include "vk/device.hpp"
+#include "vk/handle.hpp"
+
+namespace crystals::vk {
+
+struct Buffer {
+    UniqueMemory memory;  // declared first: freed after the buffer is destroyed
+    UniqueBuffer buffer;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;  // host-visible buffers stay mapped; freeing the memory unmaps
+};
+
+enum class HostAccess { None, Write, Read };
+
+// HostAccess::Write picks HOST_VISIBLE|HOST_COHERENT memory; Read also prefers HOST_CACHED.
+Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                    HostAccess host);
+
+struct ImageDesc {
+    VkFormat format;
+    VkExtent2D extent;
+    VkImageUsageFlags usage;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    uint32_t mipLevels = 1;
+    bool cube = false;  // six layers viewed as a cube map
+};
+
+struct Image {
+    UniqueMemory memory;
+    UniqueImage image;
+    UniqueImageView view;
+    ImageDesc desc{};
+};
+
+Image createImage(const Device& device, const ImageDesc& desc);
+
+// A device-local buffer filled through a staging copy, waited for before returning.
+class CommandPool;
+Buffer createDeviceBuffer(const Device& device, CommandPool& pool, VkBufferUsageFlags usage,
+                          std::span<const std::byte> data);
+
+}  // namespace crystals::vk

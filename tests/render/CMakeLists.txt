@@ -1,0 +1,18 @@
+# Render tests on lavapipe: golden images of the real program under validation, and the maths
+# of the GL-to-Vulkan conventions.
+include(GoogleTest)
+
+add_executable(render_golden_test golden_test.cpp golden_cases.cpp)
+target_link_libraries(render_golden_test PRIVATE crystals_options crystals_test_support GTest::gtest
+                                                 GTest::gtest_main)
+target_compile_definitions(render_golden_test PRIVATE
+  CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+  CRYSTALS_GOLDEN_CASES="${CMAKE_CURRENT_SOURCE_DIR}/golden_cases.txt"
+  CRYSTALS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens")
+add_dependencies(render_golden_test crystals)
+gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS render)
+
+crystals_add_gtest(render_projection_test SOURCES projection_test.cpp
+                   LIBS crystals_base Vulkan::Headers ASAN)
+target_compile_definitions(render_projection_test PRIVATE VK_NO_PROTOTYPES)

@@ -1,0 +1,21 @@
+// The golden-image cases of golden_cases.txt, shared by the render tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace crystals::test {
+
+struct GoldenCase {
+    std::string name;
+    std::vector<std::string> args;
+};
+
+std::vector<GoldenCase> loadGoldenCases(const std::string& path);
+
+// Runs `command` (argv) with stdout and stderr sent to `logPath`; returns the exit status,
+// or -1 when the program could not be started or was killed.
+int runProgram(const std::vector<std::string>& command, const std::string& logPath);
+std::string readFile(const std::string& path);
+
+}  // namespace crystals::test
