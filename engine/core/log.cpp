@@ -1,0 +1,73 @@
+// Log lines as "HH:MM:SS.mmm [level] message", local time, coloured by level (ANSI escapes)
+// only when the stream is a terminal, so files and pipes get plain text.
+#include "core/log.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <string>
+
+namespace crystals {
+namespace {
+
+struct LevelStyle {
+    const char* name;
+    const char* colour;  // ANSI SGR sequence
+};
+
+LevelStyle styleOf(LogLevel level) {
+    switch (level) {
+        case LogLevel::Debug:
+            return {"debug", "\x1b[90m"};
+        case LogLevel::Normal:
+            return {"normal", "\x1b[0m"};
+        case LogLevel::Info:
+            return {"info", "\x1b[36m"};
+        case LogLevel::Warning:
+            return {"warning", "\x1b[33m"};
+        case LogLevel::Error:
+            return {"error", "\x1b[31m"};
+        case LogLevel::Critical:
+            return {"critical", "\x1b[1;41;97m"};
+    }
+    return {"?", "\x1b[0m"};
+}
+
+std::string timeStamp() {
+    using namespace std::chrono;
+    const auto now = system_clock::now();
+    const std::time_t seconds = system_clock::to_time_t(now);
+    const auto millis = duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000;
+    std::tm local{};
+    localtime_r(&seconds, &local);
+    char text[16];
+    std::snprintf(text, sizeof text, "%02d:%02d:%02d.%03d", local.tm_hour, local.tm_min,
+                  local.tm_sec, static_cast<int>(millis));
+    return text;
+}
+
+}  // namespace
+
+Log::Log(LogLevel threshold, std::FILE* out)
+    : threshold_(threshold), out_(out), colour_(out != nullptr && isatty(fileno(out)) == 1) {}
+
+void Log::write(LogLevel level, std::string_view message) const {
+    if (!enabled(level) || out_ == nullptr) return;
+    const LevelStyle style = styleOf(level);
+    // One formatted buffer and one fwrite, so lines from several threads do not interleave.
+    std::string line;
+    line.reserve(message.size() + 40);
+    if (colour_) line += style.colour;
+    line += timeStamp();
+    line += " [";
+    line += style.name;
+    line += "] ";
+    line += message;
+    if (colour_) line += "\x1b[0m";
+    line += '\n';
+    std::fwrite(line.data(), 1, line.size(), out_);
+    std::fflush(out_);
+}
+
+}  // namespace crystals

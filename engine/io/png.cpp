@@ -1,0 +1,145 @@
+// PNG encoding with stb_image_write into memory, then an atomic replace of the target: write a
+// temporary file in the same folder (same file system), rename it over the target. No fsync:
+// the guarantee wanted is "never a half-written picture under the final name", not durability.
+#include "io/png.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "core/error.hpp"
+
+// The implementation stays private to this file (STATIC), so another library can embed its own
+// copy of stb_image_write without a duplicate symbol.
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb_image_write.h>
+
+namespace crystals {
+namespace {
+
+std::string errnoText(int error) {
+    return std::generic_category().message(error);
+}
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& why) {
+    throw Error("cannot write \"" + path.string() + "\": " + why);
+}
+
+std::filesystem::path folderOf(const std::filesystem::path& path) {
+    const std::filesystem::path parent = path.parent_path();
+    return parent.empty() ? std::filesystem::path(".") : parent;
+}
+
+// A name beside `path` that no other writer (thread or process) picks at the same time.
+std::filesystem::path tempPathFor(const std::filesystem::path& path) {
+    static std::atomic<unsigned> counter{0};
+    // Appended piecewise: `"." + string` trips GCC 12's false -Wrestrict positive.
+    std::string name = ".";
+    name += path.filename().string();
+    name += ".tmp-";
+    name += std::to_string(::getpid());
+    name += '-';
+    name += std::to_string(counter++);
+    return folderOf(path) / name;
+}
+
+// Creates `temp` exclusively and writes all of `bytes` to it. Returns 0 or the errno.
+int writeFile(const std::filesystem::path& temp, const std::vector<uint8_t>& bytes) {
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) return errno;
+    size_t done = 0;
+    int error = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            error = n < 0 ? errno : EIO;
+            break;
+        }
+        done += static_cast<size_t>(n);
+    }
+    // close() can report a deferred write error (NFS, quota): it counts as a failed write.
+    if (::close(fd) != 0 && error == 0) error = errno;
+    return error;
+}
+
+void appendBytes(void* context, void* data, int size) {
+    auto* bytes = static_cast<std::vector<uint8_t>*>(context);
+    const auto* begin = static_cast<const uint8_t*>(data);
+    bytes->insert(bytes->end(), begin, begin + size);
+}
+
+}  // namespace
+
+void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+              std::span<const uint8_t> rgba, bool bottomUp) {
+    // stb's compression level is a global: set it once, thread-safely. Level 1 is several times
+    // faster than the default 8 for frame sequences, at a slightly larger file.
+    static const bool levelSet = [] {
+        stbi_write_png_compression_level = 1;
+        return true;
+    }();
+    (void)levelSet;
+
+    if (width == 0 || height == 0 || width > 65535 || height > 65535)
+        fail(path, "invalid image size " + std::to_string(width) + "x" + std::to_string(height));
+    const size_t rowBytes = size_t{width} * 4;
+    if (rgba.size() != rowBytes * height) {
+        fail(path, "expected " + std::to_string(rowBytes * height) + " bytes of RGBA for " +
+                       std::to_string(width) + "x" + std::to_string(height) + ", got " +
+                       std::to_string(rgba.size()));
+    }
+
+    // Rows go to stb top to bottom; a bottom-up image is flipped into a copy first.
+    std::vector<uint8_t> flipped;
+    const uint8_t* pixels = rgba.data();
+    if (bottomUp) {
+        flipped.resize(rgba.size());
+        for (uint32_t y = 0; y < height; ++y) {
+            const uint8_t* src = rgba.data() + size_t{height - 1 - y} * rowBytes;
+            std::copy(src, src + rowBytes, flipped.data() + size_t{y} * rowBytes);
+        }
+        pixels = flipped.data();
+    }
+
+    std::vector<uint8_t> encoded;
+    encoded.reserve(rgba.size() / 4);
+    if (stbi_write_png_to_func(appendBytes, &encoded, static_cast<int>(width),
+                               static_cast<int>(height), 4, pixels,
+                               static_cast<int>(rowBytes)) == 0) {
+        fail(path, "PNG encoding failed");
+    }
+
+    const std::filesystem::path temp = tempPathFor(path);
+    if (const int error = writeFile(temp, encoded); error != 0) {
+        ::unlink(temp.c_str());
+        fail(path, errnoText(error));
+    }
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+        const int error = errno;
+        ::unlink(temp.c_str());
+        fail(path, errnoText(error));
+    }
+}
+
+void checkWritable(const std::filesystem::path& path) {
+    const std::filesystem::path folder = folderOf(path);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+        fail(path, "folder \"" + folder.string() + "\" does not exist");
+    if (std::filesystem::is_directory(path, ec)) fail(path, "it is a folder");
+    const std::filesystem::path temp = tempPathFor(path);
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) fail(path, errnoText(errno));
+    ::close(fd);
+    ::unlink(temp.c_str());
+}
+
+}  // namespace crystals

@@ -1,0 +1,141 @@
+// Log lines: "HH:MM:SS.mmm [level] message", the threshold, and colour only on a terminal.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/log.hpp"
+
+namespace crystals {
+namespace {
+
+// "HH:MM:SS.mmm " at the start of `line` (std::regex trips GCC 12 warnings under ASan).
+bool hasTimeStamp(std::string_view line) {
+    constexpr std::string_view shape = "00:00:00.000 ";
+    if (line.size() < shape.size()) return false;
+    for (size_t i = 0; i < shape.size(); ++i) {
+        const bool digit = line[i] >= '0' && line[i] <= '9';
+        if (shape[i] == '0' ? !digit : line[i] != shape[i]) return false;
+    }
+    return true;
+}
+
+// Everything written to `file` so far.
+std::string contents(std::FILE* file) {
+    std::fflush(file);
+    std::rewind(file);
+    std::string text;
+    char buffer[256];
+    size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, n);
+    return text;
+}
+
+TEST(Log, LineFormat) {
+    std::FILE* file = std::tmpfile();
+    ASSERT_NE(file, nullptr);
+    const Log log(LogLevel::Debug, file);
+    log.warning("disk almost full");
+    const std::string text = contents(file);
+    EXPECT_TRUE(hasTimeStamp(text)) << text;
+    EXPECT_EQ(text.substr(13), "[warning] disk almost full\n") << text;
+    EXPECT_EQ(text.find('\x1b'), std::string::npos);  // not a terminal: no colour
+    std::fclose(file);
+}
+
+TEST(Log, LevelNames) {
+    std::FILE* file = std::tmpfile();
+    ASSERT_NE(file, nullptr);
+    const Log log(LogLevel::Debug, file);
+    log.debug("a");
+    log.normal("b");
+    log.info("c");
+    log.warning("d");
+    log.error("e");
+    log.write(LogLevel::Critical, "f");
+    const std::string text = contents(file);
+    std::vector<std::string> levels, messages;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        EXPECT_TRUE(hasTimeStamp(line)) << line;
+        const size_t open = line.find('['), close = line.find("] ");
+        ASSERT_EQ(open, 13u) << line;
+        ASSERT_NE(close, std::string::npos) << line;
+        levels.push_back(line.substr(open + 1, close - open - 1));
+        messages.push_back(line.substr(close + 2));
+    }
+    EXPECT_EQ(levels, (std::vector<std::string>{"debug", "normal", "info", "warning", "error",
+                                                "critical"}));
+    EXPECT_EQ(messages, (std::vector<std::string>{"a", "b", "c", "d", "e", "f"}));
+    std::fclose(file);
+}
+
+TEST(Log, Threshold) {
+    std::FILE* file = std::tmpfile();
+    ASSERT_NE(file, nullptr);
+    const Log log(LogLevel::Warning, file);
+    EXPECT_EQ(log.threshold(), LogLevel::Warning);
+    EXPECT_FALSE(log.enabled(LogLevel::Info));
+    EXPECT_TRUE(log.enabled(LogLevel::Warning));
+    EXPECT_TRUE(log.enabled(LogLevel::Critical));
+    log.debug("hidden-debug");
+    log.normal("hidden-normal");
+    log.info("hidden-info");
+    log.warning("shown-warning");
+    log.error("shown-error");
+    const std::string text = contents(file);
+    EXPECT_EQ(text.find("hidden"), std::string::npos) << text;
+    EXPECT_NE(text.find("[warning] shown-warning"), std::string::npos) << text;
+    EXPECT_NE(text.find("[error] shown-error"), std::string::npos) << text;
+    std::fclose(file);
+}
+
+TEST(Log, DefaultThresholdIsNormal) {
+    std::FILE* file = std::tmpfile();
+    ASSERT_NE(file, nullptr);
+    const Log log(LogLevel::Normal, file);
+    log.debug("x");
+    log.normal("y");
+    EXPECT_EQ(contents(file).find("[debug]"), std::string::npos);
+    EXPECT_EQ(Log().threshold(), LogLevel::Normal);
+    std::fclose(file);
+}
+
+TEST(Log, ColouredOnATerminal) {
+    const int master = posix_openpt(O_RDWR | O_NOCTTY);
+    if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0)
+        GTEST_SKIP() << "no pseudo-terminal here";
+    const int slave = open(ptsname(master), O_RDWR | O_NOCTTY);
+    ASSERT_GE(slave, 0);
+    std::FILE* terminal = fdopen(slave, "w");
+    ASSERT_NE(terminal, nullptr);
+    {
+        const Log log(LogLevel::Debug, terminal);
+        log.warning("hello");
+        log.error("oops");
+    }
+    std::string text;
+    char buffer[512];
+    // Both lines are flushed on write; read until both have arrived.
+    while (text.find("oops") == std::string::npos) {
+        const ssize_t n = read(master, buffer, sizeof buffer);
+        if (n <= 0) break;
+        text.append(buffer, static_cast<size_t>(n));
+    }
+    std::fclose(terminal);
+    close(master);
+    EXPECT_NE(text.find("\x1b[33m"), std::string::npos) << text;  // warning: yellow
+    EXPECT_NE(text.find("\x1b[31m"), std::string::npos) << text;  // error: red
+    EXPECT_NE(text.find("[warning] hello"), std::string::npos) << text;
+    EXPECT_NE(text.find("\x1b[0m"), std::string::npos) << text;  // reset at the end of a line
+}
+
+}  // namespace
+}  // namespace crystals
