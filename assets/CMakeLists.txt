@@ -1,1 +1,46 @@
-# placeholder: filled in by the assets work
+# The generated assets: crystals-assetgen writes the meshes and the sky cube map into
+# ${CMAKE_BINARY_DIR}/archive at build time (nothing binary is committed). The command reruns only
+# when the generator changes, since its output depends on nothing else.
+add_executable(crystals-assetgen
+  generator/main.cpp
+  generator/mesh.cpp
+  generator/gem_mesh.cpp
+  generator/stellated_dodecahedron.cpp
+  generator/torus_knot.cpp
+  generator/cube_mesh.cpp
+  generator/noise.cpp
+  generator/sky_cubemap.cpp
+  generator/obj_writer.cpp
+  generator/output.cpp
+)
+target_link_libraries(crystals-assetgen PRIVATE crystals_options glm::glm stb Threads::Threads)
+# The same bytes on every machine: no contraction into fused multiply-adds (which some targets
+# do by default and which rounds differently).
+target_compile_options(crystals-assetgen PRIVATE -ffp-contract=off)
+
+set(asset_files
+  meshes/emerald.obj
+  meshes/polyhedron.obj
+  meshes/torus_knot.obj
+  meshes/skybox_cube.obj
+  textures/skybox/right.png
+  textures/skybox/left.png
+  textures/skybox/top.png
+  textures/skybox/bottom.png
+  textures/skybox/front.png
+  textures/skybox/back.png
+)
+set(asset_dir ${CMAKE_BINARY_DIR}/archive)
+list(TRANSFORM asset_files PREPEND ${asset_dir}/ OUTPUT_VARIABLE asset_outputs)
+add_custom_command(
+  OUTPUT ${asset_outputs}
+  COMMAND crystals-assetgen ${asset_dir}
+  DEPENDS crystals-assetgen
+  COMMENT "Generating meshes and the sky cube map into ${asset_dir}"
+  VERBATIM
+)
+add_custom_target(crystals_generated_assets ALL DEPENDS ${asset_outputs})
+
+# Paths relative to ${CMAKE_BINARY_DIR}/archive, for the archive that packs them.
+set(CRYSTALS_ASSET_FILES ${asset_files} PARENT_SCOPE)
+set(CRYSTALS_ASSET_DIR ${asset_dir} PARENT_SCOPE)
