@@ -1,1 +1,53 @@
-# placeholder: filled in by the shaders work
+# GLSL programs: the glsl_compiler library, the glslbake tool, and the built-in programs baked
+# into ${CMAKE_BINARY_DIR}/archive/programs/ at build time.
+
+add_library(glsl_compiler STATIC compiler/src/compile.cpp compiler/src/reflection.cpp
+                                 compiler/src/spirv_interface.cpp)
+target_include_directories(glsl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/include)
+target_link_libraries(
+  glsl_compiler
+  PRIVATE crystals_options glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits Threads::Threads)
+
+if(CRYSTALS_SANITIZE)
+  # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
+  set_source_files_properties(compiler/src/compile.cpp PROPERTIES COMPILE_OPTIONS
+                                                                  -fno-sanitize=vptr)
+endif()
+
+add_executable(glslbake compiler/glslbake_main.cpp)
+target_link_libraries(glslbake PRIVATE crystals_options glsl_compiler)
+
+# crystals_program(NAME VERT FRAG): one baked program; sources relative to this directory.
+# glslbake runs from the top source directory, so messages read "shaders/scene/crystal.frag:12: ...".
+set(program_dir ${CMAKE_BINARY_DIR}/archive/programs)
+set(program_files)
+set(program_outputs)
+function(crystals_program name vert frag)
+  set(outputs ${program_dir}/${name}.vert.spv ${program_dir}/${name}.frag.spv
+              ${program_dir}/${name}.reflect)
+  file(RELATIVE_PATH vert_path ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${vert})
+  file(RELATIVE_PATH frag_path ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${frag})
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND glslbake --name ${name} --vert ${vert_path} --frag ${frag_path} --out-dir
+            ${program_dir}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${vert} ${CMAKE_CURRENT_SOURCE_DIR}/${frag} glslbake
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    COMMENT "Baking GLSL program ${name}"
+    VERBATIM)
+  set(program_outputs ${program_outputs} ${outputs} PARENT_SCOPE)
+  set(program_files ${program_files} programs/${name}.vert.spv programs/${name}.frag.spv
+                    programs/${name}.reflect PARENT_SCOPE)
+endfunction()
+
+crystals_program(crystal scene/crystal.vert scene/crystal.frag)
+crystals_program(skybox scene/skybox.vert scene/skybox.frag)
+crystals_program(copy post/fullscreen.vert post/copy.frag)
+crystals_program(invert post/fullscreen.vert post/invert.frag)
+crystals_program(blur post/fullscreen.vert post/blur.frag)
+
+add_custom_target(crystals_programs ALL DEPENDS ${program_outputs})
+
+# Paths relative to ${CMAKE_BINARY_DIR}/archive.
+set(CRYSTALS_PROGRAM_FILES ${program_files} PARENT_SCOPE)
+set(CRYSTALS_SHADER_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)

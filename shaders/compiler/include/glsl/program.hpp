@@ -1,0 +1,123 @@
+// GLSL (OpenGL 3.3 core dialect) to Vulkan SPIR-V, with a GL-like reflection.
+//
+// A program is a vertex and a fragment shader written as for OpenGL 3.3: loose `uniform`s,
+// loose samplers, no set/binding qualifiers, varyings matched by name. compileProgram links both
+// stages as one program (glslang's relaxed Vulkan rules) and returns SPIR-V for Vulkan 1.1 with
+// this resource layout, the same in both stages:
+//   - descriptor set 0, binding 0: one uniform buffer holding every loose non-opaque uniform of
+//     both stages (the block is named `CrystalsUniforms`, std140 layout); absent when the program
+//     has no such uniform;
+//   - descriptor set 0, bindings 1, 2, ...: one combined image sampler per sampler the program
+//     uses (sampler2D or samplerCube; declared but unused samplers are left out), numbered in
+//     declaration order, the vertex stage's first; a sampler both stages use has one binding;
+//   - vertex inputs at the locations of their layout(location = N) qualifiers (or assigned in
+//     declaration order when a qualifier is missing);
+//   - at most one fragment output, at location 0.
+// The engine finds uniforms and samplers by name through the Reflection, as it would have with
+// glGetUniformLocation.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glsl {
+
+enum class UniformType {
+    Float,
+    Int,
+    UInt,
+    Bool,
+    Vec2,
+    Vec3,
+    Vec4,
+    IVec2,
+    IVec3,
+    IVec4,
+    Mat3,
+    Mat4
+};
+
+// One member of the uniform block, std140. A Bool is stored as a 32-bit unsigned integer (0 or 1).
+// A Mat3 is three columns of 3 floats, each column 16 bytes apart (size 48): it cannot be copied
+// from a tightly packed 3x3 float matrix (glm::mat3). Struct uniforms are rejected.
+struct Uniform {
+    std::string name;
+    UniformType type;
+    uint32_t offset;       // bytes from the start of the block
+    uint32_t size;         // bytes, std140, the whole array included (arrayCount * arrayStride)
+    uint32_t arrayCount;   // 1 when not an array
+    uint32_t arrayStride;  // bytes between elements; 0 when not an array
+    bool operator==(const Uniform&) const = default;
+};
+
+enum class SamplerKind { Sampler2D, SamplerCube };
+
+struct Sampler {
+    std::string name;
+    SamplerKind kind;
+    uint32_t binding;  // in descriptor set 0; >= 1
+    bool operator==(const Sampler&) const = default;
+};
+
+struct VertexInput {
+    std::string name;
+    uint32_t location;
+    UniformType type;  // Float, Int, UInt, vectors; never Bool
+    bool operator==(const VertexInput&) const = default;
+};
+
+struct Reflection {
+    uint32_t uniformBlockBinding = 0;
+    uint32_t uniformBlockSize = 0;  // 0 when the program has no loose uniforms; a multiple of 16
+    std::vector<Uniform> uniforms;  // every member of the block, in block order (offsets rising)
+    std::vector<Sampler> samplers;  // the samplers the program uses, by binding
+    std::vector<VertexInput> vertexInputs;  // every declared vertex input, by location
+    uint32_t fragmentOutputs = 0;           // 0 or 1
+    const Uniform* findUniform(std::string_view name) const;
+    const Sampler* findSampler(std::string_view name) const;
+    bool operator==(const Reflection&) const = default;
+};
+
+struct Program {
+    std::vector<uint32_t> vertexSpirv, fragmentSpirv;
+    Reflection reflection;
+    std::vector<std::string> warnings;  // "path:line: message", as glslang reports them
+};
+
+struct Source {
+    std::string path;  // used in messages only
+    std::string text;
+};
+
+// what(): one "path:line: message" per error, separated by newlines; errors found when linking
+// the two stages read "vertex-path + fragment-path: message".
+class CompileError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Thread-safe (calls are serialised); glslang's process initialisation is handled internally.
+Program compileProgram(const Source& vertex, const Source& fragment);
+
+// A line-oriented text format, version 1 (fields separated by one space, names are identifiers
+// possibly followed by ".member" or "[N]"):
+//   crystals-reflection 1
+//   block BINDING SIZE
+//   uniform NAME TYPE OFFSET SIZE ARRAY_COUNT ARRAY_STRIDE      (zero or more, block order)
+//   sampler NAME KIND BINDING                                   (zero or more)
+//   input NAME LOCATION TYPE                                    (zero or more)
+//   outputs COUNT
+//   end
+// TYPE is uniformTypeName's, KIND is "sampler2D" or "samplerCube". Every line ends with '\n'.
+std::string serializeReflection(const Reflection& r);
+// Strict: any deviation from the format above, or an inconsistent value (a uniform outside the
+// block, a duplicate name or binding...), throws std::runtime_error("LABEL:LINE: message").
+Reflection parseReflection(std::string_view text, std::string_view label);
+
+std::string_view uniformTypeName(UniformType);  // "float", "vec3", "mat4"...
+std::string_view samplerKindName(SamplerKind);  // "sampler2D", "samplerCube"
+
+}  // namespace glsl

@@ -1,0 +1,38 @@
+// A minimal SPIR-V reader: the user-defined Input and Output variables of a module.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace glsl::detail {
+
+struct InterfaceVariable {
+    std::string name;  // OpName; empty when the module carries none
+    bool hasLocation = false;
+    uint32_t location = 0;
+};
+
+struct BlockMember {
+    std::string name;
+    uint32_t offset = 0;
+    uint32_t arrayStride = 0;  // 0 when the member is not an array
+    bool operator==(const BlockMember&) const = default;
+};
+
+// The first Uniform-storage variable whose type is a struct decorated Block.
+struct UniformBlock {
+    std::string typeName;
+    uint32_t set = 0, binding = 0;
+    std::vector<BlockMember> members;  // in member order
+};
+
+struct ModuleInterface {
+    std::vector<InterfaceVariable> inputs, outputs;  // built-ins excluded
+    std::vector<UniformBlock> uniformBlocks;
+};
+
+// Throws std::runtime_error on a malformed module.
+ModuleInterface readInterface(const std::vector<uint32_t>& spirv);
+
+}  // namespace glsl::detail

@@ -1,0 +1,31 @@
+# Tests of the GLSL compiler library, its reflection format, glslbake and the built-in programs.
+find_program(SPIRV_VAL_EXECUTABLE spirv-val REQUIRED)
+find_program(SPIRV_DIS_EXECUTABLE spirv-dis REQUIRED)
+
+set(shader_test_definitions
+    CRYSTALS_SHADER_SOURCE_DIR="${CRYSTALS_SHADER_SOURCE_DIR}"
+    SPIRV_VAL_EXECUTABLE="${SPIRV_VAL_EXECUTABLE}" SPIRV_DIS_EXECUTABLE="${SPIRV_DIS_EXECUTABLE}")
+
+crystals_add_gtest(shaders_compile_test SOURCES compile_test.cpp support.cpp LIBS glsl_compiler ASAN)
+target_compile_definitions(shaders_compile_test PRIVATE ${shader_test_definitions})
+
+crystals_add_gtest(shaders_reflection_text_test SOURCES reflection_text_test.cpp support.cpp LIBS
+                   glsl_compiler ASAN)
+target_compile_definitions(shaders_reflection_text_test PRIVATE ${shader_test_definitions})
+
+crystals_add_gtest(shaders_glslbake_test SOURCES glslbake_test.cpp support.cpp LIBS glsl_compiler)
+target_compile_definitions(shaders_glslbake_test PRIVATE ${shader_test_definitions}
+                                                         GLSLBAKE_EXECUTABLE="$<TARGET_FILE:glslbake>")
+add_dependencies(shaders_glslbake_test glslbake)
+
+# The programs the build baked (the files the engine embeds) are checked too.
+string(REPLACE ";" "," program_files "${CRYSTALS_PROGRAM_FILES}")
+target_compile_definitions(shaders_glslbake_test PRIVATE CRYSTALS_ARCHIVE_DIR="${CMAKE_BINARY_DIR}/archive"
+                                                         CRYSTALS_PROGRAM_FILES="${program_files}")
+add_dependencies(shaders_glslbake_test crystals_programs)
+
+# Pipelines on a real Vulkan device (lavapipe without a GPU), under the validation layer; skipped
+# when the loader offers no device. Not under ASAN: the drivers are not built for it.
+crystals_add_gtest(shaders_pipeline_test SOURCES pipeline_test.cpp support.cpp LIBS glsl_compiler
+                   Vulkan::Vulkan LABELS vulkan)
+target_compile_definitions(shaders_pipeline_test PRIVATE ${shader_test_definitions})

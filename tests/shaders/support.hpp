@@ -1,0 +1,54 @@
+// Helpers for the shader tests: files, external tools (spirv-val, spirv-dis), SPIR-V text.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "glsl/program.hpp"
+
+namespace shader_test {
+
+// A fresh directory under the system temp directory, removed with the object.
+class TempDir {
+  public:
+    TempDir();
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+
+  private:
+    std::filesystem::path path_;
+};
+
+std::string readText(const std::filesystem::path& path);
+void writeBytes(const std::filesystem::path& path, const void* data, size_t size);
+void writeText(const std::filesystem::path& path, const std::string& text);
+std::vector<uint32_t> readSpirv(const std::filesystem::path& path);
+
+// A built-in shader from the source tree, path as the build passes it ("shaders/scene/...").
+glsl::Source builtinSource(const std::string& relative);  // relative to shaders/
+
+struct CommandResult {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr together
+};
+CommandResult run(const std::string& command);  // through /bin/sh
+std::string quote(const std::string& argument);
+
+// spirv-val --target-env vulkan1.1 on a module; the returned string is empty when it passes.
+std::string validateSpirv(const std::vector<uint32_t>& spirv);
+// spirv-dis --raw-id, so that every id reads "%N".
+std::string disassemble(const std::vector<uint32_t>& spirv);
+
+// From a disassembly: the Offset of each member of the struct named `structName`, by member name.
+std::map<std::string, uint32_t> blockOffsets(const std::string& disassembly,
+                                             const std::string& structName);
+// From a disassembly: decoration `decoration` (Location, Binding...) of each named variable.
+std::map<std::string, uint32_t> decorations(const std::string& disassembly,
+                                            const std::string& decoration);
+
+}  // namespace shader_test
