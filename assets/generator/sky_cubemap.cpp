@@ -1,4 +1,4 @@
-// The sky: a blue gradient, deep at the zenith and pale at the horizon, over a grey ground;
+// The sky: a blue gradient, deep at the zenith and pale at the horizon, over a sea of clouds;
 // a sun with a soft glow in the direction of the scene's light, (2, 3, 1); fBm clouds on a
 // curved layer above the viewer, seen in perspective (smaller and flatter toward the horizon),
 // grey in their thick parts and lit on the sun's side. All of it depends only on the direction.
@@ -39,8 +39,7 @@ float powTwo(float x, int k) {
 const glm::vec3 kZenith(0.11f, 0.29f, 0.66f);
 const glm::vec3 kSkyHorizon(0.68f, 0.80f, 0.93f);
 const glm::vec3 kHaze(0.76f, 0.80f, 0.84f);
-const glm::vec3 kGroundNear(0.44f, 0.45f, 0.46f);
-const glm::vec3 kGroundFar(0.17f, 0.18f, 0.19f);
+const glm::vec3 kDepthsBelow(0.30f, 0.42f, 0.60f);
 const glm::vec3 kSunColour(1.0f, 0.92f, 0.76f);
 const glm::vec3 kCloudLit(1.0f, 0.99f, 0.97f);
 const glm::vec3 kCloudShade(0.55f, 0.59f, 0.67f);
@@ -88,14 +87,20 @@ glm::vec3 skyColour(const glm::vec3& direction) {
         const float t = 1.0f - (1.0f - y) * (1.0f - y) * (1.0f - y);
         colour = mix(kSkyHorizon, kZenith, t);
     } else {
-        colour = mix(kGroundNear, kGroundFar, smoothstep(0.0f, 0.6f, -y));
-        // Mottled fields far below: low-frequency noise on the ground plane, seen in perspective.
-        const float depth = -y + 0.15f;
-        constexpr float scale = 6.0f;
-        const glm::vec3 q = d * (scale / depth);
-        const float limit = 0.5f * depth * depth / (scale * kTexelAngle);
-        const float patches = fbm(q + glm::vec3(31.7f, 0.0f, 11.3f), 3, limit, kGroundSeed);
-        colour *= 1.0f + 0.6f * patches;
+        // A sea of clouds far below (the scene floats in the sky, as in the original), lit from
+        // above, with blue depths showing through its gaps.
+        const float depth = -y + 0.08f;
+        constexpr float scale = 2.0f;
+        const glm::vec3 q = d * (scale / depth) + glm::vec3(31.7f, 0.0f, 11.3f);
+        const float limit = 0.45f * depth * depth / (scale * kTexelAngle);
+        const float n = fbm(q, 7, limit, kGroundSeed);
+        colour = mix(kHaze, kDepthsBelow, smoothstep(0.0f, 0.5f, -y));
+        const float coverage = smoothstep(-0.30f, 0.05f, n);
+        if (coverage > 0.0f) {
+            const float toward = fbm(q + sun * 0.10f, 5, limit, kGroundSeed);
+            const float lit = std::clamp(0.60f + 2.5f * (n - toward), 0.0f, 1.0f);
+            colour = mix(colour, mix(kCloudShade, kCloudLit, lit), coverage);
+        }
     }
     // A haze band along the horizon, on both sides.
     colour = mix(colour, kHaze, 1.0f - smoothstep(0.0f, 0.05f, std::abs(y + 0.005f)));

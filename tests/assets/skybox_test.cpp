@@ -1,6 +1,6 @@
 // The generated sky cube map, decoded with stb_image as the engine does: six 1024 x 1024 RGB
 // faces that join without seams under the OpenGL / Vulkan cube-map convention, and that look like
-// a sky (blue above, grey ground below, not uniform).
+// a sky (blue above, a pale sea of clouds below, not uniform).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -189,10 +189,8 @@ TEST_F(Skybox, LooksLikeASky) {
     const glm::dvec3 top = mean(faces_[2], 0, kSize);
     const glm::dvec3 bottom = mean(faces_[3], 0, kSize);
     EXPECT_GT(top.b, top.r + 0.1) << "the sky above is blue";
-    EXPECT_LT(bottom.r + bottom.g + bottom.b, top.r + top.g + top.b) << "the ground is darker";
-    EXPECT_LT(std::max({bottom.r, bottom.g, bottom.b}) - std::min({bottom.r, bottom.g, bottom.b}),
-              0.1)
-        << "the ground is grey";
+    EXPECT_GT(bottom.r, 0.55) << "the sea of clouds below is mostly white";
+    EXPECT_LT(bottom.b - bottom.r, top.b - top.r) << "the sea of clouds is paler than the sky";
     // On a side face, the row just above the horizon is paler than the zenith's blue.
     for (int face : {0, 1, 4, 5}) {
         const glm::dvec3 horizon = mean(faces_[face], kSize / 2 - 8, kSize / 2 - 4);

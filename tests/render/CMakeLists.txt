@@ -16,3 +16,12 @@ gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST
 crystals_add_gtest(render_projection_test SOURCES projection_test.cpp
                    LIBS crystals_base Vulkan::Headers ASAN)
 target_compile_definitions(render_projection_test PRIVATE VK_NO_PROTOTYPES)
+
+add_executable(render_effects_test effects_test.cpp golden_cases.cpp)
+target_link_libraries(render_effects_test PRIVATE crystals_options crystals_test_support GTest::gtest
+                                                  GTest::gtest_main)
+target_compile_definitions(render_effects_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
+add_dependencies(render_effects_test crystals)
+add_test(NAME render_effects_test COMMAND render_effects_test --gtest_brief=1)
+set_tests_properties(render_effects_test PROPERTIES LABELS render WORKING_DIRECTORY
+                                                    ${CMAKE_CURRENT_BINARY_DIR})
