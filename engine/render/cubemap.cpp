@@ -52,57 +52,62 @@ void generateMips(VkCommandBuffer cmd, VkImage image, uint32_t size, uint32_t le
 }  // namespace
 
 Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const AssetSource& assets) {
-    // Decoding dominates start-up: the six faces decode in parallel.
-    std::array<std::future<DecodedImage>, 6> pending;
-    for (size_t i = 0; i < 6; ++i) {
+    // Decoding dominates start-up, memory too: faces decode two at a time, each uploaded
+    // through one face-sized staging buffer while the next decodes.
+    auto decodeFace = [&](size_t i) {
         std::string name(kSkyboxFaces[i]);
         auto bytes = assets.get(name);
         std::string label = assets.origin(name) + ":" + name;
-        pending[i] =
-            std::async(std::launch::async, [bytes, label] { return decodeImage(bytes, label); });
-    }
-    std::array<DecodedImage, 6> faces;
-    for (size_t i = 0; i < 6; ++i) faces[i] = pending[i].get();
-    const uint32_t size = faces[0].width;
-    for (size_t i = 0; i < 6; ++i)
-        if (faces[i].width != size || faces[i].height != size)
-            throw Error(assets.origin(std::string(kSkyboxFaces[i])) + ":" +
-                        std::string(kSkyboxFaces[i]) + ": skybox face is " +
-                        std::to_string(faces[i].width) + "x" + std::to_string(faces[i].height) +
-                        "; expected square faces of one size (" + std::to_string(size) + "x" +
-                        std::to_string(size) + " as " + std::string(kSkyboxFaces[0]) + ")");
-    const uint32_t levels = std::bit_width(size);
-    const VkDeviceSize faceBytes = VkDeviceSize(size) * size * 4;
-
-    vk::Buffer staging = vk::createBuffer(device, faceBytes * 6, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                          vk::HostAccess::Write);
-    for (size_t i = 0; i < 6; ++i)
-        std::memcpy(static_cast<std::byte*>(staging.mapped) + i * faceBytes, faces[i].rgba.data(),
-                    faceBytes);
+        return std::async(std::launch::async, [bytes, label] { return decodeImage(bytes, label); });
+    };
+    std::array<std::future<DecodedImage>, 6> pending;
+    pending[0] = decodeFace(0);
+    pending[1] = decodeFace(1);
 
     Cubemap out;
-    out.image =
-        vk::createImage(device, {kFormat,
-                                 {size, size},
-                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                 VK_IMAGE_ASPECT_COLOR_BIT,
-                                 VK_SAMPLE_COUNT_1_BIT,
-                                 levels,
-                                 true});
-    VkImage image = out.image.image;
-    pool.submitAndWait([&](VkCommandBuffer cmd) {
-        vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                             VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
-                             VK_ACCESS_TRANSFER_WRITE_BIT});
-        VkBufferImageCopy copy{};
-        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
-        copy.imageExtent = {size, size, 1};
-        vkCmdCopyBufferToImage(cmd, staging.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                               &copy);
-        generateMips(cmd, image, size, levels);
-    });
+    vk::Buffer staging;
+    uint32_t size = 0, levels = 0;
+    for (size_t i = 0; i < 6; ++i) {
+        DecodedImage face = pending[i].get();
+        if (i + 2 < 6) pending[i + 2] = decodeFace(i + 2);
+        if (i == 0) {
+            size = face.width;
+            levels = std::bit_width(size);
+            out.image = vk::createImage(
+                device, {kFormat,
+                         {size, size},
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                             VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT,
+                         VK_SAMPLE_COUNT_1_BIT,
+                         levels,
+                         true});
+            staging = vk::createBuffer(device, face.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                       vk::HostAccess::Write);
+        }
+        if (face.width != size || face.height != size)
+            throw Error(assets.origin(std::string(kSkyboxFaces[i])) + ":" +
+                        std::string(kSkyboxFaces[i]) + ": skybox face is " +
+                        std::to_string(face.width) + "x" + std::to_string(face.height) +
+                        "; expected square faces of one size (" + std::to_string(size) + "x" +
+                        std::to_string(size) + " as " + std::string(kSkyboxFaces[0]) + ")");
+        std::memcpy(staging.mapped, face.rgba.data(), face.rgba.size());
+        VkImage image = out.image.image;
+        pool.submitAndWait([&](VkCommandBuffer cmd) {
+            if (i == 0)
+                vk::transitionImage(
+                    cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
+                     VK_ACCESS_TRANSFER_WRITE_BIT});
+            VkBufferImageCopy copy{};
+            copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, static_cast<uint32_t>(i), 1};
+            copy.imageExtent = {size, size, 1};
+            vkCmdCopyBufferToImage(cmd, staging.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                   1, &copy);
+            if (i == 5) generateMips(cmd, image, size, levels);
+        });
+    }
 
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = VK_FILTER_LINEAR;

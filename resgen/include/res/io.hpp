@@ -1,0 +1,90 @@
+// File descriptors (RAII) and streaming I/O used by the writer and the tool: every read and
+// write is checked, and failures throw res::Error naming the file.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace res {
+
+class FileDescriptor {
+  public:
+    FileDescriptor() = default;
+    explicit FileDescriptor(int fd) : fd_(fd) {}
+    FileDescriptor(FileDescriptor&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+    FileDescriptor& operator=(FileDescriptor&& o) noexcept;
+    FileDescriptor(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(const FileDescriptor&) = delete;
+    ~FileDescriptor();
+
+    int get() const { return fd_; }
+    explicit operator bool() const { return fd_ >= 0; }
+    void close(const std::string& label);  // checks close()'s result
+
+  private:
+    int fd_ = -1;
+};
+
+FileDescriptor openForReading(const std::filesystem::path& path);  // throws res::Error
+
+// Buffered, checked writes to a descriptor; large writes bypass the buffer.
+class OutputSink {
+  public:
+    OutputSink(int fd, std::string label);
+    void write(std::span<const std::byte> bytes);
+    void zeros(std::size_t count);
+    void flush();
+    // Appends `size` bytes of `in` from `offset`, returning their CRC-32C (see copyRange).
+    std::uint32_t copyFrom(int in, const std::string& inLabel, std::uint64_t offset,
+                           std::uint64_t size, bool checksum = true);
+    std::uint64_t written() const { return written_; }
+    const std::string& label() const { return label_; }
+
+  private:
+    void writeAll(std::span<const std::byte> bytes);
+    bool kernelCopyUsable();
+    std::uint32_t crcOfWritten(std::uint64_t position, std::size_t size, std::uint32_t crc);
+    std::uint32_t copyThroughBuffer(int in, const std::string& inLabel, std::uint64_t offset,
+                                    std::uint64_t size, std::uint32_t crc);
+    int fd_;
+    int kernelCopy_ = -1;              // unknown, 0 no, 1 yes
+    std::vector<std::byte> readBack_;  // copy and read-back chunk, allocated on first use
+    std::string label_;
+    std::vector<std::byte> buffer_;
+    std::size_t used_ = 0;
+    std::uint64_t written_ = 0;
+};
+
+// Copies `size` bytes of `in` from `offset` to `out`, returning their CRC-32C; fails, naming
+// `inLabel`, if the file ends early. When `out` is a regular file open for reading and writing
+// (AtomicOutput's), the copy is done in the kernel (copy_file_range) window by window and the
+// CRC computed over the bytes just written, read back; otherwise through a 1 MiB buffer.
+// Either way memory use is bounded by one window. Without `checksum` the result may be 0 (the
+// kernel copy then skips the read-back).
+std::uint32_t copyRange(int in, const std::string& inLabel, std::uint64_t offset,
+                        std::uint64_t size, OutputSink& out, bool checksum = true);
+
+// A file written under a temporary name in the destination's folder, renamed over the
+// destination by commit(); removed if never committed, leaving any old file untouched.
+class AtomicOutput {
+  public:
+    explicit AtomicOutput(std::filesystem::path destination);
+    AtomicOutput(const AtomicOutput&) = delete;
+    AtomicOutput& operator=(const AtomicOutput&) = delete;
+    ~AtomicOutput();
+    int fd() const { return fd_.get(); }
+    const std::filesystem::path& temporary() const { return temporary_; }
+    void commit();
+
+  private:
+    std::filesystem::path destination_;
+    std::filesystem::path temporary_;
+    FileDescriptor fd_;
+    bool committed_ = false;
+};
+
+}  // namespace res

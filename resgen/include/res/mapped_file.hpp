@@ -1,0 +1,31 @@
+// A whole file mapped read-only (RAII): the mapping and the descriptor (kept for streaming
+// reads) are released by the destructor. An empty file maps to an empty span.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+
+#include "res/io.hpp"
+
+namespace res {
+
+class MappedFile {
+  public:
+    explicit MappedFile(const std::filesystem::path& path);  // throws res::Error
+    MappedFile(MappedFile&& other) noexcept;
+    MappedFile& operator=(MappedFile&& other) noexcept;
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    ~MappedFile();
+
+    std::span<const std::byte> bytes() const { return {data_, size_}; }
+    int fd() const { return fd_.get(); }  // for pread/copy_file_range of large ranges
+
+  private:
+    FileDescriptor fd_;
+    const std::byte* data_ = nullptr;
+    std::size_t size_ = 0;
+};
+
+}  // namespace res

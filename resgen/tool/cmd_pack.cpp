@@ -1,0 +1,60 @@
+// resgen [options] FILE...: packs files (merging RES inputs) into one archive.
+#include <optional>
+
+#include "cli.hpp"
+#include "res/writer.hpp"
+
+namespace resgen {
+
+int runPack(Args args) {
+    if (args.empty()) throw UsageError("no input files");
+    res::WriteOptions options;
+    std::optional<std::filesystem::path> out;
+    std::optional<std::filesystem::path> dir;
+    struct Input {
+        std::string name;
+        std::filesystem::path path;
+        std::string origin;
+    };
+    std::vector<Input> inputs;
+    bool optionsDone = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        auto value = [&](std::string_view option) {
+            if (i + 1 >= args.size()) throw UsageError(std::string(option) + " needs a value");
+            return std::filesystem::path(args[++i]);
+        };
+        if (!optionsDone && a == "--") {
+            optionsDone = true;
+        } else if (!optionsDone && a == "--replace") {
+            options.replace = true;
+        } else if (!optionsDone && a == "--no-checksums") {
+            options.checksums = false;
+        } else if (!optionsDone && a == "-o") {
+            out = value(a);
+        } else if (!optionsDone && a == "-C") {
+            dir = value(a);
+        } else if (!optionsDone && a.size() > 1 && a[0] == '-') {
+            throw UsageError("unknown option " + std::string(a));
+        } else {
+            Input in{std::string(a), std::filesystem::path(a), std::string(a)};
+            if (in.name.empty()) throw UsageError("empty FILE argument");
+            if (dir) {
+                if (in.path.is_absolute())
+                    throw UsageError(in.name + ": an absolute FILE after -C " + dir->string() +
+                                     ": name it relative to that folder");
+                in.path = *dir / in.path;
+                in.origin = in.path.string();
+            }
+            inputs.push_back(std::move(in));
+        }
+    }
+    // Plan first (stat the files, read RES inputs' tables), then stream.
+    res::Writer writer(options);
+    for (Input& in : inputs) writer.addInput(std::move(in.name), in.path, in.origin);
+    writer.archiveSize();
+    writeOutput(out, [&](int fd, const std::string& label) { writer.write(fd, label); });
+    return 0;
+}
+
+}  // namespace resgen

@@ -1,0 +1,80 @@
+// Commands reading an archive: list, extract (and resread), verify.
+#include <cinttypes>
+#include <cstdio>
+#include <string>
+
+#include "cli.hpp"
+#include "entry_copy.hpp"
+#include "res/archive.hpp"
+
+namespace resgen {
+namespace {
+
+std::vector<std::string_view> positional(Args args, std::optional<std::filesystem::path>* out) {
+    std::vector<std::string_view> pos;
+    bool optionsDone = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        if (!optionsDone && a == "--") {
+            optionsDone = true;
+        } else if (!optionsDone && out && a == "-o") {
+            if (i + 1 >= args.size()) throw UsageError("-o needs a value");
+            *out = std::filesystem::path(args[++i]);
+        } else if (!optionsDone && a.size() > 1 && a[0] == '-') {
+            throw UsageError("unknown option " + std::string(a));
+        } else {
+            pos.push_back(a);
+        }
+    }
+    return pos;
+}
+
+int extract(Args args, bool allowOutput) {
+    std::optional<std::filesystem::path> out;
+    const auto pos = positional(args, allowOutput ? &out : nullptr);
+    if (pos.size() != 2) throw UsageError("expected ARCHIVE NAME");
+    const res::Archive a =
+        res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
+    const res::EntryView* e = a.find(pos[1]);
+    if (!e) throw res::Error(a.label() + ": no entry named \"" + std::string(pos[1]) + "\"");
+    const auto index = static_cast<std::size_t>(e - a.entries().data());
+    writeOutput(out, [&](int fd, const std::string& label) { copyEntry(a, index, fd, label); });
+    return 0;
+}
+
+}  // namespace
+
+int runList(Args args) {
+    const auto pos = positional(args, nullptr);
+    if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
+    const res::Archive a =
+        res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
+    for (std::size_t i = 0; i < a.entries().size(); ++i) {
+        const res::EntryView& e = a.entries()[i];
+        std::fwrite(e.name.data(), 1, e.name.size(), stdout);
+        std::printf("\t%zu\t%" PRIu32 "\n", e.data.size(), a.byteOffset(i));
+    }
+    if (std::fflush(stdout) != 0) throw res::Error("standard output: write failed");
+    return 0;
+}
+
+int runExtract(Args args) {
+    return extract(args, true);
+}
+int runResread(Args args) {
+    return extract(args, false);
+}
+
+int runVerify(Args args) {
+    const auto pos = positional(args, nullptr);
+    if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
+    const res::Archive a =
+        res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
+    a.verify();
+    std::printf("%s: %zu entries, %s\n", a.label().c_str(), a.entries().size(),
+                a.hasChecksums() ? "structure and CRC-32C checksums OK"
+                                 : "structure OK (no checksums: a 2014-style archive)");
+    return 0;
+}
+
+}  // namespace resgen

@@ -1,0 +1,111 @@
+// resgen: packs files into a RES archive, or lists, extracts, unpacks and verifies one.
+// Invoked as `resread`, it is the 2014 tool's extract mode: resread ARCHIVE NAME.
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "res/archive.hpp"
+
+namespace resgen {
+namespace {
+
+constexpr Command packCommand{
+    "", "resgen [--replace] [--no-checksums] [-o OUT] [-C DIR] FILE...",
+    "Packs the FILEs into a RES v1 archive, written to standard output or, with -o, to OUT\n"
+    "(atomically: a temporary file in OUT's folder, renamed over OUT when complete).\n"
+    "An entry is named by its FILE argument; after -C DIR, FILEs are read relative to DIR\n"
+    "and named relative to it, as tar does. FILEs that are RES archives are merged: their\n"
+    "entries are added under their own names. A name given twice is an error unless\n"
+    "--replace keeps the last. Entries are sorted by name; each one's data starts on a\n"
+    "16-byte boundary; a reserved .res-checksums entry holds CRC-32C checksums unless\n"
+    "--no-checksums. The same inputs always give the same bytes.\n"
+    "Other commands: list, extract, unpack, verify (resgen COMMAND --help).",
+    runPack};
+
+constexpr Command table[] = {
+    {"list", "resgen list ARCHIVE",
+     "Prints one line per entry: name, size and data offset, separated by tabs.\n"
+     "The reserved .res-checksums entry is not listed.",
+     runList},
+    {"extract", "resgen extract ARCHIVE NAME [-o FILE]",
+     "Writes the entry NAME's bytes to standard output, or atomically to FILE.\n"
+     "Its checksum is checked when the archive has one.",
+     runExtract},
+    {"unpack", "resgen unpack ARCHIVE [-C DIR]",
+     "Writes every entry as a file under DIR (default: the current folder), creating\n"
+     "folders. Absolute names and names with \"..\" components are refused before anything\n"
+     "is written.",
+     runUnpack},
+    {"bake", "resgen bake --name NAME --frag FILE [--vert FILE] [-o OUT]",
+     "Compiles a GL 3.3 program (the vertex stage defaults to the engine's full-screen\n"
+     "post/fullscreen.vert, embedded in resgen) to Vulkan SPIR-V and packs it as the engine's\n"
+     "programs are: programs/NAME.vert.spv, programs/NAME.frag.spv, programs/NAME.reflect.\n"
+     "crystals --assets OUT --effects NAME then runs it without compiling. Compile errors\n"
+     "print as FILE:LINE: message; exit status 1.",
+     runBake},
+    {"verify", "resgen verify ARCHIVE",
+     "Checks the archive's structure and, when it has them, every checksum.\n"
+     "Exit status 0 when valid, 1 otherwise.",
+     runVerify},
+};
+
+constexpr Command resreadCommand{"resread", "resread ARCHIVE NAME",
+                                 "Writes the entry NAME's bytes to standard output (the 2014 "
+                                 "tool's extract mode).",
+                                 runResread};
+
+int dispatch(const Command& c, Args args) {
+    if (wantsHelp(args)) {
+        printHelp(c);
+        return 0;
+    }
+    try {
+        return c.run(args);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "resgen: %s\nusage: %s\n", e.what(), std::string(c.synopsis).c_str());
+        return exitUsage;
+    }
+}
+
+}  // namespace
+
+std::span<const Command> commands() {
+    return table;
+}
+
+void printHelp(const Command& c) {
+    std::printf("usage: %s\n\n%s\n", std::string(c.synopsis).c_str(), std::string(c.help).c_str());
+}
+
+bool wantsHelp(Args args) {
+    for (std::string_view a : args) {
+        if (a == "--") return false;
+        if (a == "--help" || a == "-h") return true;
+    }
+    return false;
+}
+
+}  // namespace resgen
+
+int main(int argc, char** argv) {
+    using namespace resgen;
+    std::signal(SIGXFSZ, SIG_IGN);  // a file size limit makes write() fail instead of killing us
+    std::signal(SIGPIPE, SIG_IGN);  // a closed pipe makes write() fail with EPIPE
+    const std::vector<std::string_view> all(argv + (argc > 0 ? 1 : 0), argv + argc);
+    const Args args(all);
+    const std::string self = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "";
+    try {
+        if (self == "resread") return dispatch(resreadCommand, args);
+        if (!args.empty())
+            for (const Command& c : commands())
+                if (args[0] == c.name) return dispatch(c, args.subspan(1));
+        return dispatch(packCommand, args);
+    } catch (const std::exception& e) {  // res::Error, filesystem errors: data errors
+        std::fprintf(stderr, "resgen: %s\n", e.what());
+        return exitData;
+    }
+}

@@ -1,0 +1,261 @@
+// The resgen tool, run as a separate process: packing, -C, merging, list, extract, resread,
+// unpack, verify, --help, exit codes (1 data, 2 usage), messages and atomic output.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "golden.hpp"
+#include "res/archive.hpp"
+#include "support.hpp"
+
+namespace {
+
+using restest::readFile;
+using restest::run;
+using restest::TempDir;
+using restest::writeFile;
+
+const std::string resgen = RESGEN_EXE;
+const std::string resread = RESREAD_EXE;
+
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
+
+// A source tree: in/a.txt, in/sub/b.bin, in/empty.
+struct Fixture : ::testing::Test {
+    TempDir dir;
+    void SetUp() override {
+        writeFile(dir / "in/a.txt", "alpha\n");
+        writeFile(dir / "in/sub/b.bin", restest::randomBytes(200'000, 9));
+        writeFile(dir / "in/empty", std::string_view{});
+    }
+    restest::RunResult pack(std::vector<std::string> args) {
+        args.insert(args.begin(), resgen);
+        return run(args, dir.path());
+    }
+};
+
+TEST_F(Fixture, PacksToStdoutAndOutTheSame) {
+    // The 2014 usage: resgen FILE... > out.res
+    const auto r = run({"/bin/sh", "-c", resgen + " in/a.txt in/sub/b.bin > std.res"}, dir.path());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_EQ(pack({"-o", "o.res", "in/a.txt", "in/sub/b.bin"}).exitCode, 0);
+    EXPECT_EQ(readFile(dir / "std.res"), readFile(dir / "o.res"));
+    const auto a = res::Archive::open(dir / "o.res");
+    ASSERT_EQ(a.entries().size(), 2u);
+    EXPECT_EQ(a.entries()[0].name, "in/a.txt");  // named by the argument
+}
+
+TEST_F(Fixture, DashCNamesRelativeToTheFolder) {
+    const auto r = pack({"-o", "c.res", "-C", "in", "a.txt", "sub/b.bin", "empty"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto a = res::Archive::open(dir / "c.res");
+    ASSERT_EQ(a.entries().size(), 3u);
+    EXPECT_EQ(a.entries()[0].name, "a.txt");
+    EXPECT_EQ(a.entries()[1].name, "empty");
+    EXPECT_EQ(a.entries()[2].name, "sub/b.bin");
+    const auto b = readFile(dir / "in/sub/b.bin");
+    EXPECT_TRUE(std::equal(b.begin(), b.end(), a.find("sub/b.bin")->data.begin(),
+                           a.find("sub/b.bin")->data.end()));
+    // -C applies to the FILEs after it only; an absolute FILE after -C is a usage error.
+    EXPECT_EQ(pack({"-o", "d.res", "in/a.txt", "-C", "in/sub", "b.bin"}).exitCode, 0);
+    const auto d = res::Archive::open(dir / "d.res");
+    EXPECT_NE(d.find("in/a.txt"), nullptr);
+    EXPECT_NE(d.find("b.bin"), nullptr);
+    const auto abs = pack({"-o", "e.res", "-C", "in", (dir / "in/a.txt").string()});
+    EXPECT_EQ(abs.exitCode, 2);
+    EXPECT_TRUE(contains(abs.err, "absolute")) << abs.err;
+}
+
+TEST_F(Fixture, Deterministic) {
+    ASSERT_EQ(pack({"-o", "1.res", "-C", "in", "a.txt", "sub/b.bin"}).exitCode, 0);
+    std::filesystem::last_write_time(
+        dir / "in/a.txt", std::filesystem::file_time_type::clock::now() - std::chrono::hours(100));
+    ASSERT_EQ(pack({"-o", "2.res", "-C", "in", "sub/b.bin", "a.txt"}).exitCode, 0);
+    EXPECT_EQ(readFile(dir / "1.res"), readFile(dir / "2.res"));
+}
+
+TEST_F(Fixture, MergesArchivesAndRefusesDuplicates) {
+    writeFile(dir / "old.res", restest::golden2014());
+    ASSERT_EQ(pack({"-o", "part.res", "-C", "in", "a.txt"}).exitCode, 0);
+    const auto r = pack({"-o", "m.res", "old.res", "part.res", "-C", "in", "empty"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto a = res::Archive::open(dir / "m.res");
+    ASSERT_EQ(a.entries().size(), 5u);  // a, a.txt, b/c, empty, z
+    EXPECT_NE(a.find("b/c"), nullptr);
+    EXPECT_NE(a.find("a.txt"), nullptr);
+
+    const auto dup = pack({"-o", "m.res", "part.res", "-C", "in", "a.txt"});
+    EXPECT_EQ(dup.exitCode, 1);
+    EXPECT_TRUE(contains(dup.err, "duplicate entry name \"a.txt\"")) << dup.err;
+    EXPECT_TRUE(contains(dup.err, "part.res (entry 1)")) << dup.err;
+    EXPECT_TRUE(contains(dup.err, "in/a.txt")) << dup.err;
+    EXPECT_EQ(pack({"--replace", "-o", "r.res", "part.res", "-C", "in", "a.txt"}).exitCode, 0);
+}
+
+TEST_F(Fixture, ListShowsUserEntries) {
+    ASSERT_EQ(pack({"-o", "c.res", "-C", "in", "a.txt", "empty"}).exitCode, 0);
+    const auto r = run({resgen, "list", (dir / "c.res").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out, "a.txt\t6\t80\nempty\t0\t96\n");  // no .res-checksums line
+    writeFile(dir / "old.res", restest::golden2014());
+    EXPECT_EQ(run({resgen, "list", (dir / "old.res").string()}).out,
+              "a\t2\t64\nb/c\t0\t66\nz\t3\t66\n");
+}
+
+TEST_F(Fixture, ExtractAndResread) {
+    ASSERT_EQ(pack({"-o", "c.res", "-C", "in", "a.txt", "sub/b.bin"}).exitCode, 0);
+    const std::string archive = (dir / "c.res").string();
+    auto r = run({resgen, "extract", archive, "a.txt"});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.out, "alpha\n");
+    r = run({resgen, "extract", archive, "sub/b.bin", "-o", (dir / "b.out").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(readFile(dir / "b.out"), readFile(dir / "in/sub/b.bin"));
+    r = run({resread, archive, "a.txt"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out, "alpha\n");
+    r = run({resgen, "extract", archive, "nope"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.err, "no entry named \"nope\"")) << r.err;
+    EXPECT_EQ(run({resread, archive}).exitCode, 2);
+}
+
+TEST_F(Fixture, UnpackWritesEveryEntry) {
+    ASSERT_EQ(pack({"-o", "c.res", "-C", "in", "a.txt", "sub/b.bin", "empty"}).exitCode, 0);
+    const auto r = run({resgen, "unpack", (dir / "c.res").string(), "-C", (dir / "out").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* f : {"a.txt", "sub/b.bin", "empty"})
+        EXPECT_EQ(readFile(dir / "out" / f), readFile(dir / "in" / f)) << f;
+}
+
+TEST_F(Fixture, UnpackRefusesUnsafeNamesBeforeWriting) {
+    for (const char* bad : {"/etc/evil", "x/../../evil", "..", "ok/.."}) {
+        // "a-first" sorts first: it must not be written either.
+        std::vector<std::byte> b = restest::hexBytes({0x52, 0x45, 0x53, 0x01, 0, 0, 0, 2});
+        auto entry = [&](const std::string& name, std::uint32_t offset) {
+            for (int i = 0; i < 4; ++i) b.push_back(std::byte(name.size() >> (24 - 8 * i)));
+            for (char c : name) b.push_back(std::byte(c));
+            for (int i = 0; i < 4; ++i) b.push_back(std::byte{0});
+            for (int i = 0; i < 4; ++i) b.push_back(std::byte(offset >> (24 - 8 * i)));
+        };
+        const auto tableEnd = static_cast<std::uint32_t>(8 + 12 + 7 + 12 + std::strlen(bad));
+        entry("a-first", tableEnd);
+        entry(bad, tableEnd);
+        writeFile(dir / "bad.res", b);
+        const auto out = dir / "out";
+        std::filesystem::remove_all(out);
+        std::filesystem::create_directories(out);
+        const auto r = run({resgen, "unpack", (dir / "bad.res").string(), "-C", out.string()});
+        EXPECT_EQ(r.exitCode, 1) << bad;
+        EXPECT_TRUE(contains(r.err, "bad.res: entry 1, byte 31: refusing to unpack")) << r.err;
+        EXPECT_TRUE(std::filesystem::is_empty(out)) << bad;
+    }
+}
+
+TEST_F(Fixture, VerifyReportsChecksums) {
+    ASSERT_EQ(pack({"-o", "c.res", "-C", "in", "a.txt", "sub/b.bin"}).exitCode, 0);
+    auto r = run({resgen, "verify", (dir / "c.res").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "2 entries, structure and CRC-32C checksums OK")) << r.out;
+    auto bytes = readFile(dir / "c.res");
+    const auto a = res::Archive::open(dir / "c.res");
+    const std::size_t at = a.byteOffset(1) + 1000;
+    bytes[at] = ~bytes[at];
+    writeFile(dir / "bad.res", bytes);
+    r = run({resgen, "verify", (dir / "bad.res").string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.err, "bad.res: entry 2 \"sub/b.bin\"")) << r.err;
+    EXPECT_TRUE(contains(r.err, "checksum mismatch")) << r.err;
+    // extract checks the entry's checksum too, and leaves no output file behind.
+    r = run({resgen, "extract", (dir / "bad.res").string(), "sub/b.bin", "-o",
+             (dir / "b.out").string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_FALSE(std::filesystem::exists(dir / "b.out"));
+    writeFile(dir / "old.res", restest::golden2014());
+    r = run({resgen, "verify", (dir / "old.res").string()});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(contains(r.out, "no checksums")) << r.out;
+}
+
+TEST_F(Fixture, MalformedArchivesExitOneWithDetails) {
+    auto b = restest::golden2014();
+    b[44] = std::byte{0x7F};  // z's size
+    writeFile(dir / "bad.res", b);
+    const std::string archive = (dir / "bad.res").string();
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{resgen, "list", archive},
+          {resgen, "verify", archive},
+          {resgen, "extract", archive, "a"},
+          {resread, archive, "a"},
+          {resgen, "unpack", archive, "-C", (dir / "o").string()}}) {
+        const auto r = run(args);
+        EXPECT_EQ(r.exitCode, 1) << args[1];
+        EXPECT_TRUE(contains(r.err, "bad.res: entry 2, byte 41: data offset 66 size 127")) << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+    const auto m = pack({"-o", "x.res", "bad.res"});  // a malformed RES input
+    EXPECT_EQ(m.exitCode, 1);
+    EXPECT_TRUE(contains(m.err, "entry 2, byte 41")) << m.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.res"));
+}
+
+TEST_F(Fixture, UsageErrorsExitTwo) {
+    EXPECT_EQ(run({resgen}).exitCode, 2);
+    EXPECT_EQ(pack({"--bogus", "in/a.txt"}).exitCode, 2);
+    EXPECT_EQ(pack({"in/a.txt", "-o"}).exitCode, 2);
+    EXPECT_EQ(run({resgen, "list"}).exitCode, 2);
+    EXPECT_EQ(run({resgen, "extract", "x.res"}).exitCode, 2);
+    EXPECT_EQ(run({resgen, "unpack"}).exitCode, 2);
+    const auto r = run({resgen, "verify", "a", "b"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.err, "usage: resgen verify ARCHIVE")) << r.err;
+}
+
+TEST_F(Fixture, HelpForEachCommand) {
+    for (const std::vector<std::string>& args : {std::vector<std::string>{resgen, "--help"},
+                                                 {resgen, "list", "--help"},
+                                                 {resgen, "extract", "-h"},
+                                                 {resgen, "unpack", "--help"},
+                                                 {resgen, "verify", "--help"},
+                                                 {resread, "--help"}}) {
+        const auto r = run(args);
+        EXPECT_EQ(r.exitCode, 0) << args[1];
+        EXPECT_TRUE(contains(r.out, "usage: re")) << r.out;
+    }
+}
+
+TEST_F(Fixture, MissingInputLeavesOldOutputUntouched) {
+    writeFile(dir / "out.res", "old contents");
+    const auto r = pack({"-o", "out.res", "in/a.txt", "in/missing"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.err, "in/missing: cannot stat")) << r.err;
+    EXPECT_EQ(readFile(dir / "out.res"), restest::bytesOf("old contents"));
+}
+
+TEST_F(Fixture, FailedWriteLeavesOldOutputAndNoTemporary) {
+    writeFile(dir / "out.res", "old contents");
+    // A 100 KiB file size limit: the 200 KB entry makes write() fail part way.
+    const auto r = run(
+        {"/bin/sh", "-c", "ulimit -f 100 && exec " + resgen + " -o out.res -C in sub/b.bin a.txt"},
+        dir.path());
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "write failed")) << r.err;
+    EXPECT_EQ(readFile(dir / "out.res"), restest::bytesOf("old contents"));
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+        (void)e;
+        ++files;
+    }
+    EXPECT_EQ(files, 2u);  // in/ and out.res: no temporary left
+}
+
+TEST_F(Fixture, WriteToFullDeviceFails) {
+    if (!std::filesystem::exists("/dev/full")) GTEST_SKIP();
+    const auto r = run({"/bin/sh", "-c", resgen + " -C in sub/b.bin > /dev/full"}, dir.path());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.err, "standard output: write failed")) << r.err;
+}
+
+}  // namespace
