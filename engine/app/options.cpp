@@ -14,6 +14,11 @@ namespace crystals {
 namespace {
 
 constexpr std::array<const char*, 3> kEffectNames{"copy", "invert", "blur"};
+constexpr std::array<const char*, 45> kScriptKeyNames{
+    "A",      "B",   "C",   "D",  "E",    "F",    "G",     "H",     "I",    "J", "K", "L",
+    "M",      "N",   "O",   "P",  "Q",    "R",    "S",     "T",     "U",    "V", "W", "X",
+    "Y",      "Z",   "0",   "1",  "2",    "3",    "4",     "5",     "6",    "7", "8", "9",
+    "Escape", "F11", "F12", "Up", "Down", "Left", "Right", "Space", "Enter"};
 // A sanity bound; the device's own limit (checked once it is chosen) is usually lower.
 constexpr uint32_t kMaxImageSide = 65536;
 
@@ -207,26 +212,47 @@ std::string effectList() {
     return list;
 }
 
+// Names are checked when the renderer loads them (built-in, or in the --assets archive).
 void parseEffects(Options& o, std::string_view value, const std::string& name) {
     if (value == "none") {
+        o.chain.clear();
         o.effects.clear();
         return;
     }
-    std::vector<std::string> effects;
+    std::vector<std::string_view> items;
     for (const std::string_view rawItem : split(value, ',')) {
         const std::string_view item = trim(rawItem);
-        const bool known =
-            std::find(kEffectNames.begin(), kEffectNames.end(), item) != kEffectNames.end();
-        if (!known) {
+        const bool valid =
+            !item.empty() && item != "none" && std::all_of(item.begin(), item.end(), [](char c) {
+                return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '_' || c == '-' || c == '.';
+            });
+        if (!valid) {
             const std::string what = item == "none"
                                          ? "\"none\" must stand alone"
-                                         : "unknown effect \"" + std::string(item) + "\"";
-            throw UsageError(name + ": " + what + "; expected a comma-separated list of " +
-                             effectList() + ", or none alone");
+                                         : "bad effect name \"" + std::string(item) + "\"";
+            throw UsageError(
+                name + ": " + what +
+                "; expected a comma-separated list of effect names (built in: " + effectList() +
+                ", or programs of the --assets archive), or none alone");
         }
-        effects.emplace_back(item);
+        items.push_back(item);
     }
-    o.effects = std::move(effects);
+    for (const std::string_view item : items) {
+        o.chain.push_back({EffectEntry::Kind::Named, std::string(item)});
+        o.effects.emplace_back(item);
+    }
+}
+
+void parseEffectFile(Options& o, std::string_view value, const std::string& name) {
+    if (value.empty()) fail(name, "the path of a GL 3.3 fragment shader", value);
+    o.chain.push_back({EffectEntry::Kind::File, std::string(value)});
+    o.effects.emplace_back(value);
+}
+
+void parseShaderDir(Options& o, std::string_view value, const std::string& name) {
+    if (value.empty()) fail(name, "a folder laid out like shaders/ (scene/, post/)", value);
+    o.shaderDir = std::string(value);
 }
 
 void parseCamera(Options& o, std::string_view value, const std::string& name) {
@@ -279,6 +305,67 @@ void parseVsync(Options& o, std::string_view value, const std::string& name) {
     o.vsync = value == "on";
 }
 
+// Returns false when `text` is not "A" SEP "B" with both integers in [min, max].
+bool toPair(std::string_view text, char separator, int min, int max, int& a, int& b) {
+    const size_t at = text.find(separator);
+    if (at == std::string_view::npos) return false;
+    auto number = [&](std::string_view t, int& out) {
+        const bool negative = !t.empty() && t.front() == '-';
+        const auto magnitude = toUnsigned(negative ? t.substr(1) : t, 0, 1u << 20);
+        if (!magnitude) return false;
+        out = negative ? -static_cast<int>(*magnitude) : static_cast<int>(*magnitude);
+        return out >= min && out <= max;
+    };
+    return number(text.substr(0, at), a) && number(text.substr(at + 1), b);
+}
+
+void parseScript(Options& o, std::string_view value, const std::string& name) {
+    using Kind = ScriptStep::Kind;
+    std::vector<ScriptStep> steps;
+    for (const std::string_view rawItem : split(value, ',')) {
+        const std::string_view item = trim(rawItem);
+        const size_t at = item.rfind('@');
+        const auto frame =
+            at == std::string_view::npos
+                ? std::nullopt
+                : toUnsigned(item.substr(at + 1), 0, std::numeric_limits<uint32_t>::max());
+        const std::string_view action = item.substr(0, at);
+        ScriptStep step{Kind::Tap, {}, 0, 0, static_cast<uint32_t>(frame.value_or(0))};
+        bool ok = frame.has_value() && !action.empty();
+        if (!ok) {
+            // no frame or no action: reported below
+        } else if (action.substr(0, 5) == "size=") {
+            step.kind = Kind::Size;
+            ok = toPair(action.substr(5), 'x', 1, static_cast<int>(kMaxImageSide), step.x, step.y);
+        } else if (action.substr(0, 5) == "drag=") {
+            step.kind = Kind::Drag;
+            ok = toPair(action.substr(5), ':', -65536, 65536, step.x, step.y);
+        } else if (action == "iconify" || action == "restore" || action == "close") {
+            step.kind = action == "iconify"   ? Kind::Iconify
+                        : action == "restore" ? Kind::Restore
+                                              : Kind::Close;
+        } else {
+            std::string_view key = action;
+            if (key.front() == '+' || key.front() == '-') {
+                step.kind = key.front() == '+' ? Kind::Press : Kind::Release;
+                key.remove_prefix(1);
+            }
+            ok = std::find(kScriptKeyNames.begin(), kScriptKeyNames.end(), key) !=
+                 kScriptKeyNames.end();
+            step.key = std::string(key);
+        }
+        if (!ok)
+            throw UsageError(name + ": bad item \"" + std::string(item) +
+                             "\": expected ACTION@FRAME, ACTION a key (A..Z, 0..9, Escape, F11, "
+                             "F12, Up, Down, Left, Right, Space, Enter; +KEY holds it, -KEY "
+                             "releases it), size=WxH, drag=DX:DY, iconify, restore or close");
+        steps.push_back(step);
+    }
+    std::stable_sort(steps.begin(), steps.end(),
+                     [](const ScriptStep& a, const ScriptStep& b) { return a.frame < b.frame; });
+    o.script = std::move(steps);
+}
+
 // The table: --help lists the options in this order.
 const OptionSpec kOptions[] = {
     {"help", 'h', nullptr, "Print this help and exit.",
@@ -312,7 +399,17 @@ const OptionSpec kOptions[] = {
     {"benchmark", 0, nullptr, "Render as fast as possible and report frame times.",
      [](Options& o, std::string_view, const std::string&) { o.benchmark = true; }},
     {"effects", 0, "LIST",
-     "Post-processing chain, in order, from: {effects}; or none (the default).", parseEffects},
+     "Append effects to the post-processing chain, in order: built in ({effects}) or programs "
+     "of the --assets archive; none empties the chain (the default).",
+     parseEffects},
+    {"effect", 0, "FILE",
+     "Append a GL 3.3 fragment shader (in vec2 TexCoords; uniform sampler2D screenTexture) to "
+     "the chain, compiled at run time and reloaded when the file changes. Repeatable.",
+     parseEffectFile},
+    {"shader-dir", 0, "DIR",
+     "Compile the engine's shaders from DIR (laid out like shaders/) instead of the built-in "
+     "programs, and reload them when they change.",
+     parseShaderDir},
     {"camera", 0, "X,Y,Z:DX,DY,DZ", "Start the camera at X,Y,Z looking along DX,DY,DZ.",
      parseCamera},
     {"fov", 0, "DEG", "Vertical field of view in degrees, 0 < DEG < 180 (default 58.3).", parseFov},
@@ -322,6 +419,10 @@ const OptionSpec kOptions[] = {
      [](Options& o, std::string_view, const std::string&) { o.fullscreen = true; }},
     {"sensitivity", 's', "N", "Gamepad sensitivity 0..100 (default 100).", parseSensitivity},
     {"vsync", 0, "on|off", "Wait for the display's refresh (default on).", parseVsync},
+    {"script", 0, "LIST",
+     "Window test hook: input by frame, e.g. \"F@10,size=640x360@20,P@40,Escape@41\"; frame "
+     "k then runs at k/60 s, as headless.",
+     parseScript},
 };
 
 const OptionSpec* findLong(std::string_view name) {
@@ -340,6 +441,10 @@ const OptionSpec* findShort(char name) {
 
 std::span<const char* const> builtinEffectNames() {
     return kEffectNames;
+}
+
+std::span<const char* const> scriptKeyNames() {
+    return kScriptKeyNames;
 }
 
 Options parseOptions(std::span<const char* const> args) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,7 +101,7 @@ TEST(Options, Size) {
     EXPECT_EQ(parse({"--size=1x65536"}).height, 65536u);
     EXPECT_EQ(errorOf({"--size", "0x0"}),
               "--size: expected WIDTHxHEIGHT with each 1..65536, got \"0x0\"");
-    for (const char* bad : {"16385x10", "10x0", "640", "640x", "x480", "-640x480", "64 0x480",
+    for (const char* bad : {"65537x10", "10x0", "640", "640x", "x480", "-640x480", "64 0x480",
                             "640x480x2", "axb", "99999999999999999999x1"}) {
         const std::string e = errorOf({"--size", bad});
         EXPECT_CONTAINS(e, "--size: expected WIDTHxHEIGHT with each 1..65536");
@@ -186,16 +187,41 @@ TEST(Options, EventErrorsNameTheItem) {
 }
 
 TEST(Options, Effects) {
+    using Kind = EffectEntry::Kind;
     EXPECT_EQ(parse({"--effects", "blur"}).effects, std::vector<std::string>{"blur"});
     EXPECT_EQ(parse({"--effects=invert,blur,invert,copy"}).effects,
               (std::vector<std::string>{"invert", "blur", "invert", "copy"}));
     EXPECT_TRUE(parse({"--effects", "blur", "--effects", "none"}).effects.empty());
-    const std::string unknown = errorOf({"--effects", "blur,sepia"});
-    EXPECT_CONTAINS(unknown, "--effects: unknown effect \"sepia\"");
-    for (const char* name : builtinEffectNames()) EXPECT_CONTAINS(unknown, name);
+    EXPECT_TRUE(parse({"--effects", "blur", "--effects", "none"}).chain.empty());
+    // Names are checked at load time (the --assets archive may hold more): any name is parsed.
+    EXPECT_EQ(parse({"--effects", "blur,sepia"}).chain,
+              (std::vector<EffectEntry>{{Kind::Named, "blur"}, {Kind::Named, "sepia"}}));
     EXPECT_CONTAINS(errorOf({"--effects", "blur,none"}), "--effects: \"none\" must stand alone");
-    EXPECT_CONTAINS(errorOf({"--effects", "blur,"}), "--effects: unknown effect \"\"");
-    EXPECT_CONTAINS(errorOf({"--effects", "Blur"}), "unknown effect \"Blur\"");
+    const std::string empty = errorOf({"--effects", "blur,"});
+    EXPECT_CONTAINS(empty, "--effects: bad effect name \"\"");
+    for (const char* name : builtinEffectNames()) EXPECT_CONTAINS(empty, name);
+    EXPECT_CONTAINS(errorOf({"--effects", "a b"}), "bad effect name \"a b\"");
+}
+
+TEST(Options, EffectFilesAndNamesMix) {
+    using Kind = EffectEntry::Kind;
+    const Options o = parse({"--effects", "blur", "--effect", "fx/sepia.frag", "--effects=invert",
+                             "--effect", "wave.frag"});
+    EXPECT_EQ(o.chain, (std::vector<EffectEntry>{{Kind::Named, "blur"},
+                                                 {Kind::File, "fx/sepia.frag"},
+                                                 {Kind::Named, "invert"},
+                                                 {Kind::File, "wave.frag"}}));
+    EXPECT_EQ(o.effects,
+              (std::vector<std::string>{"blur", "fx/sepia.frag", "invert", "wave.frag"}));
+    EXPECT_TRUE(parse({"--effect", "a.frag", "--effects", "none"}).chain.empty());
+    EXPECT_CONTAINS(errorOf({"--effect"}), "--effect: missing value");
+    EXPECT_CONTAINS(errorOf({"--effect="}), "--effect: expected");
+}
+
+TEST(Options, ShaderDir) {
+    EXPECT_FALSE(parse({}).shaderDir);
+    EXPECT_EQ(parse({"--shader-dir", "shaders"}).shaderDir, std::optional<std::string>("shaders"));
+    EXPECT_CONTAINS(errorOf({"--shader-dir="}), "--shader-dir: expected");
 }
 
 TEST(Options, EffectNames) {
