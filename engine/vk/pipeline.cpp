@@ -45,7 +45,7 @@ UniquePipeline createGraphicsPipeline(const Device& device, const PipelineDesc& 
     VkPipelineRasterizationStateCreateInfo raster{
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;  // as the original: no face culling
+    raster.cullMode = desc.cullMode;
     raster.frontFace = desc.frontFace;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{

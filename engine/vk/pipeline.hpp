@@ -28,6 +28,7 @@ struct PipelineDesc {
     bool depthWrite = false;
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
 };
 
 UniquePipeline createGraphicsPipeline(const Device& device, const PipelineDesc& desc);
