@@ -36,17 +36,24 @@ add_library(crystals_engine STATIC
   render/scene_pass.cpp
   render/scene_draws.cpp
   render/post_chain.cpp
+  render/effect_loader.cpp
+  io/file_watch.cpp
   render/renderer.cpp
   render/readback.cpp
   app/simulation.cpp
   app/headless.cpp
+  vk/swapchain.cpp
+  render/present.cpp
+  window/window.cpp
+  window/input.cpp
+  app/window_app.cpp
 )
 target_link_libraries(crystals_engine
   PUBLIC crystals_base res glsl_compiler Vulkan::Headers Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE stb tinyobjloader::tinyobjloader)
+  PRIVATE stb tinyobjloader::tinyobjloader glfw)
 target_compile_definitions(crystals_engine PUBLIC VK_NO_PROTOTYPES)
 resgen_add_archive(crystals_engine NAME crystals_assets BASE_DIR ${CMAKE_BINARY_DIR}/archive
-  FILES ${CRYSTALS_ASSET_FILES} ${CRYSTALS_PROGRAM_FILES}
+  FILES ${CRYSTALS_ASSET_FILES} ${CRYSTALS_PROGRAM_FILES} ${CRYSTALS_SOURCE_FILES}
   DEPENDS crystals_generated_assets crystals_programs)
 
 add_executable(crystals app/main.cpp)

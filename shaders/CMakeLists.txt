@@ -48,6 +48,12 @@ crystals_program(blur post/fullscreen.vert post/blur.frag)
 
 add_custom_target(crystals_programs ALL DEPENDS ${program_outputs})
 
+# The vertex stage of every effect, as GLSL source: user effects (--effect) are compiled at run
+# time against it. configure_file re-runs CMake when the source changes.
+configure_file(post/fullscreen.vert ${CMAKE_BINARY_DIR}/archive/sources/post/fullscreen.vert
+               COPYONLY)
+set(CRYSTALS_SOURCE_FILES sources/post/fullscreen.vert PARENT_SCOPE)
+
 # Paths relative to ${CMAKE_BINARY_DIR}/archive.
 set(CRYSTALS_PROGRAM_FILES ${program_files} PARENT_SCOPE)
 set(CRYSTALS_SHADER_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)

@@ -107,7 +107,11 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     checkExtent(device, extent);
 
     AssetSource assets(o.assets);
-    Renderer renderer(device, assets, {extent, chooseSampleCount(device, o.msaa, log), o.effects});
+    RendererConfig config{extent, chooseSampleCount(device, o.msaa, log), o.effects};
+    config.chain = o.chain;
+    config.shaderDir = o.shaderDir;
+    config.log = &log;
+    Renderer renderer(device, assets, config);
     OffscreenFrames frames(device, extent);
 
     std::map<uint32_t, std::vector<char>> events;

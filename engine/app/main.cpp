@@ -6,9 +6,11 @@
 
 #include "app/headless.hpp"
 #include "app/options.hpp"
+#include "app/window_app.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/instance.hpp"
+#include "window/window.hpp"
 
 #ifndef CRYSTALS_VERSION
 #define CRYSTALS_VERSION "unknown"
@@ -53,11 +55,11 @@ int main(int argc, char** argv) {
                     "renders off screen to a PNG");
                 return kExitNoWindow;
             }
-            log.error(
-                "the desktop window is not available in this build yet; --headless renders "
-                "off screen to a PNG");
-            return kExitNoWindow;
+            status = runWindow(options, log, report);
         }
+    } catch (const NoWindowError& e) {
+        log.error(e.what());
+        return kExitNoWindow;
     } catch (const std::exception& e) {
         log.error(e.what());
         status = 1;

@@ -24,6 +24,33 @@ struct KeyEvent {
     uint32_t frame;
 };
 
+// One step of a window test script (--script): what happens before frame `frame` is drawn.
+struct ScriptStep {
+    enum class Kind {
+        Tap,      // key pressed and released
+        Press,    // key held down ("+KEY")
+        Release,  // key let go ("-KEY")
+        Size,     // window resized to x by y ("size=WxH")
+        Drag,     // left-button drag by x, y window units ("drag=DX:DY")
+        Iconify,  // minimised
+        Restore,  // restored from minimised
+        Close,    // the window's close button
+    };
+    Kind kind;
+    std::string key;  // Tap, Press, Release: a name from scriptKeyNames()
+    int x = 0, y = 0;
+    uint32_t frame = 0;
+};
+
+// One entry of the post-processing chain: a program name (built in, or found in the --assets
+// archive; checked when the renderer loads it) or a GL 3.3 fragment shader file (--effect).
+struct EffectEntry {
+    enum class Kind { Named, File };
+    Kind kind = Kind::Named;
+    std::string value;  // the name, or the file's path
+    bool operator==(const EffectEntry&) const = default;
+};
+
 struct CameraPose {
     glm::vec3 position;
     glm::vec3 direction;  // non-zero
@@ -41,7 +68,11 @@ struct Options {
     uint32_t frames = 1;                   // --frames N, >= 1
     std::string out = "crystals.png";      // --out PATH: one PNG, or a printf-style %d pattern
     std::vector<KeyEvent> events;          // --events "F@0,G@12"
-    std::vector<std::string> effects;      // --effects a,b (validated names); "none" = empty
+    // The post-processing chain in command-line order: --effects names and --effect files.
+    // "--effects none" empties the chain built so far.
+    std::vector<EffectEntry> chain;
+    std::vector<std::string> effects;      // one label per chain entry: its name or file path
+    std::optional<std::string> shaderDir;  // --shader-dir DIR: engine shaders compiled from DIR
     std::optional<CameraPose> camera;      // --camera X,Y,Z:DX,DY,DZ
     float fovDegrees = 58.3f;              // --fov DEG, in (0, 180)
     uint32_t msaa = 1;                     // --msaa N / -a N: power of two; 0 and 1 mean off
@@ -51,7 +82,12 @@ struct Options {
     bool fullscreen = false;               // -f
     int sensitivity = 100;                 // -s N, 0..100
     bool vsync = true;                     // --vsync on|off
+    std::vector<ScriptStep> script;        // --script "F@10,P@40,Escape@41", in frame order
 };
+
+// The key names a --script may use: A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right,
+// Space, Enter.
+std::span<const char* const> scriptKeyNames();
 
 // The built-in post-processing effects, in the order --help lists them.
 std::span<const char* const> builtinEffectNames();

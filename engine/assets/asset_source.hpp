@@ -22,6 +22,8 @@ class AssetSource {
     std::span<const std::byte> get(std::string_view name) const;
     // The archive `name` is read from, for messages.
     const std::string& origin(std::string_view name) const;
+    // The --assets archive, or nullptr: what it adds (effect programs) is listed from it.
+    const res::Archive* overrideArchive() const { return override_ ? &*override_ : nullptr; }
 
   private:
     res::Archive embedded_;

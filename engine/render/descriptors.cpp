@@ -30,6 +30,10 @@ VkDescriptorSet DescriptorPool::allocate(VkDescriptorSetLayout layout) {
     return set;
 }
 
+void DescriptorPool::free(VkDescriptorSet set) {
+    VK_CHECK(vkFreeDescriptorSets(*device_, pool_, 1, &set));
+}
+
 void writeProgramSet(const vk::Device& device, VkDescriptorSet set, const GpuProgram& program,
                      VkBuffer uniformRing, std::span<const SamplerBinding> samplers) {
     const glsl::Reflection& r = program.reflection();

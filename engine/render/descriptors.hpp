@@ -14,6 +14,8 @@ class DescriptorPool {
   public:
     DescriptorPool(const vk::Device& device, uint32_t maxSets);
     VkDescriptorSet allocate(VkDescriptorSetLayout layout);
+    // Returns a set to the pool (a reloaded program's old set); the GPU must be done with it.
+    void free(VkDescriptorSet set);
 
   private:
     const vk::Device* device_;

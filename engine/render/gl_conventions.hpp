@@ -27,4 +27,11 @@ inline VkViewport viewport(VkExtent2D extent) {
     return {0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
 }
 
+// The post-processing passes' viewport: GL's window depth of a full-screen pass. GL maps NDC z
+// in [-1, 1] to 0.5 * z + 0.5; with this depth range Vulkan maps NDC z in [0, 1] the same way,
+// so an effect reading gl_FragCoord.z sees 0.5 for the z = 0 full-screen triangle, as in GL.
+inline VkViewport postViewport(VkExtent2D extent) {
+    return {0.0f, 0.0f, float(extent.width), float(extent.height), 0.5f, 1.0f};
+}
+
 }  // namespace crystals::gl

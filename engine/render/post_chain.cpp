@@ -1,5 +1,7 @@
 #include "render/post_chain.hpp"
 
+#include <algorithm>
+
 #include "render/gl_conventions.hpp"
 #include "vk/check.hpp"
 #include "vk/pipeline.hpp"
@@ -66,24 +68,88 @@ vk::UniqueSampler createScreenSampler(const vk::Device& device) {
     return vk::UniqueSampler(device, sampler);
 }
 
+vk::UniqueSampler createDepthSampler(const vk::Device& device) {
+    // Depth formats need not support linear filtering: read the nearest texel.
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = VK_FILTER_NEAREST;
+    info.minFilter = VK_FILTER_NEAREST;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = info.addressModeV = info.addressModeW =
+        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler;
+    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+    return vk::UniqueSampler(device, sampler);
+}
+
 }  // namespace
 
-PostChain::PostChain(const vk::Device& device, const AssetSource& assets,
-                     const std::vector<std::string>& effects, DescriptorPool& pool)
-    : device_(&device), renderPass_(createPostPass(device)), sampler_(createScreenSampler(device)) {
-    for (const auto& name : effects) {
-        auto program = std::make_unique<GpuProgram>(device, loadProgram(assets, name));
-        vk::PipelineDesc desc;
-        desc.vertex = program->vertex();
-        desc.fragment = program->fragment();
-        desc.layout = program->layout();
-        desc.renderPass = renderPass_;
-        desc.frontFace = gl::kFrontFace;
-        vk::UniquePipeline pipeline = vk::createGraphicsPipeline(device, desc);
-        VkDescriptorSet set = pool.allocate(program->setLayout());
-        UniformBlock uniforms(program->reflection(), program->name());
-        effects_.push_back({std::move(program), std::move(pipeline), set, std::move(uniforms)});
-    }
+PostChain::PostChain(const vk::Device& device, std::vector<ProgramBinary> programs,
+                     DescriptorPool& pool, vk::CommandPool& uploads)
+    : device_(&device),
+      pool_(&pool),
+      uploads_(&uploads),
+      renderPass_(createPostPass(device)),
+      sampler_(createScreenSampler(device)),
+      depthSampler_(createDepthSampler(device)) {
+    for (ProgramBinary& program : programs) effects_.push_back(makeEffect(std::move(program)));
+}
+
+PostChain::Effect PostChain::makeEffect(ProgramBinary binary) {
+    auto program = std::make_unique<GpuProgram>(*device_, std::move(binary));
+    vk::PipelineDesc desc;
+    desc.vertex = program->vertex();
+    desc.fragment = program->fragment();
+    desc.layout = program->layout();
+    desc.renderPass = renderPass_;
+    desc.frontFace = gl::kFrontFace;
+    vk::UniquePipeline pipeline = vk::createGraphicsPipeline(*device_, desc);
+    VkDescriptorSet set = pool_->allocate(program->setLayout());
+    UniformBlock uniforms(program->reflection(), program->name());
+    return {std::move(program), std::move(pipeline), set, std::move(uniforms)};
+}
+
+void PostChain::replaceProgram(size_t index, ProgramBinary program) {
+    Effect& old = effects_.at(index);
+    Effect effect = makeEffect(std::move(program));
+    effect.enabled = old.enabled;
+    pool_->free(old.set);
+    old = std::move(effect);
+}
+
+bool PostChain::needsDepth() const {
+    return std::any_of(effects_.begin(), effects_.end(), [](const Effect& e) {
+        return e.program->reflection().findSampler("depthTexture") != nullptr;
+    });
+}
+
+const vk::Image& PostChain::blackTexture(glsl::SamplerKind kind) {
+    const bool cube = kind == glsl::SamplerKind::SamplerCube;
+    vk::Image& image = black_[cube ? 1 : 0];
+    if (image.image) return image;
+    image = vk::createImage(*device_, {kColorFormat,
+                                       {1, 1},
+                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                       VK_IMAGE_ASPECT_COLOR_BIT,
+                                       VK_SAMPLE_COUNT_1_BIT,
+                                       1,
+                                       cube});
+    uploads_->submitAndWait([&](VkCommandBuffer cmd) {
+        vk::transitionImage(cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                             VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
+                             VK_ACCESS_TRANSFER_WRITE_BIT});
+        const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0,
+                                            VK_REMAINING_ARRAY_LAYERS};
+        vkCmdClearColorImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1,
+                             &range);
+        vk::transitionImage(
+            cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+            {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+             VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT});
+    });
+    return image;
 }
 
 void PostChain::bindTargets(const RenderTargets& targets, const UniformRing& ring) {
@@ -100,23 +166,35 @@ void PostChain::bindTargets(const RenderTargets& targets, const UniformRing& rin
         VK_CHECK(vkCreateFramebuffer(*device_, &info, nullptr, &framebuffer));
         framebuffers_[i] = vk::UniqueFramebuffer(*device_, framebuffer);
     }
-    for (size_t i = 0; i < effects_.size(); ++i) {
-        const vk::Image& input = i == 0 ? targets.scene : targets.post[(i - 1) % 2];
-        const SamplerBinding samplers[] = {{"screenTexture", input.view, sampler_}};
-        writeProgramSet(*device_, effects_[i].set, *effects_[i].program, ring.buffer(), samplers);
+    // The k-th enabled effect reads the scene (k = 0) or the ping-pong image the one before wrote.
+    size_t k = 0;
+    for (Effect& effect : effects_) {
+        if (!effect.enabled) continue;
+        const vk::Image& input = k == 0 ? targets.scene : targets.post[(k - 1) % 2];
+        std::vector<SamplerBinding> samplers = {{"screenTexture", input.view, sampler_}};
+        // The scene depth (sampled only when some effect declares it: see needsDepth).
+        if (targets.depthSampled)
+            samplers.push_back({"depthTexture", targets.depthView(), depthSampler_});
+        // Samplers the engine does not know read black (checkEffectInterface warned once).
+        for (const glsl::Sampler& s : effect.program->reflection().samplers)
+            if (s.name != "screenTexture" && s.name != "depthTexture")
+                samplers.push_back({s.name, blackTexture(s.kind).view, sampler_});
+        writeProgramSet(*device_, effect.set, *effect.program, ring.buffer(), samplers);
+        ++k;
     }
 }
 
 const vk::Image& PostChain::record(VkCommandBuffer cmd, UniformRing& ring,
                                    const RenderTargets& targets, const FrameState& state) {
     const VkExtent2D extent = targets.extent;
-    const VkViewport viewport = gl::viewport(extent);
+    const VkViewport viewport = gl::postViewport(extent);
     const VkRect2D scissor{{0, 0}, extent};
-    for (size_t i = 0; i < effects_.size(); ++i) {
-        Effect& effect = effects_[i];
+    size_t k = 0;  // enabled effects recorded so far
+    for (Effect& effect : effects_) {
+        if (!effect.enabled) continue;
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = renderPass_;
-        begin.framebuffer = framebuffers_[i % 2];
+        begin.framebuffer = framebuffers_[k % 2];
         begin.renderArea = scissor;
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
         vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -133,8 +211,9 @@ const vk::Image& PostChain::record(VkCommandBuffer cmd, UniformRing& ring,
                                 1, &effect.set, offsets, &offset);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRenderPass(cmd);
+        ++k;
     }
-    return effects_.empty() ? targets.scene : targets.post[(effects_.size() - 1) % 2];
+    return k == 0 ? targets.scene : targets.post[(k - 1) % 2];
 }
 
 }  // namespace crystals

@@ -1,8 +1,9 @@
 // Render pass 2, post-processing: a chain of full-screen passes, each sampling the previous
 // output (the scene colour first) into one of two ping-pong images. The chain is data: one
-// entry per effect, run in order in a loop.
+// entry per effect, run in order in a loop; a disabled entry is skipped.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,13 +14,17 @@
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
 #include "render/uniforms.hpp"
+#include "vk/commands.hpp"
 
 namespace crystals {
 
 class PostChain {
   public:
-    PostChain(const vk::Device& device, const AssetSource& assets,
-              const std::vector<std::string>& effects, DescriptorPool& pool);
+    // One effect per program, in chain order; where the programs come from (archives, run-time
+    // compiles) is decided by the caller (render/effect_loader). `uploads` clears the black
+    // textures bound to samplers the engine does not know.
+    PostChain(const vk::Device& device, std::vector<ProgramBinary> programs, DescriptorPool& pool,
+              vk::CommandPool& uploads);
 
     // (Re)creates framebuffers and input bindings for new targets; the device must be idle.
     void bindTargets(const RenderTargets& targets, const UniformRing& ring);
@@ -27,6 +32,15 @@ class PostChain {
     const vk::Image& record(VkCommandBuffer cmd, UniformRing& ring, const RenderTargets& targets,
                             const FrameState& state);
     size_t size() const { return effects_.size(); }
+    // A disabled effect is skipped: each enabled one samples the previous enabled one's output.
+    // The input bindings change, so bindTargets must run again (device idle) before recording.
+    void setEnabled(size_t index, bool enabled) { effects_.at(index).enabled = enabled; }
+    bool enabled(size_t index) const { return effects_.at(index).enabled; }
+    // Hot reload: replaces effect `index`'s program and pipeline (the device must be idle);
+    // bindTargets must run again before recording.
+    void replaceProgram(size_t index, ProgramBinary program);
+    // True when some effect samples depthTexture: the scene depth must then be kept, sampled.
+    bool needsDepth() const;
 
   private:
     struct Effect {
@@ -34,11 +48,18 @@ class PostChain {
         vk::UniquePipeline pipeline;
         VkDescriptorSet set;
         UniformBlock uniforms;
+        bool enabled = true;
     };
 
+    Effect makeEffect(ProgramBinary binary);
+    const vk::Image& blackTexture(glsl::SamplerKind kind);
+
     const vk::Device* device_;
+    DescriptorPool* pool_;
+    vk::CommandPool* uploads_;
     vk::UniqueRenderPass renderPass_;
-    vk::UniqueSampler sampler_;
+    vk::UniqueSampler sampler_, depthSampler_;
+    std::array<vk::Image, 2> black_;  // 2D and cube, 1x1 black, created when first needed
     std::vector<Effect> effects_;
     std::array<vk::UniqueFramebuffer, 2> framebuffers_;
 };

@@ -1,5 +1,9 @@
 #include "render/renderer.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
 #include "assets/asset_source.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -19,6 +23,49 @@ std::vector<MeshData> loadSceneMeshes(const AssetSource& assets) {
     for (const auto& crystal : kCrystals) load(crystal.mesh);
     load(kSkyboxMesh);  // kSkyboxMeshIndex
     return meshes;
+}
+
+std::vector<LoadedProgram> loadChain(ProgramLoader& loader, const RendererConfig& config) {
+    std::vector<EffectEntry> chain = config.chain;
+    if (chain.empty())
+        for (const std::string& name : config.effects)
+            chain.push_back({EffectEntry::Kind::Named, name});
+    std::vector<LoadedProgram> loaded;
+    for (const EffectEntry& entry : chain) loaded.push_back(loader.loadEffect(entry));
+    return loaded;
+}
+
+bool declaresDepth(const std::vector<LoadedProgram>& chain, VkSampleCountFlagBits samples,
+                   const vk::Device& device) {
+    const auto user = std::find_if(chain.begin(), chain.end(), [](const LoadedProgram& p) {
+        return p.binary.reflection.findSampler("depthTexture") != nullptr;
+    });
+    if (user == chain.end()) return false;
+    // Under MSAA the depth is resolved by the scene pass (VK_KHR_depth_stencil_resolve).
+    if (samples != VK_SAMPLE_COUNT_1_BIT && !device.depthResolve())
+        throw Error("effect " + user->binary.name + ": depthTexture under --msaa " +
+                    std::to_string(int(samples)) +
+                    " needs a depth resolve (Vulkan 1.2 or "
+                    "VK_KHR_depth_stencil_resolve), which " +
+                    device.properties().deviceName +
+                    " does not offer; use --msaa 1 with depthTexture");
+    return true;
+}
+
+std::vector<ProgramBinary> takeBinaries(std::vector<LoadedProgram>& chain) {
+    std::vector<ProgramBinary> binaries;
+    for (LoadedProgram& p : chain) binaries.push_back(std::move(p.binary));
+    return binaries;
+}
+
+std::vector<int> slotsOf(const std::vector<LoadedProgram>& chain) {
+    std::vector<int> slots;
+    for (const LoadedProgram& p : chain) slots.push_back(p.slot);
+    return slots;
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -53,26 +100,94 @@ void checkExtent(const vk::Device& device, VkExtent2D extent) {
 Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
                    const RendererConfig& config)
     : device_(&device),
+      log_(config.log ? config.log : &fallbackLog_),
+      loader_(assets, config.shaderDir, *log_),
+      chain_(loadChain(loader_, config)),
+      postSlots_(slotsOf(chain_)),
+      keepDepth_(declaresDepth(chain_, config.samples, device)),
+      scene_{loader_.loadBuiltin("crystal"), loader_.loadBuiltin("skybox")},
+      sceneSlots_(slotsOf(scene_)),
       uploadPool_(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT),
       ring_(device, kUniformBytesPerFrame, kFramesInFlight),
       descriptors_(device, 64),
       meshes_(device, uploadPool_, loadSceneMeshes(assets)),
       cubemap_(loadCubemap(device, uploadPool_, assets)),
-      scenePass_(device, chooseDepthFormat(device), config.samples),
-      sceneDraws_(device, assets, scenePass_.renderPass(), config.samples, cubemap_, descriptors_,
-                  ring_),
-      post_(device, assets, config.effects, descriptors_) {
+      scenePass_(device, chooseDepthFormat(device, keepDepth_), config.samples, keepDepth_),
+      sceneDraws_(device, std::move(scene_[0].binary), std::move(scene_[1].binary),
+                  scenePass_.renderPass(), config.samples, cubemap_, descriptors_, ring_),
+      post_(device, takeBinaries(chain_), descriptors_, uploadPool_) {
+    chain_.clear();
+    scene_.clear();
     resize(config.extent);
 }
 
 void Renderer::resize(VkExtent2D extent) {
     checkExtent(*device_, extent);
-    targets_ = createTargets(*device_, extent, scenePass_.samples(), chooseDepthFormat(*device_));
+    targets_ = createTargets(*device_, extent, scenePass_.samples(),
+                             chooseDepthFormat(*device_, keepDepth_), keepDepth_);
     scenePass_.bindTargets(targets_);
     post_.bindTargets(targets_, ring_);
 }
 
+void Renderer::setEffectEnabled(size_t index, bool enabled) {
+    post_.setEnabled(index, enabled);
+    post_.bindTargets(targets_, ring_);
+}
+
+void Renderer::reloadChangedShaders() {
+    std::vector<ProgramLoader::Reload> reloads = loader_.poll();
+    if (reloads.empty()) return;
+    // The frames in flight still use the old pipelines and descriptor sets.
+    const auto waitStart = std::chrono::steady_clock::now();
+    vkDeviceWaitIdle(*device_);
+    const double waitMs = msSince(waitStart);
+    auto figures = [&](double compileMs, double pipelineMs) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      " in %.1f ms (compile %.1f ms, wait for the GPU %.1f ms, pipeline %.1f ms)",
+                      compileMs + waitMs + pipelineMs, compileMs, waitMs, pipelineMs);
+        return std::string(text);
+    };
+    bool rebind = false;
+    for (ProgramLoader::Reload& r : reloads) {
+        const std::string name = r.binary.name;
+        const auto at = std::find(postSlots_.begin(), postSlots_.end(), r.slot);
+        if (at == postSlots_.end()) {
+            if (std::find(sceneSlots_.begin(), sceneSlots_.end(), r.slot) == sceneSlots_.end())
+                continue;
+            const auto t0 = std::chrono::steady_clock::now();
+            try {
+                sceneDraws_.replaceProgram(std::move(r.binary));
+            } catch (const std::exception& e) {
+                log_->error("program " + name + ": " + e.what() +
+                            "; the last good version keeps running");
+                continue;
+            }
+            log_->info("reloaded " + name + figures(r.compileMs, msSince(t0)));
+            continue;
+        }
+        if (r.binary.reflection.findSampler("depthTexture") && !targets_.depthSampled) {
+            log_->error("effect " + name +
+                        ": depthTexture was not declared at start-up, so the scene depth is not "
+                        "kept; restart to use it. The last good version keeps running");
+            continue;
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            post_.replaceProgram(static_cast<size_t>(at - postSlots_.begin()), std::move(r.binary));
+        } catch (const std::exception& e) {
+            log_->error("effect " + name + ": " + e.what() +
+                        "; the last good version keeps running");
+            continue;
+        }
+        rebind = true;
+        log_->info("reloaded " + name + figures(r.compileMs, msSince(t0)));
+    }
+    if (rebind) post_.bindTargets(targets_, ring_);
+}
+
 const vk::Image& Renderer::record(VkCommandBuffer cmd, uint32_t slot, const FrameState& state) {
+    if (loader_.watching()) reloadChangedShaders();
     ring_.beginFrame(slot);
 
     // Scene pass: crystals, then the skybox behind them.

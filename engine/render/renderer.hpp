@@ -3,11 +3,14 @@
 // image record() returns.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/log.hpp"
 #include "render/cubemap.hpp"
 #include "render/descriptors.hpp"
+#include "render/effect_loader.hpp"
 #include "render/mesh_buffers.hpp"
 #include "render/post_chain.hpp"
 #include "render/scene_draws.hpp"
@@ -24,7 +27,10 @@ inline constexpr uint32_t kFramesInFlight = 2;
 struct RendererConfig {
     VkExtent2D extent{1280, 720};
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    std::vector<std::string> effects;  // program names, in chain order
+    std::vector<std::string> effects;  // program names, in chain order (used when chain is empty)
+    std::vector<EffectEntry> chain;    // the post chain (--effects names and --effect files)
+    std::optional<std::string> shaderDir;  // --shader-dir: built-in programs compiled from it
+    const Log* log = nullptr;              // warnings and reloads (default: stderr, normal)
 };
 
 // The sample count to use for `requested` (a power of two; 1 = off): the largest supported
@@ -46,9 +52,26 @@ class Renderer {
     // New target size; the device must be idle.
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }
+    // The post chain's effects (the --effects list), each on or off; a disabled one is skipped.
+    // Changing one rebinds the chain's inputs: the device must be idle.
+    size_t effectCount() const { return post_.size(); }
+    bool effectEnabled(size_t index) const { return post_.enabled(index); }
+    void setEffectEnabled(size_t index, bool enabled);
+    // Hot reload: recompiles the programs whose files changed (--effect files, --shader-dir)
+    // and swaps their pipelines once the device is idle; a failed compile is logged and the
+    // last good pipeline kept. record() calls it first; cheap when nothing changed.
+    void reloadChangedShaders();
 
   private:
     const vk::Device* device_;
+    Log fallbackLog_;
+    const Log* log_;
+    ProgramLoader loader_;
+    std::vector<LoadedProgram> chain_;  // loaded before the passes; binaries moved to post_
+    std::vector<int> postSlots_;        // the loader's slot of each effect (-1: not watched)
+    bool keepDepth_;                    // some effect samples depthTexture
+    std::vector<LoadedProgram> scene_;  // crystal, skybox; binaries moved to sceneDraws_
+    std::vector<int> sceneSlots_;
     vk::CommandPool uploadPool_;
     UniformRing ring_;
     DescriptorPool descriptors_;

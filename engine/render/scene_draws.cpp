@@ -27,37 +27,57 @@ std::vector<vk::VertexAttribute> vertexAttributes(const GpuProgram& program) {
 
 }  // namespace
 
-SceneDraws::Draw SceneDraws::makeDraw(const vk::Device& device, const AssetSource& assets,
-                                      std::string_view name, VkRenderPass pass,
-                                      VkSampleCountFlagBits samples, const Cubemap& cubemap,
-                                      DescriptorPool& pool, const UniformRing& ring,
-                                      bool isSkybox) {
-    auto program = std::make_unique<GpuProgram>(device, loadProgram(assets, name));
+SceneDraws::Draw SceneDraws::makeDraw(ProgramBinary binary, bool isSkybox) {
+    const vk::Device& device = *device_;
+    auto program = std::make_unique<GpuProgram>(device, std::move(binary));
     vk::PipelineDesc desc;
     desc.vertex = program->vertex();
     desc.fragment = program->fragment();
     desc.layout = program->layout();
-    desc.renderPass = pass;
-    desc.samples = samples;
+    desc.renderPass = pass_;
+    desc.samples = samples_;
     desc.vertexStride = sizeof(Vertex);
     desc.attributes = vertexAttributes(*program);
     desc.depthTest = true;
     desc.depthWrite = !isSkybox;
     desc.depthCompare = isSkybox ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_LESS;
     desc.frontFace = gl::kFrontFace;
+    // The crystals are closed and opaque: their back faces are never seen, and shading them
+    // first would double the work where the tube of the torus knot overlaps itself. The
+    // skybox is seen from inside.
+    desc.cullMode = isSkybox ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(device, desc);
-    VkDescriptorSet set = pool.allocate(program->setLayout());
-    const SamplerBinding samplers[] = {{"skybox", cubemap.image.view, cubemap.sampler}};
-    writeProgramSet(device, set, *program, ring.buffer(), samplers);
+    VkDescriptorSet set = pool_->allocate(program->setLayout());
+    const SamplerBinding samplers[] = {{"skybox", cubemap_->image.view, cubemap_->sampler}};
+    try {
+        writeProgramSet(device, set, *program, ring_->buffer(), samplers);
+    } catch (...) {
+        pool_->free(set);
+        throw;
+    }
     UniformBlock uniforms(program->reflection(), program->name());
     return Draw{std::move(program), std::move(pipeline), set, std::move(uniforms)};
 }
 
-SceneDraws::SceneDraws(const vk::Device& device, const AssetSource& assets, VkRenderPass scenePass,
-                       VkSampleCountFlagBits samples, const Cubemap& cubemap, DescriptorPool& pool,
-                       const UniformRing& ring)
-    : crystal_(makeDraw(device, assets, "crystal", scenePass, samples, cubemap, pool, ring, false)),
-      skybox_(makeDraw(device, assets, "skybox", scenePass, samples, cubemap, pool, ring, true)) {}
+SceneDraws::SceneDraws(const vk::Device& device, ProgramBinary crystal, ProgramBinary skybox,
+                       VkRenderPass scenePass, VkSampleCountFlagBits samples,
+                       const Cubemap& cubemap, DescriptorPool& pool, const UniformRing& ring)
+    : device_(&device),
+      pass_(scenePass),
+      samples_(samples),
+      cubemap_(&cubemap),
+      pool_(&pool),
+      ring_(&ring),
+      crystal_(makeDraw(std::move(crystal), false)),
+      skybox_(makeDraw(std::move(skybox), true)) {}
+
+void SceneDraws::replaceProgram(ProgramBinary program) {
+    const bool isSkybox = program.name == "skybox";
+    Draw& old = isSkybox ? skybox_ : crystal_;
+    Draw draw = makeDraw(std::move(program), isSkybox);
+    pool_->free(old.set);
+    old = std::move(draw);
+}
 
 void SceneDraws::bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring) {
     uint32_t offset = ring.push(draw.uniforms.bytes());

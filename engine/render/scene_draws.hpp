@@ -20,9 +20,13 @@ inline constexpr size_t kSkyboxMeshIndex = 3;  // after the three crystals
 
 class SceneDraws {
   public:
-    SceneDraws(const vk::Device& device, const AssetSource& assets, VkRenderPass scenePass,
-               VkSampleCountFlagBits samples, const Cubemap& cubemap, DescriptorPool& pool,
-               const UniformRing& ring);
+    // `crystal` and `skybox`: the two programs, loaded by the caller (archive or run-time
+    // compile, see render/effect_loader).
+    SceneDraws(const vk::Device& device, ProgramBinary crystal, ProgramBinary skybox,
+               VkRenderPass scenePass, VkSampleCountFlagBits samples, const Cubemap& cubemap,
+               DescriptorPool& pool, const UniformRing& ring);
+    // Hot reload of the program named "crystal" or "skybox" (the device must be idle).
+    void replaceProgram(ProgramBinary program);
     // Records inside the scene pass.
     void record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
                 const FrameState& state);
@@ -34,10 +38,15 @@ class SceneDraws {
         VkDescriptorSet set;
         UniformBlock uniforms;
     };
-    Draw makeDraw(const vk::Device& device, const AssetSource& assets, std::string_view name,
-                  VkRenderPass pass, VkSampleCountFlagBits samples, const Cubemap& cubemap,
-                  DescriptorPool& pool, const UniformRing& ring, bool isSkybox);
+    Draw makeDraw(ProgramBinary binary, bool isSkybox);
     void bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring);
+
+    const vk::Device* device_;
+    VkRenderPass pass_;
+    VkSampleCountFlagBits samples_;
+    const Cubemap* cubemap_;
+    DescriptorPool* pool_;
+    const UniformRing* ring_;
 
     Draw crystal_, skybox_;
 };

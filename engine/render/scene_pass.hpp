@@ -9,7 +9,11 @@ namespace crystals {
 
 class ScenePass {
   public:
-    ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCountFlagBits samples);
+    // `keepDepth`: the depth is stored and left SHADER_READ_ONLY for the post chain's
+    // depthTexture; under MSAA it is resolved (sample 0) into a single-sample image, which
+    // needs device.depthResolve().
+    ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCountFlagBits samples,
+              bool keepDepth = false);
     VkRenderPass renderPass() const { return renderPass_; }
     VkSampleCountFlagBits samples() const { return samples_; }
 
@@ -19,6 +23,7 @@ class ScenePass {
   private:
     const vk::Device* device_;
     VkSampleCountFlagBits samples_;
+    bool resolveDepth_ = false;
     vk::UniqueRenderPass renderPass_;
     vk::UniqueFramebuffer framebuffer_;
 };

@@ -4,19 +4,23 @@
 
 namespace crystals {
 
-VkFormat chooseDepthFormat(const vk::Device& device) {
+VkFormat chooseDepthFormat(const vk::Device& device, bool sampled) {
+    const VkFormatFeatureFlags needed =
+        VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT |
+        (sampled ? VkFormatFeatureFlags(VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)
+                 : VkFormatFeatureFlags(0));
     for (VkFormat format :
          {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D16_UNORM}) {
         VkFormatProperties props;
         vkGetPhysicalDeviceFormatProperties(device.physical(), format, &props);
-        if (props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)
-            return format;
+        if ((props.optimalTilingFeatures & needed) == needed) return format;
     }
-    throw Error(std::string(device.properties().deviceName) + " offers no depth format");
+    throw Error(std::string(device.properties().deviceName) + " offers no depth format" +
+                (sampled ? " that shaders can sample (needed by depthTexture)" : ""));
 }
 
 RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
-                            VkSampleCountFlagBits samples, VkFormat depthFormat) {
+                            VkSampleCountFlagBits samples, VkFormat depthFormat, bool sampleDepth) {
     RenderTargets t;
     t.extent = extent;
     t.samples = samples;
@@ -29,9 +33,18 @@ RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
             device, {kColorFormat, extent,
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
                      VK_IMAGE_ASPECT_COLOR_BIT, samples});
-    t.depth =
-        vk::createImage(device, {depthFormat, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                 VK_IMAGE_ASPECT_DEPTH_BIT, samples});
+    t.depthSampled = sampleDepth;
+    const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
+    const VkImageUsageFlags sampled =
+        sampleDepth && !msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : VkImageUsageFlags(0);
+    t.depth = vk::createImage(
+        device, {depthFormat, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | sampled,
+                 VK_IMAGE_ASPECT_DEPTH_BIT, samples});
+    if (sampleDepth && msaa)
+        t.depthResolved = vk::createImage(
+            device, {depthFormat, extent,
+                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                     VK_IMAGE_ASPECT_DEPTH_BIT});
     t.scene = vk::createImage(device, {kColorFormat, extent, colorUsage});
     for (auto& image : t.post) image = vk::createImage(device, {kColorFormat, extent, colorUsage});
     return t;

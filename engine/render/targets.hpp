@@ -16,12 +16,20 @@ struct RenderTargets {
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     vk::Image sceneMsaa;  // only when samples > 1
     vk::Image depth;
+    bool depthSampled = false;  // the depth is kept after the scene pass, for depthTexture
+    vk::Image depthResolved;    // under MSAA, when depthSampled: the single-sample resolve
+    // The sampleable scene depth (when depthSampled): the resolve under MSAA, else depth.
+    VkImageView depthView() const {
+        return depthResolved.view ? VkImageView(depthResolved.view) : VkImageView(depth.view);
+    }
     vk::Image scene;  // single-sample scene colour: the resolve target under MSAA
     std::array<vk::Image, 2> post;
 };
 
-VkFormat chooseDepthFormat(const vk::Device& device);
+// `sampled`: the format must also be sampleable (an effect reads depthTexture).
+VkFormat chooseDepthFormat(const vk::Device& device, bool sampled = false);
 RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
-                            VkSampleCountFlagBits samples, VkFormat depthFormat);
+                            VkSampleCountFlagBits samples, VkFormat depthFormat,
+                            bool sampleDepth = false);
 
 }  // namespace crystals

@@ -44,9 +44,20 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface)
     VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extCount, nullptr));
     std::vector<VkExtensionProperties> offered(extCount);
     VK_CHECK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extCount, offered.data()));
-    for (const auto& e : offered)
-        if (std::string(e.extensionName) == "VK_KHR_portability_subset")
-            extensions.push_back("VK_KHR_portability_subset");
+    auto isOffered = [&](const char* name) {
+        for (const auto& e : offered)
+            if (std::string(e.extensionName) == name) return true;
+        return false;
+    };
+    if (isOffered("VK_KHR_portability_subset")) extensions.push_back("VK_KHR_portability_subset");
+    // Newer features only when present (the baseline is Vulkan 1.1): the depth resolve of a
+    // multisampled scene, for effects sampling depthTexture under MSAA.
+    if (isOffered(VK_KHR_CREATE_RENDERPASS_2_EXTENSION_NAME) &&
+        isOffered(VK_KHR_DEPTH_STENCIL_RESOLVE_EXTENSION_NAME)) {
+        extensions.push_back(VK_KHR_CREATE_RENDERPASS_2_EXTENSION_NAME);
+        extensions.push_back(VK_KHR_DEPTH_STENCIL_RESOLVE_EXTENSION_NAME);
+        depthResolve_ = true;
+    }
 
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.queueCreateInfoCount = 1;
@@ -55,6 +66,7 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface)
     info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
     loadDeviceFunctions(device_);
+    depthResolve_ = depthResolve_ && vkCreateRenderPass2KHR != nullptr;
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 }
 

@@ -25,6 +25,9 @@ class Device {
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
     // Sample counts usable for both colour and depth framebuffer attachments.
     VkSampleCountFlags framebufferSampleCounts() const;
+    // VK_KHR_depth_stencil_resolve (with VK_KHR_create_renderpass2) is enabled: a render pass
+    // can resolve a multisampled depth (used when an effect samples depthTexture under MSAA).
+    bool depthResolve() const { return depthResolve_; }
 
   private:
     VkPhysicalDevice physical_;
@@ -33,6 +36,7 @@ class Device {
     uint32_t queueFamily_ = 0;
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
+    bool depthResolve_ = false;
 };
 
 }  // namespace crystals::vk

@@ -1,0 +1,352 @@
+// The window loop: events, script steps and gamepad; camera motion scaled by the frame time;
+// one frame drawn and presented; the title's frames/s refreshed twice a second. The swapchain
+// is recreated when the framebuffer changes size or presentation reports it stale, and the
+// loop sleeps in glfwWaitEvents while the window is minimised (0x0).
+#include "app/window_app.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <numeric>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/simulation.hpp"
+#include "assets/asset_source.hpp"
+#include "core/log.hpp"
+#include "io/png.hpp"
+#include "render/present.hpp"
+#include "vk/instance.hpp"
+#include "vk/swapchain.hpp"
+#include "window/input.hpp"
+#include "window/window.hpp"
+
+namespace crystals {
+namespace {
+
+constexpr double kTitleRefreshSeconds = 0.5;
+constexpr double kScriptFrameSeconds = 1.0 / 60.0;  // --script: frame k at k/60 s, as headless
+
+// crystals-YYYYMMDD-HHMMSS-mmm.png in the working folder, never overwriting an earlier one.
+std::filesystem::path screenshotPath() {
+    using namespace std::chrono;
+    const auto now = system_clock::now();
+    const std::time_t seconds = system_clock::to_time_t(now);
+    const auto ms = duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000;
+    std::tm local{};
+    localtime_r(&seconds, &local);
+    char stamp[64];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+    char name[96];
+    std::snprintf(name, sizeof name, "crystals-%s-%03d", stamp, static_cast<int>(ms));
+    std::filesystem::path path = std::string(name) + ".png";
+    for (int n = 2; std::filesystem::exists(path); ++n)
+        path = std::string(name) + "-" + std::to_string(n) + ".png";
+    return path;
+}
+
+class WindowApp {
+  public:
+    WindowApp(const Options& o, const Log& log, vk::ValidationReport& report)
+        : o_(o),
+          log_(log),
+          window_(glfw_, {o.width, o.height, "Demo Math", o.fullscreen}),
+          instance_({o.validate, glfw_.surfaceExtensions()}, log, report),
+          surface_(instance_, window_),
+          gpu_(vk::chooseGpu(vk::listGpus(instance_), o.gpu)),
+          device_(gpu_, surface_),
+          swapchain_(device_, surface_, o.vsync, log),
+          assets_(o.assets) {
+        log.info(std::string("device: ") + gpu_.properties.deviceName);
+        while (!swapchain_.recreate(window_.framebufferExtent())) glfwWaitEvents();
+        RendererConfig config{swapchain_.extent(), chooseSampleCount(device_, o.msaa, log),
+                              o.effects};
+        config.chain = o.chain;
+        config.shaderDir = o.shaderDir;
+        config.log = &log;
+        renderer_.emplace(device_, assets_, config);
+        frames_.emplace(device_, swapchain_);
+        if (o.camera) {
+            scene_.camera.position = o.camera->position;
+            scene_.camera.direction = o.camera->direction;
+        }
+        glfwSetWindowUserPointer(window_.handle(), this);
+        glfwSetKeyCallback(window_.handle(), [](GLFWwindow* w, int key, int, int action, int) {
+            self(w).onKey(key, action);
+        });
+        glfwSetMouseButtonCallback(window_.handle(),
+                                   [](GLFWwindow* w, int button, int action, int) {
+                                       self(w).onMouseButton(button, action);
+                                   });
+        glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) {
+            self(w).onCursor({x, y});
+        });
+    }
+
+    int run();
+
+  private:
+    static WindowApp& self(GLFWwindow* w) {
+        return *static_cast<WindowApp*>(glfwGetWindowUserPointer(w));
+    }
+    void onKey(int key, int action);
+    void onMouseButton(int button, int action);
+    void onCursor(glm::dvec2 position);
+    void runScript(uint32_t tick);
+    void recreateSwapchain();
+    double wallClock() const { return glfwGetTime() - start_; }
+    void updateTitle();
+    std::string effectLabel(size_t i) const {
+        return i < o_.effects.size() ? o_.effects[i] : "effect " + std::to_string(i + 1);
+    }
+    void saveScreenshot(const Screenshot& shot);
+
+    const Options& o_;
+    const Log& log_;
+    GlfwLibrary glfw_;
+    Window window_;
+    vk::Instance instance_;
+    Surface surface_;
+    vk::GpuInfo gpu_;
+    vk::Device device_;
+    vk::Swapchain swapchain_;
+    AssetSource assets_;
+    std::optional<Renderer> renderer_;
+    std::optional<PresentFrames> frames_;  // after the renderer: destroyed first (waits idle)
+
+    SceneState scene_;
+    InputState input_;
+    Gamepads gamepads_;
+    double now_ = 0.0;  // the clock of the frame being prepared
+    bool screenshotWanted_ = false;
+    size_t nextStep_ = 0;  // --script
+    double start_ = glfwGetTime();
+    uint32_t titleFrames_ = 0;
+    double titleSince_ = 0.0;  // wall clock
+};
+
+void WindowApp::onKey(int key, int action) {
+    if (action == GLFW_REPEAT) return;
+    input_.key(key, action == GLFW_PRESS);
+    if (action != GLFW_PRESS) return;
+    const KeyCommand command = commandForKey(key);
+    switch (command.kind) {
+        case KeyCommand::Kind::Animate:
+            pressKey(scene_, command.animation, now_);
+            break;
+        case KeyCommand::Kind::ToggleEffect: {
+            const size_t i = static_cast<size_t>(command.effect);
+            if (i >= renderer_->effectCount()) {
+                log_.info("key " + std::to_string(i + 1) + ": the chain has " +
+                          std::to_string(renderer_->effectCount()) + " effect(s)");
+                break;
+            }
+            vkDeviceWaitIdle(device_);  // the chain's bindings change
+            renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
+            log_.info("effect " + effectLabel(i) +
+                      (renderer_->effectEnabled(i) ? " enabled" : " disabled"));
+            updateTitle();
+            break;
+        }
+        case KeyCommand::Kind::Screenshot:
+            screenshotWanted_ = true;
+            break;
+        case KeyCommand::Kind::ToggleFullscreen:
+            window_.toggleFullscreen();
+            break;
+        case KeyCommand::Kind::Quit:
+            glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+            break;
+        case KeyCommand::Kind::None:
+            break;
+    }
+}
+
+void WindowApp::onMouseButton(int button, int action) {
+    if (button == GLFW_MOUSE_BUTTON_LEFT) input_.mouseButton(action == GLFW_PRESS);
+}
+
+void WindowApp::onCursor(glm::dvec2 position) {
+    const VkExtent2D size = window_.windowSize();
+    const glm::vec2 turn = input_.cursor(position, {size.width, size.height});
+    if (turn != glm::vec2(0.0f)) turnCamera(scene_.camera, turn.x, turn.y);
+}
+
+// Steps of tick `tick` go through the same handlers as the GLFW callbacks.
+void WindowApp::runScript(uint32_t tick) {
+    using Kind = ScriptStep::Kind;
+    for (; nextStep_ < o_.script.size() && o_.script[nextStep_].frame <= tick; ++nextStep_) {
+        const ScriptStep& step = o_.script[nextStep_];
+        const int key = step.key.empty() ? GLFW_KEY_UNKNOWN : glfwKeyForName(step.key).value_or(0);
+        switch (step.kind) {
+            case Kind::Tap:
+                onKey(key, GLFW_PRESS);
+                onKey(key, GLFW_RELEASE);
+                break;
+            case Kind::Press:
+                onKey(key, GLFW_PRESS);
+                break;
+            case Kind::Release:
+                onKey(key, GLFW_RELEASE);
+                break;
+            case Kind::Size:
+                glfwSetWindowSize(window_.handle(), step.x, step.y);
+                break;
+            case Kind::Drag: {
+                const glm::dvec2 from = input_.cursorPosition();
+                onMouseButton(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS);
+                onCursor(from + glm::dvec2(step.x, step.y));
+                onMouseButton(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE);
+                break;
+            }
+            case Kind::Iconify:
+                glfwIconifyWindow(window_.handle());
+                break;
+            case Kind::Restore:
+                glfwRestoreWindow(window_.handle());
+                break;
+            case Kind::Close:
+                glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+                break;
+        }
+    }
+}
+
+void WindowApp::recreateSwapchain() {
+    vkDeviceWaitIdle(device_);
+    if (!swapchain_.recreate(window_.framebufferExtent())) return;  // minimised
+    frames_->swapchainChanged();
+    if (swapchain_.extent().width != renderer_->extent().width ||
+        swapchain_.extent().height != renderer_->extent().height)
+        renderer_->resize(swapchain_.extent());
+    log_.info("swapchain: " + std::to_string(swapchain_.extent().width) + "x" +
+              std::to_string(swapchain_.extent().height));
+}
+
+void WindowApp::updateTitle() {
+    const double now = wallClock();
+    const double elapsed = now - titleSince_;
+    char fps[64] = "";
+    if (elapsed > 0 && titleFrames_ > 0)
+        std::snprintf(fps, sizeof fps, " - %.1f frames/s", titleFrames_ / elapsed);
+    std::string effects;
+    for (size_t i = 0; i < renderer_->effectCount(); ++i)
+        effects += (effects.empty() ? "" : ", ") + effectLabel(i) +
+                   (renderer_->effectEnabled(i) ? "" : " (off)");
+    window_.setTitle("Demo Math" + std::string(fps) +
+                     " - effects: " + (effects.empty() ? "none" : effects));
+    titleFrames_ = 0;
+    titleSince_ = now;
+}
+
+void WindowApp::saveScreenshot(const Screenshot& shot) {
+    const std::filesystem::path path = screenshotPath();
+    writePng(path, shot.width, shot.height, shot.rgba, false);
+    log_.normal("screenshot: wrote " + path.string() + " (" + std::to_string(shot.width) + "x" +
+                std::to_string(shot.height) + ")");
+}
+
+int WindowApp::run() {
+    const bool scripted = !o_.script.empty();
+    const float sensitivity = static_cast<float>(o_.sensitivity) / 100.0f;
+    std::vector<double> frameSeconds;
+    double lastFrameWall = 0.0;
+    double last = 0.0;  // the previous frame's clock
+    bool stale = false;
+    uint32_t frame = 0;
+    start_ = glfwGetTime();
+    updateTitle();
+    for (uint32_t tick = 0; !glfwWindowShouldClose(window_.handle()); ++tick) {
+        now_ = scripted ? tick * kScriptFrameSeconds : wallClock();
+        glfwPollEvents();
+        runScript(tick);
+        if (glfwWindowShouldClose(window_.handle())) break;
+
+        const VkExtent2D fb = window_.framebufferExtent();
+        if (fb.width == 0 || fb.height == 0 || window_.iconified()) {
+            // Minimised (0x0 on some systems, iconified with its size kept on X11): sleep until
+            // something happens; a script keeps its pace.
+            if (scripted)
+                glfwWaitEventsTimeout(kScriptFrameSeconds);
+            else
+                glfwWaitEvents();
+            continue;
+        }
+        if (stale || fb.width != swapchain_.extent().width ||
+            fb.height != swapchain_.extent().height) {
+            recreateSwapchain();
+            stale = false;
+        }
+
+        // Motion: keys and the left stick move, the right stick turns, all per second.
+        const float dt = static_cast<float>(std::clamp(now_ - last, 0.0, 0.25));
+        last = now_;
+        const GamepadSample pad = gamepads_.poll();
+        for (size_t i = 0; i < pad.buttons.size(); ++i)
+            if (pad.buttons[i]) pressKey(scene_, "FGH"[i], now_);
+        const Motion keys = input_.keyboardMotion();
+        const float step = kMoveSpeed * dt;
+        if (keys.forward != 0.0f || keys.right != 0.0f)
+            moveCamera(scene_.camera, keys.forward * step, keys.right * step);
+        if (pad.move.forward != 0.0f || pad.move.right != 0.0f)
+            moveCamera(scene_.camera, pad.move.forward * step * sensitivity,
+                       pad.move.right * step * sensitivity);
+        if (pad.turn != glm::vec2(0.0f))
+            turnCamera(scene_.camera, pad.turn.x * kStickTurnRadiansPerSecond * dt * sensitivity,
+                       pad.turn.y * kStickTurnRadiansPerSecond * dt * sensitivity);
+
+        const VkExtent2D extent = swapchain_.extent();
+        FrameState state =
+            makeFrameState(scene_, now_, frame, extent.width, extent.height, o_.fovDegrees);
+        const glm::dvec2 cursor = input_.cursorPosition();
+        const VkExtent2D size = window_.windowSize();
+        if (size.width > 0 && size.height > 0)  // GL window coordinates: pixels, origin bottom-left
+            state.mouse = {cursor.x * extent.width / size.width,
+                           extent.height - cursor.y * extent.height / size.height};
+
+        Screenshot shot;
+        const auto status = frames_->draw(*renderer_, state, screenshotWanted_ ? &shot : nullptr);
+        if (status == PresentFrames::Status::OutOfDate) {
+            stale = true;  // drawn again after recreation; a screenshot stays wanted
+            continue;
+        }
+        stale = status == PresentFrames::Status::Stale;
+        if (screenshotWanted_) {
+            saveScreenshot(shot);
+            screenshotWanted_ = false;
+        }
+        const double wall = wallClock();
+        if (frame > 0) frameSeconds.push_back(wall - lastFrameWall);
+        lastFrameWall = wall;
+        ++frame;
+        ++titleFrames_;
+        if (wall - titleSince_ >= kTitleRefreshSeconds) updateTitle();
+    }
+
+    if (!frameSeconds.empty()) {
+        const double total = std::accumulate(frameSeconds.begin(), frameSeconds.end(), 0.0);
+        std::sort(frameSeconds.begin(), frameSeconds.end());
+        char line[256];
+        std::snprintf(
+            line, sizeof line,
+            "window: %u frames presented, %.2f frames/s after the first (median %.2f "
+            "ms, p95 %.2f ms), %ux%u, present mode %s",
+            frame, frameSeconds.size() / total, 1000.0 * frameSeconds[frameSeconds.size() / 2],
+            1000.0 * frameSeconds[frameSeconds.size() * 95 / 100], swapchain_.extent().width,
+            swapchain_.extent().height, vk::presentModeName(swapchain_.presentMode()));
+        log_.normal(line);
+    }
+    return 0;
+}
+
+}  // namespace
+
+int runWindow(const Options& options, const Log& log, vk::ValidationReport& report) {
+    WindowApp app(options, log, report);
+    return app.run();
+}
+
+}  // namespace crystals

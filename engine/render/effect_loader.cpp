@@ -1,0 +1,214 @@
+#include "render/effect_loader.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "assets/asset_source.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "glsl/gl_dialect.hpp"
+
+namespace crystals {
+namespace {
+
+struct EngineUniform {
+    const char* name;
+    glsl::UniformType type;
+};
+constexpr EngineUniform kEngineUniforms[] = {{"time", glsl::UniformType::Float},
+                                             {"frame", glsl::UniformType::Int},
+                                             {"resolution", glsl::UniformType::Vec2},
+                                             {"mouse", glsl::UniformType::Vec2}};
+constexpr const char* kEngineSamplers[] = {"screenTexture", "depthTexture"};
+
+bool isBuiltinEffect(std::string_view name) {
+    const auto names = builtinEffectNames();
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The effect programs of an archive: NAME for each programs/NAME.frag.spv.
+std::vector<std::string> archivePrograms(const res::Archive& archive) {
+    std::vector<std::string> names;
+    constexpr std::string_view prefix = "programs/", suffix = ".frag.spv";
+    for (const res::EntryView& e : archive.entries()) {
+        const std::string_view n = e.name;
+        if (n.size() > prefix.size() + suffix.size() && n.substr(0, prefix.size()) == prefix &&
+            n.substr(n.size() - suffix.size()) == suffix)
+            names.emplace_back(n.substr(prefix.size(), n.size() - prefix.size() - suffix.size()));
+    }
+    return names;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+    std::string s;
+    for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+    return s;
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void checkEffectInterface(const ProgramBinary& effect, const Log& log) {
+    const glsl::Reflection& r = effect.reflection;
+    std::vector<std::string> unknown;
+    for (const glsl::Uniform& u : r.uniforms) {
+        const auto known = std::find_if(std::begin(kEngineUniforms), std::end(kEngineUniforms),
+                                        [&](const EngineUniform& e) { return u.name == e.name; });
+        if (known == std::end(kEngineUniforms)) {
+            unknown.push_back(std::string(glsl::uniformTypeName(u.type)) + " " + u.name);
+        } else if (known->type != u.type || u.arrayCount != 1) {
+            throw Error("effect " + effect.name + ": uniform " + u.name + " is declared as " +
+                        std::string(glsl::uniformTypeName(u.type)) +
+                        (u.arrayCount != 1 ? "[" + std::to_string(u.arrayCount) + "]" : "") +
+                        "; the engine fills it as a " +
+                        std::string(glsl::uniformTypeName(known->type)));
+        }
+    }
+    for (const glsl::Sampler& s : r.samplers) {
+        const bool known = std::any_of(std::begin(kEngineSamplers), std::end(kEngineSamplers),
+                                       [&](const char* e) { return s.name == e; });
+        if (!known) {
+            unknown.push_back(std::string(glsl::samplerKindName(s.kind)) + " " + s.name);
+        } else if (s.kind != glsl::SamplerKind::Sampler2D) {
+            throw Error("effect " + effect.name + ": " + s.name + " is declared as a " +
+                        std::string(glsl::samplerKindName(s.kind)) +
+                        "; the engine binds a sampler2D");
+        }
+    }
+    if (!unknown.empty())
+        log.warning("effect " + effect.name + ": the engine does not fill " + joined(unknown) +
+                    " (uniforms stay zero, samplers read black); it fills float time, int frame, "
+                    "vec2 resolution, vec2 mouse, sampler2D screenTexture and depthTexture");
+}
+
+ProgramLoader::ProgramLoader(const AssetSource& assets, std::optional<std::string> shaderDir,
+                             const Log& log)
+    : assets_(&assets), shaderDir_(std::move(shaderDir)), log_(&log) {}
+
+std::string ProgramLoader::readStage(const Stage& stage) const {
+    if (stage.entry) return std::string(asText(assets_->get(stage.path)));
+    std::ifstream in(stage.path, std::ios::binary);
+    if (!in) throw Error(stage.path + ": cannot read: " + std::strerror(errno));
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw Error(stage.path + ": read error");
+    return text.str();
+}
+
+ProgramBinary ProgramLoader::compile(const Slot& slot) const {
+    const std::string fragment = readStage(slot.fragment);
+    std::string vertex = readStage(slot.vertex);
+    if (slot.effect) vertex = glsl::fullscreenVertexFor(std::move(vertex), fragment);
+    glsl::Program program;
+    try {
+        if (slot.effect) glsl::checkGlOnlyFeatures(fragment, slot.fragment.path);
+        program = glsl::compileProgram({slot.vertex.path, vertex}, {slot.fragment.path, fragment});
+    } catch (const glsl::CompileError& e) {
+        throw Error(e.what());
+    }
+    for (const std::string& w : program.warnings) log_->warning(w);
+    ProgramBinary binary{slot.name, std::move(program.vertexSpirv),
+                         std::move(program.fragmentSpirv), std::move(program.reflection)};
+    if (slot.effect) checkEffectInterface(binary, *log_);
+    return binary;
+}
+
+LoadedProgram ProgramLoader::compileSlot(Slot slot) {
+    LoadedProgram loaded{compile(slot), static_cast<int>(slots_.size())};
+    for (const Stage* stage : {&slot.vertex, &slot.fragment})
+        if (!stage->entry) watch_.add(stage->path);
+    slots_.push_back(std::move(slot));
+    return loaded;
+}
+
+ProgramLoader::Stage ProgramLoader::effectVertexStage() const {
+    if (shaderDir_) return {*shaderDir_ + "/post/fullscreen.vert", false};
+    return {std::string(kFullscreenVertexEntry), true};
+}
+
+LoadedProgram ProgramLoader::loadBuiltin(std::string_view name) {
+    if (!shaderDir_) return {loadProgram(*assets_, name), -1};
+    const std::string n(name);
+    const std::string dir = *shaderDir_;
+    Slot slot;
+    slot.name = n;
+    slot.effect = isBuiltinEffect(name);
+    if (slot.effect) {
+        slot.vertex = effectVertexStage();
+        slot.fragment = {dir + "/post/" + n + ".frag", false};
+    } else {
+        slot.vertex = {dir + "/scene/" + n + ".vert", false};
+        slot.fragment = {dir + "/scene/" + n + ".frag", false};
+    }
+    return compileSlot(std::move(slot));
+}
+
+LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
+    if (entry.kind == EffectEntry::Kind::File) {
+        Slot slot{entry.value, effectVertexStage(), {entry.value, false}, true};
+        return compileSlot(std::move(slot));
+    }
+    const res::Archive* extra = assets_->overrideArchive();
+    const std::vector<std::string> archived =
+        extra ? archivePrograms(*extra) : std::vector<std::string>{};
+    const bool inArchive =
+        std::find(archived.begin(), archived.end(), entry.value) != archived.end();
+    if (isBuiltinEffect(entry.value) && !(inArchive && !shaderDir_)) {
+        LoadedProgram loaded = loadBuiltin(entry.value);
+        if (loaded.slot < 0) checkEffectInterface(loaded.binary, *log_);
+        return loaded;
+    }
+    if (!inArchive) {
+        std::vector<std::string> builtins;
+        for (const char* b : builtinEffectNames()) builtins.emplace_back(b);
+        std::string message = "--effects: unknown effect \"" + entry.value +
+                              "\"; the built-in effects are " + joined(builtins);
+        if (!extra)
+            message += " (programs baked by resgen bake load with --assets ARCHIVE)";
+        else if (archived.empty())
+            message += "; the archive " + extra->label() + " holds no effect program";
+        else
+            message += "; the archive " + extra->label() + " holds " + joined(archived);
+        throw Error(message);
+    }
+    ProgramBinary binary = loadProgram(*assets_, entry.value);
+    if (binary.reflection.fragmentOutputs > 1)
+        throw Error(extra->label() + ": program " + entry.value + " has " +
+                    std::to_string(binary.reflection.fragmentOutputs) +
+                    " fragment outputs; exactly one is supported");
+    checkEffectInterface(binary, *log_);
+    return {std::move(binary), -1};
+}
+
+std::vector<ProgramLoader::Reload> ProgramLoader::poll() {
+    std::vector<Reload> reloads;
+    if (watch_.empty()) return reloads;
+    const std::vector<std::string> changed = watch_.poll();
+    if (changed.empty()) return reloads;
+    for (size_t i = 0; i < slots_.size(); ++i) {
+        const Slot& slot = slots_[i];
+        const bool touched = std::any_of(changed.begin(), changed.end(), [&](const std::string& p) {
+            return (!slot.vertex.entry && p == slot.vertex.path) || p == slot.fragment.path;
+        });
+        if (!touched) continue;
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            ProgramBinary binary = compile(slot);
+            reloads.push_back({static_cast<int>(i), std::move(binary), msSince(t0)});
+        } catch (const std::exception& e) {
+            log_->error(std::string(e.what()) + "\n" + slot.name +
+                        ": reload failed; the last good version keeps running");
+        }
+    }
+    return reloads;
+}
+
+}  // namespace crystals

@@ -1,0 +1,84 @@
+// Where each program of the frame comes from, decided outside the render passes:
+// - built-in programs (the scene's crystal and skybox, the effects copy, invert, blur) come
+//   from the archives (--assets entries replacing the embedded ones), or, with --shader-dir,
+//   are compiled at run time from that folder (laid out like shaders/);
+// - --effects names that are not built in must be programs of the --assets archive
+//   (programs/NAME.vert.spv, .frag.spv, .reflect, as `resgen bake` writes them);
+// - --effect files are GL 3.3 fragment shaders compiled at run time with the vertex stage
+//   post/fullscreen.vert (the embedded archive's sources/post/fullscreen.vert, or the
+//   --shader-dir copy).
+// Programs compiled from files are watched: poll() recompiles those whose files changed.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/options.hpp"
+#include "io/file_watch.hpp"
+#include "render/program.hpp"
+
+namespace crystals {
+
+class AssetSource;
+class Log;
+
+struct LoadedProgram {
+    ProgramBinary binary;
+    int slot = -1;  // >= 0 when compiled from (watched) files: the key of its reloads
+};
+
+// The vertex stage of every effect, as an entry of the embedded archive.
+inline constexpr std::string_view kFullscreenVertexEntry = "sources/post/fullscreen.vert";
+
+// Throws crystals::Error when an effect declares an engine uniform or sampler with another
+// type; logs once, at warning level, the uniforms and samplers the engine does not fill
+// (they stay zero; unknown samplers read a black texture).
+void checkEffectInterface(const ProgramBinary& effect, const Log& log);
+
+class ProgramLoader {
+  public:
+    ProgramLoader(const AssetSource& assets, std::optional<std::string> shaderDir, const Log& log);
+
+    // A built-in program by name (crystal, skybox, copy, invert, blur).
+    LoadedProgram loadBuiltin(std::string_view name);
+    // One post-processing entry. Named ones are checked here: an unknown name throws
+    // crystals::Error listing the built-in effects and the --assets archive's programs.
+    LoadedProgram loadEffect(const EffectEntry& entry);
+
+    bool watching() const { return !watch_.empty(); }
+
+    struct Reload {
+        int slot;
+        ProgramBinary binary;
+        double compileMs;
+    };
+    // Recompiles every program one of whose files changed since the last poll. A program that
+    // fails to compile is left out (its error is logged as "file:line: message"): the caller
+    // keeps the last good one.
+    std::vector<Reload> poll();
+
+  private:
+    struct Stage {
+        std::string path;  // a file, or an archive entry when `entry`
+        bool entry = false;
+    };
+    struct Slot {
+        std::string name;
+        Stage vertex, fragment;
+        bool effect;
+    };
+    LoadedProgram compileSlot(Slot slot);
+    ProgramBinary compile(const Slot& slot) const;
+    std::string readStage(const Stage& stage) const;
+    Stage effectVertexStage() const;
+
+    const AssetSource* assets_;
+    std::optional<std::string> shaderDir_;
+    const Log* log_;
+    std::vector<Slot> slots_;
+    FileWatch watch_;
+};
+
+}  // namespace crystals

@@ -1,0 +1,50 @@
+// The window's swapchain: a *_UNORM format in the sRGB non-linear colour space, so the window
+// shows exactly the bytes of the headless PNG (the renderer writes R8G8B8A8_UNORM without sRGB
+// conversion, as the GL original did); FIFO, or MAILBOX/IMMEDIATE with vsync off. Images are
+// blit targets (TRANSFER_DST), and copy sources too where offered, for screenshots.
+#pragma once
+
+#include <vector>
+
+#include "vk/device.hpp"
+#include "vk/handle.hpp"
+
+namespace crystals {
+class Log;
+}
+
+namespace crystals::vk {
+
+class Swapchain {
+  public:
+    // Chooses format and present mode; creates nothing until recreate().
+    Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, const Log& log);
+
+    // (Re)creates the swapchain for a framebuffer of `framebuffer` pixels (the surface's own
+    // extent wins where it has one); the device must be idle. Returns false, keeping the old
+    // one, when the surface is 0x0 (a minimised window).
+    bool recreate(VkExtent2D framebuffer);
+
+    VkSwapchainKHR get() const { return swapchain_; }
+    VkFormat format() const { return format_.format; }
+    VkExtent2D extent() const { return extent_; }
+    VkPresentModeKHR presentMode() const { return presentMode_; }
+    const std::vector<VkImage>& images() const { return images_; }
+    // Whether the images can be copied from (screenshots of what is presented).
+    bool readable() const { return readable_; }
+
+  private:
+    const Device* device_;
+    VkSurfaceKHR surface_;
+    VkSurfaceFormatKHR format_{};
+    VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;
+    VkExtent2D extent_{};
+    bool readable_ = false;
+    UniqueSwapchain swapchain_;
+    std::vector<VkImage> images_;
+};
+
+const char* formatName(VkFormat format);  // the two swapchain formats crystals uses
+const char* presentModeName(VkPresentModeKHR mode);
+
+}  // namespace crystals::vk

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Benchmark of the window (not a test): frames/s presented in a 1280x720 window under Xvfb on
+# lavapipe, vsync off, the full scene with the blur effect, as the program measures it (the
+# "window: ..." line it logs at exit: frames/s after the first frame, median and p95 frame
+# times). The headless figure of the same frames is printed beside it. Target: >= 80 frames/s.
+# Usage: bash scripts/lib/bench-window.sh BUILD_DIR [FRAMES]
+set -euo pipefail
+
+build_dir=${1:?usage: bench-window.sh BUILD_DIR [FRAMES]}
+frames=${2:-${WINDOW_BENCH_FRAMES:-600}}
+bin="$build_dir/engine/crystals"
+[ -x "$bin" ] || { echo "bench-window: $bin not found: build the crystals target" >&2; exit 2; }
+
+# A private Xvfb unless a display is set (the figure is for Xvfb: set DISPLAY to measure
+# another server).
+xvfb_pid=
+cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
+trap cleanup EXIT
+if [ -z "${DISPLAY:-}" ]; then
+    for n in $(seq 200 240); do
+        [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ] && continue
+        Xvfb ":$n" -screen 0 1920x1080x24 -nolisten tcp >/dev/null 2>&1 &
+        xvfb_pid=$!
+        export DISPLAY=":$n"
+        for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$n" ] && break; sleep 0.1; done
+        break
+    done
+fi
+
+# run LABEL ARGS...: one window run of $frames frames, ended by the --script hook's Escape.
+run() {
+    local label=$1
+    shift
+    local log
+    log=$("$bin" --gpu llvmpipe --size 1280x720 --vsync off --script "Escape@$frames" "$@" 2>&1) || {
+        echo "$log" >&2
+        echo "bench-window: the window run failed" >&2
+        exit 1
+    }
+    local line fps
+    line=$(grep -o 'window: .*' <<<"$log" | tail -1)
+    fps=$(sed -n 's/.* \([0-9.]*\) frames\/s after the first.*/\1/p' <<<"$line")
+    printf '%-28s %s\n' "$label" "$line"
+    echo "$fps"
+}
+
+echo "== window: $frames frames, 1280x720, vsync off, Xvfb ($DISPLAY), lavapipe"
+blur_fps=$(run "blur" --effects blur | tee /dev/stderr | tail -1)
+run "no effect" --effects none >&2
+echo "== headless, same frames, for comparison" >&2
+"$bin" --benchmark --gpu llvmpipe --frames "$frames" --size 1280x720 --effects blur >&2
+awk -v fps="$blur_fps" 'BEGIN {
+    printf "window frames/s with blur: %.1f (target >= 80: %s)\n", fps, (fps >= 80) ? "met" : "MISSED" }'

@@ -1,0 +1,53 @@
+// Helpers of the user-effect tests: run crystals headless on lavapipe, compare images.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/image_compare.hpp"
+
+namespace crystals::test {
+
+inline const Tolerance kGolden{24, 0.005, 30.0};
+
+std::filesystem::path workDir();              // effects-work/ under the test's folder, created
+std::string effect(const std::string& file);  // EFFECTS_DIR/file
+
+struct RunResult {
+    int status = -1;
+    std::string log;
+};
+// crystals --headless --validate --gpu llvmpipe --size 160x90 --out work/NAME.png ARGS...
+RunResult runCrystals(const std::string& name, const std::vector<std::string>& args);
+// The same, expecting exit 0; returns the image.
+Image render(const std::string& name, const std::vector<std::string>& args);
+
+// Pixel accessors; (x, y) with y counted from the PNG's top row.
+inline const uint8_t* pixel(const Image& image, uint32_t x, uint32_t y) {
+    return &image.rgba[(size_t(y) * image.width + x) * 4];
+}
+// Applies f(r, g, b, x, yFromBottom) -> (r, g, b) in 0..1 to every pixel, rounding to 8 bits.
+template <class F>
+Image mapPixels(const Image& in, F f) {
+    Image out = in;
+    for (uint32_t y = 0; y < in.height; ++y)
+        for (uint32_t x = 0; x < in.width; ++x) {
+            const uint8_t* p = pixel(in, x, y);
+            double rgb[3] = {p[0] / 255.0, p[1] / 255.0, p[2] / 255.0};
+            f(rgb, x, in.height - 1 - y);
+            uint8_t* q = &out.rgba[(size_t(y) * in.width + x) * 4];
+            for (int c = 0; c < 3; ++c) {
+                const double v = rgb[c] < 0 ? 0 : rgb[c] > 1 ? 1 : rgb[c];
+                q[c] = static_cast<uint8_t>(v * 255.0 + 0.5);
+            }
+            q[3] = 255;
+        }
+    return out;
+}
+
+// EXPECT the two images match within `t`, writing failure images under effects-failures/.
+void expectMatch(const Image& actual, const Image& expected, const std::string& name,
+                 const Tolerance& t = kGolden);
+
+}  // namespace crystals::test

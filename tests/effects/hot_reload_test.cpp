@@ -1,0 +1,213 @@
+// Hot reload under test: a long headless run writing every frame, its effect file rewritten
+// while it runs. Later frames use the new shader; a broken rewrite logs the error (file:line)
+// and keeps the last good pipeline.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <thread>
+
+#include "effects_support.hpp"
+#include "golden_cases.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using namespace crystals::test;
+
+namespace {
+
+// Writes `text` to `path` as editors save: a temporary file renamed over it.
+void saveAtomically(const fs::path& path, const std::string& text) {
+    const fs::path temp = path.string() + ".tmp";
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out << text;
+    }
+    fs::rename(temp, path);
+}
+
+std::string solid(const char* rgb) {
+    return std::string(
+               "#version 330 core\nout vec4 FragColor;\n\nvoid main() {\n    FragColor = "
+               "vec4(") +
+           rgb + ", 1.0);\n}\n";
+}
+
+class Process {
+  public:
+    Process(const std::vector<std::string>& command, const std::string& logPath) {
+        std::vector<char*> argv;
+        for (const auto& a : command) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+        if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+        posix_spawn_file_actions_destroy(&actions);
+    }
+    ~Process() { stop(); }
+    bool started() const { return pid_ > 0; }
+    bool running() {
+        if (pid_ <= 0) return false;
+        int status = 0;
+        if (waitpid(pid_, &status, WNOHANG) == pid_) {
+            pid_ = -1;
+            return false;
+        }
+        return true;
+    }
+    void stop() {
+        if (pid_ <= 0) return;
+        kill(pid_, SIGTERM);
+        int status = 0;
+        waitpid(pid_, &status, 0);
+        pid_ = -1;
+    }
+
+  private:
+    pid_t pid_ = -1;
+};
+
+// Polls `done` every 20 ms for up to `seconds`.
+bool waitFor(const std::function<bool()>& done, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+        if (done()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return done();
+}
+
+fs::path framePath(const fs::path& dir, int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "f%06d.png", k);
+    return dir / name;
+}
+
+// The highest frame written so far (frames are written in order, each atomically).
+int lastFrame(const fs::path& dir) {
+    int last = -1;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        if (n.size() == 11 && n[0] == 'f' && n.substr(7) == ".png")
+            last = std::max(last, std::stoi(n.substr(1, 6)));
+    }
+    return last;
+}
+
+void expectSolid(const fs::path& png, uint8_t r, uint8_t g, uint8_t b) {
+    const Image image = loadPng(png);
+    ASSERT_FALSE(image.rgba.empty()) << png;
+    for (size_t i = 0; i < image.rgba.size(); i += 4) {
+        ASSERT_EQ(image.rgba[i], r) << png;
+        ASSERT_EQ(image.rgba[i + 1], g) << png;
+        ASSERT_EQ(image.rgba[i + 2], b) << png;
+    }
+}
+
+// Waits until `count` more frames than now are written; returns the last one.
+int framesLater(const fs::path& dir, int count) {
+    const int from = lastFrame(dir);
+    int last = from;
+    waitFor([&] { return (last = lastFrame(dir)) >= from + count; }, 60.0);
+    return last;
+}
+
+void runReload(const std::string& name, const fs::path& effectFile,
+               const std::vector<std::string>& extra, const std::function<void()>& change,
+               const std::function<void()>& breakIt, const std::function<void(int)>& checkOld,
+               const std::function<void(int)>& checkNew) {
+    const fs::path dir = workDir() / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path log = workDir() / (name + ".log");
+    std::vector<std::string> command = {CRYSTALS_BIN,
+                                        "--headless",
+                                        "--validate",
+                                        "--gpu",
+                                        "llvmpipe",
+                                        "--size",
+                                        "32x18",
+                                        "--frames",
+                                        "1000000",
+                                        "--log-level",
+                                        "2",
+                                        "--out",
+                                        (dir / "f%06d.png").string()};
+    command.insert(command.end(), extra.begin(), extra.end());
+    Process p(command, log.string());
+    ASSERT_TRUE(p.started());
+    ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log.string());
+    checkOld(0);
+
+    change();
+    ASSERT_TRUE(waitFor(
+        [&] { return readFile(log.string()).find("reloaded ") != std::string::npos; }, 30.0))
+        << readFile(log.string());
+    const int changed = framesLater(dir, 3);
+    checkNew(changed);
+    EXPECT_NE(readFile(log.string()).find(" ms (compile "), std::string::npos);
+
+    breakIt();
+    ASSERT_TRUE(waitFor(
+        [&] { return readFile(log.string()).find("reload failed") != std::string::npos; }, 30.0))
+        << readFile(log.string());
+    const int after = framesLater(dir, 3);
+    checkNew(after);
+    ASSERT_TRUE(p.running()) << "a broken rewrite must not stop the run: "
+                             << readFile(log.string());
+    p.stop();
+    const std::string text = readFile(log.string());
+    EXPECT_NE(text.find(effectFile.string() + ":"), std::string::npos)
+        << "the error names file:line: " << text;
+    fs::remove_all(dir);
+}
+
+TEST(HotReload, EffectFileRewrittenWhileRunning) {
+    const fs::path file = workDir() / "reload.frag";
+    saveAtomically(file, solid("1.0, 0.0, 0.0"));
+    runReload(
+        "reload", file, {"--effect", file.string()},
+        [&] { saveAtomically(file, solid("0.0, 1.0, 0.0")); },
+        [&] {
+            saveAtomically(file,
+                           "#version 330 core\nout vec4 FragColor;\nvoid main() {\n  "
+                           "FragColor = vec4(0.0, 0.0, 1.0, 1.0)\n}\n");
+        },
+        [&](int) { expectSolid(framePath(workDir() / "reload", 0), 255, 0, 0); },
+        [&](int k) { expectSolid(framePath(workDir() / "reload", k), 0, 255, 0); });
+}
+
+// --shader-dir: a built-in effect's source edited while it runs.
+TEST(HotReload, ShaderDirBuiltinRewrittenWhileRunning) {
+    const fs::path dir = workDir() / "shader-dir";
+    fs::remove_all(dir);
+    fs::copy(CRYSTALS_SHADERS, dir, fs::copy_options::recursive);
+    const fs::path invert = dir / "post" / "invert.frag";
+    runReload(
+        "reload_builtin", invert, {"--shader-dir", dir.string(), "--effects", "invert"},
+        [&] { saveAtomically(invert, solid("1.0, 1.0, 0.0")); },
+        [&] {
+            saveAtomically(invert,
+                           "#version 330 core\nout vec4 FragColor;\nvoid main() {\n  "
+                           "FragColor = undefined;\n}\n");
+        },
+        [&](int) {
+            // Inverted scene: not the solid yellow yet.
+            const Image first = loadPng(framePath(workDir() / "reload_builtin", 0));
+            ASSERT_FALSE(first.rgba.empty());
+            EXPECT_NE(first.rgba[2], 0);
+        },
+        [&](int k) { expectSolid(framePath(workDir() / "reload_builtin", k), 255, 255, 0); });
+}
+
+}  // namespace

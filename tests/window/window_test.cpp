@@ -1,0 +1,352 @@
+// The real window on Xvfb and lavapipe, every run under --validate (any validation message
+// makes the program exit 3). Input comes through --script, which feeds the handlers the GLFW
+// callbacks call, frame k at k/60 s as headless, so window screenshots can be compared with
+// headless renders of the same frame; one test drives the window through X itself (xdotool
+// keys and resize, a WM_DELETE_WINDOW close, ImageMagick's grab of the window's pixels).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "process.hpp"
+#include "support/image_compare.hpp"
+
+namespace fs = std::filesystem;
+namespace t = crystals::test;
+
+namespace {
+
+const t::Tolerance kGolden{24, 0.005, 30.0};
+constexpr const char* kSize = "480x270";
+
+fs::path workDir(const std::string& name) {
+    fs::path dir = fs::current_path() / "window-work" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+struct WindowRun {
+    int status = -1;
+    std::string log;
+    std::vector<t::Image> shots;  // in the order the program wrote them
+    std::vector<fs::path> paths;
+};
+
+std::vector<fs::path> screenshotsIn(const fs::path& dir, const std::string& log) {
+    std::vector<fs::path> paths;
+    static const std::regex line(R"(screenshot: wrote (\S+\.png))");
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), line); it != std::sregex_iterator();
+         ++it)
+        paths.push_back(dir / (*it)[1].str());
+    return paths;
+}
+
+WindowRun runWindow(const std::string& name, std::vector<std::string> args) {
+    const fs::path dir = workDir(name);
+    std::vector<std::string> argv = {CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    WindowRun r;
+    r.status = t::run(argv, {dir, dir / "log.txt", {}});
+    r.log = t::readFile(dir / "log.txt");
+    r.paths = screenshotsIn(dir, r.log);
+    for (const auto& p : r.paths) r.shots.push_back(t::loadPng(p));
+    return r;
+}
+
+t::Image headless(const std::string& name, std::vector<std::string> args) {
+    const fs::path dir = workDir(name);
+    std::vector<std::string> argv = {CRYSTALS_BIN, "--headless", "--validate", "--gpu",
+                                     "llvmpipe",   "--out",      "h.png"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const int status = t::run(argv, {dir, dir / "log.txt", {}});
+    EXPECT_EQ(status, 0) << t::readFile(dir / "log.txt");
+    return t::loadPng(dir / "h.png");
+}
+
+void expectClean(const WindowRun& r) {
+    EXPECT_EQ(r.status, 0) << r.log;
+    EXPECT_EQ(r.log.find("[warning]"), std::string::npos) << r.log;
+    EXPECT_EQ(r.log.find("[error]"), std::string::npos) << r.log;
+}
+
+void expectMatch(const t::Image& actual, const t::Image& expected, const std::string& what) {
+    const auto r = t::compareImages(actual, expected, kGolden);
+    if (!r.passed)
+        t::writeFailureImages(fs::current_path() / "window-failures", what, actual, expected);
+    EXPECT_TRUE(r.passed) << what << ": " << r.summary;
+}
+
+void expectDiffer(const t::Image& a, const t::Image& b, const std::string& what) {
+    EXPECT_FALSE(t::compareImages(a, b, kGolden).passed) << what << ": the images match";
+}
+
+// The share of pixels that differ by more than the golden threshold in a rectangle given in
+// fractions of the image (x0, y0 from the top left).
+double changedShare(const t::Image& a, const t::Image& b, double x0, double y0, double x1,
+                    double y1) {
+    if (a.width != b.width || a.height != b.height) return 1.0;
+    size_t changed = 0, total = 0;
+    for (uint32_t y = uint32_t(y0 * a.height); y < uint32_t(y1 * a.height); ++y)
+        for (uint32_t x = uint32_t(x0 * a.width); x < uint32_t(x1 * a.width); ++x) {
+            const size_t i = (size_t(y) * a.width + x) * 4;
+            int d = 0;
+            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a.rgba[i + c] - b.rgba[i + c]));
+            changed += d > kGolden.perPixelThreshold;
+            ++total;
+        }
+    return total ? double(changed) / double(total) : 0.0;
+}
+
+std::string sizeOf(const t::Image& image) {
+    return std::to_string(image.width) + "x" + std::to_string(image.height);
+}
+
+TEST(Window, FirstFrameMatchesHeadless) {
+    const auto r = runWindow("first_frame", {"--size", kSize, "--script", "P@0,Escape@1"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 1u) << r.log;
+    EXPECT_EQ(sizeOf(r.shots[0]), kSize);
+    EXPECT_TRUE(std::regex_search(r.paths[0].filename().string(),
+                                  std::regex(R"(^crystals-\d{8}-\d{6}-\d{3}\.png$)")))
+        << r.paths[0];
+    expectMatch(r.shots[0], headless("first_frame_headless", {"--size", kSize}), "first_frame");
+}
+
+// F, G and H as headless --events: the same frames, and each crystal changed where it stands.
+TEST(Window, AnimationKeysMatchHeadlessEvents) {
+    const auto r = runWindow("animations", {"--size", kSize, "--script",
+                                            "P@0,F@1,P@16,G@40,P@70,H@100,P@115,Escape@116"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 4u) << r.log;
+    const std::vector<std::string> events = {"--size", kSize, "--events", "F@1,G@40,H@100"};
+    auto at = [&](uint32_t frame) {
+        auto args = events;
+        args.insert(args.end(), {"--frames", std::to_string(frame + 1)});
+        return headless("animations_" + std::to_string(frame), args);
+    };
+    expectMatch(r.shots[1], at(16), "emerald_risen");
+    expectMatch(r.shots[2], at(70), "polyhedron_half");
+    expectMatch(r.shots[3], at(115), "torus_quarter");
+    // Where each crystal is on the first frame (top-down fractions): emerald in the middle,
+    // polyhedron upper left, torus knot lower right.
+    EXPECT_GT(changedShare(r.shots[0], r.shots[1], 0.33, 0.25, 0.58, 0.72), 0.1) << "emerald";
+    EXPECT_GT(changedShare(r.shots[0], r.shots[2], 0.26, 0.30, 0.46, 0.60), 0.1) << "polyhedron";
+    EXPECT_GT(changedShare(r.shots[0], r.shots[3], 0.52, 0.70, 0.78, 1.00), 0.05) << "torus knot";
+    // Each key moved only its own crystal: the torus knot's corner is as before F.
+    EXPECT_LT(changedShare(r.shots[0], r.shots[1], 0.55, 0.80, 0.78, 1.00), 0.01);
+}
+
+// Keys 1, 2 toggle the --effects chain; the enabled ones still chain in order.
+TEST(Window, EffectKeysToggleTheChain) {
+    const auto r = runWindow("effects", {"--size", kSize, "--effects", "invert,blur", "--script",
+                                         "P@0,1@1,P@2,2@3,P@4,1@5,P@6,9@7,P@8,Escape@9"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 5u) << r.log;
+    const auto both = headless("effects_both", {"--size", kSize, "--effects", "invert,blur"});
+    const auto blur = headless("effects_blur", {"--size", kSize, "--effects", "blur"});
+    const auto none = headless("effects_none", {"--size", kSize});
+    const auto invert = headless("effects_invert", {"--size", kSize, "--effects", "invert"});
+    expectMatch(r.shots[0], both, "invert_blur");
+    expectMatch(r.shots[1], blur, "invert_off");
+    expectMatch(r.shots[2], none, "both_off");
+    expectMatch(r.shots[3], invert, "invert_on_again");
+    expectMatch(r.shots[4], invert, "key_9_without_effect");
+    expectDiffer(r.shots[2], r.shots[3], "inverted after the effect key");
+}
+
+// Resized, minimised and restored, full screen and back: each screenshot has the new size and
+// the scene rendered at that size.
+TEST(Window, ResizeMinimiseFullscreen) {
+    std::istringstream geometry(t::output({"xdotool", "getdisplaygeometry"}));
+    uint32_t screenW = 0, screenH = 0;
+    geometry >> screenW >> screenH;
+    ASSERT_GT(screenW, 0u) << "xdotool getdisplaygeometry failed";
+    const auto r = runWindow(
+        "resize", {"--size", kSize, "--script",
+                   "size=400x300@3,P@6,iconify@8,restore@12,size=800x450@16,P@20,F11@24,P@30,"
+                   "F11@34,P@40,size=333x222@42,size=301x170@43,P@46,Escape@48"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 5u) << r.log;
+    EXPECT_EQ(sizeOf(r.shots[0]), "400x300");
+    EXPECT_EQ(sizeOf(r.shots[1]), "800x450");
+    EXPECT_EQ(r.shots[2].width, screenW);
+    EXPECT_EQ(r.shots[2].height, screenH);
+    EXPECT_EQ(sizeOf(r.shots[3]), "800x450");
+    EXPECT_EQ(sizeOf(r.shots[4]), "301x170");
+    expectMatch(r.shots[1], headless("resize_800", {"--size", "800x450"}), "resized_800x450");
+    expectMatch(r.shots[4], headless("resize_301", {"--size", "301x170"}), "resized_301x170");
+}
+
+TEST(Window, FullscreenOptionFillsThePrimaryMonitor) {
+    std::istringstream geometry(t::output({"xdotool", "getdisplaygeometry"}));
+    uint32_t screenW = 0, screenH = 0;
+    geometry >> screenW >> screenH;
+    const auto r = runWindow("fullscreen", {"-f", "--script", "P@1,F11@2,P@4,Escape@5"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 2u) << r.log;
+    EXPECT_EQ(r.shots[0].width, screenW);
+    EXPECT_EQ(r.shots[0].height, screenH);
+    EXPECT_EQ(sizeOf(r.shots[1]), "1280x720");  // F11: the default window size
+}
+
+TEST(Window, MinimisedAtStartWaitsThenDraws) {
+    const auto r =
+        runWindow("iconified", {"--size", kSize, "--script", "iconify@0,restore@5,P@10,Escape@11"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 1u) << r.log;
+    EXPECT_EQ(sizeOf(r.shots[0]), kSize);
+}
+
+TEST(Window, CloseStepAndDragExitCleanly) {
+    const auto r =
+        runWindow("drag", {"--size", kSize, "--script", "P@0,drag=120:-40@2,P@3,close@4"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 2u) << r.log;
+    // A quarter of the window's width turns the view by 11.25 degrees: the whole picture moves.
+    EXPECT_GT(changedShare(r.shots[0], r.shots[1], 0, 0, 1, 1), 0.2);
+}
+
+TEST(Window, HeldArrowKeyMovesTheCamera) {
+    const auto r =
+        runWindow("move", {"--size", kSize, "--script", "P@0,+Up@1,-Up@11,P@12,Escape@13"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 2u) << r.log;
+    // 10 frames of 1/60 s at 6 units/s: one unit forward, as headless --camera puts it.
+    const auto moved = headless(
+        "moved", {"--size", kSize, "--camera", "-0.796474,0.797481,-0.307481:0.7,-0.5,0.5"});
+    expectMatch(r.shots[1], moved, "moved_forward");
+}
+
+// Through X itself: xdotool resizes the window and sends P and Escape to it, ImageMagick grabs
+// what the window shows, and Escape exits within a second.
+TEST(Window, RealX11KeysResizeAndEscape) {
+    const fs::path dir = workDir("x11");
+    const pid_t pid = t::spawn(
+        {CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe", "--size", kSize, "--effects", "blur"},
+        {dir, dir / "log.txt", {}});
+    std::string id = t::output(
+        {"xdotool", "search", "--sync", "--pid", std::to_string(pid), "--name", "^Demo Math"},
+        60.0);
+    id = id.substr(0, id.find('\n'));
+    if (id.empty()) {
+        t::kill(pid);
+        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
+    }
+    auto xdotool = [&](std::vector<std::string> args) {
+        args.insert(args.begin(), "xdotool");
+        EXPECT_EQ(t::run(args, {}), 0) << args[1];
+    };
+    auto waitForLog = [&](const std::string& text, size_t count) {
+        for (int i = 0; i < 400; ++i) {
+            const std::string log = t::readFile(dir / "log.txt");
+            size_t n = 0;
+            for (size_t at = log.find(text); at != std::string::npos; at = log.find(text, at + 1))
+                ++n;
+            if (n >= count) return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        return false;
+    };
+    // The title shows frames/s and the effects (refreshed twice a second, once frames run).
+    const std::regex titled(R"(^Demo Math - [0-9.]+ frames/s - effects: blur)");
+    std::string title;
+    for (int i = 0; i < 100 && !std::regex_search(title, titled); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        title = t::output({"xdotool", "getwindowname", id});
+    }
+    EXPECT_TRUE(std::regex_search(title, titled)) << title;
+    xdotool({"windowsize", id, "520", "300"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    xdotool({"key", "--window", id, "p"});
+    EXPECT_TRUE(waitForLog("screenshot: wrote", 1)) << t::readFile(dir / "log.txt");
+    EXPECT_EQ(t::run({"import", "-window", id, (dir / "grab.png").string()}, {}), 0);
+    xdotool({"key", "--window", id, "Escape"});
+    const auto sent = std::chrono::steady_clock::now();
+    const auto status = t::waitFor(pid, 10.0);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    if (!status) t::kill(pid);
+    const std::string log = t::readFile(dir / "log.txt");
+    ASSERT_TRUE(status.has_value()) << "Escape did not end the program: " << log;
+    EXPECT_EQ(*status, 0) << log;
+    EXPECT_LT(seconds, 1.0) << log;
+    EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
+    EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
+
+    const auto paths = screenshotsIn(dir, log);
+    ASSERT_EQ(paths.size(), 1u) << log;
+    const auto shot = t::loadPng(paths[0]);
+    EXPECT_EQ(sizeOf(shot), "520x300");
+    // The window shows the very pixels of the headless render of the same (still) frame.
+    const auto reference = headless("x11_headless", {"--size", "520x300", "--effects", "blur"});
+    expectMatch(shot, reference, "x11_screenshot");
+    if (fs::exists(dir / "grab.png")) {
+        auto grab = t::loadPng(dir / "grab.png");
+        for (size_t i = 3; i < grab.rgba.size(); i += 4) grab.rgba[i] = 255;  // X has no alpha
+        auto opaque = reference;
+        for (size_t i = 3; i < opaque.rgba.size(); i += 4) opaque.rgba[i] = 255;
+        expectMatch(grab, opaque, "x11_grab");
+    }
+}
+
+TEST(Window, CloseButtonExitsWithinASecond) {
+    const fs::path dir = workDir("close");
+    const pid_t pid = t::spawn({CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe", "--size", kSize},
+                               {dir, dir / "log.txt", {}});
+    std::string id = t::output(
+        {"xdotool", "search", "--sync", "--pid", std::to_string(pid), "--name", "^Demo Math"},
+        60.0);
+    id = id.substr(0, id.find('\n'));
+    if (id.empty()) {
+        t::kill(pid);
+        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ASSERT_EQ(t::run({X11_CLOSE_BIN, id}, {}), 0);
+    const auto sent = std::chrono::steady_clock::now();
+    const auto status = t::waitFor(pid, 10.0);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    if (!status) t::kill(pid);
+    const std::string log = t::readFile(dir / "log.txt");
+    ASSERT_TRUE(status.has_value()) << "closing did not end the program: " << log;
+    EXPECT_EQ(*status, 0) << log;
+    EXPECT_LT(seconds, 1.0) << log;
+}
+
+TEST(Window, NoDisplayExits4AndNamesHeadless) {
+    const fs::path dir = workDir("no_display");
+    const int status = t::run(
+        {CRYSTALS_BIN, "--size", kSize},
+        {dir, dir / "log.txt", {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}}});
+    const std::string log = t::readFile(dir / "log.txt");
+    EXPECT_EQ(status, 4) << log;
+    EXPECT_NE(log.find("no display"), std::string::npos) << log;
+    EXPECT_NE(log.find("--headless"), std::string::npos) << log;
+    // A display that cannot be opened: glfwInit fails.
+    const int unreachable =
+        t::run({CRYSTALS_BIN},
+               {dir, dir / "log2.txt", {{"DISPLAY", ":4999"}, {"WAYLAND_DISPLAY", std::nullopt}}});
+    const std::string log2 = t::readFile(dir / "log2.txt");
+    EXPECT_EQ(unreachable, 4) << log2;
+    EXPECT_NE(log2.find("--headless"), std::string::npos) << log2;
+}
+
+TEST(Window, BadScriptIsAUsageError) {
+    const fs::path dir = workDir("bad_script");
+    const int status = t::run({CRYSTALS_BIN, "--script", "F@x"}, {dir, dir / "log.txt", {}});
+    const std::string log = t::readFile(dir / "log.txt");
+    EXPECT_EQ(status, 2) << log;
+    EXPECT_NE(log.find("--script"), std::string::npos) << log;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    testing::InitGoogleTest(&argc, argv);
+    crystals::test::TestDisplay display;  // $DISPLAY, or a private Xvfb while the tests run
+    return RUN_ALL_TESTS();
+}
