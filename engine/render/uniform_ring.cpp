@@ -22,7 +22,8 @@ uint32_t UniformRing::push(std::span<const std::byte> block) {
     if (offset + block.size() > begin_ + perFrame_)
         throw Error("uniform ring: a frame's uniforms exceed " + std::to_string(perFrame_) +
                     " bytes");
-    std::memcpy(static_cast<std::byte*>(buffer_.mapped) + offset, block.data(), block.size());
+    if (!block.empty())  // a program without loose uniforms has no block
+        std::memcpy(static_cast<std::byte*>(buffer_.mapped) + offset, block.data(), block.size());
     cursor_ = offset + block.size();
     return static_cast<uint32_t>(offset);
 }

@@ -200,6 +200,25 @@ TEST(Window, MinimisedAtStartWaitsThenDraws) {
     EXPECT_EQ(sizeOf(r.shots[0]), kSize);
 }
 
+// The original's options keep their meaning in the window: -a (MSAA), -s, -l, and the long
+// options of the headless program; --vsync off takes MAILBOX or IMMEDIATE on lavapipe.
+TEST(Window, OptionsOfTheHeadlessProgramApply) {
+    const std::vector<std::string> view = {"--size", kSize,      "--fov",
+                                           "45",     "--camera", "2,0.5,2:-1,-0.2,-1"};
+    auto args = view;
+    args.insert(args.end(), {"-a", "4", "-s", "50", "-l", "0", "--vsync", "off", "--effects",
+                             "invert", "--script", "P@0,Escape@1"});
+    const auto r = runWindow("options", args);
+    expectClean(r);
+    EXPECT_TRUE(r.log.find("MAILBOX") != std::string::npos ||
+                r.log.find("IMMEDIATE") != std::string::npos)
+        << r.log;
+    ASSERT_EQ(r.shots.size(), 1u) << r.log;
+    auto reference = view;
+    reference.insert(reference.end(), {"--msaa", "4", "--effects", "invert"});
+    expectMatch(r.shots[0], headless("options_headless", reference), "options");
+}
+
 TEST(Window, CloseStepAndDragExitCleanly) {
     const auto r =
         runWindow("drag", {"--size", kSize, "--script", "P@0,drag=120:-40@2,P@3,close@4"});
@@ -259,7 +278,12 @@ TEST(Window, RealX11KeysResizeAndEscape) {
     }
     EXPECT_TRUE(std::regex_search(title, titled)) << title;
     xdotool({"windowsize", id, "520", "300"});
-    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    // Hidden and shown again (what a window manager does on minimise, here without one).
+    xdotool({"windowunmap", id});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    xdotool({"windowmap", id});
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
     xdotool({"key", "--window", id, "p"});
     EXPECT_TRUE(waitForLog("screenshot: wrote", 1)) << t::readFile(dir / "log.txt");
     EXPECT_EQ(t::run({"import", "-window", id, (dir / "grab.png").string()}, {}), 0);
