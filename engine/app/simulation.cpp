@@ -20,6 +20,7 @@ FrameState makeFrameState(const SceneState& scene, double time, uint32_t frame, 
     FrameState s;
     s.time = time;
     s.frame = frame;
+    s.resolution = {width, height};
     s.eye = scene.camera.position;
     s.view = viewMatrix(scene.camera);
     s.skyView = rotationOnlyView(scene.camera);

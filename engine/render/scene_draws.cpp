@@ -1,5 +1,8 @@
 #include "render/scene_draws.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.hpp"
 #include "render/gl_conventions.hpp"
 #include "scene/scene.hpp"
@@ -112,6 +115,12 @@ void SceneDraws::record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffer
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skybox_.pipeline);
     skybox_.uniforms.set("view", state.skyView);
     skybox_.uniforms.set("proj", state.projection);
+    // The sky's level of detail, one for the whole screen: texels per pixel at its centre
+    // (a face spans tan = 1; the screen's half height spans 1 / proj[1][1]). Sampling with
+    // derivatives costs llvmpipe a third of the sky's time for the same picture.
+    const float texelsPerPixel = float(cubemap_->image.desc.extent.width) /
+                                 (state.projection[1][1] * float(state.resolution.y));
+    skybox_.uniforms.set("skyLod", std::max(0.0f, std::log2(texelsPerPixel)));
     bind(cmd, skybox_, ring);
     meshes.draw(cmd, kSkyboxMeshIndex);
 }

@@ -3,9 +3,10 @@
 in vec3 direction;
 
 uniform samplerCube skybox;
+uniform float skyLod;  // level of detail for the whole sky, from the engine
 
 out vec4 FragColor;
 
 void main() {
-    FragColor = texture(skybox, direction);
+    FragColor = textureLod(skybox, direction, skyLod);
 }

@@ -201,7 +201,8 @@ TEST(SkyboxProgram, Reflection) {
     const glsl::Reflection r = compileBuiltin("skybox").reflection;
     expectUniform(r, "proj", UniformType::Mat4, 0, 64);
     expectUniform(r, "view", UniformType::Mat4, 64, 64);
-    EXPECT_EQ(r.uniformBlockSize, 128u);
+    expectUniform(r, "skyLod", UniformType::Float, 128, 4);
+    EXPECT_EQ(r.uniformBlockSize, 144u);  // rounded up to 16
     const glsl::Sampler* s = r.findSampler("skybox");
     ASSERT_NE(s, nullptr);
     EXPECT_EQ(s->kind, SamplerKind::SamplerCube);
