@@ -26,6 +26,7 @@ find_package(glm REQUIRED)
 find_package(glfw3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # stb ships headers only, without a CMake config: wrap them in a SYSTEM target.
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)

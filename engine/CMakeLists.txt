@@ -8,7 +8,7 @@ add_library(crystals_base STATIC
   scene/camera.cpp
 )
 target_include_directories(crystals_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crystals_base PUBLIC crystals_options glm::glm PRIVATE stb)
+target_link_libraries(crystals_base PUBLIC crystals_options glm::glm PRIVATE stb ZLIB::ZLIB)
 target_compile_definitions(crystals_base PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 
 # The renderer: Vulkan concerns (vk/), render passes and draws (render/), assets and meshes.

@@ -15,8 +15,31 @@
 
 #include "core/error.hpp"
 
+#include <zlib.h>
+
+#include <cstdlib>
+
+namespace {
+
+// stb_image_write's own deflate has no level below 5 and dominated the time to the first PNG;
+// zlib's level 1 is several times faster for files of about the same size.
+unsigned char* zlibCompress(unsigned char* data, int length, int* outLength, int level) {
+    uLongf size = compressBound(static_cast<uLong>(length));
+    auto* out = static_cast<unsigned char*>(std::malloc(size));
+    if (!out) return nullptr;
+    if (compress2(out, &size, data, static_cast<uLong>(length), level) != Z_OK) {
+        std::free(out);
+        return nullptr;
+    }
+    *outLength = static_cast<int>(size);
+    return out;
+}
+
+}  // namespace
+
 // The implementation stays private to this file (STATIC), so another library can embed its own
 // copy of stb_image_write without a duplicate symbol.
+#define STBIW_ZLIB_COMPRESS zlibCompress
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
@@ -80,8 +103,8 @@ void appendBytes(void* context, void* data, int size) {
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp) {
-    // stb's compression level is a global: set it once, thread-safely. Level 1 is several times
-    // faster than the default 8 for frame sequences, at a slightly larger file.
+    // stb's compression level (passed on to zlib) is a global: set it once, thread-safely.
+    // Level 1 is several times faster than the default 8, at a slightly larger file.
     static const bool levelSet = [] {
         stbi_write_png_compression_level = 1;
         return true;
