@@ -15,7 +15,7 @@ namespace crystals {
 
 // A bad option or value: the message names the option and what was expected. Exit code 2.
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -63,11 +63,11 @@ struct Options {
     bool validate = false;
     bool headless = false;
     bool benchmark = false;
-    int logLevel = 1;                      // -l N, 0..5
-    uint32_t width = 1280, height = 720;   // --size WxH, each >= 1
-    uint32_t frames = 1;                   // --frames N, >= 1
-    std::string out = "crystals.png";      // --out PATH: one PNG, or a printf-style %d pattern
-    std::vector<KeyEvent> events;          // --events "F@0,G@12"
+    int logLevel = 1;                     // -l N, 0..5
+    uint32_t width = 1280, height = 720;  // --size WxH, each >= 1
+    uint32_t frames = 1;                  // --frames N, >= 1
+    std::string out = "crystals.png";     // --out PATH: one PNG, or a printf-style %d pattern
+    std::vector<KeyEvent> events;         // --events "F@0,G@12"
     // The post-processing chain in command-line order: --effects names and --effect files.
     // "--effects none" empties the chain built so far.
     std::vector<EffectEntry> chain;
@@ -79,10 +79,10 @@ struct Options {
     std::optional<std::string> gpu;        // --gpu INDEX|NAME
     std::optional<std::string> assets;     // --assets ARCHIVE
     // Window mode (desktop demo).
-    bool fullscreen = false;               // -f
-    int sensitivity = 100;                 // -s N, 0..100
-    bool vsync = true;                     // --vsync on|off
-    std::vector<ScriptStep> script;        // --script "F@10,P@40,Escape@41", in frame order
+    bool fullscreen = false;         // -f
+    int sensitivity = 100;           // -s N, 0..100
+    bool vsync = true;               // --vsync on|off
+    std::vector<ScriptStep> script;  // --script "F@10,P@40,Escape@41", in frame order
 };
 
 // The key names a --script may use: A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right,
