@@ -26,6 +26,7 @@ add_library(crystals_engine STATIC
   vk/commands.cpp
   vk/sync.cpp
   vk/pipeline.cpp
+  vk/sampler.cpp
   render/program.cpp
   render/uniforms.cpp
   render/uniform_ring.cpp

@@ -9,6 +9,7 @@
 #include "io/image_decode.hpp"
 #include "scene/scene.hpp"
 #include "vk/check.hpp"
+#include "vk/sampler.hpp"
 
 namespace crystals {
 namespace {
@@ -109,16 +110,8 @@ Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const Asset
         });
     }
 
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = VK_FILTER_LINEAR;
-    info.minFilter = VK_FILTER_LINEAR;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-    info.addressModeU = info.addressModeV = info.addressModeW =
-        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    info.maxLod = static_cast<float>(levels);
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
-    out.sampler = vk::UniqueSampler(device, sampler);
+    out.sampler = vk::createClampedSampler(device, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR,
+                                           static_cast<float>(levels));
     return out;
 }
 

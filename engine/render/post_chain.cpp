@@ -5,6 +5,7 @@
 #include "render/gl_conventions.hpp"
 #include "vk/check.hpp"
 #include "vk/pipeline.hpp"
+#include "vk/sampler.hpp"
 
 namespace crystals {
 namespace {
@@ -56,31 +57,6 @@ vk::UniqueRenderPass createPostPass(const vk::Device& device) {
     return vk::UniqueRenderPass(device, pass);
 }
 
-vk::UniqueSampler createScreenSampler(const vk::Device& device) {
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = VK_FILTER_LINEAR;
-    info.minFilter = VK_FILTER_LINEAR;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    info.addressModeU = info.addressModeV = info.addressModeW =
-        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
-    return vk::UniqueSampler(device, sampler);
-}
-
-vk::UniqueSampler createDepthSampler(const vk::Device& device) {
-    // Depth formats need not support linear filtering: read the nearest texel.
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = VK_FILTER_NEAREST;
-    info.minFilter = VK_FILTER_NEAREST;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    info.addressModeU = info.addressModeV = info.addressModeW =
-        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
-    return vk::UniqueSampler(device, sampler);
-}
-
 }  // namespace
 
 PostChain::PostChain(const vk::Device& device, std::vector<ProgramBinary> programs,
@@ -89,8 +65,11 @@ PostChain::PostChain(const vk::Device& device, std::vector<ProgramBinary> progra
       pool_(&pool),
       uploads_(&uploads),
       renderPass_(createPostPass(device)),
-      sampler_(createScreenSampler(device)),
-      depthSampler_(createDepthSampler(device)) {
+      sampler_(
+          vk::createClampedSampler(device, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, 0.0f)),
+      // Depth formats need not support linear filtering: read the nearest texel.
+      depthSampler_(vk::createClampedSampler(device, VK_FILTER_NEAREST,
+                                             VK_SAMPLER_MIPMAP_MODE_NEAREST, 0.0f)) {
     for (ProgramBinary& program : programs) effects_.push_back(makeEffect(std::move(program)));
 }
 
