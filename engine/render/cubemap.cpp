@@ -16,52 +16,62 @@ namespace {
 
 constexpr VkFormat kFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
-void generateMips(VkCommandBuffer cmd, VkImage image, uint32_t size, uint32_t levels) {
-    for (uint32_t level = 1; level < levels; ++level) {
-        vk::transitionImage(
-            cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-            {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-             VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT},
-            level - 1, 1);
-        const int32_t src = static_cast<int32_t>(std::max(1u, size >> (level - 1)));
-        const int32_t dst = static_cast<int32_t>(std::max(1u, size >> level));
-        VkImageBlit blit{};
-        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 6};
-        blit.srcOffsets[1] = {src, src, 1};
-        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 6};
-        blit.dstOffsets[1] = {dst, dst, 1};
-        vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+// One face and its whole mip chain, level after level, each a 2x2 box average of the one
+// before (what a linear blit at exactly half size gives). Made on the CPU, in the decoding
+// thread: llvmpipe's blits took longer than decoding all six faces.
+struct FaceChain {
+    uint32_t size = 0;
+    std::vector<uint8_t> texels;        // RGBA8, all levels
+    std::vector<VkDeviceSize> offsets;  // of each level in `texels`
+};
+
+FaceChain buildChain(DecodedImage face) {
+    FaceChain chain;
+    chain.size = face.width;
+    if (face.width != face.height) return chain;  // reported by the caller
+    const uint32_t levels = std::bit_width(face.width);
+    size_t total = 0;
+    for (uint32_t l = 0, s = face.width; l < levels; ++l, s = std::max(1u, s / 2)) {
+        chain.offsets.push_back(total);
+        total += size_t(s) * s * 4;
     }
-    // Every level but the last is now TRANSFER_SRC; the last is TRANSFER_DST.
-    if (levels > 1)
-        vk::transitionImage(
-            cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-            {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-             VK_ACCESS_TRANSFER_READ_BIT, VK_ACCESS_SHADER_READ_BIT},
-            0, levels - 1);
-    vk::transitionImage(
-        cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-        {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-         VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-         VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT},
-        levels - 1, 1);
+    chain.texels.resize(total);
+    std::memcpy(chain.texels.data(), face.rgba.data(), face.rgba.size());
+    for (uint32_t l = 1, src = face.width; l < levels; ++l, src = std::max(1u, src / 2)) {
+        const uint32_t dst = std::max(1u, src / 2);
+        const uint8_t* in = chain.texels.data() + chain.offsets[l - 1];
+        uint8_t* out = chain.texels.data() + chain.offsets[l];
+        for (uint32_t y = 0; y < dst; ++y) {
+            const uint8_t* row0 = in + size_t(std::min(2 * y, src - 1)) * src * 4;
+            const uint8_t* row1 = in + size_t(std::min(2 * y + 1, src - 1)) * src * 4;
+            for (uint32_t x = 0; x < dst; ++x) {
+                const size_t x0 = size_t(std::min(2 * x, src - 1)) * 4;
+                const size_t x1 = size_t(std::min(2 * x + 1, src - 1)) * 4;
+                for (size_t c = 0; c < 4; ++c)
+                    out[(size_t(y) * dst + x) * 4 + c] = static_cast<uint8_t>(
+                        (row0[x0 + c] + row0[x1 + c] + row1[x0 + c] + row1[x1 + c] + 2) / 4);
+            }
+        }
+    }
+    return chain;
 }
 
 }  // namespace
 
 Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const AssetSource& assets) {
-    // Decoding dominates start-up, memory too: faces decode two at a time, each uploaded
-    // through one face-sized staging buffer while the next decodes.
-    auto decodeFace = [&](size_t i) {
-        std::string name(kSkyboxFaces[i]);
-        auto bytes = assets.get(name);
-        std::string label = assets.origin(name) + ":" + name;
-        return std::async(std::launch::async, [bytes, label] { return decodeImage(bytes, label); });
+    // Decoding dominates start-up, memory too: faces decode (and get their mip chains) two at
+    // a time, each uploaded through one face-sized staging buffer while the next decodes.
+    auto label = [&](size_t i) {
+        const std::string name(kSkyboxFaces[i]);
+        return assets.origin(name) + ":" + name;
     };
-    std::array<std::future<DecodedImage>, 6> pending;
+    auto decodeFace = [&](size_t i) {
+        auto bytes = assets.get(std::string(kSkyboxFaces[i]));
+        return std::async(std::launch::async, [bytes, label = label(i)] {
+            return buildChain(decodeImage(bytes, label));
+        });
+    };
+    std::array<std::future<FaceChain>, 6> pending;
     pending[0] = decodeFace(0);
     pending[1] = decodeFace(1);
 
@@ -69,30 +79,29 @@ Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const Asset
     vk::Buffer staging;
     uint32_t size = 0, levels = 0;
     for (size_t i = 0; i < 6; ++i) {
-        DecodedImage face = pending[i].get();
+        FaceChain face = pending[i].get();
         if (i + 2 < 6) pending[i + 2] = decodeFace(i + 2);
         if (i == 0) {
-            size = face.width;
-            levels = std::bit_width(size);
+            size = face.size;
+            levels = static_cast<uint32_t>(face.offsets.size());
+        }
+        if (face.size != size || face.offsets.size() != levels || levels == 0)
+            throw Error(label(i) + ": skybox face is not square or not of the size of " +
+                        std::string(kSkyboxFaces[0]) + " (" + std::to_string(size) + "x" +
+                        std::to_string(size) + "); expected six square faces of one size");
+        if (i == 0) {
             out.image = vk::createImage(
                 device, {kFormat,
                          {size, size},
-                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                             VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                          VK_IMAGE_ASPECT_COLOR_BIT,
                          VK_SAMPLE_COUNT_1_BIT,
                          levels,
                          true});
-            staging = vk::createBuffer(device, face.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+            staging = vk::createBuffer(device, face.texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                        vk::HostAccess::Write);
         }
-        if (face.width != size || face.height != size)
-            throw Error(assets.origin(std::string(kSkyboxFaces[i])) + ":" +
-                        std::string(kSkyboxFaces[i]) + ": skybox face is " +
-                        std::to_string(face.width) + "x" + std::to_string(face.height) +
-                        "; expected square faces of one size (" + std::to_string(size) + "x" +
-                        std::to_string(size) + " as " + std::string(kSkyboxFaces[0]) + ")");
-        std::memcpy(staging.mapped, face.rgba.data(), face.rgba.size());
+        std::memcpy(staging.mapped, face.texels.data(), face.texels.size());
         VkImage image = out.image.image;
         pool.submitAndWait([&](VkCommandBuffer cmd) {
             if (i == 0)
@@ -101,12 +110,23 @@ Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const Asset
                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
                      VK_ACCESS_TRANSFER_WRITE_BIT});
-            VkBufferImageCopy copy{};
-            copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, static_cast<uint32_t>(i), 1};
-            copy.imageExtent = {size, size, 1};
+            std::vector<VkBufferImageCopy> copies(levels);
+            for (uint32_t l = 0; l < levels; ++l) {
+                const uint32_t s = std::max(1u, size >> l);
+                copies[l] = {};
+                copies[l].bufferOffset = face.offsets[l];
+                copies[l].imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l,
+                                              static_cast<uint32_t>(i), 1};
+                copies[l].imageExtent = {s, s, 1};
+            }
             vkCmdCopyBufferToImage(cmd, staging.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                   1, &copy);
-            if (i == 5) generateMips(cmd, image, size, levels);
+                                   levels, copies.data());
+            if (i == 5)
+                vk::transitionImage(
+                    cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                    {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT});
         });
     }
 
