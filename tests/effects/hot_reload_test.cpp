@@ -1,10 +1,8 @@
 // Hot reload under test: a long headless run writing every frame, its effect file rewritten
 // while it runs. Later frames use the new shader; a broken rewrite logs the error (file:line)
 // and keeps the last good pipeline.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,8 +13,6 @@
 
 #include "effects_support.hpp"
 #include "golden_cases.hpp"
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 using namespace crystals::test;
@@ -42,18 +38,8 @@ std::string solid(const char* rgb) {
 
 class Process {
   public:
-    Process(const std::vector<std::string>& command, const std::string& logPath) {
-        std::vector<char*> argv;
-        for (const auto& a : command) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                         0644);
-        posix_spawn_file_actions_adddup2(&actions, 1, 2);
-        if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
-        posix_spawn_file_actions_destroy(&actions);
-    }
+    Process(const std::vector<std::string>& command, const std::string& logPath)
+        : pid_(crystals::test::spawnProgram(command, logPath)) {}
     ~Process() { stop(); }
     bool started() const { return pid_ > 0; }
     bool running() {

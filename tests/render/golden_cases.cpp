@@ -33,7 +33,7 @@ std::vector<GoldenCase> loadGoldenCases(const std::string& path) {
     return cases;
 }
 
-int runProgram(const std::vector<std::string>& command, const std::string& logPath) {
+int spawnProgram(const std::vector<std::string>& command, const std::string& logPath) {
     std::vector<char*> argv;
     for (const auto& a : command) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -45,7 +45,12 @@ int runProgram(const std::vector<std::string>& command, const std::string& logPa
     pid_t pid;
     int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) return -1;
+    return rc == 0 ? pid : -1;
+}
+
+int runProgram(const std::vector<std::string>& command, const std::string& logPath) {
+    const int pid = spawnProgram(command, logPath);
+    if (pid < 0) return -1;
     int status = 0;
     if (waitpid(pid, &status, 0) < 0) return -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -13,8 +13,11 @@ struct GoldenCase {
 
 std::vector<GoldenCase> loadGoldenCases(const std::string& path);
 
-// Runs `command` (argv) with stdout and stderr sent to `logPath`; returns the exit status,
-// or -1 when the program could not be started or was killed.
+// Starts `command` (argv) with stdout and stderr sent to `logPath`; returns its pid, or -1
+// when it could not be started.
+int spawnProgram(const std::vector<std::string>& command, const std::string& logPath);
+// Runs `command` as spawnProgram does and waits; returns the exit status, or -1 when the
+// program could not be started or was killed.
 int runProgram(const std::vector<std::string>& command, const std::string& logPath);
 std::string readFile(const std::string& path);
 
