@@ -177,6 +177,15 @@ TEST_F(UserEffects, UnknownUniformsReadZeroAndAreListedOnce) {
     expectMatch(loadPng(workDir() / "unknown.png"), plain(), "unknown");
 }
 
+TEST_F(UserEffects, UnusedUniformsAreAllowed) {
+    const RunResult run = runCrystals("unused", {"--effect", effect("unused_uniform.frag")});
+    ASSERT_EQ(run.status, 0) << run.log;
+    const Image expected = mapPixels(plain(), [](double* c, uint32_t, uint32_t) {
+        for (int i = 0; i < 3; ++i) c[i] = 1.0 - c[i];
+    });
+    expectMatch(loadPng(workDir() / "unused.png"), expected, "unused_uniform");
+}
+
 TEST(UserEffectErrors, SyntaxErrorGivesTheLineAndFails) {
     const RunResult run = runCrystals("syntax_error", {"--effect", effect("syntax_error.frag")});
     EXPECT_NE(run.status, 0);

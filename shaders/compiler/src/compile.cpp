@@ -344,7 +344,7 @@ Reflection reflect(const glslang::TProgram& program, const Paths& paths) {
 }
 
 // Offsets and array strides as the SPIR-V modules declare them (what the GPU reads); both
-// stages that declare the block must declare the same one, and every member must be reflected.
+// stages that declare the block must declare the same one.
 void applyBlockLayout(const detail::ModuleInterface& vs, const detail::ModuleInterface& fs,
                       const Paths& paths, Reflection& r) {
     std::vector<std::string> errors;
@@ -389,10 +389,8 @@ void applyBlockLayout(const detail::ModuleInterface& vs, const detail::ModuleInt
         }
         end = std::max(end, u.offset + u.size);
     }
-    if (r.uniforms.size() != block->members.size())
-        errors.push_back(paths.both() + ": internal error: the uniform block has " +
-                         std::to_string(block->members.size()) + " members, " +
-                         std::to_string(r.uniforms.size()) + " reflected");
+    // A uniform no stage uses stays in the SPIR-V block but is not reflected, as GL reports no
+    // location for it: setting it does nothing, and the block's size need not cover it.
     if (!errors.empty()) fail(errors);
     // std140 rounds a block up to a multiple of 16 bytes.
     r.uniformBlockSize = (end + 15u) & ~15u;
