@@ -47,11 +47,12 @@ add_library(crystals_engine STATIC
   render/present.cpp
   window/window.cpp
   window/input.cpp
+  window/x11_image_present.cpp
   app/window_app.cpp
 )
 target_link_libraries(crystals_engine
   PUBLIC crystals_base res glsl_compiler Vulkan::Headers Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE stb tinyobjloader::tinyobjloader glfw)
+  PRIVATE stb tinyobjloader::tinyobjloader glfw X11::X11)
 target_compile_definitions(crystals_engine PUBLIC VK_NO_PROTOTYPES)
 resgen_add_archive(crystals_engine NAME crystals_assets BASE_DIR ${CMAKE_BINARY_DIR}/archive
   FILES ${CRYSTALS_ASSET_FILES} ${CRYSTALS_PROGRAM_FILES} ${CRYSTALS_SOURCE_FILES}

@@ -305,6 +305,17 @@ void parseVsync(Options& o, std::string_view value, const std::string& name) {
     o.vsync = value == "on";
 }
 
+void parsePresent(Options& o, std::string_view value, const std::string& name) {
+    if (value == "auto")
+        o.present = Presentation::Auto;
+    else if (value == "swapchain")
+        o.present = Presentation::Swapchain;
+    else if (value == "x11")
+        o.present = Presentation::X11Images;
+    else
+        fail(name, "auto, swapchain or x11", value);
+}
+
 // Returns false when `text` is not "A" SEP "B" with both integers in [min, max].
 bool toPair(std::string_view text, char separator, int min, int max, int& a, int& b) {
     const size_t at = text.find(separator);
@@ -419,6 +430,12 @@ const OptionSpec kOptions[] = {
      [](Options& o, std::string_view, const std::string&) { o.fullscreen = true; }},
     {"sensitivity", 's', "N", "Gamepad sensitivity 0..100 (default 100).", parseSensitivity},
     {"vsync", 0, "on|off", "Wait for the display's refresh (default on).", parseVsync},
+    {"present", 0, "auto|swapchain|x11",
+     "How frames reach the window: the Vulkan swapchain, or x11: read back and put to the X "
+     "window in small requests, what a CPU device needs on an X server without DRI3, where "
+     "Mesa's swapchain sends each frame as one request the server is slow to take (default "
+     "auto: x11 there, else swapchain).",
+     parsePresent},
     {"script", 0, "LIST",
      "Window test hook: input by frame, e.g. \"F@10,size=640x360@20,P@40,Escape@41\"; frame "
      "k then runs at k/60 s, as headless.",

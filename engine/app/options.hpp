@@ -56,6 +56,13 @@ struct CameraPose {
     glm::vec3 direction;  // non-zero
 };
 
+// How the window's frames reach the screen (--present).
+enum class Presentation {
+    Auto,       // X11 images for a CPU device on an X server without DRI3, else the swapchain
+    Swapchain,  // the Vulkan swapchain (VK_KHR_swapchain)
+    X11Images,  // read back and put to the X11 window in small requests (window/x11_image_present)
+};
+
 struct Options {
     bool help = false;
     bool version = false;
@@ -79,10 +86,11 @@ struct Options {
     std::optional<std::string> gpu;        // --gpu INDEX|NAME
     std::optional<std::string> assets;     // --assets ARCHIVE
     // Window mode (desktop demo).
-    bool fullscreen = false;         // -f
-    int sensitivity = 100;           // -s N, 0..100
-    bool vsync = true;               // --vsync on|off
-    std::vector<ScriptStep> script;  // --script "F@10,P@40,Escape@41", in frame order
+    bool fullscreen = false;                    // -f
+    int sensitivity = 100;                      // -s N, 0..100
+    bool vsync = true;                          // --vsync on|off
+    Presentation present = Presentation::Auto;  // --present auto|swapchain|x11
+    std::vector<ScriptStep> script;             // --script "F@10,P@40,Escape@41", in frame order
 };
 
 // The key names a --script may use: A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right,

@@ -1,7 +1,9 @@
 // The window loop: events, script steps and gamepad; camera motion scaled by the frame time;
-// one frame drawn and presented; the title's frames/s refreshed twice a second. The swapchain
-// is recreated when the framebuffer changes size or presentation reports it stale, and the
-// loop sleeps in glfwWaitEvents while the window is minimised (0x0).
+// one frame drawn and presented; the title's frames/s refreshed twice a second. Frames reach
+// the window through the swapchain, or as X11 images for a CPU device on an X server without
+// DRI3 (window/x11_image_present.hpp). The output is recreated when the framebuffer changes
+// size or presentation reports it stale, and the loop sleeps in glfwWaitEvents while the window
+// is minimised.
 #include "app/window_app.hpp"
 
 #include <algorithm>
@@ -19,10 +21,12 @@
 #include "core/log.hpp"
 #include "io/png.hpp"
 #include "render/present.hpp"
+#include "render/readback.hpp"
 #include "vk/instance.hpp"
 #include "vk/swapchain.hpp"
 #include "window/input.hpp"
 #include "window/window.hpp"
+#include "window/x11_image_present.hpp"
 
 namespace crystals {
 namespace {
@@ -48,6 +52,18 @@ std::filesystem::path screenshotPath() {
     return path;
 }
 
+bool presentsX11Images(const Options& o, const vk::GpuInfo& gpu, GLFWwindow* window) {
+    switch (o.present) {
+        case Presentation::Swapchain:
+            return false;
+        case Presentation::X11Images:
+            return true;
+        case Presentation::Auto:
+            break;
+    }
+    return gpu.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU && x11ServerLacksDri3(window);
+}
+
 class WindowApp {
   public:
     WindowApp(const Options& o, const Log& log, vk::ValidationReport& report)
@@ -58,17 +74,35 @@ class WindowApp {
           surface_(instance_, window_),
           gpu_(vk::chooseGpu(vk::listGpus(instance_), o.gpu)),
           device_(gpu_, surface_),
-          swapchain_(device_, surface_, o.vsync, log),
           assets_(o.assets) {
         log.info(std::string("device: ") + gpu_.properties.deviceName);
-        while (!swapchain_.recreate(window_.framebufferExtent())) glfwWaitEvents();
-        RendererConfig config{swapchain_.extent(), chooseSampleCount(device_, o.msaa, log),
-                              o.effects};
+        if (presentsX11Images(o, gpu_, window_.handle())) {
+            x11_.emplace(window_.handle());
+            log.info("presentation: X11 images (" +
+                     std::string(o.present == Presentation::Auto
+                                     ? "a CPU device on an X server without DRI3"
+                                     : "--present x11") +
+                     "; no vertical sync)");
+        } else {
+            swapchain_.emplace(device_, surface_, o.vsync, log);
+            log.info("presentation: swapchain");
+        }
+        VkExtent2D extent = window_.framebufferExtent();
+        while (swapchain_ ? !swapchain_->recreate(extent)
+                          : extent.width == 0 || extent.height == 0) {
+            glfwWaitEvents();  // minimised from the start
+            extent = window_.framebufferExtent();
+        }
+        if (swapchain_) extent = swapchain_->extent();
+        RendererConfig config{extent, chooseSampleCount(device_, o.msaa, log), o.effects};
         config.chain = o.chain;
         config.shaderDir = o.shaderDir;
         config.log = &log;
         renderer_.emplace(device_, assets_, config);
-        frames_.emplace(device_, swapchain_);
+        if (swapchain_)
+            frames_.emplace(device_, *swapchain_);
+        else
+            images_.emplace(device_, extent);
         if (o.camera) {
             scene_.camera.position = o.camera->position;
             scene_.camera.direction = o.camera->direction;
@@ -96,7 +130,13 @@ class WindowApp {
     void onMouseButton(int button, int action);
     void onCursor(glm::dvec2 position);
     void runScript(uint32_t tick);
-    void recreateSwapchain();
+    VkExtent2D outputExtent() const {
+        return swapchain_ ? swapchain_->extent() : renderer_->extent();
+    }
+    void recreateOutput();
+    PresentFrames::Status draw(const FrameState& state, Screenshot* shot);
+    PresentFrames::Status drawX11(const FrameState& state, Screenshot* shot);
+    void presentPendingX11();
     double wallClock() const { return glfwGetTime() - start_; }
     void updateTitle();
     std::string effectLabel(size_t i) const {
@@ -112,10 +152,15 @@ class WindowApp {
     Surface surface_;
     vk::GpuInfo gpu_;
     vk::Device device_;
-    vk::Swapchain swapchain_;
+    std::optional<vk::Swapchain> swapchain_;  // or, presenting X11 images:
+    std::optional<X11ImagePresenter> x11_;
     AssetSource assets_;
     std::optional<Renderer> renderer_;
-    std::optional<PresentFrames> frames_;  // after the renderer: destroyed first (waits idle)
+    // After the renderer: destroyed first (they wait for the device to be idle).
+    std::optional<PresentFrames> frames_;    // swapchain
+    std::optional<OffscreenFrames> images_;  // X11 images
+    uint32_t nextImageSlot_ = 0;
+    std::optional<uint32_t> pendingImage_;  // the slot rendered but not yet put to the window
 
     SceneState scene_;
     InputState input_;
@@ -215,15 +260,63 @@ void WindowApp::runScript(uint32_t tick) {
     }
 }
 
-void WindowApp::recreateSwapchain() {
+void WindowApp::recreateOutput() {
     vkDeviceWaitIdle(device_);
-    if (!swapchain_.recreate(window_.framebufferExtent())) return;  // minimised
-    frames_->swapchainChanged();
-    if (swapchain_.extent().width != renderer_->extent().width ||
-        swapchain_.extent().height != renderer_->extent().height)
-        renderer_->resize(swapchain_.extent());
-    log_.info("swapchain: " + std::to_string(swapchain_.extent().width) + "x" +
-              std::to_string(swapchain_.extent().height));
+    VkExtent2D extent = window_.framebufferExtent();
+    if (swapchain_) {
+        if (!swapchain_->recreate(extent)) return;  // minimised
+        frames_->swapchainChanged();
+        extent = swapchain_->extent();
+    }
+    if (extent.width != renderer_->extent().width || extent.height != renderer_->extent().height) {
+        if (x11_) {
+            presentPendingX11();  // at the old size: its pixels go with the slots
+            images_.reset();
+        }
+        renderer_->resize(extent);
+        if (x11_) images_.emplace(device_, extent);
+    }
+    log_.info(std::string(swapchain_ ? "swapchain: " : "X11 images: ") +
+              std::to_string(extent.width) + "x" + std::to_string(extent.height));
+}
+
+PresentFrames::Status WindowApp::draw(const FrameState& state, Screenshot* shot) {
+    return frames_ ? frames_->draw(*renderer_, state, shot) : drawX11(state, shot);
+}
+
+void WindowApp::presentPendingX11() {
+    if (!pendingImage_) return;
+    const VkExtent2D extent = renderer_->extent();
+    x11_->present(images_->wait(*pendingImage_), extent.width, extent.height);
+    pendingImage_.reset();
+}
+
+// Rendered and read back; the frame before is put to the window while this one renders (the
+// readback, conversion and sending overlap the next frame). A screenshot puts this frame too,
+// then reads the window back from the server.
+PresentFrames::Status WindowApp::drawX11(const FrameState& state, Screenshot* shot) {
+    const uint32_t slot = nextImageSlot_;
+    nextImageSlot_ = (nextImageSlot_ + 1) % kFramesInFlight;
+    images_->submit(slot, *renderer_, state, true);
+    presentPendingX11();
+    pendingImage_ = slot;
+    if (shot) {
+        presentPendingX11();
+        const std::span<const uint8_t> pixels = images_->wait(slot);
+        const VkExtent2D extent = renderer_->extent();
+        shot->width = extent.width;
+        shot->height = extent.height;
+        shot->rgba = x11_->readWindow(extent.width, extent.height);
+        if (shot->rgba.empty()) {
+            log_.info("screenshot: the window is not fully on screen; saving the frame rendered");
+            shot->rgba.resize(pixels.size());
+            const size_t rowBytes = size_t(extent.width) * 4;
+            for (uint32_t y = 0; y < extent.height; ++y)
+                std::copy_n(pixels.data() + size_t(extent.height - 1 - y) * rowBytes, rowBytes,
+                            shot->rgba.data() + size_t(y) * rowBytes);
+        }
+    }
+    return PresentFrames::Status::Presented;
 }
 
 void WindowApp::updateTitle() {
@@ -275,9 +368,8 @@ int WindowApp::run() {
                 glfwWaitEvents();
             continue;
         }
-        if (stale || fb.width != swapchain_.extent().width ||
-            fb.height != swapchain_.extent().height) {
-            recreateSwapchain();
+        if (stale || fb.width != outputExtent().width || fb.height != outputExtent().height) {
+            recreateOutput();
             stale = false;
         }
 
@@ -298,7 +390,7 @@ int WindowApp::run() {
             turnCamera(scene_.camera, pad.turn.x * kStickTurnRadiansPerSecond * dt * sensitivity,
                        pad.turn.y * kStickTurnRadiansPerSecond * dt * sensitivity);
 
-        const VkExtent2D extent = swapchain_.extent();
+        const VkExtent2D extent = outputExtent();
         FrameState state =
             makeFrameState(scene_, now_, frame, extent.width, extent.height, o_.fovDegrees);
         const glm::dvec2 cursor = input_.cursorPosition();
@@ -308,7 +400,7 @@ int WindowApp::run() {
                            extent.height - cursor.y * extent.height / size.height};
 
         Screenshot shot;
-        const auto status = frames_->draw(*renderer_, state, screenshotWanted_ ? &shot : nullptr);
+        const auto status = draw(state, screenshotWanted_ ? &shot : nullptr);
         if (status == PresentFrames::Status::OutOfDate) {
             stale = true;  // drawn again after recreation; a screenshot stays wanted
             continue;
@@ -330,13 +422,17 @@ int WindowApp::run() {
         const double total = std::accumulate(frameSeconds.begin(), frameSeconds.end(), 0.0);
         std::sort(frameSeconds.begin(), frameSeconds.end());
         char line[256];
-        std::snprintf(
-            line, sizeof line,
-            "window: %u frames presented, %.2f frames/s after the first (median %.2f "
-            "ms, p95 %.2f ms), %ux%u, present mode %s",
-            frame, frameSeconds.size() / total, 1000.0 * frameSeconds[frameSeconds.size() / 2],
-            1000.0 * frameSeconds[frameSeconds.size() * 95 / 100], swapchain_.extent().width,
-            swapchain_.extent().height, vk::presentModeName(swapchain_.presentMode()));
+        const std::string presentation =
+            swapchain_
+                ? std::string("present mode ") + vk::presentModeName(swapchain_->presentMode())
+                : "X11 images";
+        std::snprintf(line, sizeof line,
+                      "window: %u frames presented, %.2f frames/s after the first (median %.2f "
+                      "ms, p95 %.2f ms), %ux%u, %s",
+                      frame, frameSeconds.size() / total,
+                      1000.0 * frameSeconds[frameSeconds.size() / 2],
+                      1000.0 * frameSeconds[frameSeconds.size() * 95 / 100], outputExtent().width,
+                      outputExtent().height, presentation.c_str());
         log_.normal(line);
     }
     return 0;

@@ -45,8 +45,12 @@ run() {
 }
 
 echo "== window: $frames frames, 1280x720, vsync off, Xvfb ($DISPLAY), lavapipe"
+echo "   (--present auto: X11 images for a CPU device on a server without DRI3)"
 blur_fps=$(run "blur" --effects blur | tee /dev/stderr | tail -1)
 run "no effect" --effects none >&2
+echo "== the same through Mesa's swapchain (--present swapchain)" >&2
+run "blur, swapchain" --effects blur --present swapchain >&2
+run "no effect, swapchain" --effects none --present swapchain >&2
 echo "== headless, same frames, for comparison" >&2
 "$bin" --benchmark --gpu llvmpipe --frames "$frames" --size 1280x720 --effects blur >&2
 awk -v fps="$blur_fps" 'BEGIN {

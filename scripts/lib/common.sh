@@ -8,7 +8,7 @@ CRYSTALS_PACKAGES=(
     cmake ninja-build g++ pkg-config
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
     glslang-tools glslang-dev spirv-tools
-    libglm-dev libglfw3-dev libtinyobjloader-dev libstb-dev libgtest-dev zlib1g-dev
+    libglm-dev libglfw3-dev libx11-dev libtinyobjloader-dev libstb-dev libgtest-dev zlib1g-dev
     xvfb xdotool time
 )
 

@@ -7,7 +7,6 @@ crystals_add_gtest(window_input_test SOURCES input_test.cpp ${PROJECT_SOURCE_DIR
 crystals_add_gtest(window_script_options_test SOURCES script_options_test.cpp LIBS crystals_base
                    ASAN)
 
-find_package(X11 REQUIRED)
 add_executable(x11_close x11_close.cpp)
 target_link_libraries(x11_close PRIVATE crystals_options X11::X11)
 

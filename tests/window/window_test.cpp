@@ -1,8 +1,10 @@
 // The real window on Xvfb and lavapipe, every run under --validate (any validation message
-// makes the program exit 3). Input comes through --script, which feeds the handlers the GLFW
-// callbacks call, frame k at k/60 s as headless, so window screenshots can be compared with
-// headless renders of the same frame; one test drives the window through X itself (xdotool
-// keys and resize, a WM_DELETE_WINDOW close, ImageMagick's grab of the window's pixels).
+// makes the program exit 3), each test once per presentation: the Vulkan swapchain, and X11
+// images (what --present auto picks for lavapipe on Xvfb, a server without DRI3). Input comes
+// through --script, which feeds the handlers the GLFW callbacks call, frame k at k/60 s as
+// headless, so window screenshots can be compared with headless renders of the same frame; one test
+// drives the window through X itself (xdotool keys and resize, a WM_DELETE_WINDOW close,
+// ImageMagick's grab of the window's pixels).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -104,8 +106,25 @@ std::string sizeOf(const t::Image& image) {
     return std::to_string(image.width) + "x" + std::to_string(image.height);
 }
 
-TEST(Window, FirstFrameMatchesHeadless) {
-    const auto r = runWindow("first_frame", {"--size", kSize, "--script", "P@0,Escape@1"});
+// The parameter: the --present value every window run of the test uses.
+class Window : public testing::TestWithParam<std::string> {
+  protected:
+    std::string present() const { return GetParam(); }
+    WindowRun run(const std::string& name, std::vector<std::string> args) const {
+        args.insert(args.begin(), {"--present", present()});
+        return runWindow(name + "_" + present(), args);
+    }
+    std::vector<std::string> program(std::vector<std::string> args) const {
+        std::vector<std::string> argv = {CRYSTALS_BIN, "--validate", "--gpu",
+                                         "llvmpipe",   "--present",  present()};
+        argv.insert(argv.end(), args.begin(), args.end());
+        return argv;
+    }
+    fs::path dir(const std::string& name) const { return workDir(name + "_" + present()); }
+};
+
+TEST_P(Window, FirstFrameMatchesHeadless) {
+    const auto r = run("first_frame", {"--size", kSize, "--script", "P@0,Escape@1"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 1u) << r.log;
     EXPECT_EQ(sizeOf(r.shots[0]), kSize);
@@ -116,9 +135,9 @@ TEST(Window, FirstFrameMatchesHeadless) {
 }
 
 // F, G and H as headless --events: the same frames, and each crystal changed where it stands.
-TEST(Window, AnimationKeysMatchHeadlessEvents) {
-    const auto r = runWindow("animations", {"--size", kSize, "--script",
-                                            "P@0,F@1,P@16,G@40,P@70,H@100,P@115,Escape@116"});
+TEST_P(Window, AnimationKeysMatchHeadlessEvents) {
+    const auto r = run("animations", {"--size", kSize, "--script",
+                                      "P@0,F@1,P@16,G@40,P@70,H@100,P@115,Escape@116"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 4u) << r.log;
     const std::vector<std::string> events = {"--size", kSize, "--events", "F@1,G@40,H@100"};
@@ -140,9 +159,9 @@ TEST(Window, AnimationKeysMatchHeadlessEvents) {
 }
 
 // Keys 1, 2 toggle the --effects chain; the enabled ones still chain in order.
-TEST(Window, EffectKeysToggleTheChain) {
-    const auto r = runWindow("effects", {"--size", kSize, "--effects", "invert,blur", "--script",
-                                         "P@0,1@1,P@2,2@3,P@4,1@5,P@6,9@7,P@8,Escape@9"});
+TEST_P(Window, EffectKeysToggleTheChain) {
+    const auto r = run("effects", {"--size", kSize, "--effects", "invert,blur", "--script",
+                                   "P@0,1@1,P@2,2@3,P@4,1@5,P@6,9@7,P@8,Escape@9"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 5u) << r.log;
     const auto both = headless("effects_both", {"--size", kSize, "--effects", "invert,blur"});
@@ -159,15 +178,15 @@ TEST(Window, EffectKeysToggleTheChain) {
 
 // Resized, minimised and restored, full screen and back: each screenshot has the new size and
 // the scene rendered at that size.
-TEST(Window, ResizeMinimiseFullscreen) {
+TEST_P(Window, ResizeMinimiseFullscreen) {
     std::istringstream geometry(t::output({"xdotool", "getdisplaygeometry"}));
     uint32_t screenW = 0, screenH = 0;
     geometry >> screenW >> screenH;
     ASSERT_GT(screenW, 0u) << "xdotool getdisplaygeometry failed";
-    const auto r = runWindow(
-        "resize", {"--size", kSize, "--script",
-                   "size=400x300@3,P@6,iconify@8,restore@12,size=800x450@16,P@20,F11@24,P@30,"
-                   "F11@34,P@40,size=333x222@42,size=301x170@43,P@46,Escape@48"});
+    const auto r =
+        run("resize", {"--size", kSize, "--script",
+                       "size=400x300@3,P@6,iconify@8,restore@12,size=800x450@16,P@20,F11@24,P@30,"
+                       "F11@34,P@40,size=333x222@42,size=301x170@43,P@46,Escape@48"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 5u) << r.log;
     EXPECT_EQ(sizeOf(r.shots[0]), "400x300");
@@ -180,11 +199,11 @@ TEST(Window, ResizeMinimiseFullscreen) {
     expectMatch(r.shots[4], headless("resize_301", {"--size", "301x170"}), "resized_301x170");
 }
 
-TEST(Window, FullscreenOptionFillsThePrimaryMonitor) {
+TEST_P(Window, FullscreenOptionFillsThePrimaryMonitor) {
     std::istringstream geometry(t::output({"xdotool", "getdisplaygeometry"}));
     uint32_t screenW = 0, screenH = 0;
     geometry >> screenW >> screenH;
-    const auto r = runWindow("fullscreen", {"-f", "--script", "P@1,F11@2,P@4,Escape@5"});
+    const auto r = run("fullscreen", {"-f", "--script", "P@1,F11@2,P@4,Escape@5"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 2u) << r.log;
     EXPECT_EQ(r.shots[0].width, screenW);
@@ -192,9 +211,9 @@ TEST(Window, FullscreenOptionFillsThePrimaryMonitor) {
     EXPECT_EQ(sizeOf(r.shots[1]), "1280x720");  // F11: the default window size
 }
 
-TEST(Window, MinimisedAtStartWaitsThenDraws) {
+TEST_P(Window, MinimisedAtStartWaitsThenDraws) {
     const auto r =
-        runWindow("iconified", {"--size", kSize, "--script", "iconify@0,restore@5,P@10,Escape@11"});
+        run("iconified", {"--size", kSize, "--script", "iconify@0,restore@5,P@10,Escape@11"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 1u) << r.log;
     EXPECT_EQ(sizeOf(r.shots[0]), kSize);
@@ -202,35 +221,35 @@ TEST(Window, MinimisedAtStartWaitsThenDraws) {
 
 // The original's options keep their meaning in the window: -a (MSAA), -s, -l, and the long
 // options of the headless program; --vsync off takes MAILBOX or IMMEDIATE on lavapipe.
-TEST(Window, OptionsOfTheHeadlessProgramApply) {
+TEST_P(Window, OptionsOfTheHeadlessProgramApply) {
     const std::vector<std::string> view = {"--size", kSize,      "--fov",
                                            "45",     "--camera", "2,0.5,2:-1,-0.2,-1"};
     auto args = view;
     args.insert(args.end(), {"-a", "4", "-s", "50", "-l", "0", "--vsync", "off", "--effects",
                              "invert", "--script", "P@0,Escape@1"});
-    const auto r = runWindow("options", args);
+    const auto r = run("options", args);
     expectClean(r);
-    EXPECT_TRUE(r.log.find("MAILBOX") != std::string::npos ||
-                r.log.find("IMMEDIATE") != std::string::npos)
-        << r.log;
+    if (present() == "swapchain") {
+        EXPECT_TRUE(r.log.find("MAILBOX") != std::string::npos ||
+                    r.log.find("IMMEDIATE") != std::string::npos)
+            << r.log;
+    }
     ASSERT_EQ(r.shots.size(), 1u) << r.log;
     auto reference = view;
     reference.insert(reference.end(), {"--msaa", "4", "--effects", "invert"});
     expectMatch(r.shots[0], headless("options_headless", reference), "options");
 }
 
-TEST(Window, CloseStepAndDragExitCleanly) {
-    const auto r =
-        runWindow("drag", {"--size", kSize, "--script", "P@0,drag=120:-40@2,P@3,close@4"});
+TEST_P(Window, CloseStepAndDragExitCleanly) {
+    const auto r = run("drag", {"--size", kSize, "--script", "P@0,drag=120:-40@2,P@3,close@4"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 2u) << r.log;
     // A quarter of the window's width turns the view by 11.25 degrees: the whole picture moves.
     EXPECT_GT(changedShare(r.shots[0], r.shots[1], 0, 0, 1, 1), 0.2);
 }
 
-TEST(Window, HeldArrowKeyMovesTheCamera) {
-    const auto r =
-        runWindow("move", {"--size", kSize, "--script", "P@0,+Up@1,-Up@11,P@12,Escape@13"});
+TEST_P(Window, HeldArrowKeyMovesTheCamera) {
+    const auto r = run("move", {"--size", kSize, "--script", "P@0,+Up@1,-Up@11,P@12,Escape@13"});
     expectClean(r);
     ASSERT_EQ(r.shots.size(), 2u) << r.log;
     // 10 frames of 1/60 s at 6 units/s: one unit forward, as headless --camera puts it.
@@ -241,11 +260,10 @@ TEST(Window, HeldArrowKeyMovesTheCamera) {
 
 // Through X itself: xdotool resizes the window and sends P and Escape to it, ImageMagick grabs
 // what the window shows, and Escape exits within a second.
-TEST(Window, RealX11KeysResizeAndEscape) {
-    const fs::path dir = workDir("x11");
-    const pid_t pid = t::spawn(
-        {CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe", "--size", kSize, "--effects", "blur"},
-        {dir, dir / "log.txt", {}});
+TEST_P(Window, RealX11KeysResizeAndEscape) {
+    const fs::path dir = this->dir("x11");
+    const pid_t pid =
+        t::spawn(program({"--size", kSize, "--effects", "blur"}), {dir, dir / "log.txt", {}});
     std::string id = t::output(
         {"xdotool", "search", "--sync", "--pid", std::to_string(pid), "--name", "^Demo Math"},
         60.0);
@@ -316,10 +334,9 @@ TEST(Window, RealX11KeysResizeAndEscape) {
     }
 }
 
-TEST(Window, CloseButtonExitsWithinASecond) {
-    const fs::path dir = workDir("close");
-    const pid_t pid = t::spawn({CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe", "--size", kSize},
-                               {dir, dir / "log.txt", {}});
+TEST_P(Window, CloseButtonExitsWithinASecond) {
+    const fs::path dir = this->dir("close");
+    const pid_t pid = t::spawn(program({"--size", kSize}), {dir, dir / "log.txt", {}});
     std::string id = t::output(
         {"xdotool", "search", "--sync", "--pid", std::to_string(pid), "--name", "^Demo Math"},
         60.0);
@@ -341,7 +358,32 @@ TEST(Window, CloseButtonExitsWithinASecond) {
     EXPECT_LT(seconds, 1.0) << log;
 }
 
-TEST(Window, NoDisplayExits4AndNamesHeadless) {
+INSTANTIATE_TEST_SUITE_P(Present, Window, testing::Values("swapchain", "x11"),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                             return info.param;
+                         });
+
+// Without --present, lavapipe on Xvfb (no DRI3) presents X11 images, and says so.
+TEST(WindowPresentation, AutoTakesX11ImagesForACpuDeviceWithoutDri3) {
+    const auto r = runWindow("auto", {"--size", kSize, "--script", "P@0,Escape@1"});
+    expectClean(r);
+    EXPECT_NE(r.log.find("presentation: X11 images (a CPU device on an X server without DRI3"),
+              std::string::npos)
+        << r.log;
+    ASSERT_EQ(r.shots.size(), 1u) << r.log;
+    expectMatch(r.shots[0], headless("auto_headless", {"--size", kSize}), "auto");
+}
+
+TEST(WindowPresentation, BadPresentIsAUsageError) {
+    const fs::path dir = workDir("bad_present");
+    const int status = t::run({CRYSTALS_BIN, "--present", "wsi"}, {dir, dir / "log.txt", {}});
+    const std::string log = t::readFile(dir / "log.txt");
+    EXPECT_EQ(status, 2) << log;
+    EXPECT_NE(log.find("--present"), std::string::npos) << log;
+    EXPECT_NE(log.find("auto, swapchain or x11"), std::string::npos) << log;
+}
+
+TEST(WindowOptions, NoDisplayExits4AndNamesHeadless) {
     const fs::path dir = workDir("no_display");
     const int status = t::run(
         {CRYSTALS_BIN, "--size", kSize},
@@ -359,7 +401,7 @@ TEST(Window, NoDisplayExits4AndNamesHeadless) {
     EXPECT_NE(log2.find("--headless"), std::string::npos) << log2;
 }
 
-TEST(Window, BadScriptIsAUsageError) {
+TEST(WindowOptions, BadScriptIsAUsageError) {
     const fs::path dir = workDir("bad_script");
     const int status = t::run({CRYSTALS_BIN, "--script", "F@x"}, {dir, dir / "log.txt", {}});
     const std::string log = t::readFile(dir / "log.txt");

@@ -1,0 +1,148 @@
+#include "window/x11_image_present.hpp"
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <dlfcn.h>
+
+#include <bit>
+#include <cstring>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace crystals {
+namespace {
+
+// GLFW's native X11 accessors, looked up at run time: a GLFW built for Wayland only lacks them,
+// and the program must still start there.
+struct GlfwX11 {
+    Display* display = nullptr;
+    Window window = 0;
+};
+
+GlfwX11 glfwX11(GLFWwindow* window) {
+    using GetDisplay = Display* (*)();
+    using GetWindow = Window (*)(GLFWwindow*);
+    const auto getDisplay = reinterpret_cast<GetDisplay>(dlsym(RTLD_DEFAULT, "glfwGetX11Display"));
+    const auto getWindow = reinterpret_cast<GetWindow>(dlsym(RTLD_DEFAULT, "glfwGetX11Window"));
+    if (!getDisplay || !getWindow) return {};
+    GlfwX11 x{getDisplay(), 0};
+    if (x.display) x.window = getWindow(window);
+    return x;
+}
+
+// Xlib reports a failed request to a process-wide handler; this one counts them while a
+// request whose failure is expected (XGetImage of a window partly off screen) runs.
+int g_failedRequests = 0;
+int countFailure(Display*, XErrorEvent*) {
+    ++g_failedRequests;
+    return 0;
+}
+
+}  // namespace
+
+bool x11ServerLacksDri3(GLFWwindow* window) {
+    const GlfwX11 x = glfwX11(window);
+    if (!x.display) return false;
+    int opcode = 0, event = 0, error = 0;
+    return !XQueryExtension(x.display, "DRI3", &opcode, &event, &error);
+}
+
+X11ImagePresenter::X11ImagePresenter(GLFWwindow* window) {
+    const GlfwX11 x = glfwX11(window);
+    if (!x.display || !x.window)
+        throw Error("--present x11: the window is not an X11 window (use --present swapchain)");
+    display_ = x.display;
+    window_ = x.window;
+    XWindowAttributes attributes{};
+    if (!XGetWindowAttributes(display_, window_, &attributes))
+        throw Error("--present x11: XGetWindowAttributes failed for the window");
+    const Visual* visual = attributes.visual;
+    const bool blueLow =
+        visual->red_mask == 0xff0000 && visual->green_mask == 0xff00 && visual->blue_mask == 0xff;
+    const bool redLow =
+        visual->red_mask == 0xff && visual->green_mask == 0xff00 && visual->blue_mask == 0xff0000;
+    int formats = 0;
+    int bitsPerPixel = 0;
+    if (XPixmapFormatValues* list = XListPixmapFormats(display_, &formats)) {
+        for (int i = 0; i < formats; ++i)
+            if (list[i].depth == attributes.depth) bitsPerPixel = list[i].bits_per_pixel;
+        XFree(list);
+    }
+    if (visual->c_class != TrueColor || !(blueLow || redLow) || bitsPerPixel != 32)
+        throw Error("--present x11: the window's visual (depth " +
+                    std::to_string(attributes.depth) + ", " + std::to_string(bitsPerPixel) +
+                    " bits per pixel) is not TrueColor with 8-bit channels in 32-bit pixels "
+                    "(use --present swapchain)");
+    visual_ = attributes.visual;
+    depth_ = attributes.depth;
+    redFirst_ = redLow;
+    gc_ = XCreateGC(display_, window_, 0, nullptr);
+}
+
+X11ImagePresenter::~X11ImagePresenter() {
+    if (image_) {
+        image_->data = nullptr;  // pixels_ owns it
+        XDestroyImage(image_);
+    }
+    if (gc_) XFreeGC(display_, gc_);
+}
+
+void X11ImagePresenter::present(std::span<const uint8_t> rgba, uint32_t width, uint32_t height) {
+    if (rgba.size() < size_t(width) * height * 4)
+        throw Error("X11 presentation: the frame holds fewer pixels than its size");
+    if (!image_ || uint32_t(image_->width) != width || uint32_t(image_->height) != height) {
+        if (image_) {
+            image_->data = nullptr;
+            XDestroyImage(image_);
+        }
+        pixels_.assign(size_t(width) * height, 0);
+        image_ = XCreateImage(display_, static_cast<Visual*>(visual_), depth_, ZPixmap, 0,
+                              reinterpret_cast<char*>(pixels_.data()), width, height, 32,
+                              int(width * 4));
+        if (!image_) throw Error("X11 presentation: XCreateImage failed");
+        // The words below are in this machine's byte order; Xlib swaps them for a server of
+        // the other order.
+        image_->byte_order = std::endian::native == std::endian::little ? LSBFirst : MSBFirst;
+    }
+    // Rows reversed (bottom-up to top-down) and each pixel put in the visual's channel order.
+    for (uint32_t y = 0; y < height; ++y) {
+        const uint8_t* src = rgba.data() + size_t(height - 1 - y) * width * 4;
+        uint32_t* dst = pixels_.data() + size_t(y) * width;
+        for (uint32_t x = 0; x < width; ++x) {
+            uint32_t p;
+            std::memcpy(&p, src + size_t(x) * 4, 4);  // R, G, B, A in memory
+            dst[x] = redFirst_ ? p : (p & 0xff00ff00u) | ((p >> 16) & 0xffu) | ((p & 0xffu) << 16);
+        }
+    }
+    XPutImage(display_, window_, gc_, image_, 0, 0, 0, 0, width, height);
+    XFlush(display_);
+}
+
+std::vector<uint8_t> X11ImagePresenter::readWindow(uint32_t width, uint32_t height) {
+    XSync(display_, False);
+    g_failedRequests = 0;
+    const auto previous = XSetErrorHandler(countFailure);
+    XImage* shown = XGetImage(display_, window_, 0, 0, width, height, AllPlanes, ZPixmap);
+    XSync(display_, False);
+    XSetErrorHandler(previous);
+    std::vector<uint8_t> rgba;
+    if (!shown || g_failedRequests > 0) {
+        if (shown) XDestroyImage(shown);
+        return rgba;
+    }
+    rgba.resize(size_t(width) * height * 4);
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            const unsigned long p = XGetPixel(shown, int(x), int(y));
+            uint8_t* out = rgba.data() + (size_t(y) * width + x) * 4;
+            out[0] = uint8_t(redFirst_ ? p : p >> 16);
+            out[1] = uint8_t(p >> 8);
+            out[2] = uint8_t(redFirst_ ? p >> 16 : p);
+            out[3] = 255;
+        }
+    XDestroyImage(shown);
+    return rgba;
+}
+
+}  // namespace crystals

@@ -1,0 +1,53 @@
+// Presentation without a swapchain, for CPU devices on X servers without DRI3 (Xvfb, Xvnc,
+// remote displays). There Mesa's software swapchain (22.3) sends each frame to the server as
+// a single PutImage request of the whole image, and the server takes multi-megabyte requests
+// slowly: it grows its input buffer for each one (measured under Xvfb: 13 ms of server time per
+// 1280x720 frame, against 0.8 ms for the same pixels in requests of 256 KiB). Here the frame
+// is read back (a CPU device renders into host memory anyway), converted to the window's pixel
+// layout and put with XPutImage, which Xlib splits into requests of the server's basic size.
+// Such servers have no vertical sync for CPU devices: neither path waits for a refresh.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+struct GLFWwindow;
+struct _XDisplay;
+struct _XGC;
+struct _XImage;
+
+namespace crystals {
+
+// True when the window is on an X server that has no DRI3 (where Mesa's software swapchain
+// puts whole frames); false on other X servers and other window systems.
+bool x11ServerLacksDri3(GLFWwindow* window);
+
+class X11ImagePresenter {
+  public:
+    // Throws crystals::Error saying why when the window is not an X11 window or its visual is
+    // not TrueColor with 8-bit channels in 32-bit pixels.
+    explicit X11ImagePresenter(GLFWwindow* window);
+    ~X11ImagePresenter();
+    X11ImagePresenter(const X11ImagePresenter&) = delete;
+    X11ImagePresenter& operator=(const X11ImagePresenter&) = delete;
+
+    // Puts one frame of width x height RGBA pixels, rows bottom-up (GL order; see
+    // render/gl_conventions.hpp), at the window's top left; returns once it is sent.
+    void present(std::span<const uint8_t> rgba, uint32_t width, uint32_t height);
+    // What the window shows now, read from the X server: RGBA rows top-down, opaque. Empty
+    // when the server cannot return it (the window not fully on screen).
+    std::vector<uint8_t> readWindow(uint32_t width, uint32_t height);
+
+  private:
+    _XDisplay* display_ = nullptr;
+    unsigned long window_ = 0;
+    _XGC* gc_ = nullptr;
+    void* visual_ = nullptr;
+    int depth_ = 0;
+    bool redFirst_ = false;  // the visual's red is the lowest byte (else blue, the usual)
+    _XImage* image_ = nullptr;
+    std::vector<uint32_t> pixels_;  // image_'s rows, top-down
+};
+
+}  // namespace crystals
