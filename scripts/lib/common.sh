@@ -9,7 +9,7 @@ CRYSTALS_PACKAGES=(
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
     glslang-tools glslang-dev spirv-tools
     libglm-dev libglfw3-dev libx11-dev libtinyobjloader-dev libstb-dev libgtest-dev zlib1g-dev
-    xvfb xdotool time
+    xvfb xdotool twm time
 )
 
 # Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.

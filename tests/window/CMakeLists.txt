@@ -18,3 +18,12 @@ add_dependencies(window_test crystals x11_close)
 add_test(NAME window_test COMMAND window_test --gtest_brief=1)
 set_tests_properties(window_test PROPERTIES LABELS "window;render" TIMEOUT 900
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+
+# A minimised window needs a window manager: twm on a private Xvfb.
+add_executable(window_minimise_test minimise_test.cpp managed_display.cpp process.cpp)
+target_link_libraries(window_minimise_test PRIVATE crystals_options GTest::gtest_main X11::X11)
+target_compile_definitions(window_minimise_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
+add_dependencies(window_minimise_test crystals)
+add_test(NAME window_minimise_test COMMAND window_minimise_test --gtest_brief=1)
+set_tests_properties(window_minimise_test PROPERTIES LABELS "window;render" TIMEOUT 300
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)

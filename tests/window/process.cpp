@@ -95,11 +95,7 @@ std::string output(const std::vector<std::string>& argv, double timeoutSeconds) 
     return text;
 }
 
-TestDisplay::TestDisplay() {
-    if (const char* d = std::getenv("DISPLAY"); d && *d) {
-        name_ = d;
-        return;
-    }
+PrivateXvfb startXvfb() {
     for (int n = 140; n < 200; ++n) {
         // snprintf, not string concatenation: GCC 12 misreports the latter (-Wrestrict).
         char socket[64], lock[64];
@@ -108,24 +104,35 @@ TestDisplay::TestDisplay() {
         if (std::filesystem::exists(socket) || std::filesystem::exists(lock)) continue;
         char name[16];
         std::snprintf(name, sizeof name, ":%d", n);
-        name_ = name;
-        xvfb_ = spawn({"Xvfb", name_, "-screen", "0", "1920x1080x24", "-nolisten", "tcp"}, {});
+        const pid_t pid =
+            spawn({"Xvfb", name, "-screen", "0", "1920x1080x24", "-nolisten", "tcp"}, {});
         for (int i = 0; i < 100 && !std::filesystem::exists(socket); ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        if (waitFor(xvfb_, 0.0)) {  // exited: the number was taken after all
-            xvfb_ = -1;
-            continue;
-        }
-        setenv("DISPLAY", name_.c_str(), 1);
-        return;
+        if (waitFor(pid, 0.0)) continue;  // exited: the number was taken after all
+        return {name, pid};
     }
     throw std::runtime_error("no free X display number for Xvfb in :140..:199");
 }
 
+void stopProcess(pid_t pid) {
+    ::kill(pid, SIGTERM);
+    if (!waitFor(pid, 5.0)) kill(pid);
+}
+
+TestDisplay::TestDisplay() {
+    if (const char* d = std::getenv("DISPLAY"); d && *d) {
+        name_ = d;
+        return;
+    }
+    const PrivateXvfb x = startXvfb();
+    name_ = x.name;
+    xvfb_ = x.pid;
+    setenv("DISPLAY", name_.c_str(), 1);
+}
+
 TestDisplay::~TestDisplay() {
     if (xvfb_ > 0) {
-        ::kill(xvfb_, SIGTERM);
-        if (!waitFor(xvfb_, 5.0)) kill(xvfb_);
+        stopProcess(xvfb_);
         unsetenv("DISPLAY");
     }
 }

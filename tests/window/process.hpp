@@ -34,6 +34,15 @@ int run(const std::vector<std::string>& argv, const SpawnOptions& options,
 std::string output(const std::vector<std::string>& argv, double timeoutSeconds = 30.0);
 std::string readFile(const std::filesystem::path& path);
 
+struct PrivateXvfb {
+    std::string name;  // ":N"
+    pid_t pid;
+};
+// Xvfb on a free display number, 1920x1080x24; throws std::runtime_error when none is free.
+PrivateXvfb startXvfb();
+// SIGTERM, then SIGKILL after 5 s; reaped.
+void stopProcess(pid_t pid);
+
 // A display for the tests: $DISPLAY when set, else a private Xvfb started on a free number
 // (stopped by the destructor).
 class TestDisplay {

@@ -1,0 +1,125 @@
+// A minimised window under a real window manager (twm on a private Xvfb; the other window
+// tests' display has none, where an iconify does nothing): the loop draws no frame while the
+// window is iconified and sleeps instead of spinning, then draws again once restored. Once per
+// presentation (swapchain, X11 images), under --validate.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "managed_display.hpp"
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+namespace t = crystals::test;
+
+namespace {
+
+fs::path workDir(const std::string& name) {
+    fs::path dir = fs::current_path() / "minimise-work" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// User plus system CPU time of a process so far, in seconds (/proc/PID/stat).
+double cpuSeconds(pid_t pid) {
+    const std::string stat = t::readFile("/proc/" + std::to_string(pid) + "/stat");
+    std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+    std::string field;
+    double ticks = 0;
+    for (int i = 3; i <= 15 && fields >> field; ++i)
+        if (i >= 14) ticks += std::stod(field);  // utime, stime
+    return ticks / double(sysconf(_SC_CLK_TCK));
+}
+
+class Minimised : public testing::TestWithParam<std::string> {
+  protected:
+    static void SetUpTestSuite() { display_ = new t::ManagedDisplay(workDir("display")); }
+    static void TearDownTestSuite() {
+        delete display_;
+        display_ = nullptr;
+    }
+    std::vector<std::string> program(std::vector<std::string> args) const {
+        std::vector<std::string> argv = {CRYSTALS_BIN, "--validate", "--gpu",  "llvmpipe",
+                                         "--present",  GetParam(),   "--size", "480x270"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        return argv;
+    }
+    t::SpawnOptions options(const fs::path& dir) const {
+        return {dir, dir / "log.txt", {{"DISPLAY", display_->name()}}};
+    }
+    static t::ManagedDisplay* display_;
+};
+t::ManagedDisplay* Minimised::display_ = nullptr;
+
+// 80 ticks, 60 of them iconified: only the ticks before and after are drawn.
+TEST_P(Minimised, NoFrameIsDrawnWhileIconified) {
+    const fs::path dir = workDir("scripted_" + GetParam());
+    const int status =
+        t::run(program({"--script", "iconify@10,restore@70,P@75,Escape@80"}), options(dir));
+    const std::string log = t::readFile(dir / "log.txt");
+    ASSERT_EQ(status, 0) << log;
+    EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
+    EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(window: (\d+) frames presented)"))) << log;
+    const int frames = std::stoi(m[1].str());
+    // 20 when the window manager acts at once; a few ticks of its latency on either side.
+    EXPECT_GE(frames, 15) << log;
+    EXPECT_LE(frames, 35) << "frames were drawn while iconified: " << log;
+    EXPECT_NE(log.find("screenshot: wrote"), std::string::npos) << "nothing drawn after restore";
+}
+
+// Minimised and restored through X (xdotool asks twm), without a script: the process uses no
+// CPU while iconified, renders again once restored, and Escape still ends it.
+TEST_P(Minimised, TheLoopSleepsWhileIconified) {
+    const fs::path dir = workDir("xdotool_" + GetParam());
+    const pid_t pid = t::spawn(program({}), options(dir));
+    const std::map<std::string, std::optional<std::string>> env = {{"DISPLAY", display_->name()}};
+    auto xdotool = [&](std::vector<std::string> args, double timeout = 30.0) {
+        args.insert(args.begin(), "xdotool");
+        const std::string out = dir / "xdotool.txt";
+        const int status = t::run(args, {dir, out, env}, timeout);
+        EXPECT_EQ(status, 0) << args[1] << ": " << t::readFile(out);
+        return t::readFile(out);
+    };
+    std::string id = xdotool({"search", "--sync", "--pid", std::to_string(pid), "--name",
+                              "^Demo Math - [0-9.]+ frames/s"},
+                             60.0);
+    id = id.substr(0, id.find('\n'));
+    if (id.empty()) {
+        t::kill(pid);
+        FAIL() << "the window did not show frames/s: " << t::readFile(dir / "log.txt");
+    }
+    auto cpuOverASecond = [&] {
+        const double before = cpuSeconds(pid);
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+        return cpuSeconds(pid) - before;
+    };
+    xdotool({"windowminimize", "--sync", id});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const double minimised = cpuOverASecond();
+    xdotool({"windowmap", "--sync", id});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const double restored = cpuOverASecond();
+    xdotool({"key", "--window", id, "Escape"});
+    const auto status = t::waitFor(pid, 10.0);
+    if (!status) t::kill(pid);
+    const std::string log = t::readFile(dir / "log.txt");
+    ASSERT_TRUE(status.has_value()) << "Escape did not end the program: " << log;
+    EXPECT_EQ(*status, 0) << log;
+    EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
+    EXPECT_LT(minimised, 0.05) << "CPU seconds in one second while iconified; " << log;
+    EXPECT_GT(restored, 0.3) << "CPU seconds in one second once restored; " << log;
+}
+
+INSTANTIATE_TEST_SUITE_P(Present, Minimised, testing::Values("swapchain", "x11"),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                             return info.param;
+                         });
+
+}  // namespace
