@@ -10,6 +10,8 @@
 #include <limits>
 #include <string_view>
 
+#include "scene/camera.hpp"
+
 namespace crystals {
 namespace {
 
@@ -265,6 +267,9 @@ void parseCamera(Options& o, std::string_view value, const std::string& name) {
         !std::isfinite(glm::length(*direction))) {
         fail(name, expected, value);
     }
+    // The window's moves keep the camera in this sphere; a start outside it is refused too.
+    if (!(glm::length(*position) <= kCameraLimitRadius))
+        fail(name, "a position X,Y,Z at most 9 from the origin (the camera's sphere)", value);
     o.camera = CameraPose{*position, *direction};
 }
 
@@ -421,8 +426,8 @@ const OptionSpec kOptions[] = {
      "Compile the engine's shaders from DIR (laid out like shaders/) instead of the built-in "
      "programs, and reload them when they change.",
      parseShaderDir},
-    {"camera", 0, "X,Y,Z:DX,DY,DZ", "Start the camera at X,Y,Z looking along DX,DY,DZ.",
-     parseCamera},
+    {"camera", 0, "X,Y,Z:DX,DY,DZ",
+     "Start the camera at X,Y,Z (at most 9 from the origin) looking along DX,DY,DZ.", parseCamera},
     {"fov", 0, "DEG", "Vertical field of view in degrees, 0 < DEG < 180 (default 58.3).", parseFov},
     {"msaa", 'a', "N", "Multisampling: 0 or 1 off (the default), else a power of two up to 64.",
      parseMsaa},

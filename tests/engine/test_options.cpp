@@ -245,6 +245,14 @@ TEST(Options, Camera) {
         EXPECT_CONTAINS(e, "--camera: expected X,Y,Z:DX,DY,DZ");
         EXPECT_CONTAINS(e, bad);
     }
+    // The camera's sphere: radius 9, as the window's moves keep it.
+    EXPECT_TRUE(parse({"--camera", "9,0,0:-1,0,0"}).camera);
+    EXPECT_TRUE(parse({"--camera", "0,-5.196,5.196:0,1,-1"}).camera);
+    for (const char* outside : {"9.01,0,0:-1,0,0", "6,6,6:1,0,0", "0,0,-1e30:0,0,1"}) {
+        const std::string e = errorOf({"--camera", outside});
+        EXPECT_CONTAINS(e, "--camera: expected a position X,Y,Z at most 9 from the origin");
+        EXPECT_CONTAINS(e, outside);
+    }
 }
 
 TEST(Options, Fov) {
