@@ -292,8 +292,8 @@ void WindowApp::presentPendingX11() {
 }
 
 // Rendered and read back; the frame before is put to the window while this one renders (the
-// readback, conversion and sending overlap the next frame). A screenshot puts this frame too,
-// then reads the window back from the server.
+// readback, conversion and sending overlap the next frame). A screenshot puts this frame too
+// and saves the pixels put (not read back from the server, where another window may cover it).
 PresentFrames::Status WindowApp::drawX11(const FrameState& state, Screenshot* shot) {
     const uint32_t slot = nextImageSlot_;
     nextImageSlot_ = (nextImageSlot_ + 1) % kFramesInFlight;
@@ -306,15 +306,11 @@ PresentFrames::Status WindowApp::drawX11(const FrameState& state, Screenshot* sh
         const VkExtent2D extent = renderer_->extent();
         shot->width = extent.width;
         shot->height = extent.height;
-        shot->rgba = x11_->readWindow(extent.width, extent.height);
-        if (shot->rgba.empty()) {
-            log_.info("screenshot: the window is not fully on screen; saving the frame rendered");
-            shot->rgba.resize(pixels.size());
-            const size_t rowBytes = size_t(extent.width) * 4;
-            for (uint32_t y = 0; y < extent.height; ++y)
-                std::copy_n(pixels.data() + size_t(extent.height - 1 - y) * rowBytes, rowBytes,
-                            shot->rgba.data() + size_t(y) * rowBytes);
-        }
+        shot->rgba.resize(pixels.size());
+        const size_t rowBytes = size_t(extent.width) * 4;
+        for (uint32_t y = 0; y < extent.height; ++y)  // bottom-up rows to top-down
+            std::copy_n(pixels.data() + size_t(extent.height - 1 - y) * rowBytes, rowBytes,
+                        shot->rgba.data() + size_t(y) * rowBytes);
     }
     return PresentFrames::Status::Presented;
 }

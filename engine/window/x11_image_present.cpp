@@ -31,14 +31,6 @@ GlfwX11 glfwX11(GLFWwindow* window) {
     return x;
 }
 
-// Xlib reports a failed request to a process-wide handler; this one counts them while a
-// request whose failure is expected (XGetImage of a window partly off screen) runs.
-int g_failedRequests = 0;
-int countFailure(Display*, XErrorEvent*) {
-    ++g_failedRequests;
-    return 0;
-}
-
 }  // namespace
 
 bool x11ServerLacksDri3(GLFWwindow* window) {
@@ -117,32 +109,6 @@ void X11ImagePresenter::present(std::span<const uint8_t> rgba, uint32_t width, u
     }
     XPutImage(display_, window_, gc_, image_, 0, 0, 0, 0, width, height);
     XFlush(display_);
-}
-
-std::vector<uint8_t> X11ImagePresenter::readWindow(uint32_t width, uint32_t height) {
-    XSync(display_, False);
-    g_failedRequests = 0;
-    const auto previous = XSetErrorHandler(countFailure);
-    XImage* shown = XGetImage(display_, window_, 0, 0, width, height, AllPlanes, ZPixmap);
-    XSync(display_, False);
-    XSetErrorHandler(previous);
-    std::vector<uint8_t> rgba;
-    if (!shown || g_failedRequests > 0) {
-        if (shown) XDestroyImage(shown);
-        return rgba;
-    }
-    rgba.resize(size_t(width) * height * 4);
-    for (uint32_t y = 0; y < height; ++y)
-        for (uint32_t x = 0; x < width; ++x) {
-            const unsigned long p = XGetPixel(shown, int(x), int(y));
-            uint8_t* out = rgba.data() + (size_t(y) * width + x) * 4;
-            out[0] = uint8_t(redFirst_ ? p : p >> 16);
-            out[1] = uint8_t(p >> 8);
-            out[2] = uint8_t(redFirst_ ? p >> 16 : p);
-            out[3] = 255;
-        }
-    XDestroyImage(shown);
-    return rgba;
 }
 
 }  // namespace crystals

@@ -35,9 +35,6 @@ class X11ImagePresenter {
     // Puts one frame of width x height RGBA pixels, rows bottom-up (GL order; see
     // render/gl_conventions.hpp), at the window's top left; returns once it is sent.
     void present(std::span<const uint8_t> rgba, uint32_t width, uint32_t height);
-    // What the window shows now, read from the X server: RGBA rows top-down, opaque. Empty
-    // when the server cannot return it (the window not fully on screen).
-    std::vector<uint8_t> readWindow(uint32_t width, uint32_t height);
 
   private:
     _XDisplay* display_ = nullptr;

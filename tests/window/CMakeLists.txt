@@ -1,6 +1,6 @@
 # Window tests: unit tests of the input mapping and the --script option (no GPU, no display),
 # and the real window on Xvfb and lavapipe, driven by --script, xdotool and a WM_DELETE_WINDOW
-# sender. The display tests start their own Xvfb when DISPLAY is unset.
+# sender, read back by a window grabber. The display tests start their own Xvfb when DISPLAY is unset.
 # input.cpp alone (GLFW headers and gamepad calls), so the ASan build needs no renderer.
 crystals_add_gtest(window_input_test SOURCES input_test.cpp ${PROJECT_SOURCE_DIR}/engine/window/input.cpp
                    LIBS crystals_base glfw ASAN)
@@ -9,12 +9,15 @@ crystals_add_gtest(window_script_options_test SOURCES script_options_test.cpp LI
 
 add_executable(x11_close x11_close.cpp)
 target_link_libraries(x11_close PRIVATE crystals_options X11::X11)
+add_executable(x11_grab x11_grab.cpp)
+target_link_libraries(x11_grab PRIVATE crystals_options X11::X11)
 
 add_executable(window_test window_test.cpp process.cpp)
 target_link_libraries(window_test PRIVATE crystals_options crystals_test_support GTest::gtest)
 target_compile_definitions(window_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
-                                               X11_CLOSE_BIN="$<TARGET_FILE:x11_close>")
-add_dependencies(window_test crystals x11_close)
+                                               X11_CLOSE_BIN="$<TARGET_FILE:x11_close>"
+                                               X11_GRAB_BIN="$<TARGET_FILE:x11_grab>")
+add_dependencies(window_test crystals x11_close x11_grab)
 add_test(NAME window_test COMMAND window_test --gtest_brief=1)
 set_tests_properties(window_test PROPERTIES LABELS "window;render" TIMEOUT 900
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)

@@ -4,7 +4,7 @@
 // through --script, which feeds the handlers the GLFW callbacks call, frame k at k/60 s as
 // headless, so window screenshots can be compared with headless renders of the same frame; one test
 // drives the window through X itself (xdotool keys and resize, a WM_DELETE_WINDOW close,
-// ImageMagick's grab of the window's pixels).
+// x11_grab's read of the window's pixels).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -100,6 +100,18 @@ double changedShare(const t::Image& a, const t::Image& b, double x0, double y0, 
             ++total;
         }
     return total ? double(changed) / double(total) : 0.0;
+}
+
+// x11_grab's output: "W H\n", then RGBA rows top-down.
+t::Image readGrab(const fs::path& path) {
+    const std::string bytes = t::readFile(path);
+    t::Image image;
+    std::istringstream header(bytes.substr(0, bytes.find('\n')));
+    header >> image.width >> image.height;
+    const size_t start = bytes.find('\n') + 1;
+    if (start == 0 || bytes.size() - start != size_t(image.width) * image.height * 4) return {};
+    image.rgba.assign(bytes.begin() + start, bytes.end());
+    return image;
 }
 
 std::string sizeOf(const t::Image& image) {
@@ -258,7 +270,7 @@ TEST_P(Window, HeldArrowKeyMovesTheCamera) {
     expectMatch(r.shots[1], moved, "moved_forward");
 }
 
-// Through X itself: xdotool resizes the window and sends P and Escape to it, ImageMagick grabs
+// Through X itself: xdotool resizes the window and sends P and Escape to it, x11_grab reads
 // what the window shows, and Escape exits within a second.
 TEST_P(Window, RealX11KeysResizeAndEscape) {
     const fs::path dir = this->dir("x11");
@@ -304,7 +316,7 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     xdotool({"key", "--window", id, "p"});
     EXPECT_TRUE(waitForLog("screenshot: wrote", 1)) << t::readFile(dir / "log.txt");
-    EXPECT_EQ(t::run({"import", "-window", id, (dir / "grab.png").string()}, {}), 0);
+    EXPECT_EQ(t::run({X11_GRAB_BIN, id, (dir / "grab.rgba").string()}, {}), 0);
     xdotool({"key", "--window", id, "Escape"});
     const auto sent = std::chrono::steady_clock::now();
     const auto status = t::waitFor(pid, 10.0);
@@ -325,13 +337,11 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
     // The window shows the very pixels of the headless render of the same (still) frame.
     const auto reference = headless("x11_headless", {"--size", "520x300", "--effects", "blur"});
     expectMatch(shot, reference, "x11_screenshot");
-    if (fs::exists(dir / "grab.png")) {
-        auto grab = t::loadPng(dir / "grab.png");
-        for (size_t i = 3; i < grab.rgba.size(); i += 4) grab.rgba[i] = 255;  // X has no alpha
-        auto opaque = reference;
-        for (size_t i = 3; i < opaque.rgba.size(); i += 4) opaque.rgba[i] = 255;
-        expectMatch(grab, opaque, "x11_grab");
-    }
+    // What the window shows, from the X server: the same pixels (X keeps no alpha).
+    const t::Image grab = readGrab(dir / "grab.rgba");
+    auto opaque = reference;
+    for (size_t i = 3; i < opaque.rgba.size(); i += 4) opaque.rgba[i] = 255;
+    expectMatch(grab, opaque, "x11_grab");
 }
 
 TEST_P(Window, CloseButtonExitsWithinASecond) {
