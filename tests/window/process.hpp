@@ -1,4 +1,4 @@
-// Child processes for the window tests: the crystals program, xdotool and ImageMagick's import,
+// Child processes for the window tests: the crystals program, xdotool and the X11 helpers,
 // started with a working folder, a log file and environment changes; and a private Xvfb
 // display for runs that have no DISPLAY.
 #pragma once
