@@ -2,6 +2,9 @@
 // the option, file or entry at fault and exits non-zero, before any rendering when it can.
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -150,6 +153,35 @@ TEST(Cli, NoDriverSaysWhichPackageProvidesOne) {
     unsetenv("VK_DRIVER_FILES");
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "mesa-vulkan-drivers");
+}
+
+// Without the Vulkan loader: the program opens libvulkan.so.1 at run time, so it starts and
+// names the packages. The loader is hidden in a private mount namespace (root only: CI runs
+// as root), by mounting /dev/null over the file this process's own dlopen resolves to.
+TEST(Cli, NoVulkanLoaderNamesThePackages) {
+    void* loader = dlopen("libvulkan.so.1", RTLD_NOW | RTLD_LOCAL);
+    ASSERT_NE(loader, nullptr) << "this machine has no Vulkan loader to hide";
+    Dl_info info{};
+    ASSERT_NE(dladdr(dlsym(loader, "vkGetInstanceProcAddr"), &info), 0);
+    const std::string path = fs::canonical(info.dli_fname).string();
+    dlclose(loader);
+    if (geteuid() != 0) GTEST_SKIP() << "hiding " << path << " needs root (unshare -m)";
+    const fs::path out = work() / "no-loader.png";
+    fs::remove(out);
+    const auto r = run({"--headless", "--out", out.string()});  // first, with the loader
+    ASSERT_EQ(r.status, 0) << r.output;
+    fs::remove(out);
+    const std::string log = (work() / "no-loader.log").string();
+    const int status = runProgram(
+        {"/usr/bin/unshare", "-m", "/bin/sh", "-c", "mount --bind /dev/null \"$0\" && exec \"$@\"",
+         path, CRYSTALS_BIN, "--headless", "--out", out.string()},
+        log);
+    const std::string output = readFile(log);
+    EXPECT_EQ(status, 1) << output;
+    EXPECT_CONTAINS(output, "no Vulkan loader found (libvulkan.so.1)");
+    EXPECT_CONTAINS(output, "libvulkan1");
+    EXPECT_CONTAINS(output, "mesa-vulkan-drivers");
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(Cli, UnknownGpuIndexIsNamed) {
