@@ -6,6 +6,11 @@ crystals_add_gtest(window_input_test SOURCES input_test.cpp ${PROJECT_SOURCE_DIR
                    LIBS crystals_base glfw ASAN)
 crystals_add_gtest(window_script_options_test SOURCES script_options_test.cpp LIBS crystals_base
                    ASAN)
+# The X11 presenter without Vulkan: a GLFW window on Xvfb, read back from the server.
+crystals_add_gtest(window_x11_present_test
+                   SOURCES x11_present_test.cpp process.cpp
+                           ${PROJECT_SOURCE_DIR}/engine/window/x11_image_present.cpp
+                   LIBS crystals_base glfw X11::X11 ${CMAKE_DL_LIBS} LABELS window ASAN)
 
 add_executable(x11_close x11_close.cpp)
 target_link_libraries(x11_close PRIVATE crystals_options X11::X11)
