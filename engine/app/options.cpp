@@ -120,6 +120,7 @@ void parseSize(Options& o, std::string_view value, const std::string& name) {
 void parseFrames(Options& o, std::string_view value, const std::string& name) {
     o.frames =
         static_cast<uint32_t>(parseInteger(value, name, 1, std::numeric_limits<uint32_t>::max()));
+    o.framesGiven = true;
 }
 
 // Where the conversion of a frame pattern lies; a validated --out has at most one.
@@ -180,6 +181,7 @@ void parseOut(Options& o, std::string_view value, const std::string& name) {
              value);
     }
     o.out = std::string(value);
+    o.outGiven = true;
 }
 
 void parseEvents(Options& o, std::string_view value, const std::string& name) {
@@ -405,10 +407,11 @@ const OptionSpec kOptions[] = {
     {"size", 0, "WxH",
      "Image or window size, each side 1..65536 and within the device's limits (default 1280x720).",
      parseSize},
-    {"frames", 0, "N", "Frames to render headless, N >= 1 (default 1).", parseFrames},
+    {"frames", 0, "N", "Frames to render, N >= 1 (headless: default 1; the window closes after N).",
+     parseFrames},
     {"out", 0, "PATH",
-     "Headless output: one PNG, or a pattern such as frame-%04d.png "
-     "(default crystals.png).",
+     "Output: one PNG (the last frame), or a pattern such as frame-%04d.png (every frame); "
+     "headless default crystals.png. In the window the last frame is that of --frames.",
      parseOut},
     {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys F, G, H).",
      parseEvents},
@@ -516,6 +519,11 @@ Options parseOptions(std::span<const char* const> args) {
         }
         spec->parse(options, value, name);
     }
+    const bool window = !options.headless && !options.benchmark && !options.listGpus;
+    if (window && options.outGiven && !options.framesGiven && !isFramePattern(options.out))
+        throw UsageError(
+            "--out: in the window the frame written is the last of --frames N; add "
+            "--frames, or give a pattern such as frame-%04d.png for every frame");
     return options;
 }
 

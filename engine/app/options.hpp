@@ -74,7 +74,9 @@ struct Options {
     uint32_t width = 1280, height = 720;  // --size WxH, each >= 1
     uint32_t frames = 1;                  // --frames N, >= 1
     std::string out = "crystals.png";     // --out PATH: one PNG, or a printf-style %d pattern
-    std::vector<KeyEvent> events;         // --events "F@0,G@12"
+    // Given on the command line: the window then stops after --frames and writes --out.
+    bool framesGiven = false, outGiven = false;
+    std::vector<KeyEvent> events;  // --events "F@0,G@12"
     // The post-processing chain in command-line order: --effects names and --effect files.
     // "--effects none" empties the chain built so far.
     std::vector<EffectEntry> chain;

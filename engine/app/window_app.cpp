@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <numeric>
 
 #define GLFW_INCLUDE_NONE
@@ -76,6 +77,7 @@ class WindowApp {
           device_(gpu_, surface_),
           assets_(o.assets) {
         log.info(std::string("device: ") + gpu_.properties.deviceName);
+        if (o.outGiven) checkWritable(framePath(o.out, 0));  // before any frame, as headless
         if (presentsX11Images(o, gpu_, window_.handle())) {
             x11_.emplace(window_.handle());
             log.info("presentation: X11 images (" +
@@ -340,6 +342,10 @@ void WindowApp::saveScreenshot(const Screenshot& shot) {
 
 int WindowApp::run() {
     const bool scripted = !o_.script.empty();
+    std::map<uint32_t, std::vector<char>> events;  // --events, by frame drawn
+    for (const KeyEvent& e : o_.events) events[e.frame].push_back(e.key);
+    const bool outPattern = o_.outGiven && isFramePattern(o_.out);
+    uint32_t eventsDone = 0;  // frames whose --events were pressed (a frame may be drawn again)
     const float sensitivity = static_cast<float>(o_.sensitivity) / 100.0f;
     std::vector<double> frameSeconds;
     double lastFrameWall = 0.0;
@@ -386,6 +392,10 @@ int WindowApp::run() {
             turnCamera(scene_.camera, pad.turn.x * kStickTurnRadiansPerSecond * dt * sensitivity,
                        pad.turn.y * kStickTurnRadiansPerSecond * dt * sensitivity);
 
+        for (; eventsDone <= frame; ++eventsDone)
+            if (const auto it = events.find(eventsDone); it != events.end())
+                for (const char key : it->second) pressKey(scene_, key, now_);
+
         const VkExtent2D extent = outputExtent();
         FrameState state =
             makeFrameState(scene_, now_, frame, extent.width, extent.height, o_.fovDegrees);
@@ -395,8 +405,11 @@ int WindowApp::run() {
             state.mouse = {cursor.x * extent.width / size.width,
                            extent.height - cursor.y * extent.height / size.height};
 
+        // --out: every frame of a pattern, else the last of --frames.
+        const bool writeOut =
+            o_.outGiven && (outPattern || (o_.framesGiven && frame + 1 == o_.frames));
         Screenshot shot;
-        const auto status = draw(state, screenshotWanted_ ? &shot : nullptr);
+        const auto status = draw(state, screenshotWanted_ || writeOut ? &shot : nullptr);
         if (status == PresentFrames::Status::OutOfDate) {
             stale = true;  // drawn again after recreation; a screenshot stays wanted
             continue;
@@ -406,14 +419,23 @@ int WindowApp::run() {
             saveScreenshot(shot);
             screenshotWanted_ = false;
         }
+        if (writeOut) {
+            const std::string path = framePath(o_.out, frame);
+            writePng(path, shot.width, shot.height, shot.rgba, false);
+            if (!outPattern) log_.normal("wrote " + path);
+        }
         const double wall = wallClock();
         if (frame > 0) frameSeconds.push_back(wall - lastFrameWall);
         lastFrameWall = wall;
         ++frame;
+        if (o_.framesGiven && frame >= o_.frames)
+            glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
         ++titleFrames_;
         if (wall - titleSince_ >= kTitleRefreshSeconds) updateTitle();
     }
 
+    if (outPattern && frame > 0)
+        log_.normal("wrote " + std::to_string(frame) + " frames as " + o_.out);
     if (!frameSeconds.empty()) {
         const double total = std::accumulate(frameSeconds.begin(), frameSeconds.end(), 0.0);
         std::sort(frameSeconds.begin(), frameSeconds.end());

@@ -120,7 +120,7 @@ TEST(Options, Frames) {
 }
 
 TEST(Options, Out) {
-    EXPECT_EQ(parse({"--out", "shot.png"}).out, "shot.png");
+    EXPECT_EQ(parse({"--headless", "--out", "shot.png"}).out, "shot.png");
     EXPECT_EQ(parse({"--out=frames/frame-%04d.png"}).out, "frames/frame-%04d.png");
     EXPECT_EQ(parse({"--out", "100%%-%d.png"}).out, "100%%-%d.png");
     for (const char* bad : {"a%s.png", "%d-%d.png", "frame%.png", "x%", "%ld.png", "%f.png", ""}) {
@@ -128,6 +128,20 @@ TEST(Options, Out) {
         EXPECT_CONTAINS(e, "--out: expected a PNG path, or a pattern with exactly one integer");
         EXPECT_CONTAINS(e, std::string("got \"") + bad + "\"");
     }
+}
+
+// The window writes --out only with the frame it names: the last of --frames, or every frame of
+// a pattern; headless renders one frame by default.
+TEST(Options, OutAndFramesInTheWindow) {
+    EXPECT_FALSE(parse({}).outGiven);
+    EXPECT_FALSE(parse({}).framesGiven);
+    const Options o = parse({"--frames", "60", "--out", "last.png"});
+    EXPECT_TRUE(o.outGiven);
+    EXPECT_TRUE(o.framesGiven);
+    EXPECT_TRUE(parse({"--out", "f-%03d.png"}).outGiven);
+    EXPECT_EQ(parse({"--headless", "--out", "a.png"}).frames, 1u);
+    EXPECT_CONTAINS(errorOf({"--out", "last.png"}), "--out: in the window the frame written is");
+    EXPECT_CONTAINS(errorOf({"-f", "--out", "last.png"}), "add --frames");
 }
 
 TEST(Options, FramePattern) {

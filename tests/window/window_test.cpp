@@ -35,6 +35,7 @@ struct WindowRun {
     std::string log;
     std::vector<t::Image> shots;  // in the order the program wrote them
     std::vector<fs::path> paths;
+    fs::path dir;  // the run's working folder
 };
 
 std::vector<fs::path> screenshotsIn(const fs::path& dir, const std::string& log) {
@@ -51,6 +52,7 @@ WindowRun runWindow(const std::string& name, std::vector<std::string> args) {
     std::vector<std::string> argv = {CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe"};
     argv.insert(argv.end(), args.begin(), args.end());
     WindowRun r;
+    r.dir = dir;
     r.status = t::run(argv, {dir, dir / "log.txt", {}});
     r.log = t::readFile(dir / "log.txt");
     r.paths = screenshotsIn(dir, r.log);
@@ -252,6 +254,32 @@ TEST_P(Window, OptionsOfTheHeadlessProgramApply) {
     expectMatch(r.shots[0], headless("options_headless", reference), "options");
 }
 
+// The headless program's --frames, --out and --events in the window: it closes by itself after
+// --frames, writes the last frame to --out (or every frame to a pattern), and presses the
+// --events keys by frame drawn.
+TEST_P(Window, FramesOutAndEventsOfTheHeadlessProgram) {
+    const auto r = run("frames_out", {"--size", kSize, "--events", "F@1", "--frames", "17", "--out",
+                                      "last.png", "--script", "P@0"});
+    expectClean(r);
+    EXPECT_NE(r.log.find("window: 17 frames presented"), std::string::npos) << r.log;
+    ASSERT_TRUE(fs::exists(r.dir / "last.png")) << r.log;
+    expectMatch(
+        t::loadPng(r.dir / "last.png"),
+        headless("frames_out_headless", {"--size", kSize, "--events", "F@1", "--frames", "17"}),
+        "frames_out_last");
+    ASSERT_EQ(r.shots.size(), 1u) << r.log;
+    expectDiffer(r.shots[0], t::loadPng(r.dir / "last.png"), "the emerald rose after F@1");
+
+    const auto p = run("frames_pattern", {"--size", kSize, "--frames", "3", "--out", "f-%d.png"});
+    expectClean(p);
+    for (int k = 0; k < 3; ++k) {
+        const fs::path frame = p.dir / ("f-" + std::to_string(k) + ".png");
+        ASSERT_TRUE(fs::exists(frame)) << frame << "\n" << p.log;
+        EXPECT_EQ(sizeOf(t::loadPng(frame)), kSize);
+    }
+    EXPECT_FALSE(fs::exists(p.dir / "f-3.png"));
+}
+
 TEST_P(Window, CloseStepAndDragExitCleanly) {
     const auto r = run("drag", {"--size", kSize, "--script", "P@0,drag=120:-40@2,P@3,close@4"});
     expectClean(r);
@@ -409,6 +437,16 @@ TEST(WindowOptions, NoDisplayExits4AndNamesHeadless) {
     const std::string log2 = t::readFile(dir / "log2.txt");
     EXPECT_EQ(unreachable, 4) << log2;
     EXPECT_NE(log2.find("--headless"), std::string::npos) << log2;
+}
+
+TEST(WindowOptions, OutWithoutFramesIsAUsageError) {
+    const fs::path dir = workDir("out_without_frames");
+    const int status = t::run({CRYSTALS_BIN, "--out", "x.png"}, {dir, dir / "log.txt", {}});
+    const std::string log = t::readFile(dir / "log.txt");
+    EXPECT_EQ(status, 2) << log;
+    EXPECT_NE(log.find("--out: in the window"), std::string::npos) << log;
+    EXPECT_NE(log.find("--frames"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
 TEST(WindowOptions, BadScriptIsAUsageError) {
