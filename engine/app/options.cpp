@@ -520,6 +520,10 @@ Options parseOptions(std::span<const char* const> args) {
         spec->parse(options, value, name);
     }
     const bool window = !options.headless && !options.benchmark && !options.listGpus;
+    if (!window && !options.listGpus && !options.script.empty())
+        throw UsageError(
+            "--script drives the window; off screen, --events presses F, G, H by "
+            "frame");
     if (window && options.outGiven && !options.framesGiven && !isFramePattern(options.out))
         throw UsageError(
             "--out: in the window the frame written is the last of --frames N; add "

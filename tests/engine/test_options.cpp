@@ -144,6 +144,12 @@ TEST(Options, OutAndFramesInTheWindow) {
     EXPECT_CONTAINS(errorOf({"-f", "--out", "last.png"}), "add --frames");
 }
 
+TEST(Options, ScriptIsForTheWindow) {
+    EXPECT_EQ(parse({"--script", "F@1"}).script.size(), 1u);
+    for (const char* mode : {"--headless", "--benchmark"})
+        EXPECT_CONTAINS(errorOf({mode, "--script", "F@1"}), "--script drives the window");
+}
+
 TEST(Options, FramePattern) {
     EXPECT_FALSE(isFramePattern("shot.png"));
     EXPECT_FALSE(isFramePattern("100%%.png"));
