@@ -5,7 +5,6 @@
 #include <dlfcn.h>
 
 #include <bit>
-#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
@@ -102,9 +101,8 @@ void X11ImagePresenter::present(std::span<const uint8_t> rgba, uint32_t width, u
         const uint8_t* src = rgba.data() + size_t(height - 1 - y) * width * 4;
         uint32_t* dst = pixels_.data() + size_t(y) * width;
         for (uint32_t x = 0; x < width; ++x) {
-            uint32_t p;
-            std::memcpy(&p, src + size_t(x) * 4, 4);  // R, G, B, A in memory
-            dst[x] = redFirst_ ? p : (p & 0xff00ff00u) | ((p >> 16) & 0xffu) | ((p & 0xffu) << 16);
+            const uint32_t r = src[4 * x], g = src[4 * x + 1], b = src[4 * x + 2];
+            dst[x] = redFirst_ ? b << 16 | g << 8 | r : r << 16 | g << 8 | b;
         }
     }
     XPutImage(display_, window_, gc_, image_, 0, 0, 0, 0, width, height);
