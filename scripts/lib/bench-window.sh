@@ -40,17 +40,17 @@ run() {
     local line fps
     line=$(grep -o 'window: .*' <<<"$log" | tail -1)
     fps=$(sed -n 's/.* \([0-9.]*\) frames\/s after the first.*/\1/p' <<<"$line")
-    printf '%-28s %s\n' "$label" "$line"
-    echo "$fps"
+    printf '%-28s %s\n' "$label" "$line" >&2
+    echo "$fps"  # the caller's value
 }
 
 echo "== window: $frames frames, 1280x720, vsync off, Xvfb ($DISPLAY), lavapipe"
 echo "   (--present auto: X11 images for a CPU device on a server without DRI3)"
-blur_fps=$(run "blur" --effects blur | tee /dev/stderr | tail -1)
-run "no effect" --effects none >&2
+blur_fps=$(run "blur" --effects blur)
+run "no effect" --effects none >/dev/null
 echo "== the same through Mesa's swapchain (--present swapchain)" >&2
-run "blur, swapchain" --effects blur --present swapchain >&2
-run "no effect, swapchain" --effects none --present swapchain >&2
+run "blur, swapchain" --effects blur --present swapchain >/dev/null
+run "no effect, swapchain" --effects none --present swapchain >/dev/null
 echo "== headless, same frames, for comparison" >&2
 "$bin" --benchmark --gpu llvmpipe --frames "$frames" --size 1280x720 --effects blur >&2
 awk -v fps="$blur_fps" 'BEGIN {
