@@ -102,6 +102,11 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     const auto gpus = vk::listGpus(instance);
     const vk::GpuInfo& gpu = vk::chooseGpu(gpus, o.gpu);
     log.info(std::string("device: ") + gpu.properties.deviceName);
+    if (!o.windowOnly.empty()) {
+        std::string names;
+        for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
+        log.warning(names + ": for the window; ignored off screen");
+    }
     vk::Device device(gpu, VK_NULL_HANDLE);
     const VkExtent2D extent{o.width, o.height};
     checkExtent(device, extent);

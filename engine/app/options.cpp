@@ -303,16 +303,25 @@ void parseLogLevel(Options& o, std::string_view value, const std::string& name) 
     o.logLevel = static_cast<int>(parseInteger(value, name, 0, 5));
 }
 
+// Options of the window alone are remembered, so that a headless run can say it ignores them.
+void windowOnly(Options& o, const std::string& name) {
+    if (std::find(o.windowOnly.begin(), o.windowOnly.end(), name) == o.windowOnly.end())
+        o.windowOnly.push_back(name);
+}
+
 void parseSensitivity(Options& o, std::string_view value, const std::string& name) {
     o.sensitivity = static_cast<int>(parseInteger(value, name, 0, 100));
+    windowOnly(o, name);
 }
 
 void parseVsync(Options& o, std::string_view value, const std::string& name) {
     if (value != "on" && value != "off") fail(name, "on or off", value);
     o.vsync = value == "on";
+    windowOnly(o, name);
 }
 
 void parsePresent(Options& o, std::string_view value, const std::string& name) {
+    windowOnly(o, name);
     if (value == "auto")
         o.present = Presentation::Auto;
     else if (value == "swapchain")
@@ -435,7 +444,10 @@ const OptionSpec kOptions[] = {
     {"msaa", 'a', "N", "Multisampling: 0 or 1 off (the default), else a power of two up to 64.",
      parseMsaa},
     {"fullscreen", 'f', nullptr, "Full screen on the primary monitor.",
-     [](Options& o, std::string_view, const std::string&) { o.fullscreen = true; }},
+     [](Options& o, std::string_view, const std::string& name) {
+         o.fullscreen = true;
+         windowOnly(o, name);
+     }},
     {"sensitivity", 's', "N", "Gamepad sensitivity 0..100 (default 100).", parseSensitivity},
     {"vsync", 0, "on|off", "Wait for the display's refresh (default on).", parseVsync},
     {"present", 0, "auto|swapchain|x11",

@@ -93,6 +93,8 @@ struct Options {
     bool vsync = true;                          // --vsync on|off
     Presentation present = Presentation::Auto;  // --present auto|swapchain|x11
     std::vector<ScriptStep> script;             // --script "F@10,P@40,Escape@41", in frame order
+    // The window's own options given (-f, -s, --vsync, --present): headless says it ignores them.
+    std::vector<std::string> windowOnly;
 };
 
 // The key names a --script may use: A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right,

@@ -184,6 +184,18 @@ TEST(Cli, NoVulkanLoaderNamesThePackages) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// The window's own options do nothing off screen, and the run says so (scripts/run passes the
+// same options to its headless fallback, so they are not an error).
+TEST(Cli, WindowOptionsOffScreenAreNamedAsIgnored) {
+    const fs::path out = work() / "window-options.png";
+    const auto r = headless({"-f", "--vsync", "off", "--present", "x11", "--out", out.string()});
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_CONTAINS(r.output,
+                    "[warning] -f, --vsync, --present: for the window; ignored off screen");
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_EQ(headless({"--out", out.string()}).output.find("[warning]"), std::string::npos);
+}
+
 TEST(Cli, UnknownGpuIndexIsNamed) {
     auto r = run({"--headless", "--gpu", "99", "--out", (work() / "g.png").string()});
     EXPECT_EQ(r.status, 1);
