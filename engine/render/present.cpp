@@ -37,18 +37,7 @@ void PresentFrames::recordReadback(VkCommandBuffer cmd, VkImage source, VkImageL
     if (readback_.size < bytes)  // the only frame using it was waited for
         readback_ = vk::createBuffer(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                      vk::HostAccess::Read);
-    VkBufferImageCopy copy{};
-    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    copy.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, source, layout, readback_.buffer, 1, &copy);
-    VkBufferMemoryBarrier toHost{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
-    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    toHost.srcQueueFamilyIndex = toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.buffer = readback_.buffer;
-    toHost.size = VK_WHOLE_SIZE;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0,
-                         nullptr, 1, &toHost, 0, nullptr);
+    vk::copyImageToHost(cmd, source, layout, extent, readback_.buffer);
 }
 
 PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& state,

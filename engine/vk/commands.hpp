@@ -33,4 +33,9 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
                      uint32_t mipCount = VK_REMAINING_MIP_LEVELS,
                      uint32_t layerCount = VK_REMAINING_ARRAY_LAYERS);
 
+// Copies mip 0 of a colour image (in `layout`) into `buffer`, tightly packed, then makes the
+// copy visible to host reads once the submission's fence is waited for.
+void copyImageToHost(VkCommandBuffer cmd, VkImage image, VkImageLayout layout, VkExtent2D extent,
+                     VkBuffer buffer);
+
 }  // namespace crystals::vk
