@@ -13,17 +13,6 @@
 
 namespace restest {
 
-TempDir::TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "resgen-test-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-}
-
-TempDir::~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-}
-
 std::vector<std::byte> bytesOf(std::string_view s) {
     const auto* p = reinterpret_cast<const std::byte*>(s.data());
     return {p, p + s.size()};

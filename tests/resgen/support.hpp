@@ -8,21 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.hpp"
+
 namespace restest {
 
-// A fresh folder under the system's temporary folder, removed with everything in it.
-class TempDir {
-  public:
-    TempDir();
-    ~TempDir();
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const std::filesystem::path& path() const { return path_; }
-    std::filesystem::path operator/(const std::filesystem::path& p) const { return path_ / p; }
-
-  private:
-    std::filesystem::path path_;
-};
+using crystals::test::TempDir;
 
 std::vector<std::byte> bytesOf(std::string_view s);
 std::vector<std::byte> readFile(const std::filesystem::path& p);

@@ -1,4 +1,5 @@
 # Tests of the GLSL compiler library, its reflection format, glslbake and the built-in programs.
+include_directories(${PROJECT_SOURCE_DIR}/tests)  # support/temp_dir.hpp
 find_program(SPIRV_VAL_EXECUTABLE spirv-val REQUIRED)
 find_program(SPIRV_DIS_EXECUTABLE spirv-dis REQUIRED)
 

@@ -8,21 +8,11 @@
 #include <vector>
 
 #include "glsl/program.hpp"
+#include "support/temp_dir.hpp"
 
 namespace shader_test {
 
-// A fresh directory under the system temp directory, removed with the object.
-class TempDir {
-  public:
-    TempDir();
-    ~TempDir();
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const std::filesystem::path& path() const { return path_; }
-
-  private:
-    std::filesystem::path path_;
-};
+using crystals::test::TempDir;
 
 std::string readText(const std::filesystem::path& path);
 void writeBytes(const std::filesystem::path& path, const void* data, size_t size);
