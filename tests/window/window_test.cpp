@@ -120,6 +120,28 @@ std::string sizeOf(const t::Image& image) {
     return std::to_string(image.width) + "x" + std::to_string(image.height);
 }
 
+// The id of the window process `pid` opened, as xdotool finds it within 60 s; empty if none.
+std::string windowOf(pid_t pid) {
+    const std::string id = t::output(
+        {"xdotool", "search", "--sync", "--pid", std::to_string(pid), "--name", "^Demo Math"},
+        60.0);
+    return id.substr(0, id.find('\n'));
+}
+
+struct TimedExit {
+    std::optional<int> status;  // nullopt: still running after 10 s (then killed)
+    double seconds;             // from the call to the exit
+};
+// Waits for `pid` to end after what the test just asked of it.
+TimedExit exitAfter(pid_t pid) {
+    const auto sent = std::chrono::steady_clock::now();
+    const auto status = t::waitFor(pid, 10.0);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    if (!status) t::kill(pid);
+    return {status, seconds};
+}
+
 // The parameter: the --present value every window run of the test uses.
 class Window : public testing::TestWithParam<std::string> {
   protected:
@@ -304,10 +326,7 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
     const fs::path dir = this->dir("x11");
     const pid_t pid =
         t::spawn(program({"--size", kSize, "--effects", "blur"}), {dir, dir / "log.txt", {}});
-    std::string id = t::output(
-        {"xdotool", "search", "--sync", "--pid", std::to_string(pid), "--name", "^Demo Math"},
-        60.0);
-    id = id.substr(0, id.find('\n'));
+    const std::string id = windowOf(pid);
     if (id.empty()) {
         t::kill(pid);
         FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
@@ -346,11 +365,7 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
     EXPECT_TRUE(waitForLog("screenshot: wrote", 1)) << t::readFile(dir / "log.txt");
     EXPECT_EQ(t::run({X11_GRAB_BIN, id, (dir / "grab.rgba").string()}, {}), 0);
     xdotool({"key", "--window", id, "Escape"});
-    const auto sent = std::chrono::steady_clock::now();
-    const auto status = t::waitFor(pid, 10.0);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-    if (!status) t::kill(pid);
+    const auto [status, seconds] = exitAfter(pid);
     const std::string log = t::readFile(dir / "log.txt");
     ASSERT_TRUE(status.has_value()) << "Escape did not end the program: " << log;
     EXPECT_EQ(*status, 0) << log;
@@ -375,21 +390,14 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
 TEST_P(Window, CloseButtonExitsWithinASecond) {
     const fs::path dir = this->dir("close");
     const pid_t pid = t::spawn(program({"--size", kSize}), {dir, dir / "log.txt", {}});
-    std::string id = t::output(
-        {"xdotool", "search", "--sync", "--pid", std::to_string(pid), "--name", "^Demo Math"},
-        60.0);
-    id = id.substr(0, id.find('\n'));
+    const std::string id = windowOf(pid);
     if (id.empty()) {
         t::kill(pid);
         FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_EQ(t::run({X11_CLOSE_BIN, id}, {}), 0);
-    const auto sent = std::chrono::steady_clock::now();
-    const auto status = t::waitFor(pid, 10.0);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-    if (!status) t::kill(pid);
+    const auto [status, seconds] = exitAfter(pid);
     const std::string log = t::readFile(dir / "log.txt");
     ASSERT_TRUE(status.has_value()) << "closing did not end the program: " << log;
     EXPECT_EQ(*status, 0) << log;
