@@ -45,6 +45,7 @@ add_library(crystals_engine STATIC
   app/headless.cpp
   vk/swapchain.cpp
   render/present.cpp
+  render/present_x11.cpp
   window/window.cpp
   window/input.cpp
   window/x11_image_present.cpp

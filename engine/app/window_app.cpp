@@ -22,7 +22,7 @@
 #include "core/log.hpp"
 #include "io/png.hpp"
 #include "render/present.hpp"
-#include "render/readback.hpp"
+#include "render/present_x11.hpp"
 #include "vk/instance.hpp"
 #include "vk/swapchain.hpp"
 #include "window/input.hpp"
@@ -104,7 +104,7 @@ class WindowApp {
         if (swapchain_)
             frames_.emplace(device_, *swapchain_);
         else
-            images_.emplace(device_, extent);
+            images_.emplace(device_, *x11_, extent);
         if (o.camera) {
             scene_.camera.position = o.camera->position;
             scene_.camera.direction = o.camera->direction;
@@ -137,8 +137,6 @@ class WindowApp {
     }
     void recreateOutput();
     PresentFrames::Status draw(const FrameState& state, Screenshot* shot);
-    PresentFrames::Status drawX11(const FrameState& state, Screenshot* shot);
-    void presentPendingX11();
     double wallClock() const { return glfwGetTime() - start_; }
     void updateTitle();
     std::string effectLabel(size_t i) const {
@@ -159,10 +157,8 @@ class WindowApp {
     AssetSource assets_;
     std::optional<Renderer> renderer_;
     // After the renderer: destroyed first (they wait for the device to be idle).
-    std::optional<PresentFrames> frames_;    // swapchain
-    std::optional<OffscreenFrames> images_;  // X11 images
-    uint32_t nextImageSlot_ = 0;
-    std::optional<uint32_t> pendingImage_;  // the slot rendered but not yet put to the window
+    std::optional<PresentFrames> frames_;  // swapchain
+    std::optional<X11Frames> images_;      // X11 images
 
     SceneState scene_;
     InputState input_;
@@ -271,49 +267,16 @@ void WindowApp::recreateOutput() {
         extent = swapchain_->extent();
     }
     if (extent.width != renderer_->extent().width || extent.height != renderer_->extent().height) {
-        if (x11_) {
-            presentPendingX11();  // at the old size: its pixels go with the slots
-            images_.reset();
-        }
         renderer_->resize(extent);
-        if (x11_) images_.emplace(device_, extent);
+        if (images_) images_->resize(extent);
     }
     log_.info(std::string(swapchain_ ? "swapchain: " : "X11 images: ") +
               std::to_string(extent.width) + "x" + std::to_string(extent.height));
 }
 
 PresentFrames::Status WindowApp::draw(const FrameState& state, Screenshot* shot) {
-    return frames_ ? frames_->draw(*renderer_, state, shot) : drawX11(state, shot);
-}
-
-void WindowApp::presentPendingX11() {
-    if (!pendingImage_) return;
-    const VkExtent2D extent = renderer_->extent();
-    x11_->present(images_->wait(*pendingImage_), extent.width, extent.height);
-    pendingImage_.reset();
-}
-
-// Rendered and read back; the frame before is put to the window while this one renders (the
-// readback, conversion and sending overlap the next frame). A screenshot puts this frame too
-// and saves the pixels put (not read back from the server, where another window may cover it).
-PresentFrames::Status WindowApp::drawX11(const FrameState& state, Screenshot* shot) {
-    const uint32_t slot = nextImageSlot_;
-    nextImageSlot_ = (nextImageSlot_ + 1) % kFramesInFlight;
-    images_->submit(slot, *renderer_, state, true);
-    presentPendingX11();
-    pendingImage_ = slot;
-    if (shot) {
-        presentPendingX11();
-        const std::span<const uint8_t> pixels = images_->wait(slot);
-        const VkExtent2D extent = renderer_->extent();
-        shot->width = extent.width;
-        shot->height = extent.height;
-        shot->rgba.resize(pixels.size());
-        const size_t rowBytes = size_t(extent.width) * 4;
-        for (uint32_t y = 0; y < extent.height; ++y)  // bottom-up rows to top-down
-            std::copy_n(pixels.data() + size_t(extent.height - 1 - y) * rowBytes, rowBytes,
-                        shot->rgba.data() + size_t(y) * rowBytes);
-    }
+    if (frames_) return frames_->draw(*renderer_, state, shot);
+    images_->draw(*renderer_, state, shot);
     return PresentFrames::Status::Presented;
 }
 
