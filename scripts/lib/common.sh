@@ -4,12 +4,25 @@
 
 CRYSTALS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 
+# Every header, library and program the build and the tests use, and the target that needs it.
+# Installed with --no-install-recommends, so a package missing here fails on a fresh machine.
 CRYSTALS_PACKAGES=(
-    cmake ninja-build g++ pkg-config
-    libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
-    glslang-tools glslang-dev spirv-tools
-    libglm-dev libglfw3-dev libx11-dev libtinyobjloader-dev libstb-dev libgtest-dev zlib1g-dev
-    xvfb xdotool twm time
+    cmake ninja-build g++ pkg-config         # the build (CMake presets, Ninja)
+    libvulkan-dev                            # vulkan/vulkan.h, the loader libvulkan.so.1
+    mesa-vulkan-drivers                      # lavapipe: the device of headless runs and tests
+    vulkan-validationlayers                  # --validate, on in every test
+    glslang-tools glslang-dev spirv-tools    # glsl_compiler (shaders/compiler), glslbake
+    libglm-dev                               # scene maths (engine/scene)
+    libglfw3-dev                             # engine/window: GLFW/glfw3.h
+    libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h
+    libtinyobjloader-dev                     # engine/scene/obj_mesh.cpp
+    libstb-dev                               # stb_image (decode), stb_image_write (PNG filters)
+    zlib1g-dev                               # engine/io/png.cpp: deflate
+    libgtest-dev                             # tests/
+    xvfb xdotool                             # tests/window: an X server and its input
+    twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm
+                                             # needs the core font "variable" (xfonts-75dpi)
+    time                                     # scripts/bench: peak memory (/usr/bin/time)
 )
 
 # Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.
