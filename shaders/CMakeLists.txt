@@ -42,9 +42,13 @@ endfunction()
 
 crystals_program(crystal scene/crystal.vert scene/crystal.frag)
 crystals_program(skybox scene/skybox.vert scene/skybox.frag)
-crystals_program(copy post/fullscreen.vert post/copy.frag)
-crystals_program(invert post/fullscreen.vert post/invert.frag)
-crystals_program(blur post/fullscreen.vert post/blur.frag)
+# The built-in post-processing effects, in the order --help lists them: the one list that names
+# them (the engine's render/builtin_effects.cpp is generated from it).
+set(CRYSTALS_BUILTIN_EFFECTS copy invert blur)
+foreach(effect IN LISTS CRYSTALS_BUILTIN_EFFECTS)
+  crystals_program(${effect} post/fullscreen.vert post/${effect}.frag)
+endforeach()
+set(CRYSTALS_BUILTIN_EFFECTS ${CRYSTALS_BUILTIN_EFFECTS} PARENT_SCOPE)
 
 add_custom_target(crystals_programs ALL DEPENDS ${program_outputs})
 

@@ -10,12 +10,12 @@
 #include <limits>
 #include <string_view>
 
+#include "render/builtin_effects.hpp"
 #include "scene/camera.hpp"
 
 namespace crystals {
 namespace {
 
-constexpr std::array<const char*, 3> kEffectNames{"copy", "invert", "blur"};
 constexpr std::array<const char*, 45> kScriptKeyNames{
     "A",      "B",   "C",   "D",  "E",    "F",    "G",     "H",     "I",    "J", "K", "L",
     "M",      "N",   "O",   "P",  "Q",    "R",    "S",     "T",     "U",    "V", "W", "X",
@@ -209,7 +209,7 @@ void parseEvents(Options& o, std::string_view value, const std::string& name) {
 
 std::string effectList() {
     std::string list;
-    for (const char* effect : kEffectNames) {
+    for (const char* effect : builtinEffectNames()) {
         if (!list.empty()) list += ", ";
         list += effect;
     }
@@ -475,10 +475,6 @@ const OptionSpec* findShort(char name) {
 }
 
 }  // namespace
-
-std::span<const char* const> builtinEffectNames() {
-    return kEffectNames;
-}
 
 std::span<const char* const> scriptKeyNames() {
     return kScriptKeyNames;

@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include "render/effect_entry.hpp"
+
 namespace crystals {
 
 // A bad option or value: the message names the option and what was expected. Exit code 2.
@@ -40,15 +42,6 @@ struct ScriptStep {
     std::string key;  // Tap, Press, Release: a name from scriptKeyNames()
     int x = 0, y = 0;
     uint32_t frame = 0;
-};
-
-// One entry of the post-processing chain: a program name (built in, or found in the --assets
-// archive; checked when the renderer loads it) or a GL 3.3 fragment shader file (--effect).
-struct EffectEntry {
-    enum class Kind { Named, File };
-    Kind kind = Kind::Named;
-    std::string value;  // the name, or the file's path
-    bool operator==(const EffectEntry&) const = default;
 };
 
 struct CameraPose {
@@ -100,9 +93,6 @@ struct Options {
 // The key names a --script may use: A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right,
 // Space, Enter.
 std::span<const char* const> scriptKeyNames();
-
-// The built-in post-processing effects, in the order --help lists them.
-std::span<const char* const> builtinEffectNames();
 
 // args excludes argv[0]. Throws UsageError.
 Options parseOptions(std::span<const char* const> args);

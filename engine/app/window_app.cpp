@@ -22,7 +22,7 @@
 #include "core/log.hpp"
 #include "io/png.hpp"
 #include "render/present.hpp"
-#include "render/present_x11.hpp"
+#include "window/x11_frames.hpp"
 #include "vk/instance.hpp"
 #include "vk/swapchain.hpp"
 #include "window/input.hpp"

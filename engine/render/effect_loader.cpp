@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "glsl/gl_dialect.hpp"
+#include "render/builtin_effects.hpp"
 
 namespace crystals {
 namespace {

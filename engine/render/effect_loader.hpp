@@ -15,8 +15,8 @@
 #include <string_view>
 #include <vector>
 
-#include "app/options.hpp"
 #include "io/file_watch.hpp"
+#include "render/effect_entry.hpp"
 #include "render/program.hpp"
 
 namespace crystals {

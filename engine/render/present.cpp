@@ -2,15 +2,33 @@
 
 #include <utility>
 
+#include "core/error.hpp"
 #include "render/gl_conventions.hpp"
+#include "render/targets.hpp"
 #include "vk/check.hpp"
 #include "vk/sync.hpp"
 
 namespace crystals {
+namespace {
+
+// The frame reaches the swapchain image by a blit from the render targets' format.
+const vk::Swapchain& checkBlit(const vk::Device& device, const vk::Swapchain& swapchain) {
+    VkFormatProperties src, dst;
+    vkGetPhysicalDeviceFormatProperties(device.physical(), kColorFormat, &src);
+    vkGetPhysicalDeviceFormatProperties(device.physical(), swapchain.format(), &dst);
+    if (!(src.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
+        !(dst.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
+        throw Error(std::string(device.properties().deviceName) +
+                    " cannot blit the rendered image to the window's format " +
+                    std::to_string(swapchain.format()));
+    return swapchain;
+}
+
+}  // namespace
 
 PresentFrames::PresentFrames(const vk::Device& device, const vk::Swapchain& swapchain)
     : device_(&device),
-      swapchain_(&swapchain),
+      swapchain_(&checkBlit(device, swapchain)),
       pool_(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT) {
     for (auto& slot : slots_) {
         slot.cmd = pool_.allocate();

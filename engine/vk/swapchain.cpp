@@ -5,7 +5,6 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "render/targets.hpp"
 #include "vk/check.hpp"
 
 namespace crystals::vk {
@@ -44,17 +43,6 @@ VkPresentModeKHR choosePresentMode(const Device& device, VkSurfaceKHR surface, b
     return VK_PRESENT_MODE_FIFO_KHR;
 }
 
-void checkBlit(const Device& device, VkFormat target) {
-    VkFormatProperties src, dst;
-    vkGetPhysicalDeviceFormatProperties(device.physical(), kColorFormat, &src);
-    vkGetPhysicalDeviceFormatProperties(device.physical(), target, &dst);
-    if (!(src.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
-        !(dst.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
-        throw Error(std::string(device.properties().deviceName) +
-                    " cannot blit the rendered image to the window's format " +
-                    std::to_string(target));
-}
-
 }  // namespace
 
 const char* formatName(VkFormat format) {
@@ -83,7 +71,6 @@ Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, con
       surface_(surface),
       format_(chooseFormat(device, surface)),
       presentMode_(choosePresentMode(device, surface, vsync)) {
-    checkBlit(device, format_.format);
     if (!vsync && presentMode_ == VK_PRESENT_MODE_FIFO_KHR)
         log.warning("--vsync off: the window offers neither MAILBOX nor IMMEDIATE; using FIFO");
     log.info(std::string("swapchain: ") + formatName(format_.format) + ", sRGB non-linear, " +

@@ -1,4 +1,4 @@
-#include "render/present_x11.hpp"
+#include "window/x11_frames.hpp"
 
 #include <algorithm>
 

@@ -16,4 +16,4 @@ set_tests_properties(effects_user_test PROPERTIES LABELS render TIMEOUT 600 WORK
                                                   ${CMAKE_CURRENT_BINARY_DIR})
 
 # The poller of hot reload, without a GPU.
-crystals_add_gtest(effects_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_engine)
+crystals_add_gtest(effects_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_io)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/options.hpp"
+#include "render/builtin_effects.hpp"
 
 namespace crystals {
 namespace {

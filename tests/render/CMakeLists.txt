@@ -14,8 +14,7 @@ gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS render)
 
 crystals_add_gtest(render_projection_test SOURCES projection_test.cpp
-                   LIBS crystals_base Vulkan::Headers ASAN)
-target_compile_definitions(render_projection_test PRIVATE VK_NO_PROTOTYPES)
+                   LIBS crystals_render ASAN)
 
 add_executable(render_effects_test effects_test.cpp golden_cases.cpp)
 target_link_libraries(render_effects_test PRIVATE crystals_options crystals_test_support GTest::gtest

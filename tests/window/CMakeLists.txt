@@ -1,16 +1,13 @@
 # Window tests: unit tests of the input mapping and the --script option (no GPU, no display),
 # and the real window on Xvfb and lavapipe, driven by --script, xdotool and a WM_DELETE_WINDOW
 # sender, read back by a window grabber. The display tests start their own Xvfb when DISPLAY is unset.
-# input.cpp alone (GLFW headers and gamepad calls), so the ASan build needs no renderer.
-crystals_add_gtest(window_input_test SOURCES input_test.cpp ${PROJECT_SOURCE_DIR}/engine/window/input.cpp
-                   LIBS crystals_base glfw ASAN)
-crystals_add_gtest(window_script_options_test SOURCES script_options_test.cpp LIBS crystals_base
+crystals_add_gtest(window_input_test SOURCES input_test.cpp LIBS crystals_app glfw ASAN)
+crystals_add_gtest(window_script_options_test SOURCES script_options_test.cpp LIBS crystals_app
                    ASAN)
 # The X11 presenter without Vulkan: a GLFW window on Xvfb, read back from the server.
 crystals_add_gtest(window_x11_present_test
                    SOURCES x11_present_test.cpp process.cpp
-                           ${PROJECT_SOURCE_DIR}/engine/window/x11_image_present.cpp
-                   LIBS crystals_base glfw X11::X11 ${CMAKE_DL_LIBS} LABELS window ASAN)
+                   LIBS crystals_window glfw X11::X11 LABELS window ASAN)
 
 add_executable(x11_close x11_close.cpp)
 target_link_libraries(x11_close PRIVATE crystals_options X11::X11)

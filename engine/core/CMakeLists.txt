@@ -1,0 +1,1 @@
+crystals_add_layer(core SOURCES log.cpp)

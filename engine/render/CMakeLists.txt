@@ -1,0 +1,26 @@
+crystals_add_layer(render
+  SOURCES
+    builtin_effects.cpp
+    program.cpp
+    uniforms.cpp
+    uniform_ring.cpp
+    descriptors.cpp
+    mesh_buffers.cpp
+    cubemap.cpp
+    targets.cpp
+    scene_pass.cpp
+    scene_draws.cpp
+    post_chain.cpp
+    effect_loader.cpp
+    renderer.cpp
+    readback.cpp
+    present.cpp
+  LAYERS core vk scene io assets
+  PUBLIC_LIBS glsl_compiler)
+
+# The built-in effects' names, from the one list that bakes them (shaders/CMakeLists.txt).
+list(TRANSFORM CRYSTALS_BUILTIN_EFFECTS REPLACE "(.+)" "\"\\1\"," OUTPUT_VARIABLE quoted)
+list(JOIN quoted " " builtin_effects)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_effects.inc
+     CONTENT "${builtin_effects}\n")
+target_include_directories(crystals_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

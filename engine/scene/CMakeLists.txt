@@ -1,0 +1,6 @@
+crystals_add_layer(scene
+  SOURCES animation.cpp camera.cpp obj_mesh.cpp
+  LAYERS core
+  PUBLIC_LIBS glm::glm
+  PRIVATE_LIBS tinyobjloader::tinyobjloader)
+target_compile_definitions(crystals_scene PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)

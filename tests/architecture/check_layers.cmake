@@ -1,0 +1,30 @@
+# cmake -DBUILD_DIR=... -DPROBES="target:header:ok|fails;..." -P check_layers.cmake
+# Builds each probe target; an "ok" probe must compile, a "fails" probe must fail because its
+# header is not found (and not for another reason).
+set(failures 0)
+foreach(probe IN LISTS PROBES)
+  string(REPLACE ":" ";" fields "${probe}")
+  list(GET fields 0 target)
+  list(GET fields 1 header)
+  list(GET fields 2 expect)
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target ${target}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  if(expect STREQUAL "ok")
+    if(NOT status EQUAL 0)
+      message(SEND_ERROR "${target}: including ${header} should compile:\n${output}")
+      math(EXPR failures "${failures} + 1")
+    endif()
+  else()
+    string(FIND "${output}" "${header}: No such file or directory" found)
+    if(status EQUAL 0 OR found EQUAL -1)
+      message(SEND_ERROR "${target}: including ${header} should fail as not found "
+                           "(status ${status}):\n${output}")
+      math(EXPR failures "${failures} + 1")
+    endif()
+  endif()
+endforeach()
+list(LENGTH PROBES count)
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} of ${count} layer probes failed")
+endif()
+message(STATUS "${count} layer probes as expected")
