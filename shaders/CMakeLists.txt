@@ -1,8 +1,12 @@
 # GLSL programs: the glsl_compiler library, the glslbake tool, and the built-in programs baked
 # into ${CMAKE_BINARY_DIR}/archive/programs/ at build time.
 
-add_library(glsl_compiler STATIC compiler/src/compile.cpp compiler/src/reflection.cpp
-                                 compiler/src/spirv_interface.cpp)
+add_library(
+  glsl_compiler STATIC
+  compiler/src/compile.cpp
+  compiler/src/glslang_process.cpp
+  compiler/src/reflection.cpp
+  compiler/src/spirv_interface.cpp)
 target_include_directories(glsl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/include)
 target_link_libraries(
   glsl_compiler

@@ -9,11 +9,11 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <string_view>
 
 #include "glsl/program.hpp"
+#include "glslang_process.hpp"
 #include "spirv_interface.hpp"
 
 namespace glsl {
@@ -21,19 +21,6 @@ namespace {
 
 constexpr const char* kBlockName = "CrystalsUniforms";
 constexpr uint32_t kBlockBinding = 0;
-
-// glslang::InitializeProcess once, FinalizeProcess at exit.
-struct GlslangProcess {
-    GlslangProcess() { glslang::InitializeProcess(); }
-    ~GlslangProcess() { glslang::FinalizeProcess(); }
-    GlslangProcess(const GlslangProcess&) = delete;
-    GlslangProcess& operator=(const GlslangProcess&) = delete;
-};
-
-std::mutex& compileMutex() {
-    static std::mutex m;
-    return m;
-}
 
 struct Messages {
     std::vector<std::string> errors, warnings;
@@ -452,8 +439,7 @@ void checkInterface(const detail::ModuleInterface& vs, const detail::ModuleInter
 }  // namespace
 
 Program compileProgram(const Source& vertex, const Source& fragment) {
-    std::lock_guard<std::mutex> lock(compileMutex());
-    static GlslangProcess process;
+    const detail::GlslangLock glslang;
     const Paths paths{vertex.path, fragment.path};
 
     glslang::TShader vs(EShLangVertex);
