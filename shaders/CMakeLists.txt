@@ -4,6 +4,7 @@
 add_library(
   glsl_compiler STATIC
   compiler/src/compile.cpp
+  compiler/src/compile_log.cpp
   compiler/src/glslang_process.cpp
   compiler/src/reflection.cpp
   compiler/src/spirv_interface.cpp)

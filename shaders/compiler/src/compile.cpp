@@ -7,11 +7,11 @@
 #include <glslang/SPIRV/Logger.h>
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <optional>
 #include <string_view>
 
+#include "compile_log.hpp"
 #include "glsl/program.hpp"
 #include "glslang_process.hpp"
 #include "spirv_interface.hpp"
@@ -22,93 +22,8 @@ namespace {
 constexpr const char* kBlockName = "CrystalsUniforms";
 constexpr uint32_t kBlockBinding = 0;
 
-struct Messages {
-    std::vector<std::string> errors, warnings;
-};
-
 bool startsWith(std::string_view s, std::string_view prefix) {
     return s.substr(0, prefix.size()) == prefix;
-}
-
-// "ERROR: 0:12: 'foo' : undeclared identifier" -> "PATH:12: 'foo' : undeclared identifier".
-// Messages without a location become "PATH: message"; the summary lines are dropped.
-void collectLog(std::string_view log, const std::string& path, Messages& out) {
-    std::vector<std::string>* last = nullptr;
-    size_t start = 0;
-    while (start < log.size()) {
-        size_t end = log.find('\n', start);
-        if (end == std::string_view::npos) end = log.size();
-        std::string_view line = log.substr(start, end - start);
-        start = end + 1;
-        while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
-            line.remove_suffix(1);
-        if (line.empty()) continue;
-
-        std::vector<std::string>* bucket = nullptr;
-        std::string_view kind;
-        for (std::string_view prefix : {"ERROR: ", "INTERNAL ERROR: ", "UNIMPLEMENTED: "}) {
-            if (startsWith(line, prefix)) {
-                bucket = &out.errors;
-                line.remove_prefix(prefix.size());
-                if (prefix != "ERROR: ") kind = prefix.substr(0, prefix.size() - 1);
-                break;
-            }
-        }
-        if (!bucket && startsWith(line, "WARNING: ")) {
-            bucket = &out.warnings;
-            line.remove_prefix(9);
-            kind = "warning:";
-        }
-        if (!bucket) {
-            // A continuation of the previous message (or a stray line).
-            if (last && !last->empty()) {
-                while (!line.empty() && std::isspace(static_cast<unsigned char>(line.front())))
-                    line.remove_prefix(1);
-                last->back() += ' ';
-                last->back() += line;
-            } else {
-                out.errors.push_back(path + ": " + std::string(line));
-                last = &out.errors;
-            }
-            continue;
-        }
-        // "N compilation errors.  No code generated." and the like.
-        if (line.find("compilation errors.") != std::string_view::npos ||
-            line.find("compilation warnings.") != std::string_view::npos)
-            continue;
-
-        // "STRING:LINE: message" with STRING the source string index.
-        std::string located;
-        size_t i = 0;
-        while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
-        if (i > 0 && i < line.size() && line[i] == ':') {
-            size_t j = i + 1;
-            while (j < line.size() && std::isdigit(static_cast<unsigned char>(line[j]))) ++j;
-            if (j > i + 1 && j < line.size() && line[j] == ':') {
-                std::string_view rest = line.substr(j + 1);
-                while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
-                located = path + ":" + std::string(line.substr(i + 1, j - i - 1)) + ": ";
-                if (!kind.empty()) located += std::string(kind) + " ";
-                located += rest;
-            }
-        }
-        if (located.empty()) {
-            located = path + ": ";
-            if (!kind.empty()) located += std::string(kind) + " ";
-            located += line;
-        }
-        bucket->push_back(std::move(located));
-        last = bucket;
-    }
-}
-
-[[noreturn]] void fail(const std::vector<std::string>& errors) {
-    std::string what;
-    for (const std::string& e : errors) {
-        if (!what.empty()) what += '\n';
-        what += e;
-    }
-    throw CompileError(what);
 }
 
 void configure(glslang::TShader& shader, EShLanguage stage, const Source& source,
@@ -206,16 +121,14 @@ std::string typeName(const glslang::TType& type) {
     return name;
 }
 
-struct Paths {
-    const std::string& vertex;
-    const std::string& fragment;
-    std::string both() const { return vertex + " + " + fragment; }
-    const std::string& of(EShLanguageMask stages) const {
-        return (stages & EShLangVertexMask) ? vertex : fragment;
-    }
-};
+using detail::StagePaths;
 
-Reflection reflect(const glslang::TProgram& program, const Paths& paths) {
+// The file of the first stage in `stages`.
+const std::string& pathOf(const StagePaths& paths, EShLanguageMask stages) {
+    return (stages & EShLangVertexMask) ? paths.vertex : paths.fragment;
+}
+
+Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
     std::vector<std::string> errors;
     Reflection r;
 
@@ -228,7 +141,7 @@ Reflection reflect(const glslang::TProgram& program, const Paths& paths) {
             // std140 rounds a block up to a multiple of 16 bytes.
             r.uniformBlockSize = (static_cast<uint32_t>(block.size) + 15u) & ~15u;
         } else {
-            errors.push_back(paths.of(block.stages) + ": uniform block '" + block.name +
+            errors.push_back(pathOf(paths, block.stages) + ": uniform block '" + block.name +
                              "': only loose uniforms are supported");
         }
     }
@@ -250,19 +163,19 @@ Reflection reflect(const glslang::TProgram& program, const Paths& paths) {
                 if (s.dim == glslang::EsdCube) kind = SamplerKind::SamplerCube;
             }
             if (type->isArray()) {
-                errors.push_back(paths.of(u.stages) + ": sampler '" + name +
+                errors.push_back(pathOf(paths, u.stages) + ": sampler '" + name +
                                  "': arrays of samplers are not supported");
                 continue;
             }
             if (!kind) {
-                errors.push_back(paths.of(u.stages) + ": sampler '" + name + "': type " +
+                errors.push_back(pathOf(paths, u.stages) + ": sampler '" + name + "': type " +
                                  typeName(*type) +
                                  " is not supported (sampler2D and samplerCube are)");
                 continue;
             }
             const int binding = u.getBinding();
             if (binding < 1) {
-                errors.push_back(paths.of(u.stages) + ": internal error: sampler '" + name +
+                errors.push_back(pathOf(paths, u.stages) + ": internal error: sampler '" + name +
                                  "' got binding " + std::to_string(binding));
                 continue;
             }
@@ -271,25 +184,25 @@ Reflection reflect(const glslang::TProgram& program, const Paths& paths) {
         }
         if (u.index != blockIndex || blockIndex < 0) {
             if (u.index < 0)  // a member of a user block was reported with its block
-                errors.push_back(paths.of(u.stages) + ": uniform '" + name +
+                errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
                                  "': only loose uniforms are supported");
             continue;
         }
         if (name.find('.') != std::string::npos) {
-            errors.push_back(paths.of(u.stages) + ": uniform '" + name +
+            errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
                              "': struct uniforms are not supported");
             continue;
         }
         const std::optional<UniformType> vt = valueType(*type);
         if (!vt || type->isArrayOfArrays()) {
-            errors.push_back(paths.of(u.stages) + ": uniform '" + name + "': type " +
+            errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name + "': type " +
                              typeName(*type) + " is not supported");
             continue;
         }
         Uniform out{name, *vt, static_cast<uint32_t>(u.offset), std140Size(*vt), 1, 0};
         if (type->isArray()) {
             if (type->isUnsizedArray()) {
-                errors.push_back(paths.of(u.stages) + ": uniform '" + name +
+                errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
                                  "': unsized arrays are not supported");
                 continue;
             }
@@ -318,7 +231,7 @@ Reflection reflect(const glslang::TProgram& program, const Paths& paths) {
         r.vertexInputs.push_back({in.name, type->getQualifier().layoutLocation, *vt});
     }
 
-    if (!errors.empty()) fail(errors);
+    if (!errors.empty()) throw CompileError(errors);
 
     std::stable_sort(r.uniforms.begin(), r.uniforms.end(),
                      [](const Uniform& a, const Uniform& b) { return a.offset < b.offset; });
@@ -333,7 +246,7 @@ Reflection reflect(const glslang::TProgram& program, const Paths& paths) {
 // Offsets and array strides as the SPIR-V modules declare them (what the GPU reads); both
 // stages that declare the block must declare the same one.
 void applyBlockLayout(const detail::ModuleInterface& vs, const detail::ModuleInterface& fs,
-                      const Paths& paths, Reflection& r) {
+                      const StagePaths& paths, Reflection& r) {
     std::vector<std::string> errors;
     const detail::UniformBlock* block = nullptr;
     for (const detail::ModuleInterface* stage : {&vs, &fs}) {
@@ -348,10 +261,10 @@ void applyBlockLayout(const detail::ModuleInterface& vs, const detail::ModuleInt
             block = &b;
         }
     }
-    if (!errors.empty()) fail(errors);
+    if (!errors.empty()) throw CompileError(errors);
     if (!block) {
         if (!r.uniforms.empty())
-            fail({paths.both() + ": internal error: uniforms without a uniform block"});
+            throw CompileError(paths.both() + ": internal error: uniforms without a uniform block");
         r.uniformBlockSize = 0;
         return;
     }
@@ -378,7 +291,7 @@ void applyBlockLayout(const detail::ModuleInterface& vs, const detail::ModuleInt
     }
     // A uniform no stage uses stays in the SPIR-V block but is not reflected, as GL reports no
     // location for it: setting it does nothing, and the block's size need not cover it.
-    if (!errors.empty()) fail(errors);
+    if (!errors.empty()) throw CompileError(errors);
     // std140 rounds a block up to a multiple of 16 bytes.
     r.uniformBlockSize = (end + 15u) & ~15u;
 }
@@ -400,7 +313,7 @@ std::vector<uint32_t> toSpirv(const glslang::TProgram& program, EShLanguage stag
 // Varyings are matched by name, as a GL linker does; check the locations glslang assigned
 // agree, and that every fragment input is written by the vertex shader.
 void checkInterface(const detail::ModuleInterface& vs, const detail::ModuleInterface& fs,
-                    const Paths& paths, Reflection& r) {
+                    const StagePaths& paths, Reflection& r) {
     std::vector<std::string> errors;
     std::map<std::string, uint32_t> written;
     for (const detail::InterfaceVariable& out : vs.outputs) {
@@ -433,14 +346,14 @@ void checkInterface(const detail::ModuleInterface& vs, const detail::ModuleInter
         errors.push_back(paths.fragment + ": fragment output '" + fs.outputs[0].name +
                          "' must be at location 0");
     }
-    if (!errors.empty()) fail(errors);
+    if (!errors.empty()) throw CompileError(errors);
 }
 
 }  // namespace
 
 Program compileProgram(const Source& vertex, const Source& fragment) {
     const detail::GlslangLock glslang;
-    const Paths paths{vertex.path, fragment.path};
+    const StagePaths paths{vertex.path, fragment.path};
 
     glslang::TShader vs(EShLangVertex);
     glslang::TShader fs(EShLangFragment);
@@ -450,16 +363,13 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
     configure(fs, EShLangFragment, fragment, fsText);
 
     const TBuiltInResource* resources = GetDefaultResources();
-    Messages messages;
+    detail::Messages messages;
     const bool vsOk = vs.parse(resources, 330, ECoreProfile, false, false, kMessages);
-    collectLog(vs.getInfoLog(), vertex.path, messages);
+    detail::collectLog(vs.getInfoLog(), vertex.path, messages);
     const bool fsOk = fs.parse(resources, 330, ECoreProfile, false, false, kMessages);
-    collectLog(fs.getInfoLog(), fragment.path, messages);
-    if (!vsOk || !fsOk) {
-        if (messages.errors.empty())
-            messages.errors.push_back((vsOk ? fragment.path : vertex.path) + ": compile failed");
-        fail(messages.errors);
-    }
+    detail::collectLog(fs.getInfoLog(), fragment.path, messages);
+    detail::throwUnless(vsOk && fsOk, messages,
+                        (vsOk ? fragment.path : vertex.path) + ": compile failed");
 
     // The program is declared after the shaders: it must be destroyed first.
     glslang::TProgram program;
@@ -467,11 +377,9 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
     program.addShader(&fs);
     const bool linked = program.link(kMessages);
     const std::string linkLog = program.getInfoLog();
-    collectLog(linkLog, paths.both(), messages);
-    if (!linked || !messages.errors.empty()) {
-        if (messages.errors.empty()) messages.errors.push_back(paths.both() + ": link failed");
-        fail(messages.errors);
-    }
+    detail::collectLog(linkLog, paths.both(), messages);
+    detail::throwUnless(linked && messages.errors.empty(), messages,
+                        paths.both() + ": link failed");
     // TGlslIoMapper resolves the program as a whole: varyings are matched by name across the
     // stages, a sampler used by both stages gets one binding. (The default TIoMapper maps each
     // stage on its own, by declaration order.)
@@ -481,16 +389,13 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
     glslang::TGlslIoMapper ioMapper;
     const bool mapped = program.mapIO(&resolver, &ioMapper);
     const std::string mapLog = program.getInfoLog();  // the link's log, then mapIO's
-    collectLog(std::string_view(mapLog).substr(std::min(linkLog.size(), mapLog.size())),
-               paths.both(), messages);
-    if (!mapped || !messages.errors.empty()) {
-        if (messages.errors.empty())
-            messages.errors.push_back(paths.both() + ": mapping resources failed");
-        fail(messages.errors);
-    }
+    detail::collectLog(std::string_view(mapLog).substr(std::min(linkLog.size(), mapLog.size())),
+                       paths.both(), messages);
+    detail::throwUnless(mapped && messages.errors.empty(), messages,
+                        paths.both() + ": mapping resources failed");
     if (!program.buildReflection(EShReflectionDefault | EShReflectionAllBlockVariables |
                                  EShReflectionAllIOVariables))
-        fail({paths.both() + ": reflection failed"});
+        throw CompileError(paths.both() + ": reflection failed");
 
     Program result;
     result.reflection = reflect(program, paths);

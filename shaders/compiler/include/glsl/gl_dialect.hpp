@@ -65,10 +65,7 @@ inline void checkGlOnlyFeatures(std::string_view source, const std::string& path
             errors.push_back(path + ":" + std::to_string(line) + ": " + std::string(rule.message));
         }
     }
-    if (errors.empty()) return;
-    std::string what;
-    for (const std::string& e : errors) what += (what.empty() ? "" : "\n") + e;
-    throw CompileError(what);
+    if (!errors.empty()) throw CompileError(errors);
 }
 
 // Our post/fullscreen.vert for a fragment shader `fragment`: a generator effect that never

@@ -97,6 +97,7 @@ struct Source {
 class CompileError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
+    explicit CompileError(const std::vector<std::string>& errors);  // one message each
 };
 
 // Thread-safe (calls are serialised); glslang's process initialisation is handled internally.
