@@ -15,12 +15,10 @@
 #include "glsl/program.hpp"
 #include "glslang_process.hpp"
 #include "spirv_interface.hpp"
+#include "std140_layout.hpp"
 
 namespace glsl {
 namespace {
-
-constexpr const char* kBlockName = "CrystalsUniforms";
-constexpr uint32_t kBlockBinding = 0;
 
 bool startsWith(std::string_view s, std::string_view prefix) {
     return s.substr(0, prefix.size()) == prefix;
@@ -40,9 +38,9 @@ void configure(glslang::TShader& shader, EShLanguage stage, const Source& source
     shader.setShiftBinding(glslang::EResTexture, 1);
     shader.setShiftBinding(glslang::EResSampler, 1);
     shader.setAutoMapLocations(true);
-    shader.setGlobalUniformBlockName(kBlockName);
+    shader.setGlobalUniformBlockName(detail::kUniformBlockName);
     shader.setGlobalUniformSet(0);
-    shader.setGlobalUniformBinding(kBlockBinding);
+    shader.setGlobalUniformBinding(detail::kUniformBlockBinding);
 }
 
 constexpr EShMessages kMessages =
@@ -80,31 +78,6 @@ std::optional<UniformType> valueType(const glslang::TType& t) {
     }
 }
 
-// std140 size of one element.
-uint32_t std140Size(UniformType t) {
-    switch (t) {
-        case UniformType::Float:
-        case UniformType::Int:
-        case UniformType::UInt:
-        case UniformType::Bool:
-            return 4;
-        case UniformType::Vec2:
-        case UniformType::IVec2:
-            return 8;
-        case UniformType::Vec3:
-        case UniformType::IVec3:
-            return 12;
-        case UniformType::Vec4:
-        case UniformType::IVec4:
-            return 16;
-        case UniformType::Mat3:
-            return 48;
-        case UniformType::Mat4:
-            return 64;
-    }
-    return 0;
-}
-
 // Reflection names arrays "a[0]": the engine looks them up as "a".
 std::string baseName(std::string name) {
     if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0)
@@ -135,17 +108,15 @@ Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
     int blockIndex = -1;
     for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
         const glslang::TObjectReflection& block = program.getUniformBlock(i);
-        if (block.name == kBlockName) {
+        if (block.name == detail::kUniformBlockName) {
             blockIndex = i;
             r.uniformBlockBinding = static_cast<uint32_t>(block.getBinding());
-            // std140 rounds a block up to a multiple of 16 bytes.
-            r.uniformBlockSize = (static_cast<uint32_t>(block.size) + 15u) & ~15u;
         } else {
             errors.push_back(pathOf(paths, block.stages) + ": uniform block '" + block.name +
                              "': only loose uniforms are supported");
         }
     }
-    if (blockIndex >= 0 && r.uniformBlockBinding != kBlockBinding)
+    if (blockIndex >= 0 && r.uniformBlockBinding != detail::kUniformBlockBinding)
         errors.push_back(paths.both() + ": internal error: the uniform block is at binding " +
                          std::to_string(r.uniformBlockBinding));
 
@@ -199,7 +170,7 @@ Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
                              typeName(*type) + " is not supported");
             continue;
         }
-        Uniform out{name, *vt, static_cast<uint32_t>(u.offset), std140Size(*vt), 1, 0};
+        Uniform out{name, *vt, static_cast<uint32_t>(u.offset), detail::std140Size(*vt), 1, 0};
         if (type->isArray()) {
             if (type->isUnsizedArray()) {
                 errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
@@ -241,59 +212,6 @@ Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
         r.vertexInputs.begin(), r.vertexInputs.end(),
         [](const VertexInput& a, const VertexInput& b) { return a.location < b.location; });
     return r;
-}
-
-// Offsets and array strides as the SPIR-V modules declare them (what the GPU reads); both
-// stages that declare the block must declare the same one.
-void applyBlockLayout(const detail::ModuleInterface& vs, const detail::ModuleInterface& fs,
-                      const StagePaths& paths, Reflection& r) {
-    std::vector<std::string> errors;
-    const detail::UniformBlock* block = nullptr;
-    for (const detail::ModuleInterface* stage : {&vs, &fs}) {
-        for (const detail::UniformBlock& b : stage->uniformBlocks) {
-            if (b.typeName != kBlockName) continue;
-            if (b.set != 0 || b.binding != kBlockBinding)
-                errors.push_back(paths.both() + ": internal error: the uniform block is at set " +
-                                 std::to_string(b.set) + " binding " + std::to_string(b.binding));
-            if (block && block->members != b.members)
-                errors.push_back(paths.both() +
-                                 ": internal error: the stages declare different uniform blocks");
-            block = &b;
-        }
-    }
-    if (!errors.empty()) throw CompileError(errors);
-    if (!block) {
-        if (!r.uniforms.empty())
-            throw CompileError(paths.both() + ": internal error: uniforms without a uniform block");
-        r.uniformBlockSize = 0;
-        return;
-    }
-    uint32_t end = 0;
-    for (Uniform& u : r.uniforms) {
-        const auto m =
-            std::find_if(block->members.begin(), block->members.end(),
-                         [&](const detail::BlockMember& bm) { return bm.name == u.name; });
-        if (m == block->members.end()) {
-            errors.push_back(paths.both() + ": uniform '" + u.name +
-                             "': struct uniforms are not supported");
-            continue;
-        }
-        if (m->offset != u.offset)
-            errors.push_back(paths.both() + ": internal error: uniform '" + u.name +
-                             "' has offset " + std::to_string(m->offset) + " in SPIR-V, " +
-                             std::to_string(u.offset) + " in the reflection");
-        u.offset = m->offset;
-        if (m->arrayStride != 0) {
-            u.arrayStride = m->arrayStride;
-            u.size = u.arrayCount * u.arrayStride;
-        }
-        end = std::max(end, u.offset + u.size);
-    }
-    // A uniform no stage uses stays in the SPIR-V block but is not reflected, as GL reports no
-    // location for it: setting it does nothing, and the block's size need not cover it.
-    if (!errors.empty()) throw CompileError(errors);
-    // std140 rounds a block up to a multiple of 16 bytes.
-    r.uniformBlockSize = (end + 15u) & ~15u;
 }
 
 std::vector<uint32_t> toSpirv(const glslang::TProgram& program, EShLanguage stage,
@@ -409,7 +327,7 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
         throw CompileError(paths.both() + ": internal error: " + e.what());
     }
     checkInterface(vsInterface, fsInterface, paths, result.reflection);
-    applyBlockLayout(vsInterface, fsInterface, paths, result.reflection);
+    detail::applyBlockLayout(vsInterface, fsInterface, paths, result.reflection);
     result.warnings = std::move(messages.warnings);
     return result;
 }
