@@ -6,7 +6,7 @@ add_library(
   compiler/src/compile.cpp
   compiler/src/compile_log.cpp
   compiler/src/glslang_process.cpp
-  compiler/src/reflection.cpp
+  compiler/src/reflection_text.cpp
   compiler/src/spirv_interface.cpp
   compiler/src/std140_layout.cpp)
 target_include_directories(glsl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/include)

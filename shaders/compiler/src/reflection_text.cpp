@@ -1,4 +1,4 @@
-// Reflection look-ups and the "crystals-reflection 1" text format (see glsl/program.hpp).
+// The "crystals-reflection 1" text format (see glsl/program.hpp), and the reflection look-ups.
 #include <array>
 #include <charconv>
 #include <set>
