@@ -1,4 +1,4 @@
-// The "crystals-reflection 1" text format (see glsl/program.hpp), and the reflection look-ups.
+// The "crystals-reflection 1" text format (see glsl/program.hpp).
 #include <array>
 #include <charconv>
 #include <set>
@@ -223,18 +223,6 @@ class Parser {
 };
 
 }  // namespace
-
-const Uniform* Reflection::findUniform(std::string_view name) const {
-    for (const Uniform& u : uniforms)
-        if (u.name == name) return &u;
-    return nullptr;
-}
-
-const Sampler* Reflection::findSampler(std::string_view name) const {
-    for (const Sampler& s : samplers)
-        if (s.name == name) return &s;
-    return nullptr;
-}
 
 std::string_view uniformTypeName(UniformType type) {
     for (const auto& [t, n] : kTypeNames)

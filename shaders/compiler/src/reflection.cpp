@@ -1,0 +1,202 @@
+// A program's Reflection, from glslang's reflection of the linked program.
+#include "reflection.hpp"
+
+#include <glslang/Include/Types.h>
+#include <glslang/Public/ShaderLang.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "std140_layout.hpp"
+
+namespace glsl {
+
+const Uniform* Reflection::findUniform(std::string_view name) const {
+    for (const Uniform& u : uniforms)
+        if (u.name == name) return &u;
+    return nullptr;
+}
+
+const Sampler* Reflection::findSampler(std::string_view name) const {
+    for (const Sampler& s : samplers)
+        if (s.name == name) return &s;
+    return nullptr;
+}
+
+namespace detail {
+namespace {
+
+bool startsWith(std::string_view s, std::string_view prefix) {
+    return s.substr(0, prefix.size()) == prefix;
+}
+
+std::optional<UniformType> valueType(const glslang::TType& t) {
+    using glslang::TBasicType;
+    const TBasicType basic = t.getBasicType();
+    if (t.isMatrix()) {
+        if (basic != glslang::EbtFloat || t.getMatrixCols() != t.getMatrixRows()) return {};
+        if (t.getMatrixCols() == 3) return UniformType::Mat3;
+        if (t.getMatrixCols() == 4) return UniformType::Mat4;
+        return {};
+    }
+    const int n = t.getVectorSize();
+    switch (basic) {
+        case glslang::EbtFloat:
+            if (n == 1) return UniformType::Float;
+            if (n == 2) return UniformType::Vec2;
+            if (n == 3) return UniformType::Vec3;
+            if (n == 4) return UniformType::Vec4;
+            return {};
+        case glslang::EbtInt:
+            if (n == 1) return UniformType::Int;
+            if (n == 2) return UniformType::IVec2;
+            if (n == 3) return UniformType::IVec3;
+            if (n == 4) return UniformType::IVec4;
+            return {};
+        case glslang::EbtUint:
+            return n == 1 ? std::optional(UniformType::UInt) : std::nullopt;
+        case glslang::EbtBool:
+            return n == 1 ? std::optional(UniformType::Bool) : std::nullopt;
+        default:
+            return {};
+    }
+}
+
+// Reflection names arrays "a[0]": the engine looks them up as "a".
+std::string baseName(std::string name) {
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0)
+        name.resize(name.size() - 3);
+    return name;
+}
+
+// The GLSL spelling of a type, for messages.
+std::string typeName(const glslang::TType& type) {
+    std::string name = type.getBasicType() == glslang::EbtSampler
+                           ? type.getSampler().getString().c_str()
+                           : type.getCompleteString(true, false, false).c_str();
+    name.erase(0, name.find_first_not_of(' '));
+    return name;
+}
+
+// The file of the first stage in `stages`.
+const std::string& pathOf(const StagePaths& paths, EShLanguageMask stages) {
+    return (stages & EShLangVertexMask) ? paths.vertex : paths.fragment;
+}
+
+}  // namespace
+
+Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
+    std::vector<std::string> errors;
+    Reflection r;
+
+    int blockIndex = -1;
+    for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
+        const glslang::TObjectReflection& block = program.getUniformBlock(i);
+        if (block.name == kUniformBlockName) {
+            blockIndex = i;
+            r.uniformBlockBinding = static_cast<uint32_t>(block.getBinding());
+        } else {
+            errors.push_back(pathOf(paths, block.stages) + ": uniform block '" + block.name +
+                             "': only loose uniforms are supported");
+        }
+    }
+    if (blockIndex >= 0 && r.uniformBlockBinding != kUniformBlockBinding)
+        errors.push_back(paths.both() + ": internal error: the uniform block is at binding " +
+                         std::to_string(r.uniformBlockBinding));
+
+    for (int i = 0; i < program.getNumUniformVariables(); ++i) {
+        const glslang::TObjectReflection& u = program.getUniform(i);
+        const glslang::TType* type = u.getType();
+        if (!type) continue;
+        const std::string name = baseName(u.name);
+        if (type->getBasicType() == glslang::EbtSampler) {
+            const glslang::TSampler& s = type->getSampler();
+            std::optional<SamplerKind> kind;
+            if (s.isCombined() && !s.isShadow() && !s.isArrayed() && !s.isMultiSample() &&
+                s.getBasicType() == glslang::EbtFloat && !type->isArray()) {
+                if (s.dim == glslang::Esd2D) kind = SamplerKind::Sampler2D;
+                if (s.dim == glslang::EsdCube) kind = SamplerKind::SamplerCube;
+            }
+            if (type->isArray()) {
+                errors.push_back(pathOf(paths, u.stages) + ": sampler '" + name +
+                                 "': arrays of samplers are not supported");
+                continue;
+            }
+            if (!kind) {
+                errors.push_back(pathOf(paths, u.stages) + ": sampler '" + name + "': type " +
+                                 typeName(*type) +
+                                 " is not supported (sampler2D and samplerCube are)");
+                continue;
+            }
+            const int binding = u.getBinding();
+            if (binding < 1) {
+                errors.push_back(pathOf(paths, u.stages) + ": internal error: sampler '" + name +
+                                 "' got binding " + std::to_string(binding));
+                continue;
+            }
+            r.samplers.push_back({name, *kind, static_cast<uint32_t>(binding)});
+            continue;
+        }
+        if (u.index != blockIndex || blockIndex < 0) {
+            if (u.index < 0)  // a member of a user block was reported with its block
+                errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
+                                 "': only loose uniforms are supported");
+            continue;
+        }
+        if (name.find('.') != std::string::npos) {
+            errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
+                             "': struct uniforms are not supported");
+            continue;
+        }
+        const std::optional<UniformType> vt = valueType(*type);
+        if (!vt || type->isArrayOfArrays()) {
+            errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name + "': type " +
+                             typeName(*type) + " is not supported");
+            continue;
+        }
+        Uniform out{name, *vt, static_cast<uint32_t>(u.offset), std140Size(*vt), 1, 0};
+        if (type->isArray()) {
+            if (type->isUnsizedArray()) {
+                errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
+                                 "': unsized arrays are not supported");
+                continue;
+            }
+            // The stride is taken from the SPIR-V (applyBlockLayout): glslang's reflection
+            // reports 4 for a float array where std140 (and the module) has 16.
+            out.arrayCount = static_cast<uint32_t>(type->getOuterArraySize());
+        }
+        r.uniforms.push_back(std::move(out));
+    }
+
+    for (int i = 0; i < program.getNumPipeInputs(); ++i) {
+        const glslang::TObjectReflection& in = program.getPipeInput(i);
+        const glslang::TType* type = in.getType();
+        if (!type || type->isBuiltIn() || startsWith(in.name, "gl_")) continue;
+        const std::optional<UniformType> vt = valueType(*type);
+        if (!vt || type->isMatrix() || type->isArray() || *vt == UniformType::Bool) {
+            errors.push_back(paths.vertex + ": vertex input '" + in.name + "': type " +
+                             typeName(*type) + " is not supported");
+            continue;
+        }
+        if (!type->getQualifier().hasLocation()) {
+            errors.push_back(paths.vertex + ": internal error: vertex input '" + in.name +
+                             "' has no location");
+            continue;
+        }
+        r.vertexInputs.push_back({in.name, type->getQualifier().layoutLocation, *vt});
+    }
+
+    if (!errors.empty()) throw CompileError(errors);
+
+    std::stable_sort(r.uniforms.begin(), r.uniforms.end(),
+                     [](const Uniform& a, const Uniform& b) { return a.offset < b.offset; });
+    std::stable_sort(r.samplers.begin(), r.samplers.end(),
+                     [](const Sampler& a, const Sampler& b) { return a.binding < b.binding; });
+    std::stable_sort(
+        r.vertexInputs.begin(), r.vertexInputs.end(),
+        [](const VertexInput& a, const VertexInput& b) { return a.location < b.location; });
+    return r;
+}
+
+}  // namespace detail
+}  // namespace glsl
