@@ -6,8 +6,10 @@ add_library(
   compiler/src/compile.cpp
   compiler/src/compile_log.cpp
   compiler/src/glslang_process.cpp
+  compiler/src/interface_check.cpp
   compiler/src/reflection.cpp
   compiler/src/reflection_text.cpp
+  compiler/src/spirv_generation.cpp
   compiler/src/spirv_interface.cpp
   compiler/src/std140_layout.cpp)
 target_include_directories(glsl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/include)
@@ -17,8 +19,9 @@ target_link_libraries(
 
 if(CRYSTALS_SANITIZE)
   # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
-  set_source_files_properties(compiler/src/compile.cpp compiler/src/reflection.cpp
-                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  set_source_files_properties(
+    compiler/src/compile.cpp compiler/src/reflection.cpp compiler/src/spirv_generation.cpp
+    PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 
 add_executable(glslbake compiler/glslbake_main.cpp)

@@ -3,18 +3,17 @@
 #include <glslang/MachineIndependent/iomapper.h>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
-#include <glslang/SPIRV/GlslangToSpv.h>
-#include <glslang/SPIRV/Logger.h>
 
 #include <algorithm>
-#include <map>
 #include <optional>
 #include <string_view>
 
 #include "compile_log.hpp"
 #include "glsl/program.hpp"
 #include "glslang_process.hpp"
+#include "interface_check.hpp"
 #include "reflection.hpp"
+#include "spirv_generation.hpp"
 #include "spirv_interface.hpp"
 #include "std140_layout.hpp"
 
@@ -44,59 +43,6 @@ void configure(glslang::TShader& shader, EShLanguage stage, const Source& source
 
 constexpr EShMessages kMessages =
     static_cast<EShMessages>(EShMsgDefault | EShMsgSpvRules | EShMsgVulkanRules);
-
-std::vector<uint32_t> toSpirv(const glslang::TProgram& program, EShLanguage stage,
-                              const std::string& path) {
-    std::vector<uint32_t> spirv;
-    spv::SpvBuildLogger logger;
-    glslang::SpvOptions options;
-    options.disableOptimizer = true;  // keep names and a readable module
-    options.validate = false;         // the tests run spirv-val on every output
-    glslang::GlslangToSpv(*program.getIntermediate(stage), spirv, &logger, &options);
-    const std::string log = logger.getAllMessages();
-    if (log.find("error") != std::string::npos || spirv.empty())
-        throw CompileError(path + ": SPIR-V generation failed: " + log);
-    return spirv;
-}
-
-// Varyings are matched by name, as a GL linker does; check the locations glslang assigned
-// agree, and that every fragment input is written by the vertex shader.
-void checkInterface(const detail::ModuleInterface& vs, const detail::ModuleInterface& fs,
-                    const StagePaths& paths, Reflection& r) {
-    std::vector<std::string> errors;
-    std::map<std::string, uint32_t> written;
-    for (const detail::InterfaceVariable& out : vs.outputs) {
-        if (!out.hasLocation) {
-            errors.push_back(paths.vertex + ": internal error: output '" + out.name +
-                             "' has no location");
-            continue;
-        }
-        written[out.name] = out.location;
-    }
-    for (const detail::InterfaceVariable& in : fs.inputs) {
-        const auto w = written.find(in.name);
-        if (w == written.end()) {
-            errors.push_back(paths.both() + ": fragment input '" + in.name +
-                             "' is not written by the vertex shader");
-        } else if (!in.hasLocation || in.location != w->second) {
-            errors.push_back(paths.both() + ": internal error: varying '" + in.name +
-                             "' has different locations in the two stages");
-        }
-    }
-    r.fragmentOutputs = static_cast<uint32_t>(fs.outputs.size());
-    if (fs.outputs.size() > 1) {
-        std::string names;
-        for (const detail::InterfaceVariable& out : fs.outputs)
-            names += (names.empty() ? "'" : ", '") + out.name + "'";
-        errors.push_back(paths.fragment + ": " + std::to_string(fs.outputs.size()) +
-                         " fragment outputs (" + names + "); exactly one is supported");
-    } else if (fs.outputs.size() == 1 &&
-               (!fs.outputs[0].hasLocation || fs.outputs[0].location != 0)) {
-        errors.push_back(paths.fragment + ": fragment output '" + fs.outputs[0].name +
-                         "' must be at location 0");
-    }
-    if (!errors.empty()) throw CompileError(errors);
-}
 
 }  // namespace
 
@@ -148,8 +94,8 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
 
     Program result;
     result.reflection = detail::reflect(program, paths);
-    result.vertexSpirv = toSpirv(program, EShLangVertex, vertex.path);
-    result.fragmentSpirv = toSpirv(program, EShLangFragment, fragment.path);
+    result.vertexSpirv = detail::generateSpirv(program, EShLangVertex, vertex.path);
+    result.fragmentSpirv = detail::generateSpirv(program, EShLangFragment, fragment.path);
     detail::ModuleInterface vsInterface, fsInterface;
     try {
         vsInterface = detail::readInterface(result.vertexSpirv);
@@ -157,7 +103,8 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
     } catch (const std::runtime_error& e) {
         throw CompileError(paths.both() + ": internal error: " + e.what());
     }
-    checkInterface(vsInterface, fsInterface, paths, result.reflection);
+    detail::checkInterfaces(vsInterface, fsInterface, paths);
+    result.reflection.fragmentOutputs = static_cast<uint32_t>(fsInterface.outputs.size());
     detail::applyBlockLayout(vsInterface, fsInterface, paths, result.reflection);
     result.warnings = std::move(messages.warnings);
     return result;
