@@ -7,6 +7,7 @@ add_library(
   compiler/src/compile_log.cpp
   compiler/src/glslang_process.cpp
   compiler/src/interface_check.cpp
+  compiler/src/linked_program.cpp
   compiler/src/reflection.cpp
   compiler/src/reflection_text.cpp
   compiler/src/spirv_generation.cpp
@@ -20,8 +21,8 @@ target_link_libraries(
 if(CRYSTALS_SANITIZE)
   # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
   set_source_files_properties(
-    compiler/src/compile.cpp compiler/src/reflection.cpp compiler/src/spirv_generation.cpp
-    PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+    compiler/src/compile.cpp compiler/src/linked_program.cpp compiler/src/reflection.cpp
+    compiler/src/spirv_generation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 
 add_executable(glslbake compiler/glslbake_main.cpp)
