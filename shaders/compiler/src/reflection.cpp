@@ -83,12 +83,11 @@ const std::string& pathOf(const StagePaths& paths, EShLanguageMask stages) {
     return (stages & EShLangVertexMask) ? paths.vertex : paths.fragment;
 }
 
-}  // namespace
+using Errors = std::vector<std::string>;
 
-Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
-    std::vector<std::string> errors;
-    Reflection r;
-
+// The index of the default uniform block among glslang's blocks, or -1 when there is none.
+int defaultBlockIndex(const glslang::TProgram& program, const StagePaths& paths, Reflection& r,
+                      Errors& errors) {
     int blockIndex = -1;
     for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
         const glslang::TObjectReflection& block = program.getUniformBlock(i);
@@ -103,87 +102,108 @@ Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
     if (blockIndex >= 0 && r.uniformBlockBinding != kUniformBlockBinding)
         errors.push_back(paths.both() + ": internal error: the uniform block is at binding " +
                          std::to_string(r.uniformBlockBinding));
+    return blockIndex;
+}
+
+std::optional<Sampler> samplerOf(const glslang::TObjectReflection& u, const glslang::TType& type,
+                                 const std::string& name, const std::string& path, Errors& errors) {
+    const glslang::TSampler& s = type.getSampler();
+    std::optional<SamplerKind> kind;
+    if (s.isCombined() && !s.isShadow() && !s.isArrayed() && !s.isMultiSample() &&
+        s.getBasicType() == glslang::EbtFloat && !type.isArray()) {
+        if (s.dim == glslang::Esd2D) kind = SamplerKind::Sampler2D;
+        if (s.dim == glslang::EsdCube) kind = SamplerKind::SamplerCube;
+    }
+    if (type.isArray()) {
+        errors.push_back(path + ": sampler '" + name + "': arrays of samplers are not supported");
+        return {};
+    }
+    if (!kind) {
+        errors.push_back(path + ": sampler '" + name + "': type " + typeName(type) +
+                         " is not supported (sampler2D and samplerCube are)");
+        return {};
+    }
+    const int binding = u.getBinding();
+    if (binding < 1) {
+        errors.push_back(path + ": internal error: sampler '" + name + "' got binding " +
+                         std::to_string(binding));
+        return {};
+    }
+    return Sampler{name, *kind, static_cast<uint32_t>(binding)};
+}
+
+// A member of the default uniform block.
+std::optional<Uniform> uniformOf(const glslang::TObjectReflection& u, const glslang::TType& type,
+                                 const std::string& name, const std::string& path, Errors& errors) {
+    if (name.find('.') != std::string::npos) {
+        errors.push_back(path + ": uniform '" + name + "': struct uniforms are not supported");
+        return {};
+    }
+    const std::optional<UniformType> vt = valueType(type);
+    if (!vt || type.isArrayOfArrays()) {
+        errors.push_back(path + ": uniform '" + name + "': type " + typeName(type) +
+                         " is not supported");
+        return {};
+    }
+    Uniform out{name, *vt, static_cast<uint32_t>(u.offset), std140Size(*vt), 1, 0};
+    if (type.isArray()) {
+        if (type.isUnsizedArray()) {
+            errors.push_back(path + ": uniform '" + name + "': unsized arrays are not supported");
+            return {};
+        }
+        // The stride is taken from the SPIR-V (applyBlockLayout): glslang's reflection reports 4
+        // for a float array where std140 (and the module) has 16.
+        out.arrayCount = static_cast<uint32_t>(type.getOuterArraySize());
+    }
+    return out;
+}
+
+std::optional<VertexInput> vertexInputOf(const glslang::TObjectReflection& in,
+                                         const glslang::TType& type, const std::string& path,
+                                         Errors& errors) {
+    const std::optional<UniformType> vt = valueType(type);
+    if (!vt || type.isMatrix() || type.isArray() || *vt == UniformType::Bool) {
+        errors.push_back(path + ": vertex input '" + in.name + "': type " + typeName(type) +
+                         " is not supported");
+        return {};
+    }
+    if (!type.getQualifier().hasLocation()) {
+        errors.push_back(path + ": internal error: vertex input '" + in.name + "' has no location");
+        return {};
+    }
+    return VertexInput{in.name, type.getQualifier().layoutLocation, *vt};
+}
+
+}  // namespace
+
+Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
+    Errors errors;
+    Reflection r;
+    const int blockIndex = defaultBlockIndex(program, paths, r, errors);
 
     for (int i = 0; i < program.getNumUniformVariables(); ++i) {
         const glslang::TObjectReflection& u = program.getUniform(i);
         const glslang::TType* type = u.getType();
         if (!type) continue;
         const std::string name = baseName(u.name);
+        const std::string& path = pathOf(paths, u.stages);
         if (type->getBasicType() == glslang::EbtSampler) {
-            const glslang::TSampler& s = type->getSampler();
-            std::optional<SamplerKind> kind;
-            if (s.isCombined() && !s.isShadow() && !s.isArrayed() && !s.isMultiSample() &&
-                s.getBasicType() == glslang::EbtFloat && !type->isArray()) {
-                if (s.dim == glslang::Esd2D) kind = SamplerKind::Sampler2D;
-                if (s.dim == glslang::EsdCube) kind = SamplerKind::SamplerCube;
-            }
-            if (type->isArray()) {
-                errors.push_back(pathOf(paths, u.stages) + ": sampler '" + name +
-                                 "': arrays of samplers are not supported");
-                continue;
-            }
-            if (!kind) {
-                errors.push_back(pathOf(paths, u.stages) + ": sampler '" + name + "': type " +
-                                 typeName(*type) +
-                                 " is not supported (sampler2D and samplerCube are)");
-                continue;
-            }
-            const int binding = u.getBinding();
-            if (binding < 1) {
-                errors.push_back(pathOf(paths, u.stages) + ": internal error: sampler '" + name +
-                                 "' got binding " + std::to_string(binding));
-                continue;
-            }
-            r.samplers.push_back({name, *kind, static_cast<uint32_t>(binding)});
-            continue;
+            if (auto s = samplerOf(u, *type, name, path, errors))
+                r.samplers.push_back(std::move(*s));
+        } else if (u.index == blockIndex && blockIndex >= 0) {
+            if (auto m = uniformOf(u, *type, name, path, errors))
+                r.uniforms.push_back(std::move(*m));
+        } else if (u.index < 0) {  // a member of a user block was reported with its block
+            errors.push_back(path + ": uniform '" + name + "': only loose uniforms are supported");
         }
-        if (u.index != blockIndex || blockIndex < 0) {
-            if (u.index < 0)  // a member of a user block was reported with its block
-                errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
-                                 "': only loose uniforms are supported");
-            continue;
-        }
-        if (name.find('.') != std::string::npos) {
-            errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
-                             "': struct uniforms are not supported");
-            continue;
-        }
-        const std::optional<UniformType> vt = valueType(*type);
-        if (!vt || type->isArrayOfArrays()) {
-            errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name + "': type " +
-                             typeName(*type) + " is not supported");
-            continue;
-        }
-        Uniform out{name, *vt, static_cast<uint32_t>(u.offset), std140Size(*vt), 1, 0};
-        if (type->isArray()) {
-            if (type->isUnsizedArray()) {
-                errors.push_back(pathOf(paths, u.stages) + ": uniform '" + name +
-                                 "': unsized arrays are not supported");
-                continue;
-            }
-            // The stride is taken from the SPIR-V (applyBlockLayout): glslang's reflection
-            // reports 4 for a float array where std140 (and the module) has 16.
-            out.arrayCount = static_cast<uint32_t>(type->getOuterArraySize());
-        }
-        r.uniforms.push_back(std::move(out));
     }
 
     for (int i = 0; i < program.getNumPipeInputs(); ++i) {
         const glslang::TObjectReflection& in = program.getPipeInput(i);
         const glslang::TType* type = in.getType();
         if (!type || type->isBuiltIn() || startsWith(in.name, "gl_")) continue;
-        const std::optional<UniformType> vt = valueType(*type);
-        if (!vt || type->isMatrix() || type->isArray() || *vt == UniformType::Bool) {
-            errors.push_back(paths.vertex + ": vertex input '" + in.name + "': type " +
-                             typeName(*type) + " is not supported");
-            continue;
-        }
-        if (!type->getQualifier().hasLocation()) {
-            errors.push_back(paths.vertex + ": internal error: vertex input '" + in.name +
-                             "' has no location");
-            continue;
-        }
-        r.vertexInputs.push_back({in.name, type->getQualifier().layoutLocation, *vt});
+        if (auto v = vertexInputOf(in, *type, paths.vertex, errors))
+            r.vertexInputs.push_back(std::move(*v));
     }
 
     if (!errors.empty()) throw CompileError(errors);
