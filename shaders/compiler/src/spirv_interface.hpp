@@ -20,7 +20,7 @@ struct BlockMember {
     bool operator==(const BlockMember&) const = default;
 };
 
-// The first Uniform-storage variable whose type is a struct decorated Block.
+// A Uniform-storage variable whose type is a struct decorated Block.
 struct UniformBlock {
     std::string typeName;
     uint32_t set = 0, binding = 0;

@@ -1,6 +1,6 @@
 // What a GL 3.3 fragment shader can ask for that Vulkan cannot give, found in its source before
-// compiling, and the one adaptation of our own full-screen vertex stage. Header-only: shared by
-// the engine's run-time compiles (--effect, --shader-dir) and `resgen bake`.
+// compiling, and the one adaptation of our own full-screen vertex stage. Shared by the engine's
+// run-time compiles (--effect, --shader-dir) and `resgen bake`, which link glsl_compiler.
 #pragma once
 
 #include <algorithm>
