@@ -1,8 +1,18 @@
 # GLSL programs: the glsl_compiler library, the glslbake tool, and the built-in programs baked
 # into ${CMAKE_BINARY_DIR}/archive/programs/ at build time.
 
-add_library(glsl_compiler STATIC compiler/src/compile.cpp compiler/src/reflection.cpp
-                                 compiler/src/spirv_interface.cpp)
+add_library(
+  glsl_compiler STATIC
+  compiler/src/compile.cpp
+  compiler/src/compile_log.cpp
+  compiler/src/glslang_process.cpp
+  compiler/src/interface_check.cpp
+  compiler/src/linked_program.cpp
+  compiler/src/reflection.cpp
+  compiler/src/reflection_text.cpp
+  compiler/src/spirv_generation.cpp
+  compiler/src/spirv_interface.cpp
+  compiler/src/std140_layout.cpp)
 target_include_directories(glsl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/include)
 target_link_libraries(
   glsl_compiler
@@ -10,8 +20,9 @@ target_link_libraries(
 
 if(CRYSTALS_SANITIZE)
   # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
-  set_source_files_properties(compiler/src/compile.cpp PROPERTIES COMPILE_OPTIONS
-                                                                  -fno-sanitize=vptr)
+  set_source_files_properties(
+    compiler/src/compile.cpp compiler/src/linked_program.cpp compiler/src/reflection.cpp
+    compiler/src/spirv_generation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 
 add_executable(glslbake compiler/glslbake_main.cpp)

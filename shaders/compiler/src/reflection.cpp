@@ -1,228 +1,15 @@
-// Reflection look-ups and the "crystals-reflection 1" text format (see glsl/program.hpp).
-#include <array>
-#include <charconv>
-#include <set>
-#include <stdexcept>
+// A program's Reflection, from glslang's reflection of the linked program.
+#include "reflection.hpp"
 
-#include "glsl/program.hpp"
+#include <glslang/Include/Types.h>
+#include <glslang/Public/ShaderLang.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "std140_layout.hpp"
 
 namespace glsl {
-namespace {
-
-constexpr std::string_view kHeader = "crystals-reflection 1";
-
-constexpr std::array<std::pair<UniformType, std::string_view>, 12> kTypeNames{{
-    {UniformType::Float, "float"},
-    {UniformType::Int, "int"},
-    {UniformType::UInt, "uint"},
-    {UniformType::Bool, "bool"},
-    {UniformType::Vec2, "vec2"},
-    {UniformType::Vec3, "vec3"},
-    {UniformType::Vec4, "vec4"},
-    {UniformType::IVec2, "ivec2"},
-    {UniformType::IVec3, "ivec3"},
-    {UniformType::IVec4, "ivec4"},
-    {UniformType::Mat3, "mat3"},
-    {UniformType::Mat4, "mat4"},
-}};
-
-bool isIdentStart(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
-bool isDigit(char c) {
-    return c >= '0' && c <= '9';
-}
-
-// identifier ( "." identifier | "[" digits "]" )*
-bool validName(std::string_view s) {
-    size_t i = 0;
-    auto ident = [&] {
-        if (i >= s.size() || !isIdentStart(s[i])) return false;
-        while (i < s.size() && (isIdentStart(s[i]) || isDigit(s[i]))) ++i;
-        return true;
-    };
-    if (!ident()) return false;
-    while (i < s.size()) {
-        if (s[i] == '.') {
-            ++i;
-            if (!ident()) return false;
-        } else if (s[i] == '[') {
-            const size_t start = ++i;
-            while (i < s.size() && isDigit(s[i])) ++i;
-            if (i == start || i >= s.size() || s[i] != ']') return false;
-            ++i;
-        } else {
-            return false;
-        }
-    }
-    return true;
-}
-
-class Parser {
-  public:
-    Parser(std::string_view text, std::string_view label) : text_(text), label_(label) {}
-
-    Reflection run() {
-        Reflection r;
-        if (!nextLine()) error("empty input, expected '" + std::string(kHeader) + "'");
-        if (line_ != kHeader) error("expected '" + std::string(kHeader) + "'");
-
-        expectLine("block");
-        split("block", 3);
-        r.uniformBlockBinding = number(1, "binding");
-        r.uniformBlockSize = number(2, "size");
-        if (r.uniformBlockSize % 16 != 0) error("field 'size': not a multiple of 16");
-
-        std::set<std::string, std::less<>> names;
-        std::set<uint32_t> bindings{r.uniformBlockBinding};
-        std::set<uint32_t> locations;
-        bool sawOutputs = false;
-        while (true) {
-            if (!nextLine()) error("unexpected end of input, expected 'end'");
-            const std::string_view keyword = line_.substr(0, line_.find(' '));
-            if (keyword == "end" && line_ == "end") break;
-            if (sawOutputs) error("expected 'end'");
-            if (keyword == "uniform") {
-                split("uniform", 7);
-                Uniform u;
-                u.name = name(1, names);
-                u.type = type(2);
-                u.offset = number(3, "offset");
-                u.size = number(4, "size");
-                u.arrayCount = number(5, "array_count");
-                u.arrayStride = number(6, "array_stride");
-                if (u.arrayCount == 0) error("field 'array_count': must be at least 1");
-                if (u.arrayStride == 0 && u.arrayCount != 1)
-                    error("field 'array_stride': 0 for an array");
-                if (!r.uniforms.empty() && uint64_t{u.offset} < uint64_t{r.uniforms.back().offset} +
-                                                                    r.uniforms.back().size)
-                    error("field 'offset': overlaps the previous uniform (block order)");
-                if (uint64_t{u.offset} + u.size > r.uniformBlockSize)
-                    error("field 'size': the uniform ends past the block (size " +
-                          std::to_string(r.uniformBlockSize) + ")");
-                r.uniforms.push_back(std::move(u));
-            } else if (keyword == "sampler") {
-                split("sampler", 4);
-                Sampler s;
-                s.name = name(1, names);
-                if (fields_[2] == "sampler2D") {
-                    s.kind = SamplerKind::Sampler2D;
-                } else if (fields_[2] == "samplerCube") {
-                    s.kind = SamplerKind::SamplerCube;
-                } else {
-                    error("field 'kind': unknown sampler kind '" + std::string(fields_[2]) + "'");
-                }
-                s.binding = number(3, "binding");
-                if (!bindings.insert(s.binding).second)
-                    error("field 'binding': binding " + std::to_string(s.binding) +
-                          " already used");
-                r.samplers.push_back(std::move(s));
-            } else if (keyword == "input") {
-                split("input", 4);
-                VertexInput v;
-                std::set<std::string, std::less<>> inputNames;
-                for (const VertexInput& other : r.vertexInputs) inputNames.insert(other.name);
-                v.name = name(1, inputNames);
-                v.location = number(2, "location");
-                v.type = type(3);
-                if (!locations.insert(v.location).second)
-                    error("field 'location': location " + std::to_string(v.location) +
-                          " already used");
-                r.vertexInputs.push_back(std::move(v));
-            } else if (keyword == "outputs") {
-                split("outputs", 2);
-                r.fragmentOutputs = number(1, "count");
-                sawOutputs = true;
-            } else {
-                error("unknown line '" + std::string(keyword) + "'");
-            }
-        }
-        if (!sawOutputs) error("missing 'outputs' line before 'end'");
-        if (pos_ != text_.size()) {
-            ++lineNo_;
-            error("unexpected text after 'end'");
-        }
-        return r;
-    }
-
-  private:
-    [[noreturn]] void error(const std::string& message) const {
-        throw std::runtime_error(std::string(label_) + ":" + std::to_string(lineNo_) + ": " +
-                                 message);
-    }
-
-    bool nextLine() {
-        ++lineNo_;  // also the line reported when the input ends early
-        if (pos_ >= text_.size()) return false;
-        const size_t end = text_.find('\n', pos_);
-        if (end == std::string_view::npos) {
-            line_ = text_.substr(pos_);
-            pos_ = text_.size();
-            error("line not terminated by a newline");
-        }
-        line_ = text_.substr(pos_, end - pos_);
-        pos_ = end + 1;
-        return true;
-    }
-
-    void expectLine(std::string_view keyword) {
-        if (!nextLine()) error("unexpected end of input, expected '" + std::string(keyword) + "'");
-        if (line_.substr(0, line_.find(' ')) != keyword)
-            error("expected '" + std::string(keyword) + "'");
-    }
-
-    void split(std::string_view keyword, size_t count) {
-        fields_.clear();
-        size_t start = 0;
-        while (true) {
-            const size_t space = line_.find(' ', start);
-            const std::string_view field = line_.substr(start, space - start);
-            if (field.empty()) error("empty field (fields are separated by one space)");
-            fields_.push_back(field);
-            if (space == std::string_view::npos) break;
-            start = space + 1;
-        }
-        if (fields_.size() != count) {
-            std::string message(1, '\'');
-            message.append(keyword).append("' takes ").append(std::to_string(count - 1));
-            message.append(" fields, got ").append(std::to_string(fields_.size() - 1));
-            error(message);
-        }
-    }
-
-    uint32_t number(size_t index, std::string_view field) const {
-        const std::string_view s = fields_[index];
-        uint32_t value = 0;
-        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-        if (ec != std::errc() || end != s.data() + s.size() || (s.size() > 1 && s[0] == '0'))
-            error("field '" + std::string(field) + "': expected an unsigned integer, got '" +
-                  std::string(s) + "'");
-        return value;
-    }
-
-    UniformType type(size_t index) const {
-        for (const auto& [t, n] : kTypeNames)
-            if (n == fields_[index]) return t;
-        error("field 'type': unknown type '" + std::string(fields_[index]) + "'");
-    }
-
-    std::string name(size_t index, std::set<std::string, std::less<>>& seen) const {
-        const std::string_view s = fields_[index];
-        if (!validName(s)) error("field 'name': invalid name '" + std::string(s) + "'");
-        if (!seen.insert(std::string(s)).second)
-            error("field 'name': duplicate name '" + std::string(s) + "'");
-        return std::string(s);
-    }
-
-    std::string_view text_;
-    std::string_view label_;
-    size_t pos_ = 0;
-    size_t lineNo_ = 0;
-    std::string_view line_;
-    std::vector<std::string_view> fields_;
-};
-
-}  // namespace
 
 const Uniform* Reflection::findUniform(std::string_view name) const {
     for (const Uniform& u : uniforms)
@@ -236,42 +23,200 @@ const Sampler* Reflection::findSampler(std::string_view name) const {
     return nullptr;
 }
 
-std::string_view uniformTypeName(UniformType type) {
-    for (const auto& [t, n] : kTypeNames)
-        if (t == type) return n;
-    return "?";
+namespace detail {
+namespace {
+
+bool startsWith(std::string_view s, std::string_view prefix) {
+    return s.substr(0, prefix.size()) == prefix;
 }
 
-std::string_view samplerKindName(SamplerKind kind) {
-    return kind == SamplerKind::SamplerCube ? "samplerCube" : "sampler2D";
+std::optional<UniformType> valueType(const glslang::TType& t) {
+    using glslang::TBasicType;
+    const TBasicType basic = t.getBasicType();
+    if (t.isMatrix()) {
+        if (basic != glslang::EbtFloat || t.getMatrixCols() != t.getMatrixRows()) return {};
+        if (t.getMatrixCols() == 3) return UniformType::Mat3;
+        if (t.getMatrixCols() == 4) return UniformType::Mat4;
+        return {};
+    }
+    const int n = t.getVectorSize();
+    switch (basic) {
+        case glslang::EbtFloat:
+            if (n == 1) return UniformType::Float;
+            if (n == 2) return UniformType::Vec2;
+            if (n == 3) return UniformType::Vec3;
+            if (n == 4) return UniformType::Vec4;
+            return {};
+        case glslang::EbtInt:
+            if (n == 1) return UniformType::Int;
+            if (n == 2) return UniformType::IVec2;
+            if (n == 3) return UniformType::IVec3;
+            if (n == 4) return UniformType::IVec4;
+            return {};
+        case glslang::EbtUint:
+            return n == 1 ? std::optional(UniformType::UInt) : std::nullopt;
+        case glslang::EbtBool:
+            return n == 1 ? std::optional(UniformType::Bool) : std::nullopt;
+        default:
+            return {};
+    }
 }
 
-std::string serializeReflection(const Reflection& r) {
-    std::string out;
-    out += kHeader;
-    out += '\n';
-    out += "block " + std::to_string(r.uniformBlockBinding) + " " +
-           std::to_string(r.uniformBlockSize) + "\n";
-    for (const Uniform& u : r.uniforms) {
-        out += "uniform " + u.name + " " + std::string(uniformTypeName(u.type)) + " " +
-               std::to_string(u.offset) + " " + std::to_string(u.size) + " " +
-               std::to_string(u.arrayCount) + " " + std::to_string(u.arrayStride) + "\n";
+// Reflection names arrays "a[0]": the engine looks them up as "a".
+std::string baseName(std::string name) {
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0)
+        name.resize(name.size() - 3);
+    return name;
+}
+
+// The GLSL spelling of a type, for messages.
+std::string typeName(const glslang::TType& type) {
+    std::string name = type.getBasicType() == glslang::EbtSampler
+                           ? type.getSampler().getString().c_str()
+                           : type.getCompleteString(true, false, false).c_str();
+    name.erase(0, name.find_first_not_of(' '));
+    return name;
+}
+
+// The file of the first stage in `stages`.
+const std::string& pathOf(const StagePaths& paths, EShLanguageMask stages) {
+    return (stages & EShLangVertexMask) ? paths.vertex : paths.fragment;
+}
+
+using Errors = std::vector<std::string>;
+
+// The index of the default uniform block among glslang's blocks, or -1 when there is none.
+int defaultBlockIndex(const glslang::TProgram& program, const StagePaths& paths, Reflection& r,
+                      Errors& errors) {
+    int blockIndex = -1;
+    for (int i = 0; i < program.getNumUniformBlocks(); ++i) {
+        const glslang::TObjectReflection& block = program.getUniformBlock(i);
+        if (block.name == kUniformBlockName) {
+            blockIndex = i;
+            r.uniformBlockBinding = static_cast<uint32_t>(block.getBinding());
+        } else {
+            errors.push_back(pathOf(paths, block.stages) + ": uniform block '" + block.name +
+                             "': only loose uniforms are supported");
+        }
     }
-    for (const Sampler& s : r.samplers) {
-        out += "sampler " + s.name + " " + std::string(samplerKindName(s.kind)) + " " +
-               std::to_string(s.binding) + "\n";
+    if (blockIndex >= 0 && r.uniformBlockBinding != kUniformBlockBinding)
+        errors.push_back(paths.both() + ": internal error: the uniform block is at binding " +
+                         std::to_string(r.uniformBlockBinding));
+    return blockIndex;
+}
+
+std::optional<Sampler> samplerOf(const glslang::TObjectReflection& u, const glslang::TType& type,
+                                 const std::string& name, const std::string& path, Errors& errors) {
+    const glslang::TSampler& s = type.getSampler();
+    std::optional<SamplerKind> kind;
+    if (s.isCombined() && !s.isShadow() && !s.isArrayed() && !s.isMultiSample() &&
+        s.getBasicType() == glslang::EbtFloat && !type.isArray()) {
+        if (s.dim == glslang::Esd2D) kind = SamplerKind::Sampler2D;
+        if (s.dim == glslang::EsdCube) kind = SamplerKind::SamplerCube;
     }
-    for (const VertexInput& v : r.vertexInputs) {
-        out += "input " + v.name + " " + std::to_string(v.location) + " " +
-               std::string(uniformTypeName(v.type)) + "\n";
+    if (type.isArray()) {
+        errors.push_back(path + ": sampler '" + name + "': arrays of samplers are not supported");
+        return {};
     }
-    out += "outputs " + std::to_string(r.fragmentOutputs) + "\n";
-    out += "end\n";
+    if (!kind) {
+        errors.push_back(path + ": sampler '" + name + "': type " + typeName(type) +
+                         " is not supported (sampler2D and samplerCube are)");
+        return {};
+    }
+    const int binding = u.getBinding();
+    if (binding < 1) {
+        errors.push_back(path + ": internal error: sampler '" + name + "' got binding " +
+                         std::to_string(binding));
+        return {};
+    }
+    return Sampler{name, *kind, static_cast<uint32_t>(binding)};
+}
+
+// A member of the default uniform block.
+std::optional<Uniform> uniformOf(const glslang::TObjectReflection& u, const glslang::TType& type,
+                                 const std::string& name, const std::string& path, Errors& errors) {
+    if (name.find('.') != std::string::npos) {
+        errors.push_back(path + ": uniform '" + name + "': struct uniforms are not supported");
+        return {};
+    }
+    const std::optional<UniformType> vt = valueType(type);
+    if (!vt || type.isArrayOfArrays()) {
+        errors.push_back(path + ": uniform '" + name + "': type " + typeName(type) +
+                         " is not supported");
+        return {};
+    }
+    Uniform out{name, *vt, static_cast<uint32_t>(u.offset), std140Size(*vt), 1, 0};
+    if (type.isArray()) {
+        if (type.isUnsizedArray()) {
+            errors.push_back(path + ": uniform '" + name + "': unsized arrays are not supported");
+            return {};
+        }
+        // The stride is taken from the SPIR-V (applyBlockLayout): glslang's reflection reports 4
+        // for a float array where std140 (and the module) has 16.
+        out.arrayCount = static_cast<uint32_t>(type.getOuterArraySize());
+    }
     return out;
 }
 
-Reflection parseReflection(std::string_view text, std::string_view label) {
-    return Parser(text, label).run();
+std::optional<VertexInput> vertexInputOf(const glslang::TObjectReflection& in,
+                                         const glslang::TType& type, const std::string& path,
+                                         Errors& errors) {
+    const std::optional<UniformType> vt = valueType(type);
+    if (!vt || type.isMatrix() || type.isArray() || *vt == UniformType::Bool) {
+        errors.push_back(path + ": vertex input '" + in.name + "': type " + typeName(type) +
+                         " is not supported");
+        return {};
+    }
+    if (!type.getQualifier().hasLocation()) {
+        errors.push_back(path + ": internal error: vertex input '" + in.name + "' has no location");
+        return {};
+    }
+    return VertexInput{in.name, type.getQualifier().layoutLocation, *vt};
 }
 
+}  // namespace
+
+Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
+    Errors errors;
+    Reflection r;
+    const int blockIndex = defaultBlockIndex(program, paths, r, errors);
+
+    for (int i = 0; i < program.getNumUniformVariables(); ++i) {
+        const glslang::TObjectReflection& u = program.getUniform(i);
+        const glslang::TType* type = u.getType();
+        if (!type) continue;
+        const std::string name = baseName(u.name);
+        const std::string& path = pathOf(paths, u.stages);
+        if (type->getBasicType() == glslang::EbtSampler) {
+            if (auto s = samplerOf(u, *type, name, path, errors))
+                r.samplers.push_back(std::move(*s));
+        } else if (u.index == blockIndex && blockIndex >= 0) {
+            if (auto m = uniformOf(u, *type, name, path, errors))
+                r.uniforms.push_back(std::move(*m));
+        } else if (u.index < 0) {  // a member of a user block was reported with its block
+            errors.push_back(path + ": uniform '" + name + "': only loose uniforms are supported");
+        }
+    }
+
+    for (int i = 0; i < program.getNumPipeInputs(); ++i) {
+        const glslang::TObjectReflection& in = program.getPipeInput(i);
+        const glslang::TType* type = in.getType();
+        if (!type || type->isBuiltIn() || startsWith(in.name, "gl_")) continue;
+        if (auto v = vertexInputOf(in, *type, paths.vertex, errors))
+            r.vertexInputs.push_back(std::move(*v));
+    }
+
+    if (!errors.empty()) throw CompileError(errors);
+
+    std::stable_sort(r.uniforms.begin(), r.uniforms.end(),
+                     [](const Uniform& a, const Uniform& b) { return a.offset < b.offset; });
+    std::stable_sort(r.samplers.begin(), r.samplers.end(),
+                     [](const Sampler& a, const Sampler& b) { return a.binding < b.binding; });
+    std::stable_sort(
+        r.vertexInputs.begin(), r.vertexInputs.end(),
+        [](const VertexInput& a, const VertexInput& b) { return a.location < b.location; });
+    return r;
+}
+
+}  // namespace detail
 }  // namespace glsl

@@ -1,6 +1,6 @@
 // What a GL 3.3 fragment shader can ask for that Vulkan cannot give, found in its source before
-// compiling, and the one adaptation of our own full-screen vertex stage. Header-only: shared by
-// the engine's run-time compiles (--effect, --shader-dir) and `resgen bake`.
+// compiling, and the one adaptation of our own full-screen vertex stage. Shared by the engine's
+// run-time compiles (--effect, --shader-dir) and `resgen bake`, which link glsl_compiler.
 #pragma once
 
 #include <algorithm>
@@ -65,10 +65,7 @@ inline void checkGlOnlyFeatures(std::string_view source, const std::string& path
             errors.push_back(path + ":" + std::to_string(line) + ": " + std::string(rule.message));
         }
     }
-    if (errors.empty()) return;
-    std::string what;
-    for (const std::string& e : errors) what += (what.empty() ? "" : "\n") + e;
-    throw CompileError(what);
+    if (!errors.empty()) throw CompileError(errors);
 }
 
 // Our post/fullscreen.vert for a fragment shader `fragment`: a generator effect that never
