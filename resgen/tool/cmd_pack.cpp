@@ -7,8 +7,8 @@
 namespace resgen {
 
 int runPack(Args args) {
-    if (args.empty()) throw UsageError("no input files");
     res::WriteOptions options;
+    bool allowEmpty = false;
     std::optional<std::filesystem::path> out;
     std::optional<std::filesystem::path> dir;
     struct Input {
@@ -28,6 +28,8 @@ int runPack(Args args) {
             optionsDone = true;
         } else if (!optionsDone && a == "--replace") {
             options.replace = true;
+        } else if (!optionsDone && a == "--allow-empty") {
+            allowEmpty = true;
         } else if (!optionsDone && a == "--no-checksums") {
             options.checksums = false;
         } else if (!optionsDone && a == "-o") {
@@ -49,6 +51,12 @@ int runPack(Args args) {
             inputs.push_back(std::move(in));
         }
     }
+    // An empty list is most often an empty $(find ...): writing an empty archive would destroy
+    // the old one.
+    if (inputs.empty() && !allowEmpty)
+        throw UsageError(
+            "no input FILEs given: refusing to write an empty archive (pass --allow-empty "
+            "to write one)");
     // Plan first (stat the files, read RES inputs' tables), then stream.
     res::Writer writer(options);
     for (Input& in : inputs) writer.addInput(std::move(in.name), in.path, in.origin);

@@ -14,7 +14,7 @@ namespace resgen {
 namespace {
 
 constexpr Command packCommand{
-    "", "resgen [--replace] [--no-checksums] [-o OUT] [-C DIR] FILE...",
+    "", "resgen [--replace] [--no-checksums] [--allow-empty] [-o OUT] [-C DIR] FILE...",
     "Packs the FILEs into a RES v1 archive, written to standard output or, with -o, to OUT\n"
     "(atomically: a temporary file in OUT's folder, renamed over OUT when complete).\n"
     "An entry is named by its FILE argument; after -C DIR, FILEs are read relative to DIR\n"
@@ -22,7 +22,8 @@ constexpr Command packCommand{
     "entries are added under their own names. A name given twice is an error unless\n"
     "--replace keeps the last. Entries are sorted by name; each one's data starts on a\n"
     "16-byte boundary; a reserved .res-checksums entry holds CRC-32C checksums unless\n"
-    "--no-checksums. The same inputs always give the same bytes.\n"
+    "--no-checksums. The same inputs always give the same bytes. Without any FILE nothing\n"
+    "is written (exit status 2) unless --allow-empty asks for an empty archive.\n"
     "Other commands: list, extract, unpack, verify (resgen COMMAND --help).",
     runPack};
 

@@ -213,6 +213,24 @@ TEST_F(Fixture, UsageErrorsExitTwo) {
     EXPECT_TRUE(contains(r.err, "usage: resgen verify ARCHIVE")) << r.err;
 }
 
+TEST_F(Fixture, NoInputsIsRefusedUnlessAllowEmpty) {
+    // `resgen -o x.res $(find ...)` where find matched nothing: x.res must survive.
+    writeFile(dir / "x.res", "old contents");
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"-o", "x.res"},
+                                                 {"-o", "x.res", "-C", "in"},
+                                                 {"--replace", "-o", "x.res", "--"}}) {
+        const auto r = pack(args);
+        EXPECT_EQ(r.exitCode, 2) << args.back();
+        EXPECT_TRUE(contains(r.err, "no input FILEs")) << r.err;
+        EXPECT_TRUE(contains(r.err, "--allow-empty")) << r.err;
+        EXPECT_EQ(readFile(dir / "x.res"), restest::bytesOf("old contents"));
+    }
+    const auto r = pack({"--allow-empty", "-o", "x.res"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(res::Archive::open(dir / "x.res").entries().empty());
+    EXPECT_TRUE(contains(run({resgen, "--help"}).out, "--allow-empty"));
+}
+
 TEST_F(Fixture, HelpForEachCommand) {
     for (const std::vector<std::string>& args : {std::vector<std::string>{resgen, "--help"},
                                                  {resgen, "list", "--help"},
