@@ -190,6 +190,11 @@ std::uint32_t OutputSink::copyThroughBuffer(int in, const std::string& inLabel,
 
 AtomicOutput::AtomicOutput(std::filesystem::path destination)
     : destination_(std::move(destination)) {
+    // Renaming over a device, FIFO or link would replace it with a regular file.
+    struct stat st {};
+    if (::lstat(destination_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        throw Error(destination_.string() +
+                    ": not a regular file: refusing to replace it with one (write it in place)");
     std::filesystem::path dir = destination_.parent_path();
     if (dir.empty()) dir = ".";
     std::string base = ".";  // appended piecewise: GCC 12 warns falsely on chained + (-Wrestrict)

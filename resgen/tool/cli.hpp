@@ -42,8 +42,9 @@ int runBake(Args args);
 
 bool wantsHelp(Args args);  // --help or -h anywhere before "--"
 
-// Writes through `write(fd, label)` to OUT atomically, or to standard output when OUT is
-// absent (refused when standard output is a terminal).
+// Writes through `write(fd, label)` to OUT: atomically when OUT is new or a regular file (a
+// symbolic link's target is replaced), in place when it is anything else (a device, a FIFO),
+// to standard output when OUT is absent or "-". Refused on a terminal.
 void writeOutput(const std::optional<std::filesystem::path>& out,
                  const std::function<void(int fd, const std::string& label)>& write);
 

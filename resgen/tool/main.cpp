@@ -17,6 +17,9 @@ constexpr Command packCommand{
     "", "resgen [--replace] [--no-checksums] [--allow-empty] [-o OUT] [-C DIR] FILE...",
     "Packs the FILEs into a RES v1 archive, written to standard output or, with -o, to OUT\n"
     "(atomically: a temporary file in OUT's folder, renamed over OUT when complete).\n"
+    "-o - is standard output; an OUT that exists and is not a regular file (a device, a\n"
+    "FIFO, /dev/stdout) is written in place; a symbolic link OUT is kept and its target\n"
+    "replaced (one to a missing file is refused).\n"
     "An entry is named by its FILE argument; after -C DIR, FILEs are read relative to DIR\n"
     "and named relative to it, as tar does. FILEs that are RES archives are merged: their\n"
     "entries are added under their own names. A name given twice is an error unless\n"
@@ -33,7 +36,8 @@ constexpr Command table[] = {
      "The reserved .res-checksums entry is not listed.",
      runList},
     {"extract", "resgen extract ARCHIVE NAME [-o FILE]",
-     "Writes the entry NAME's bytes to standard output, or atomically to FILE.\n"
+     "Writes the entry NAME's bytes to standard output, or to FILE as packing's -o does\n"
+     "(atomically; devices and FIFOs in place; - is standard output).\n"
      "Its checksum is checked when the archive has one.",
      runExtract},
     {"unpack", "resgen unpack ARCHIVE [-C DIR]",

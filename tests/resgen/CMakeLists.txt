@@ -12,6 +12,13 @@ target_compile_definitions(resgen_cli_test PRIVATE RESGEN_EXE="$<TARGET_FILE:res
                                                    RESREAD_EXE="$<TARGET_FILE_DIR:resgen>/resread")
 add_dependencies(resgen_cli_test resgen)
 
+# Special -o destinations: FIFOs, devices, descriptors, links.
+foreach(t output)
+  crystals_add_gtest(resgen_${t}_test SOURCES ${t}_test.cpp LIBS res resgen_test_support ASAN)
+  target_compile_definitions(resgen_${t}_test PRIVATE RESGEN_EXE="$<TARGET_FILE:resgen>")
+  add_dependencies(resgen_${t}_test resgen)
+endforeach()
+
 # An archive of the files under data/, embedded into the test executable.
 crystals_add_gtest(resgen_embed_test SOURCES embed_test.cpp LIBS res resgen_test_support ASAN)
 resgen_add_archive(resgen_embed_test NAME resgen_test_data BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data

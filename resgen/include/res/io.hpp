@@ -69,7 +69,9 @@ std::uint32_t copyRange(int in, const std::string& inLabel, std::uint64_t offset
                         std::uint64_t size, OutputSink& out, bool checksum = true);
 
 // A file written under a temporary name in the destination's folder, renamed over the
-// destination by commit(); removed if never committed, leaving any old file untouched.
+// destination by commit(); removed if never committed, leaving any old file untouched. The
+// destination must be new or a regular file: anything else (a device, a FIFO, a symbolic
+// link) is refused, since the rename would replace it.
 class AtomicOutput {
   public:
     explicit AtomicOutput(std::filesystem::path destination);
