@@ -15,6 +15,7 @@ add_executable(resgen
   tool/cmd_pack.cpp
   tool/cmd_read.cpp
   tool/cmd_unpack.cpp
+  tool/unpack_tree.cpp
   tool/entry_copy.cpp
   tool/output.cpp)
 target_link_libraries(resgen PRIVATE res crystals_options)

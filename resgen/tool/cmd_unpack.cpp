@@ -1,15 +1,12 @@
-// resgen unpack ARCHIVE [-C DIR]: every entry as a file under DIR. All names are checked
-// before the first file is written.
-#include <fcntl.h>
-#include <unistd.h>
-
+// resgen unpack ARCHIVE [-C DIR]: every entry as a file under DIR. All names, and the folders
+// already there, are checked before the first file is written; see unpack_tree.hpp for how
+// files are written.
 #include <cstdio>
-#include <cstring>
 
 #include "cli.hpp"
 #include "entry_copy.hpp"
 #include "res/archive.hpp"
-#include "res/io.hpp"
+#include "unpack_tree.hpp"
 
 namespace resgen {
 namespace {
@@ -25,6 +22,23 @@ std::string unsafeReason(std::string_view name) {
         begin = end + 1;
     }
     return {};
+}
+
+std::string quoted(std::string_view name) {
+    return "\"" + std::string(name) + "\"";
+}
+
+// What a failed unpack leaves: the first `done` entries, in table order.
+std::string progress(const res::Archive& a, std::size_t done, const std::filesystem::path& dir) {
+    std::string s = "unpacked " + std::to_string(done) + " of " +
+                    std::to_string(a.entries().size()) + " entries under " + dir.string();
+    if (done == 0) return s;
+    if (done > 5)
+        return s + " before the failure, from " + quoted(a.entries()[0].name) + " to " +
+               quoted(a.entries()[done - 1].name);
+    s += " before the failure: ";
+    for (std::size_t i = 0; i < done; ++i) s += (i > 0 ? ", " : "") + quoted(a.entries()[i].name);
+    return s;
 }
 
 }  // namespace
@@ -45,28 +59,35 @@ int runUnpack(Args args) {
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
     const res::Archive a =
         res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
-    for (std::size_t i = 0; i < a.entries().size(); ++i) {
+    const auto refuse = [&](std::size_t i, const std::string& why) {
         const std::string_view name = a.entries()[i].name;
-        if (const std::string why = unsafeReason(name); !why.empty())
-            throw res::Error(
-                a.label() + ": entry " + std::to_string(a.tableIndex(i)) + ", byte " +
-                std::to_string(name.data() - reinterpret_cast<const char*>(a.bytes().data())) +
-                ": refusing to unpack \"" + std::string(name) + "\": " + why);
-    }
-    for (std::size_t i = 0; i < a.entries().size(); ++i) {
-        const std::filesystem::path target = dir / std::filesystem::path(a.entries()[i].name);
-        std::filesystem::create_directories(target.parent_path());
-        const int fd =
-            ::open(target.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
-        if (fd < 0) throw res::Error(target.string() + ": cannot create: " + std::strerror(errno));
-        res::FileDescriptor file(fd);
-        try {
-            copyEntry(a, i, file.get(), target.string());
-            file.close(target.string());
-        } catch (...) {
-            ::unlink(target.c_str());  // no corrupt or partial file left behind
-            throw;
+        return res::Error(
+            a.label() + ": entry " + std::to_string(a.tableIndex(i)) + ", byte " +
+            std::to_string(name.data() - reinterpret_cast<const char*>(a.bytes().data())) +
+            ": refusing to unpack " + quoted(name) + ": " + why);
+    };
+    for (std::size_t i = 0; i < a.entries().size(); ++i)
+        if (const std::string why = unsafeReason(a.entries()[i].name); !why.empty())
+            throw refuse(i, why);
+    {
+        UnpackTree existing(dir, false);
+        for (std::size_t i = 0; i < a.entries().size(); ++i) {
+            try {
+                existing.check(a.entries()[i].name);
+            } catch (const res::Error& e) {
+                throw refuse(i, std::string(e.what()) + "; nothing was written");
+            }
         }
+    }
+    std::size_t done = 0;
+    try {
+        UnpackTree tree(dir, true);
+        for (; done < a.entries().size(); ++done)
+            tree.write(a.entries()[done].name,
+                       [&](int fd, const std::string& label) { copyEntry(a, done, fd, label); });
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "resgen: %s\nresgen: %s\n", e.what(), progress(a, done, dir).c_str());
+        return exitData;
     }
     return 0;
 }

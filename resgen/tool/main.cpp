@@ -43,7 +43,11 @@ constexpr Command table[] = {
     {"unpack", "resgen unpack ARCHIVE [-C DIR]",
      "Writes every entry as a file under DIR (default: the current folder), creating\n"
      "folders. Absolute names and names with \"..\" components are refused before anything\n"
-     "is written.",
+     "is written, and so is a name whose folder in DIR is a symbolic link (no link below\n"
+     "DIR is followed) or not a folder. Each file is written under a temporary name and\n"
+     "renamed over any old one: a link there is replaced, never written through, and an\n"
+     "entry that fails (a checksum mismatch) leaves the old file untouched. On failure the\n"
+     "message says which entries were already unpacked.",
      runUnpack},
     {"bake", "resgen bake --name NAME --frag FILE [--vert FILE] [-o OUT]",
      "Compiles a GL 3.3 program (the vertex stage defaults to the engine's full-screen\n"

@@ -12,8 +12,8 @@ target_compile_definitions(resgen_cli_test PRIVATE RESGEN_EXE="$<TARGET_FILE:res
                                                    RESREAD_EXE="$<TARGET_FILE_DIR:resgen>/resread")
 add_dependencies(resgen_cli_test resgen)
 
-# Special -o destinations: FIFOs, devices, descriptors, links.
-foreach(t output)
+# Special -o destinations (FIFOs, devices, descriptors, links); unpack into a prepared folder.
+foreach(t output unpack)
   crystals_add_gtest(resgen_${t}_test SOURCES ${t}_test.cpp LIBS res resgen_test_support ASAN)
   target_compile_definitions(resgen_${t}_test PRIVATE RESGEN_EXE="$<TARGET_FILE:resgen>")
   add_dependencies(resgen_${t}_test resgen)

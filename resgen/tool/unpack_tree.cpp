@@ -1,0 +1,141 @@
+// Opening an unpack target's folders without following links, and replacing its files.
+#include "unpack_tree.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+#include "res/archive.hpp"
+
+namespace resgen {
+namespace {
+
+std::string errorText(int err) {
+    return std::strerror(err);
+}
+
+// `name`'s components before the last; "" and "." ones (as in "a//b", "./a") are skipped, as
+// the file system would. Names with ".." were refused earlier.
+std::vector<std::string> foldersOf(std::string_view name) {
+    std::vector<std::string> parts;
+    for (std::size_t begin = 0;;) {
+        const std::size_t end = name.find('/', begin);
+        if (end == std::string_view::npos) break;
+        const std::string_view part = name.substr(begin, end - begin);
+        if (!part.empty() && part != ".") parts.emplace_back(part);
+        begin = end + 1;
+    }
+    return parts;
+}
+
+std::string leafOf(std::string_view name) {
+    const std::size_t slash = name.rfind('/');
+    return std::string(slash == std::string_view::npos ? name : name.substr(slash + 1));
+}
+
+}  // namespace
+
+UnpackTree::UnpackTree(std::filesystem::path root, bool create)
+    : root_(std::move(root)), create_(create) {
+    if (create_) {
+        std::error_code ec;
+        std::filesystem::create_directories(root_, ec);
+        if (ec) throw res::Error(root_.string() + ": cannot create the folder: " + ec.message());
+    }
+    // The root is the caller's choice: a link there is followed.
+    const int fd = ::open(root_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0 && (create_ || errno != ENOENT))
+        throw res::Error(root_.string() + ": cannot open the folder: " + errorText(errno));
+    rootFd_ = res::FileDescriptor(fd);
+}
+
+res::FileDescriptor UnpackTree::openFolder(int parent, const std::string& component,
+                                           const std::filesystem::path& path) {
+    for (int attempt = 0; attempt < 10; ++attempt) {
+        const int fd =
+            ::openat(parent, component.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd >= 0) return res::FileDescriptor(fd);
+        const int err = errno;
+        if (err == ENOENT) {
+            if (!create_) return {};
+            if (::mkdirat(parent, component.c_str(), 0777) != 0 && errno != EEXIST)
+                throw res::Error(path.string() + ": cannot create the folder: " + errorText(errno));
+            continue;  // made (or made by someone else): open it
+        }
+        struct stat st {};
+        if (::fstatat(parent, component.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0) {
+            if (S_ISLNK(st.st_mode))
+                throw res::Error(path.string() +
+                                 ": a symbolic link: unpack follows no links below its folder");
+            if (!S_ISDIR(st.st_mode))
+                throw res::Error(path.string() + ": exists and is not a folder");
+        }
+        throw res::Error(path.string() + ": cannot open the folder: " + errorText(err));
+    }
+    throw res::Error(path.string() + ": cannot create the folder: it keeps disappearing");
+}
+
+int UnpackTree::folderOf(std::string_view name) {
+    if (!rootFd_) return -1;
+    const std::vector<std::string> parts = foldersOf(name);
+    std::size_t keep = 0;
+    while (keep < chain_.size() && keep < parts.size() && chain_[keep].first == parts[keep]) ++keep;
+    chain_.erase(chain_.begin() + static_cast<std::ptrdiff_t>(keep), chain_.end());
+    std::filesystem::path path = root_;
+    for (std::size_t i = 0; i < keep; ++i) path /= parts[i];
+    int fd = keep > 0 ? chain_.back().second.get() : rootFd_.get();
+    for (std::size_t i = keep; i < parts.size(); ++i) {
+        path /= parts[i];
+        res::FileDescriptor next = openFolder(fd, parts[i], path);
+        if (!next) return -1;
+        fd = next.get();
+        chain_.emplace_back(parts[i], std::move(next));
+    }
+    return fd;
+}
+
+void UnpackTree::check(std::string_view name) {
+    const int folder = folderOf(name);
+    if (folder < 0) return;  // made when written
+    struct stat st {};
+    if (::fstatat(folder, leafOf(name).c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+        S_ISDIR(st.st_mode))
+        throw res::Error((root_ / name).string() + ": a folder: cannot replace it with a file");
+}
+
+void UnpackTree::write(std::string_view name,
+                       const std::function<void(int fd, const std::string& label)>& fill) {
+    const int folder = folderOf(name);
+    const std::string leaf = leafOf(name);
+    const std::string label = (root_ / name).string();
+    // Beside the file, so the rename stays on its file system; O_EXCL never reuses a file.
+    std::string temporary;
+    int fd = -1;
+    for (int attempt = 1; fd < 0; ++attempt) {
+        temporary.assign(1, '.');  // piecewise: GCC 12 warns falsely on = and + here (-Wrestrict)
+        temporary.append(leaf, 0, 200).append(".tmp-").append(std::to_string(::getpid()));
+        temporary.append("-").append(std::to_string(temporaries_++));
+        fd = ::openat(folder, temporary.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+                      0666);
+        if (fd < 0 && (errno != EEXIST || attempt == 100))
+            throw res::Error(label +
+                             ": cannot create a temporary file beside it: " + errorText(errno));
+    }
+    res::FileDescriptor file(fd);
+    try {
+        fill(file.get(), label);
+        file.close(label);
+        if (::renameat(folder, temporary.c_str(), folder, leaf.c_str()) != 0)
+            throw res::Error(label + ": cannot rename " + temporary +
+                             " over it: " + errorText(errno));
+    } catch (...) {
+        ::unlinkat(folder, temporary.c_str(), 0);
+        throw;
+    }
+}
+
+}  // namespace resgen
