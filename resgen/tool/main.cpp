@@ -14,15 +14,19 @@ namespace resgen {
 namespace {
 
 constexpr Command packCommand{
-    "", "resgen [--replace] [--no-checksums] [-o OUT] [-C DIR] FILE...",
+    "", "resgen [--replace] [--no-checksums] [--allow-empty] [-o OUT] [-C DIR] FILE...",
     "Packs the FILEs into a RES v1 archive, written to standard output or, with -o, to OUT\n"
     "(atomically: a temporary file in OUT's folder, renamed over OUT when complete).\n"
+    "-o - is standard output; an OUT that exists and is not a regular file (a device, a\n"
+    "FIFO, /dev/stdout) is written in place; a symbolic link OUT is kept and its target\n"
+    "replaced (one to a missing file is refused).\n"
     "An entry is named by its FILE argument; after -C DIR, FILEs are read relative to DIR\n"
     "and named relative to it, as tar does. FILEs that are RES archives are merged: their\n"
     "entries are added under their own names. A name given twice is an error unless\n"
     "--replace keeps the last. Entries are sorted by name; each one's data starts on a\n"
     "16-byte boundary; a reserved .res-checksums entry holds CRC-32C checksums unless\n"
-    "--no-checksums. The same inputs always give the same bytes.\n"
+    "--no-checksums. The same inputs always give the same bytes. Without any FILE nothing\n"
+    "is written (exit status 2) unless --allow-empty asks for an empty archive.\n"
     "Other commands: list, extract, unpack, verify (resgen COMMAND --help).",
     runPack};
 
@@ -32,13 +36,18 @@ constexpr Command table[] = {
      "The reserved .res-checksums entry is not listed.",
      runList},
     {"extract", "resgen extract ARCHIVE NAME [-o FILE]",
-     "Writes the entry NAME's bytes to standard output, or atomically to FILE.\n"
+     "Writes the entry NAME's bytes to standard output, or to FILE as packing's -o does\n"
+     "(atomically; devices and FIFOs in place; - is standard output).\n"
      "Its checksum is checked when the archive has one.",
      runExtract},
     {"unpack", "resgen unpack ARCHIVE [-C DIR]",
      "Writes every entry as a file under DIR (default: the current folder), creating\n"
      "folders. Absolute names and names with \"..\" components are refused before anything\n"
-     "is written.",
+     "is written, and so is a name whose folder in DIR is a symbolic link (no link below\n"
+     "DIR is followed) or not a folder. Each file is written under a temporary name and\n"
+     "renamed over any old one: a link there is replaced, never written through, and an\n"
+     "entry that fails (a checksum mismatch) leaves the old file untouched. On failure the\n"
+     "message says which entries were already unpacked.",
      runUnpack},
     {"bake", "resgen bake --name NAME --frag FILE [--vert FILE] [-o OUT]",
      "Compiles a GL 3.3 program (the vertex stage defaults to the engine's full-screen\n"
