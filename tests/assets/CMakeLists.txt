@@ -18,6 +18,7 @@ crystals_add_gtest(assets_skybox_test
 )
 crystals_add_gtest(assets_generator_test
   SOURCES generator_test.cpp
+  LIBS crystals_test_process
 )
 foreach(test assets_mesh_test assets_skybox_test assets_generator_test)
   target_compile_definitions(${test} PRIVATE ${asset_definitions})

@@ -2,7 +2,6 @@
 // run and with any number of threads (and the same as the build's copy), and it fails with a
 // message naming the path when it cannot write.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -13,36 +12,23 @@
 #include <string>
 #include <vector>
 
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-// Single-quoted for the shell (an ostringstream: GCC 12 warns, wrongly, with -Wrestrict on some
-// inlined string concatenations).
-std::string quoted(const fs::path& p) {
-    std::ostringstream q;
-    q << '\'' << p.string() << '\'';
-    return q.str();
-}
-
 struct Outcome {
     int status = -1;
-    std::string output;  // stdout and stderr
+    std::string output;  // stdout, then stderr
 };
 
-Outcome run(const std::string& arguments) {
-    Outcome r;
-    std::ostringstream text;
-    text << quoted(CRYSTALS_ASSETGEN) << ' ' << arguments << " 2>&1";
-    const std::string command = text.str();
-    std::FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buffer[4096];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+// crystals-assetgen with `arguments`, run in `cwd`.
+Outcome run(const fs::path& cwd, std::vector<std::string> arguments) {
+    arguments.insert(arguments.begin(), CRYSTALS_ASSETGEN);
+    const crystals::test::Captured c = crystals::test::capture(arguments, {.cwd = cwd});
+    return {c.status, c.out + c.err};
 }
 
 std::vector<std::string> listedFiles() {
@@ -68,23 +54,19 @@ std::set<std::string> filesUnder(const fs::path& root) {
 
 class Generator : public ::testing::Test {
   protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("crystals-assetgen-test-" + std::to_string(getpid()) + "-" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+    Outcome run(std::vector<std::string> arguments) const {
+        return ::run(dir_, std::move(arguments));
     }
-    void TearDown() override { fs::remove_all(dir_); }
-    fs::path dir_;
+    crystals::test::TempDir tempDir_;
+    const fs::path dir_ = tempDir_.path();
 };
 
 TEST_F(Generator, WritesTheListedFilesTheSameWayEveryTime) {
     const fs::path a = dir_ / "a", b = dir_ / "b";
-    const Outcome first = run(quoted(a));
+    const Outcome first = run({a});
     ASSERT_EQ(first.status, 0) << first.output;
     std::printf("%s", first.output.c_str());
-    const Outcome second = run(quoted(b) + " --threads 1");
+    const Outcome second = run({b, "--threads", "1"});
     ASSERT_EQ(second.status, 0) << second.output;
     std::printf("%s", second.output.c_str());
 
@@ -99,7 +81,7 @@ TEST_F(Generator, WritesTheListedFilesTheSameWayEveryTime) {
             << f << " differs from the build's copy";
     }
     // Running again over existing files replaces them with the same bytes.
-    const Outcome again = run(quoted(a) + " --threads 3");
+    const Outcome again = run({a, "--threads", "3"});
     ASSERT_EQ(again.status, 0) << again.output;
     for (const std::string& f : listed) EXPECT_EQ(contents(a / f), contents(b / f)) << f;
     EXPECT_EQ(filesUnder(a).size(), listed.size());
@@ -109,7 +91,7 @@ TEST_F(Generator, NamesTheFolderItCannotCreate) {
     const fs::path blocker = dir_ / "blocker";
     std::ofstream(blocker) << "a file, not a folder";
     const fs::path out = blocker / "out";
-    const Outcome r = run(quoted(out));
+    const Outcome r = run({out});
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
@@ -119,17 +101,17 @@ TEST_F(Generator, NamesTheFileItCannotWrite) {
     // A folder where a mesh should go: the final rename fails, and the message names that file.
     const fs::path target = dir_ / "meshes" / "emerald.obj";
     fs::create_directories(target / "in-the-way");
-    const Outcome r = run(quoted(dir_));
+    const Outcome r = run({dir_});
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find(target.string()), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "meshes" / "emerald.obj.tmp")) << "temporary file left behind";
 }
 
 TEST_F(Generator, RejectsABadCommandLine) {
-    EXPECT_EQ(run("").status, 2);
-    EXPECT_EQ(run(quoted(dir_) + " --threads 0").status, 2);
-    EXPECT_EQ(run(quoted(dir_) + " extra").status, 2);
-    const Outcome r = run("");
+    EXPECT_EQ(run({}).status, 2);
+    EXPECT_EQ(run({dir_, "--threads", "0"}).status, 2);
+    EXPECT_EQ(run({dir_, "extra"}).status, 2);
+    const Outcome r = run({});
     EXPECT_NE(r.output.find("usage"), std::string::npos) << r.output;
 }
 

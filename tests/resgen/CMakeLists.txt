@@ -1,6 +1,6 @@
 # Tests of the RES library, the resgen tool and resgen_add_archive.
 add_library(resgen_test_support STATIC support.cpp)
-target_link_libraries(resgen_test_support PUBLIC crystals_options)
+target_link_libraries(resgen_test_support PUBLIC crystals_options crystals_test_process)
 target_include_directories(resgen_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)  # support/
 
 crystals_add_gtest(resgen_crc32c_test SOURCES crc32c_test.cpp LIBS res resgen_test_support ASAN)

@@ -1,15 +1,11 @@
-// Test helpers: temporary folders, file I/O, child processes.
+// Test helpers: file I/O, child processes.
 #include "support.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <random>
 #include <stdexcept>
+
+#include "support/process.hpp"
 
 namespace restest {
 
@@ -45,41 +41,10 @@ std::vector<std::byte> randomBytes(std::size_t n, unsigned seed) {
     return v;
 }
 
-static std::string slurp(const std::filesystem::path& p) {
-    const auto b = readFile(p);
-    return {reinterpret_cast<const char*>(b.data()), b.size()};
-}
-
 RunResult run(const std::vector<std::string>& argv,
               const std::optional<std::filesystem::path>& cwd) {
-    TempDir io;
-    const auto outPath = io / "stdout";
-    const auto errPath = io / "stderr";
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-        const int out = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        const int err = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        const int in = ::open("/dev/null", O_RDONLY);
-        if (out < 0 || err < 0 || in < 0) ::_exit(126);
-        ::dup2(out, 1);
-        ::dup2(err, 2);
-        ::dup2(in, 0);
-        if (cwd && ::chdir(cwd->c_str()) != 0) ::_exit(126);
-        std::vector<char*> args;
-        for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-        args.push_back(nullptr);
-        ::execv(args[0], args.data());
-        ::_exit(127);
-    }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-    }
-    RunResult r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(outPath);
-    r.err = slurp(errPath);
-    return r;
+    const auto c = crystals::test::capture(argv, {.cwd = cwd.value_or(std::filesystem::path())});
+    return {c.status, c.out, c.err};
 }
 
 }  // namespace restest

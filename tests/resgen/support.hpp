@@ -21,12 +21,12 @@ void writeFile(const std::filesystem::path& p, std::string_view text);
 std::vector<std::byte> randomBytes(std::size_t n, unsigned seed);
 
 struct RunResult {
-    int exitCode = -1;  // -1: killed by a signal
+    int exitCode = -1;  // -1: killed by a signal; crystals::test::kTimedOut after the time-out
     std::string out;
     std::string err;
 };
-// Runs argv[0] (a path) with the given arguments, in `cwd` if given; stdout and stderr are
-// captured through files in a private temporary folder.
+// Runs argv[0] with the given arguments, in `cwd` if given, through crystals::test::capture
+// (stdout and stderr apart; a run past its time-out is killed and fails the test).
 RunResult run(const std::vector<std::string>& argv,
               const std::optional<std::filesystem::path>& cwd = std::nullopt);
 

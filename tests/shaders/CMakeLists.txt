@@ -7,14 +7,16 @@ set(shader_test_definitions
     CRYSTALS_SHADER_SOURCE_DIR="${CRYSTALS_SHADER_SOURCE_DIR}"
     SPIRV_VAL_EXECUTABLE="${SPIRV_VAL_EXECUTABLE}" SPIRV_DIS_EXECUTABLE="${SPIRV_DIS_EXECUTABLE}")
 
-crystals_add_gtest(shaders_compile_test SOURCES compile_test.cpp support.cpp LIBS glsl_compiler ASAN)
+crystals_add_gtest(shaders_compile_test SOURCES compile_test.cpp support.cpp LIBS glsl_compiler
+                   crystals_test_process ASAN)
 target_compile_definitions(shaders_compile_test PRIVATE ${shader_test_definitions})
 
 crystals_add_gtest(shaders_reflection_text_test SOURCES reflection_text_test.cpp support.cpp LIBS
-                   glsl_compiler ASAN)
+                   glsl_compiler crystals_test_process ASAN)
 target_compile_definitions(shaders_reflection_text_test PRIVATE ${shader_test_definitions})
 
-crystals_add_gtest(shaders_glslbake_test SOURCES glslbake_test.cpp support.cpp LIBS glsl_compiler)
+crystals_add_gtest(shaders_glslbake_test SOURCES glslbake_test.cpp support.cpp LIBS glsl_compiler
+                   crystals_test_process)
 target_compile_definitions(shaders_glslbake_test PRIVATE ${shader_test_definitions}
                                                          GLSLBAKE_EXECUTABLE="$<TARGET_FILE:glslbake>")
 add_dependencies(shaders_glslbake_test glslbake)
@@ -28,5 +30,5 @@ add_dependencies(shaders_glslbake_test crystals_programs)
 # Pipelines on a real Vulkan device (lavapipe without a GPU), under the validation layer; skipped
 # when the loader offers no device. Not under ASAN: the drivers are not built for it.
 crystals_add_gtest(shaders_pipeline_test SOURCES pipeline_test.cpp support.cpp LIBS glsl_compiler
-                   Vulkan::Vulkan LABELS vulkan)
+                   crystals_test_process Vulkan::Vulkan LABELS vulkan)
 target_compile_definitions(shaders_pipeline_test PRIVATE ${shader_test_definitions})

@@ -6,17 +6,15 @@
 
 namespace {
 
-using shader_test::quote;
 using shader_test::run;
 using shader_test::TempDir;
 
 const std::string kBake = GLSLBAKE_EXECUTABLE;
 const std::string kShaders = CRYSTALS_SHADER_SOURCE_DIR;
 
-std::string bake(const std::string& name, const std::string& vert, const std::string& frag,
-                 const std::string& outDir) {
-    return quote(kBake) + " --name " + quote(name) + " --vert " + quote(vert) + " --frag " +
-           quote(frag) + " --out-dir " + quote(outDir);
+std::vector<std::string> bake(const std::string& name, const std::string& vert,
+                              const std::string& frag, const std::string& outDir) {
+    return {kBake, "--name", name, "--vert", vert, "--frag", frag, "--out-dir", outDir};
 }
 
 TEST(Glslbake, WritesTheThreeFiles) {
@@ -83,19 +81,20 @@ TEST(Glslbake, MissingInputExitsOne) {
 }
 
 TEST(Glslbake, UsageErrorsExitTwo) {
-    const std::string vert = quote(kShaders + "/post/fullscreen.vert");
-    const std::string frag = quote(kShaders + "/post/copy.frag");
-    const std::string cases[] = {
-        "",
-        " --name copy --vert " + vert + " --frag " + frag,                 // no --out-dir
-        " --name copy --vert " + vert + " --frag " + frag + " --out-dir",  // no value
-        " --name copy --vert " + vert + " --frag " + frag + " --out-dir /tmp --bogus",
-        " --name copy --name again --vert " + vert + " --frag " + frag + " --out-dir /tmp",
-        " --name a/b --vert " + vert + " --frag " + frag + " --out-dir /tmp",
+    const std::string vert = kShaders + "/post/fullscreen.vert";
+    const std::string frag = kShaders + "/post/copy.frag";
+    const std::vector<std::string> cases[] = {
+        {},
+        {"--name", "copy", "--vert", vert, "--frag", frag},               // no --out-dir
+        {"--name", "copy", "--vert", vert, "--frag", frag, "--out-dir"},  // no value
+        {"--name", "copy", "--vert", vert, "--frag", frag, "--out-dir", "/tmp", "--bogus"},
+        {"--name", "copy", "--name", "again", "--vert", vert, "--frag", frag, "--out-dir", "/tmp"},
+        {"--name", "a/b", "--vert", vert, "--frag", frag, "--out-dir", "/tmp"},
     };
-    for (const std::string& args : cases) {
-        const auto r = run(quote(kBake) + args);
-        EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.output;
+    for (std::vector<std::string> args : cases) {
+        args.insert(args.begin(), kBake);
+        const auto r = run(args);
+        EXPECT_EQ(r.exitCode, 2) << testing::PrintToString(args) << "\n" << r.output;
         EXPECT_NE(r.output.find("usage: glslbake"), std::string::npos) << r.output;
     }
 }
@@ -138,7 +137,7 @@ TEST(BakedPrograms, AreValid) {
 }
 
 TEST(Glslbake, Help) {
-    const auto r = run(quote(kBake) + " --help");
+    const auto r = run({kBake, "--help"});
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_NE(r.output.find("usage: glslbake --name NAME --vert FILE --frag FILE --out-dir DIR"),
               std::string::npos)

@@ -1,14 +1,11 @@
 #include "support.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+
+#include "support/process.hpp"
 
 namespace shader_test {
 
@@ -41,45 +38,28 @@ glsl::Source builtinSource(const std::string& relative) {
     return {"shaders/" + relative, readText(file)};
 }
 
-std::string quote(const std::string& argument) {
-    std::string out = "'";
-    for (char c : argument) {
-        if (c == '\'')
-            out += "'\\''";
-        else
-            out += c;
-    }
-    return out + "'";
-}
-
-CommandResult run(const std::string& command) {
+CommandResult run(const std::vector<std::string>& argv) {
+    const TempDir io(TempDir::OnFailure::remove);
     CommandResult result;
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    if (!pipe) throw std::runtime_error("popen failed: " + command);
-    std::array<char, 4096> buffer;
-    size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-        result.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.exitCode = crystals::test::run(argv, {.log = io / "output"});
+    result.output = crystals::test::readFile(io / "output");
     return result;
 }
 
 std::string validateSpirv(const std::vector<uint32_t>& spirv) {
-    TempDir dir;
+    const TempDir dir(TempDir::OnFailure::remove);
     const auto file = dir.path() / "module.spv";
     writeBytes(file, spirv.data(), spirv.size() * 4);
-    const CommandResult r =
-        run(quote(SPIRV_VAL_EXECUTABLE) + " --target-env vulkan1.1 " + quote(file.string()));
+    const CommandResult r = run({SPIRV_VAL_EXECUTABLE, "--target-env", "vulkan1.1", file.string()});
     if (r.exitCode == 0) return {};
     return "spirv-val failed (" + std::to_string(r.exitCode) + "): " + r.output;
 }
 
 std::string disassemble(const std::vector<uint32_t>& spirv) {
-    TempDir dir;
+    const TempDir dir(TempDir::OnFailure::remove);
     const auto file = dir.path() / "module.spv";
     writeBytes(file, spirv.data(), spirv.size() * 4);
-    const CommandResult r = run(quote(SPIRV_DIS_EXECUTABLE) + " --raw-id " + quote(file.string()));
+    const CommandResult r = run({SPIRV_DIS_EXECUTABLE, "--raw-id", file.string()});
     if (r.exitCode != 0) throw std::runtime_error("spirv-dis failed: " + r.output);
     return r.output;
 }

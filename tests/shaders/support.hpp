@@ -26,8 +26,8 @@ struct CommandResult {
     int exitCode = -1;
     std::string output;  // stdout and stderr together
 };
-CommandResult run(const std::string& command);  // through /bin/sh
-std::string quote(const std::string& argument);
+// Runs argv through crystals::test::run (a run past its time-out is killed and fails the test).
+CommandResult run(const std::vector<std::string>& argv);
 
 // spirv-val --target-env vulkan1.1 on a module; the returned string is empty when it passes.
 std::string validateSpirv(const std::vector<uint32_t>& spirv);

@@ -8,17 +8,19 @@ crystals_add_gtest(window_script_options_test SOURCES script_options_test.cpp LI
                    ASAN)
 # The X11 presenter without Vulkan: a GLFW window on Xvfb, read back from the server.
 crystals_add_gtest(window_x11_present_test
-                   SOURCES x11_present_test.cpp process.cpp
+                   SOURCES x11_present_test.cpp test_display.cpp
                            ${PROJECT_SOURCE_DIR}/engine/window/x11_image_present.cpp
-                   LIBS crystals_base glfw X11::X11 ${CMAKE_DL_LIBS} LABELS window ASAN)
+                   LIBS crystals_base crystals_test_process glfw X11::X11 ${CMAKE_DL_LIBS}
+                   LABELS window ASAN)
 
 add_executable(x11_close x11_close.cpp)
 target_link_libraries(x11_close PRIVATE crystals_options X11::X11)
 add_executable(x11_grab x11_grab.cpp)
 target_link_libraries(x11_grab PRIVATE crystals_options X11::X11)
 
-add_executable(window_test window_test.cpp process.cpp)
-target_link_libraries(window_test PRIVATE crystals_options crystals_test_support GTest::gtest)
+add_executable(window_test window_test.cpp test_display.cpp)
+target_link_libraries(window_test PRIVATE crystals_options crystals_test_support
+                                          crystals_test_process GTest::gtest)
 target_compile_definitions(window_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
                                                X11_CLOSE_BIN="$<TARGET_FILE:x11_close>"
                                                X11_GRAB_BIN="$<TARGET_FILE:x11_grab>")
@@ -28,8 +30,9 @@ set_tests_properties(window_test PROPERTIES LABELS "window;render" TIMEOUT 900
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
 
 # A minimised window needs a window manager: twm on a private Xvfb.
-add_executable(window_minimise_test minimise_test.cpp managed_display.cpp process.cpp)
-target_link_libraries(window_minimise_test PRIVATE crystals_options GTest::gtest_main X11::X11)
+add_executable(window_minimise_test minimise_test.cpp managed_display.cpp test_display.cpp)
+target_link_libraries(window_minimise_test PRIVATE crystals_options crystals_test_process
+                                                   GTest::gtest_main X11::X11)
 target_compile_definitions(window_minimise_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
 add_dependencies(window_minimise_test crystals)
 add_test(NAME window_minimise_test COMMAND window_minimise_test --gtest_brief=1)

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "support/process.hpp"
+
 namespace crystals::test {
 namespace {
 
@@ -42,16 +44,16 @@ ManagedDisplay::ManagedDisplay(const std::filesystem::path& dir) : xvfb_(startXv
         if (waitFor(twm_, 0.0)) break;  // twm exited
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    stopProcess(twm_);
-    stopProcess(xvfb_.pid);
+    stop(twm_);
+    stop(xvfb_.pid);
     throw std::runtime_error("twm did not start managing " + xvfb_.name + " (see " +
                              (dir / "twm.log").string() +
                              "; scripts/test installs the twm package)");
 }
 
 ManagedDisplay::~ManagedDisplay() {
-    stopProcess(twm_);
-    stopProcess(xvfb_.pid);
+    stop(twm_);
+    stop(xvfb_.pid);
 }
 
 }  // namespace crystals::test

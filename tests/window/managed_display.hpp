@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "process.hpp"
+#include "test_display.hpp"
 
 namespace crystals::test {
 

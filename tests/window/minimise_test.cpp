@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "managed_display.hpp"
-#include "process.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 namespace t = crystals::test;
@@ -50,7 +50,7 @@ class Minimised : public testing::TestWithParam<std::string> {
         return argv;
     }
     t::SpawnOptions options(const fs::path& dir) const {
-        return {dir, dir / "log.txt", {{"DISPLAY", display_->name()}}};
+        return {.cwd = dir, .log = dir / "log.txt", .env = {{"DISPLAY", display_->name()}}};
     }
     static t::ManagedDisplay* display_;
 };
@@ -83,7 +83,7 @@ TEST_P(Minimised, TheLoopSleepsWhileIconified) {
     auto xdotool = [&](std::vector<std::string> args, double timeout = 30.0) {
         args.insert(args.begin(), "xdotool");
         const std::string out = dir / "xdotool.txt";
-        const int status = t::run(args, {dir, out, env}, timeout);
+        const int status = t::run(args, {.cwd = dir, .log = out, .env = env}, timeout);
         EXPECT_EQ(status, 0) << args[1] << ": " << t::readFile(out);
         return t::readFile(out);
     };

@@ -12,8 +12,9 @@
 #include <sstream>
 #include <thread>
 
-#include "process.hpp"
 #include "support/image_compare.hpp"
+#include "support/process.hpp"
+#include "test_display.hpp"
 
 namespace fs = std::filesystem;
 namespace t = crystals::test;
@@ -431,17 +432,20 @@ TEST(WindowPresentation, BadPresentIsAUsageError) {
 
 TEST(WindowOptions, NoDisplayExits4AndNamesHeadless) {
     const fs::path dir = workDir("no_display");
-    const int status = t::run(
-        {CRYSTALS_BIN, "--size", kSize},
-        {dir, dir / "log.txt", {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}}});
+    const int status =
+        t::run({CRYSTALS_BIN, "--size", kSize},
+               {.cwd = dir,
+                .log = dir / "log.txt",
+                .env = {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}}});
     const std::string log = t::readFile(dir / "log.txt");
     EXPECT_EQ(status, 4) << log;
     EXPECT_NE(log.find("no display"), std::string::npos) << log;
     EXPECT_NE(log.find("--headless"), std::string::npos) << log;
     // A display that cannot be opened: glfwInit fails.
     const int unreachable =
-        t::run({CRYSTALS_BIN},
-               {dir, dir / "log2.txt", {{"DISPLAY", ":4999"}, {"WAYLAND_DISPLAY", std::nullopt}}});
+        t::run({CRYSTALS_BIN}, {.cwd = dir,
+                                .log = dir / "log2.txt",
+                                .env = {{"DISPLAY", ":4999"}, {"WAYLAND_DISPLAY", std::nullopt}}});
     const std::string log2 = t::readFile(dir / "log2.txt");
     EXPECT_EQ(unreachable, 4) << log2;
     EXPECT_NE(log2.find("--headless"), std::string::npos) << log2;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "process.hpp"
+#include "test_display.hpp"
 #include "window/x11_image_present.hpp"
 
 namespace {

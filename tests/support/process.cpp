@@ -1,30 +1,40 @@
-#include "process.hpp"
+#include "support/process.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "support/temp_dir.hpp"
+
 extern char** environ;
 
 namespace crystals::test {
+namespace {
+
+std::string commandLine(const std::vector<std::string>& argv) {
+    std::string text;
+    for (const auto& a : argv) text += (text.empty() ? "" : " ") + a;
+    return text;
+}
+
+}  // namespace
 
 pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options) {
+    if (argv.empty()) throw std::runtime_error("spawn: no program");
     std::vector<std::string> env;
     for (char** e = environ; *e; ++e) {
         const std::string entry = *e;
-        const std::string name = entry.substr(0, entry.find('='));
-        if (!options.env.count(name)) env.push_back(entry);
+        if (!options.env.count(entry.substr(0, entry.find('=')))) env.push_back(entry);
     }
     for (const auto& [name, value] : options.env)
         if (value) env.push_back(name + "=" + *value);
@@ -37,8 +47,13 @@ pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options) {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     const std::string log = options.log.empty() ? "/dev/null" : options.log.string();
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    const int flags = O_WRONLY | O_CREAT | O_TRUNC;
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), flags, 0644);
+    if (options.errors.empty())
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    else
+        posix_spawn_file_actions_addopen(&actions, 2, options.errors.c_str(), flags, 0644);
     if (!options.cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, options.cwd.c_str());
     pid_t pid = -1;
     const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), envp.data());
@@ -66,11 +81,38 @@ void kill(pid_t pid) {
     waitpid(pid, &status, 0);
 }
 
+bool stop(pid_t pid, double graceSeconds) {
+    ::kill(pid, SIGTERM);
+    if (waitFor(pid, graceSeconds)) return true;
+    kill(pid);
+    return false;
+}
+
 int run(const std::vector<std::string>& argv, const SpawnOptions& options, double timeoutSeconds) {
     const pid_t pid = spawn(argv, options);
     if (auto status = waitFor(pid, timeoutSeconds)) return *status;
     kill(pid);
-    return -2;
+    ADD_FAILURE() << "still running after " << timeoutSeconds
+                  << " s, killed: " << commandLine(argv);
+    return kTimedOut;
+}
+
+Captured capture(const std::vector<std::string>& argv, const SpawnOptions& options,
+                 double timeoutSeconds) {
+    const TempDir io(TempDir::OnFailure::remove);
+    SpawnOptions captured = options;
+    captured.log = io / "stdout";
+    captured.errors = io / "stderr";
+    Captured result;
+    result.status = run(argv, captured, timeoutSeconds);
+    result.out = readFile(captured.log);
+    result.err = readFile(captured.errors);
+    return result;
+}
+
+std::string output(const std::vector<std::string>& argv, double timeoutSeconds) {
+    const Captured c = capture(argv, {}, timeoutSeconds);
+    return c.status == 0 ? c.out : std::string();
 }
 
 std::string readFile(const std::filesystem::path& path) {
@@ -78,63 +120,6 @@ std::string readFile(const std::filesystem::path& path) {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
-}
-
-std::string output(const std::vector<std::string>& argv, double timeoutSeconds) {
-    char name[] = "/tmp/crystals-window-test-XXXXXX";
-    const int fd = mkstemp(name);
-    if (fd < 0) return {};
-    close(fd);
-    // stdout only: stderr goes to the same file in spawn(), so xdotool's rare warnings would
-    // mix in; callers parse numbers and ids, which those warnings do not start with.
-    SpawnOptions options;
-    options.log = name;
-    const int status = run(argv, options, timeoutSeconds);
-    std::string text = status == 0 ? readFile(name) : std::string();
-    std::filesystem::remove(name);
-    return text;
-}
-
-PrivateXvfb startXvfb() {
-    for (int n = 140; n < 200; ++n) {
-        // snprintf, not string concatenation: GCC 12 misreports the latter (-Wrestrict).
-        char socket[64], lock[64];
-        std::snprintf(socket, sizeof socket, "/tmp/.X11-unix/X%d", n);
-        std::snprintf(lock, sizeof lock, "/tmp/.X%d-lock", n);
-        if (std::filesystem::exists(socket) || std::filesystem::exists(lock)) continue;
-        char name[16];
-        std::snprintf(name, sizeof name, ":%d", n);
-        const pid_t pid =
-            spawn({"Xvfb", name, "-screen", "0", "1920x1080x24", "-nolisten", "tcp"}, {});
-        for (int i = 0; i < 100 && !std::filesystem::exists(socket); ++i)
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        if (waitFor(pid, 0.0)) continue;  // exited: the number was taken after all
-        return {name, pid};
-    }
-    throw std::runtime_error("no free X display number for Xvfb in :140..:199");
-}
-
-void stopProcess(pid_t pid) {
-    ::kill(pid, SIGTERM);
-    if (!waitFor(pid, 5.0)) kill(pid);
-}
-
-TestDisplay::TestDisplay() {
-    if (const char* d = std::getenv("DISPLAY"); d && *d) {
-        name_ = d;
-        return;
-    }
-    const PrivateXvfb x = startXvfb();
-    name_ = x.name;
-    xvfb_ = x.pid;
-    setenv("DISPLAY", name_.c_str(), 1);
-}
-
-TestDisplay::~TestDisplay() {
-    if (xvfb_ > 0) {
-        stopProcess(xvfb_);
-        unsetenv("DISPLAY");
-    }
 }
 
 }  // namespace crystals::test
