@@ -1,7 +1,7 @@
 # The crystals program on the command line: bad inputs, exit codes, outputs.
-add_executable(app_cli_test cli_test.cpp ${CMAKE_SOURCE_DIR}/tests/render/golden_cases.cpp)
-target_include_directories(app_cli_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(app_cli_test PRIVATE crystals_options GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
+add_executable(app_cli_test cli_test.cpp)
+target_link_libraries(app_cli_test PRIVATE crystals_options crystals_test_process GTest::gtest
+                                           GTest::gtest_main ${CMAKE_DL_LIBS})
 target_compile_definitions(app_cli_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
                                                 RESGEN_BIN="$<TARGET_FILE:resgen>")
 add_dependencies(app_cli_test crystals resgen)

@@ -1,5 +1,6 @@
 // The crystals program's bad inputs and its contract on the command line: each error names
 // the option, file or entry at fault and exits non-zero, before any rendering when it can.
+// Each test runs the program in a temporary folder of its own (kept when the test fails).
 #include <gtest/gtest.h>
 
 #include <dlfcn.h>
@@ -8,12 +9,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 
-#include "render/golden_cases.hpp"
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using crystals::test::readFile;
-using crystals::test::runProgram;
 
 namespace {
 
@@ -22,54 +25,60 @@ struct Result {
     std::string output;  // stdout and stderr
 };
 
-fs::path work() {
-    fs::path dir = fs::current_path() / "cli-work";
-    fs::create_directories(dir);
-    return dir;
-}
-
-Result run(std::vector<std::string> args) {
-    static int counter = 0;
-    args.insert(args.begin(), CRYSTALS_BIN);
-    const std::string log = (work() / ("run" + std::to_string(counter++) + ".log")).string();
-    int status = runProgram(args, log);
-    return {status, readFile(log)};
-}
-
-Result headless(std::vector<std::string> args) {
-    std::vector<std::string> all = {"--headless", "--validate", "--gpu",
-                                    "llvmpipe",   "--size",     "64x36"};
-    all.insert(all.end(), args.begin(), args.end());
-    return run(all);
-}
-
 void writeFile(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
 }
 
-// An archive holding `entry` with `bytes`, packed by the real resgen.
-fs::path archiveWith(const std::string& entry, const std::string& bytes) {
-    const fs::path root = work() / "archive-src" / fs::path(entry).stem();
-    fs::remove_all(root);
-    fs::create_directories((root / entry).parent_path());
-    writeFile(root / entry, bytes);
-    const fs::path out = work() / (fs::path(entry).filename().string() + ".res");
-    const std::string log = (work() / "resgen.log").string();
-    EXPECT_EQ(runProgram({RESGEN_BIN, "-o", out.string(), "-C", root.string(), entry}, log), 0)
-        << readFile(log);
-    return out;
-}
+class Cli : public testing::Test {
+  protected:
+    const fs::path& work() const { return dir_.path(); }
+
+    // crystals ARGS, in the test's folder, with `env` changes; each run logs to runN.log.
+    Result run(std::vector<std::string> args,
+               std::map<std::string, std::optional<std::string>> env = {}) {
+        args.insert(args.begin(), CRYSTALS_BIN);
+        const fs::path log = work() / ("run" + std::to_string(runs_++) + ".log");
+        const int status =
+            crystals::test::run(args, {.cwd = work(), .log = log, .env = std::move(env)});
+        return {status, readFile(log)};
+    }
+
+    Result headless(std::vector<std::string> args) {
+        std::vector<std::string> all = {"--headless", "--validate", "--gpu",
+                                        "llvmpipe",   "--size",     "64x36"};
+        all.insert(all.end(), args.begin(), args.end());
+        return run(all);
+    }
+
+    // An archive holding `entry` with `bytes`, packed by the real resgen.
+    fs::path archiveWith(const std::string& entry, const std::string& bytes) const {
+        const fs::path root = work() / "archive-src" / fs::path(entry).stem();
+        fs::create_directories((root / entry).parent_path());
+        writeFile(root / entry, bytes);
+        const fs::path out = work() / (fs::path(entry).filename().string() + ".res");
+        const fs::path log = work() / "resgen.log";
+        EXPECT_EQ(crystals::test::run({RESGEN_BIN, "-o", out.string(), "-C", root.string(), entry},
+                                      {.cwd = work(), .log = log}),
+                  0)
+            << readFile(log);
+        return out;
+    }
+
+  private:
+    crystals::test::TempDir dir_;
+    int runs_ = 0;
+};
 
 #define EXPECT_CONTAINS(haystack, needle) \
     EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
-TEST(Cli, UnknownOptionIsAUsageError) {
+TEST_F(Cli, UnknownOptionIsAUsageError) {
     auto r = run({"--bogus"});
     EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "--bogus");
 }
 
-TEST(Cli, UnknownEffectListsTheValidOnes) {
+TEST_F(Cli, UnknownEffectListsTheValidOnes) {
     auto r = headless({"--effects", "sepia"});
     EXPECT_NE(r.status, 0);
     EXPECT_CONTAINS(r.output, "sepia");
@@ -77,26 +86,26 @@ TEST(Cli, UnknownEffectListsTheValidOnes) {
     EXPECT_CONTAINS(r.output, "blur");
 }
 
-TEST(Cli, ZeroSizeIsAUsageError) {
+TEST_F(Cli, ZeroSizeIsAUsageError) {
     auto r = run({"--headless", "--size", "0x0"});
     EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "--size");
 }
 
-TEST(Cli, SizeBeyondTheDeviceLimitNamesIt) {
+TEST_F(Cli, SizeBeyondTheDeviceLimitNamesIt) {
     auto r = headless({"--size", "40000x40000", "--out", (work() / "huge.png").string()});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "--size 40000x40000");
     EXPECT_CONTAINS(r.output, "up to");
 }
 
-TEST(Cli, MsaaNotAPowerOfTwoIsAUsageError) {
+TEST_F(Cli, MsaaNotAPowerOfTwoIsAUsageError) {
     auto r = run({"--headless", "--msaa", "3"});
     EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "--msaa");
 }
 
-TEST(Cli, MsaaAboveTheMaximumWarnsAndUsesTheLargest) {
+TEST_F(Cli, MsaaAboveTheMaximumWarnsAndUsesTheLargest) {
     auto r = headless({"--msaa", "64", "--out", (work() / "msaa.png").string()});
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_CONTAINS(r.output, "[warning]");
@@ -104,27 +113,27 @@ TEST(Cli, MsaaAboveTheMaximumWarnsAndUsesTheLargest) {
     EXPECT_TRUE(fs::exists(work() / "msaa.png"));
 }
 
-TEST(Cli, UnwritableOutputFailsBeforeRendering) {
+TEST_F(Cli, UnwritableOutputFailsBeforeRendering) {
     auto r = headless({"-l", "0", "--out", "/nonexistent-folder/x.png"});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "/nonexistent-folder/x.png");
     EXPECT_EQ(r.output.find("device:"), std::string::npos) << "a device was created: " << r.output;
 }
 
-TEST(Cli, MissingAssetsArchiveNamesIt) {
+TEST_F(Cli, MissingAssetsArchiveNamesIt) {
     auto r = headless({"--assets", "/nonexistent.res", "--out", (work() / "a.png").string()});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "/nonexistent.res");
 }
 
-TEST(Cli, CorruptMeshEntryNamesTheEntry) {
+TEST_F(Cli, CorruptMeshEntryNamesTheEntry) {
     auto archive = archiveWith("meshes/emerald.obj", "v 1 2 3\nf 1 2 9\n");
     auto r = headless({"--assets", archive.string(), "--out", (work() / "b.png").string()});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "meshes/emerald.obj");
 }
 
-TEST(Cli, CorruptProgramEntriesNameTheEntry) {
+TEST_F(Cli, CorruptProgramEntriesNameTheEntry) {
     auto spirv = archiveWith("programs/crystal.vert.spv", "not spir-v at all, clearly");
     auto r = headless({"--assets", spirv.string(), "--out", (work() / "c.png").string()});
     EXPECT_EQ(r.status, 1);
@@ -136,21 +145,18 @@ TEST(Cli, CorruptProgramEntriesNameTheEntry) {
     EXPECT_CONTAINS(r.output, "programs/skybox.reflect");
 }
 
-TEST(Cli, CorruptSkyboxFaceNamesTheEntry) {
+TEST_F(Cli, CorruptSkyboxFaceNamesTheEntry) {
     auto archive = archiveWith("textures/skybox/top.png", "\x89PNG but not really");
     auto r = headless({"--assets", archive.string(), "--out", (work() / "e.png").string()});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "textures/skybox/top.png");
 }
 
-TEST(Cli, NoDriverSaysWhichPackageProvidesOne) {
+TEST_F(Cli, NoDriverSaysWhichPackageProvidesOne) {
     const fs::path icd = work() / "no-driver.json";
     writeFile(icd, "{}");
-    setenv("VK_ICD_FILENAMES", icd.c_str(), 1);
-    setenv("VK_DRIVER_FILES", icd.c_str(), 1);
-    auto r = run({"--headless", "--out", (work() / "f.png").string()});
-    unsetenv("VK_ICD_FILENAMES");
-    unsetenv("VK_DRIVER_FILES");
+    auto r = run({"--headless", "--out", (work() / "f.png").string()},
+                 {{"VK_ICD_FILENAMES", icd.string()}, {"VK_DRIVER_FILES", icd.string()}});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "mesa-vulkan-drivers");
 }
@@ -158,7 +164,7 @@ TEST(Cli, NoDriverSaysWhichPackageProvidesOne) {
 // Without the Vulkan loader: the program opens libvulkan.so.1 at run time, so it starts and
 // names the packages. The loader is hidden in a private mount namespace (root only: CI runs
 // as root), by mounting /dev/null over the file this process's own dlopen resolves to.
-TEST(Cli, NoVulkanLoaderNamesThePackages) {
+TEST_F(Cli, NoVulkanLoaderNamesThePackages) {
     void* loader = dlopen("libvulkan.so.1", RTLD_NOW | RTLD_LOCAL);
     ASSERT_NE(loader, nullptr) << "this machine has no Vulkan loader to hide";
     Dl_info info{};
@@ -171,11 +177,11 @@ TEST(Cli, NoVulkanLoaderNamesThePackages) {
     const auto r = run({"--headless", "--out", out.string()});  // first, with the loader
     ASSERT_EQ(r.status, 0) << r.output;
     fs::remove(out);
-    const std::string log = (work() / "no-loader.log").string();
-    const int status = runProgram(
+    const fs::path log = work() / "no-loader.log";
+    const int status = crystals::test::run(
         {"/usr/bin/unshare", "-m", "/bin/sh", "-c", "mount --bind /dev/null \"$0\" && exec \"$@\"",
          path, CRYSTALS_BIN, "--headless", "--out", out.string()},
-        log);
+        {.cwd = work(), .log = log});
     const std::string output = readFile(log);
     EXPECT_EQ(status, 1) << output;
     EXPECT_CONTAINS(output, "no Vulkan loader found (libvulkan.so.1)");
@@ -186,7 +192,7 @@ TEST(Cli, NoVulkanLoaderNamesThePackages) {
 
 // The window's own options do nothing off screen, and the run says so (scripts/run passes the
 // same options to its headless fallback, so they are not an error).
-TEST(Cli, WindowOptionsOffScreenAreNamedAsIgnored) {
+TEST_F(Cli, WindowOptionsOffScreenAreNamedAsIgnored) {
     const fs::path out = work() / "window-options.png";
     const auto r = headless({"-f", "--vsync", "off", "--present", "x11", "--out", out.string()});
     EXPECT_EQ(r.status, 0) << r.output;
@@ -196,13 +202,13 @@ TEST(Cli, WindowOptionsOffScreenAreNamedAsIgnored) {
     EXPECT_EQ(headless({"--out", out.string()}).output.find("[warning]"), std::string::npos);
 }
 
-TEST(Cli, UnknownGpuIndexIsNamed) {
+TEST_F(Cli, UnknownGpuIndexIsNamed) {
     auto r = run({"--headless", "--gpu", "99", "--out", (work() / "g.png").string()});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "--gpu 99");
 }
 
-TEST(Cli, ListGpusShowsLavapipe) {
+TEST_F(Cli, ListGpusShowsLavapipe) {
     auto r = run({"--list-gpus"});
     EXPECT_EQ(r.status, 0);
     EXPECT_CONTAINS(r.output, "llvmpipe");
@@ -210,9 +216,8 @@ TEST(Cli, ListGpusShowsLavapipe) {
     EXPECT_CONTAINS(r.output, "Vulkan 1.");
 }
 
-TEST(Cli, PatternWritesEveryFrameQuietlyWhenNotATerminal) {
+TEST_F(Cli, PatternWritesEveryFrameQuietlyWhenNotATerminal) {
     const fs::path dir = work() / "seq";
-    fs::remove_all(dir);
     fs::create_directories(dir);
     auto r = headless({"--frames", "3", "--out", (dir / "frame-%02d.png").string()});
     EXPECT_EQ(r.status, 0) << r.output;
@@ -222,7 +227,7 @@ TEST(Cli, PatternWritesEveryFrameQuietlyWhenNotATerminal) {
     EXPECT_EQ(r.output.find("frames/s"), std::string::npos) << "progress shown off a terminal";
 }
 
-TEST(Cli, BenchmarkPrintsOneJsonObject) {
+TEST_F(Cli, BenchmarkPrintsOneJsonObject) {
     auto r = run({"--benchmark", "--gpu", "llvmpipe", "--frames", "5", "--size", "64x36",
                   "--effects", "blur", "-l", "3"});
     EXPECT_EQ(r.status, 0) << r.output;
@@ -232,13 +237,8 @@ TEST(Cli, BenchmarkPrintsOneJsonObject) {
         EXPECT_CONTAINS(r.output, key);
 }
 
-TEST(Cli, WithoutDisplayTheWindowSaysSoAndHowToRenderHeadless) {
-    const char* display = std::getenv("DISPLAY");
-    std::string saved = display ? display : "";
-    unsetenv("DISPLAY");
-    unsetenv("WAYLAND_DISPLAY");
-    auto r = run({});
-    if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+TEST_F(Cli, WithoutDisplayTheWindowSaysSoAndHowToRenderHeadless) {
+    auto r = run({}, {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}});
     EXPECT_EQ(r.status, 4);
     EXPECT_CONTAINS(r.output, "no display");
     EXPECT_CONTAINS(r.output, "--headless");
