@@ -1,10 +1,10 @@
 # User effects (--effect), hot reload, baked effects (resgen bake): the real crystals binary on
 # lavapipe under validation, checked against CPU references of a --effects none render.
 add_executable(effects_user_test user_effects_test.cpp hot_reload_test.cpp effects_support.cpp
-                                 ${CMAKE_SOURCE_DIR}/tests/render/golden_cases.cpp)
+                                 ${CMAKE_SOURCE_DIR}/tests/render/headless_run.cpp)
 target_include_directories(effects_user_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
-target_link_libraries(effects_user_test PRIVATE crystals_options crystals_test_support GTest::gtest
-                                                GTest::gtest_main)
+target_link_libraries(effects_user_test PRIVATE crystals_options crystals_test_support
+                                                crystals_test_process GTest::gtest GTest::gtest_main)
 target_compile_definitions(effects_user_test PRIVATE
   CRYSTALS_BIN="$<TARGET_FILE:crystals>"
   RESGEN_BIN="$<TARGET_FILE:resgen>"

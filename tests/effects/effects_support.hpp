@@ -1,27 +1,32 @@
-// Helpers of the user-effect tests: run crystals headless on lavapipe, compare images.
+// Helpers of the user-effect tests: run crystals headless on lavapipe, compare images, each
+// test in a temporary folder of its own (kept when it fails, with the failure images).
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "support/image_compare.hpp"
+#include "support/temp_dir.hpp"
 
 namespace crystals::test {
 
 inline const Tolerance kGolden{24, 0.005, 30.0};
 
-std::filesystem::path workDir();              // effects-work/ under the test's folder, created
 std::string effect(const std::string& file);  // EFFECTS_DIR/file
 
 struct RunResult {
     int status = -1;
     std::string log;
 };
-// crystals --headless --validate --gpu llvmpipe --size 160x90 --out work/NAME.png ARGS...
-RunResult runCrystals(const std::string& name, const std::vector<std::string>& args);
+// crystals --headless --validate --gpu llvmpipe --size 160x90 --out DIR/NAME.png ARGS..., in DIR.
+RunResult runCrystals(const std::filesystem::path& dir, const std::string& name,
+                      const std::vector<std::string>& args);
 // The same, expecting exit 0; returns the image.
-Image render(const std::string& name, const std::vector<std::string>& args);
+Image render(const std::filesystem::path& dir, const std::string& name,
+             const std::vector<std::string>& args);
 
 // Pixel accessors; (x, y) with y counted from the PNG's top row.
 inline const uint8_t* pixel(const Image& image, uint32_t x, uint32_t y) {
@@ -46,8 +51,22 @@ Image mapPixels(const Image& in, F f) {
     return out;
 }
 
-// EXPECT the two images match within `t`, writing failure images under effects-failures/.
-void expectMatch(const Image& actual, const Image& expected, const std::string& name,
-                 const Tolerance& t = kGolden);
+// A test with its own folder: what it runs writes there, and failure images go there too.
+class EffectsTest : public testing::Test {
+  protected:
+    const std::filesystem::path& workDir() const { return dir_.path(); }
+    RunResult runCrystals(const std::string& name, const std::vector<std::string>& args) const {
+        return crystals::test::runCrystals(workDir(), name, args);
+    }
+    Image render(const std::string& name, const std::vector<std::string>& args) const {
+        return crystals::test::render(workDir(), name, args);
+    }
+    // EXPECTs the two images match within `t`, writing the failure images when they do not.
+    void expectMatch(const Image& actual, const Image& expected, const std::string& name,
+                     const Tolerance& t = kGolden) const;
+
+  private:
+    TempDir dir_;
+};
 
 }  // namespace crystals::test

@@ -2,9 +2,6 @@
 // while it runs. Later frames use the new shader; a broken rewrite logs the error (file:line)
 // and keeps the last good pipeline.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <fstream>
@@ -12,7 +9,7 @@
 #include <thread>
 
 #include "effects_support.hpp"
-#include "golden_cases.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 using namespace crystals::test;
@@ -36,27 +33,23 @@ std::string solid(const char* rgb) {
            rgb + ", 1.0);\n}\n";
 }
 
+// A run in the background, ended by SIGTERM (or killed, when that fails) at the latest when
+// the object goes.
 class Process {
   public:
-    Process(const std::vector<std::string>& command, const std::string& logPath)
-        : pid_(crystals::test::spawnProgram(command, logPath)) {}
+    Process(const std::vector<std::string>& command, const SpawnOptions& options)
+        : pid_(spawn(command, options)) {}
     ~Process() { stop(); }
-    bool started() const { return pid_ > 0; }
     bool running() {
-        if (pid_ <= 0) return false;
-        int status = 0;
-        if (waitpid(pid_, &status, WNOHANG) == pid_) {
-            pid_ = -1;
-            return false;
-        }
-        return true;
+        if (pid_ > 0 && crystals::test::waitFor(pid_, 0.0)) pid_ = -1;
+        return pid_ > 0;
     }
-    void stop() {
-        if (pid_ <= 0) return;
-        kill(pid_, SIGTERM);
-        int status = 0;
-        waitpid(pid_, &status, 0);
+    // False when it did not end on SIGTERM within 10 s and was killed.
+    bool stop() {
+        if (pid_ <= 0) return true;
+        const bool ended = crystals::test::stop(pid_, 10.0);
         pid_ = -1;
+        return ended;
     }
 
   private:
@@ -108,12 +101,20 @@ int framesLater(const fs::path& dir, int count) {
     return last;
 }
 
-void runReload(const std::string& name, const fs::path& effectFile,
-               const std::vector<std::string>& extra, const std::function<void()>& change,
-               const std::function<void()>& breakIt, const std::function<void(int)>& checkOld,
-               const std::function<void(int)>& checkNew) {
+class HotReload : public EffectsTest {
+  protected:
+    void runReload(const std::string& name, const fs::path& effectFile,
+                   const std::vector<std::string>& extra, const std::function<void()>& change,
+                   const std::function<void()>& breakIt, const std::function<void(int)>& checkOld,
+                   const std::function<void(int)>& checkNew) const;
+};
+
+void HotReload::runReload(const std::string& name, const fs::path& effectFile,
+                          const std::vector<std::string>& extra,
+                          const std::function<void()>& change, const std::function<void()>& breakIt,
+                          const std::function<void(int)>& checkOld,
+                          const std::function<void(int)>& checkNew) const {
     const fs::path dir = workDir() / name;
-    fs::remove_all(dir);
     fs::create_directories(dir);
     const fs::path log = workDir() / (name + ".log");
     std::vector<std::string> command = {CRYSTALS_BIN,
@@ -130,35 +131,31 @@ void runReload(const std::string& name, const fs::path& effectFile,
                                         "--out",
                                         (dir / "f%06d.png").string()};
     command.insert(command.end(), extra.begin(), extra.end());
-    Process p(command, log.string());
-    ASSERT_TRUE(p.started());
-    ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log.string());
+    Process p(command, {.cwd = workDir(), .log = log});
+    ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log);
     checkOld(0);
 
     change();
-    ASSERT_TRUE(waitFor(
-        [&] { return readFile(log.string()).find("reloaded ") != std::string::npos; }, 30.0))
-        << readFile(log.string());
+    ASSERT_TRUE(waitFor([&] { return readFile(log).find("reloaded ") != std::string::npos; }, 30.0))
+        << readFile(log);
     const int changed = framesLater(dir, 3);
     checkNew(changed);
-    EXPECT_NE(readFile(log.string()).find(" ms (compile "), std::string::npos);
+    EXPECT_NE(readFile(log).find(" ms (compile "), std::string::npos);
 
     breakIt();
-    ASSERT_TRUE(waitFor(
-        [&] { return readFile(log.string()).find("reload failed") != std::string::npos; }, 30.0))
-        << readFile(log.string());
+    ASSERT_TRUE(
+        waitFor([&] { return readFile(log).find("reload failed") != std::string::npos; }, 30.0))
+        << readFile(log);
     const int after = framesLater(dir, 3);
     checkNew(after);
-    ASSERT_TRUE(p.running()) << "a broken rewrite must not stop the run: "
-                             << readFile(log.string());
-    p.stop();
-    const std::string text = readFile(log.string());
+    ASSERT_TRUE(p.running()) << "a broken rewrite must not stop the run: " << readFile(log);
+    EXPECT_TRUE(p.stop()) << "it did not end on SIGTERM";
+    const std::string text = readFile(log);
     EXPECT_NE(text.find(effectFile.string() + ":"), std::string::npos)
         << "the error names file:line: " << text;
-    fs::remove_all(dir);
 }
 
-TEST(HotReload, EffectFileRewrittenWhileRunning) {
+TEST_F(HotReload, EffectFileRewrittenWhileRunning) {
     const fs::path file = workDir() / "reload.frag";
     saveAtomically(file, solid("1.0, 0.0, 0.0"));
     runReload(
@@ -174,9 +171,8 @@ TEST(HotReload, EffectFileRewrittenWhileRunning) {
 }
 
 // --shader-dir: a built-in effect's source edited while it runs.
-TEST(HotReload, ShaderDirBuiltinRewrittenWhileRunning) {
+TEST_F(HotReload, ShaderDirBuiltinRewrittenWhileRunning) {
     const fs::path dir = workDir() / "shader-dir";
-    fs::remove_all(dir);
     fs::copy(CRYSTALS_SHADERS, dir, fs::copy_options::recursive);
     const fs::path invert = dir / "post" / "invert.frag";
     runReload(

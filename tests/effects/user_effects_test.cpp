@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "effects_support.hpp"
-#include "golden_cases.hpp"
+#include "support/process.hpp"
 
 namespace fs = std::filesystem;
 using namespace crystals::test;
@@ -18,14 +18,26 @@ namespace {
     EXPECT_NE(std::string(text).find(part), std::string::npos) \
         << "\"" << (text) << "\" lacks \"" << (part) << "\""
 
-class UserEffects : public testing::Test {
+// The --effects none render is made once, in a folder of the suite's.
+class UserEffects : public EffectsTest {
   protected:
-    static void SetUpTestSuite() { plain_ = new Image(render("plain", {"--effects", "none"})); }
-    static void TearDownTestSuite() { delete plain_; }
+    static void SetUpTestSuite() {
+        suiteDir_ = new TempDir;
+        plain_ =
+            new Image(crystals::test::render(suiteDir_->path(), "plain", {"--effects", "none"}));
+    }
+    static void TearDownTestSuite() {
+        delete plain_;
+        delete suiteDir_;
+    }
     static const Image& plain() { return *plain_; }
+    static TempDir* suiteDir_;
     static Image* plain_;
 };
+TempDir* UserEffects::suiteDir_ = nullptr;
 Image* UserEffects::plain_ = nullptr;
+
+class UserEffectErrors : public EffectsTest {};
 
 void sepia(double* c, uint32_t, uint32_t) {
     const double r = c[0], g = c[1], b = c[2];
@@ -186,38 +198,38 @@ TEST_F(UserEffects, UnusedUniformsAreAllowed) {
     expectMatch(loadPng(workDir() / "unused.png"), expected, "unused_uniform");
 }
 
-TEST(UserEffectErrors, SyntaxErrorGivesTheLineAndFails) {
+TEST_F(UserEffectErrors, SyntaxErrorGivesTheLineAndFails) {
     const RunResult run = runCrystals("syntax_error", {"--effect", effect("syntax_error.frag")});
     EXPECT_NE(run.status, 0);
     EXPECT_CONTAINS(run.log, effect("syntax_error.frag") + ":6: ");
     EXPECT_CONTAINS(run.log, "syntax error");
 }
 
-TEST(UserEffectErrors, MissingFileIsNamed) {
+TEST_F(UserEffectErrors, MissingFileIsNamed) {
     const RunResult run = runCrystals("missing", {"--effect", effect("no_such.frag")});
     EXPECT_NE(run.status, 0);
     EXPECT_CONTAINS(run.log, effect("no_such.frag") + ": cannot read: No such file or directory");
 }
 
-TEST(UserEffectErrors, TwoOutputsAreRefused) {
+TEST_F(UserEffectErrors, TwoOutputsAreRefused) {
     const RunResult run = runCrystals("two_outputs", {"--effect", effect("two_outputs.frag")});
     EXPECT_NE(run.status, 0);
     EXPECT_CONTAINS(run.log, "2 fragment outputs ('colour', 'extra'); exactly one is supported");
 }
 
-TEST(UserEffectErrors, UpperLeftOriginIsRefusedAtLoadTime) {
+TEST_F(UserEffectErrors, UpperLeftOriginIsRefusedAtLoadTime) {
     const RunResult run = runCrystals("upper_left", {"--effect", effect("upper_left.frag")});
     EXPECT_NE(run.status, 0);
     EXPECT_CONTAINS(run.log, effect("upper_left.frag") + ":2: layout(origin_upper_left)");
 }
 
-TEST(UserEffectErrors, EngineUniformOfAnotherTypeIsRefused) {
+TEST_F(UserEffectErrors, EngineUniformOfAnotherTypeIsRefused) {
     const RunResult run = runCrystals("wrong_type", {"--effect", effect("wrong_type.frag")});
     EXPECT_NE(run.status, 0);
     EXPECT_CONTAINS(run.log, "uniform time is declared as int; the engine fills it as a float");
 }
 
-TEST(UserEffectErrors, UnknownEffectNameListsTheChoices) {
+TEST_F(UserEffectErrors, UnknownEffectNameListsTheChoices) {
     const RunResult run = runCrystals("unknown_name", {"--effects", "blur,sepia"});
     EXPECT_NE(run.status, 0);
     EXPECT_CONTAINS(run.log,
@@ -228,10 +240,10 @@ TEST(UserEffectErrors, UnknownEffectNameListsTheChoices) {
 // resgen bake, then --assets: the same image as the run-time compile, without compiling.
 TEST_F(UserEffects, BakedEffectRendersAsTheRuntimeCompile) {
     const fs::path archive = workDir() / "sepia.res";
-    const int baked = runProgram({RESGEN_BIN, "bake", "--name", "sepia", "--frag",
-                                  effect("sepia.frag"), "-o", archive.string()},
-                                 (workDir() / "bake.log").string());
-    ASSERT_EQ(baked, 0) << readFile((workDir() / "bake.log").string());
+    const int baked = run({RESGEN_BIN, "bake", "--name", "sepia", "--frag", effect("sepia.frag"),
+                           "-o", archive.string()},
+                          {.cwd = workDir(), .log = workDir() / "bake.log"});
+    ASSERT_EQ(baked, 0) << readFile(workDir() / "bake.log");
     const Image runtime = render("sepia_runtime", {"--effect", effect("sepia.frag")});
     const Image fromArchive =
         render("sepia_baked", {"--assets", archive.string(), "--effects", "sepia"});
@@ -243,14 +255,13 @@ TEST_F(UserEffects, BakedEffectRendersAsTheRuntimeCompile) {
     EXPECT_CONTAINS(run.log, "holds sepia");
 }
 
-TEST(UserEffectErrors, BakeReportsCompileErrors) {
+TEST_F(UserEffectErrors, BakeReportsCompileErrors) {
     const fs::path log = workDir() / "bake_error.log";
-    const int status =
-        runProgram({RESGEN_BIN, "bake", "--name", "bad", "--frag", effect("syntax_error.frag"),
-                    "-o", (workDir() / "bad.res").string()},
-                   log.string());
+    const int status = run({RESGEN_BIN, "bake", "--name", "bad", "--frag",
+                            effect("syntax_error.frag"), "-o", (workDir() / "bad.res").string()},
+                           {.cwd = workDir(), .log = log});
     EXPECT_EQ(status, 1);
-    EXPECT_CONTAINS(readFile(log.string()), effect("syntax_error.frag") + ":6: ");
+    EXPECT_CONTAINS(readFile(log), effect("syntax_error.frag") + ":6: ");
     EXPECT_FALSE(fs::exists(workDir() / "bad.res"));
 }
 

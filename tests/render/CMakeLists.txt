@@ -2,9 +2,9 @@
 # of the GL-to-Vulkan conventions.
 include(GoogleTest)
 
-add_executable(render_golden_test golden_test.cpp golden_cases.cpp)
-target_link_libraries(render_golden_test PRIVATE crystals_options crystals_test_support GTest::gtest
-                                                 GTest::gtest_main)
+add_executable(render_golden_test golden_test.cpp golden_cases.cpp headless_run.cpp)
+target_link_libraries(render_golden_test PRIVATE crystals_options crystals_test_support
+                                                 crystals_test_process GTest::gtest GTest::gtest_main)
 target_compile_definitions(render_golden_test PRIVATE
   CRYSTALS_BIN="$<TARGET_FILE:crystals>"
   CRYSTALS_GOLDEN_CASES="${CMAKE_CURRENT_SOURCE_DIR}/golden_cases.txt"
@@ -17,9 +17,9 @@ crystals_add_gtest(render_projection_test SOURCES projection_test.cpp
                    LIBS crystals_base Vulkan::Headers ASAN)
 target_compile_definitions(render_projection_test PRIVATE VK_NO_PROTOTYPES)
 
-add_executable(render_effects_test effects_test.cpp golden_cases.cpp)
-target_link_libraries(render_effects_test PRIVATE crystals_options crystals_test_support GTest::gtest
-                                                  GTest::gtest_main)
+add_executable(render_effects_test effects_test.cpp headless_run.cpp)
+target_link_libraries(render_effects_test PRIVATE crystals_options crystals_test_support
+                                                  crystals_test_process GTest::gtest GTest::gtest_main)
 target_compile_definitions(render_effects_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
 add_dependencies(render_effects_test crystals)
 add_test(NAME render_effects_test COMMAND render_effects_test --gtest_brief=1)

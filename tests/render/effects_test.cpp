@@ -8,8 +8,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "golden_cases.hpp"
+#include "headless_run.hpp"
 #include "support/image_compare.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using crystals::test::Image;
@@ -19,18 +20,10 @@ namespace {
 // Bilinear filtering and 8-bit storage round differently from the CPU's exact maths.
 const crystals::test::Tolerance kRounding{3, 0.001, 40.0};
 
-Image render(const std::string& name, const std::vector<std::string>& args) {
-    const fs::path dir = fs::current_path() / "effects-work";
-    fs::create_directories(dir);
-    const fs::path out = dir / (name + ".png");
-    std::vector<std::string> command = {CRYSTALS_BIN, "--headless", "--validate",
-                                        "--gpu",      "llvmpipe",   "--size",
-                                        "160x90",     "--out",      out.string()};
-    command.insert(command.end(), args.begin(), args.end());
-    const std::string log = (dir / (name + ".log")).string();
-    const int status = crystals::test::runProgram(command, log);
-    EXPECT_EQ(status, 0) << crystals::test::readFile(log);
-    return crystals::test::loadPng(out);
+Image render(const fs::path& dir, const std::string& name, const std::vector<std::string>& args) {
+    const auto run = crystals::test::runHeadless(dir, name, "160x90", args);
+    EXPECT_EQ(run.status, 0) << run.log;
+    return crystals::test::loadPng(run.out);
 }
 
 Image invert(const Image& in) {
@@ -66,21 +59,33 @@ Image blur(const Image& in) {
     return out;
 }
 
-void expectMatch(const Image& actual, const Image& expected, const std::string& name) {
-    auto r = crystals::test::compareImages(actual, expected, kRounding);
-    if (!r.passed)
-        crystals::test::writeFailureImages(fs::current_path() / "effects-failures", name, actual,
-                                           expected);
-    EXPECT_TRUE(r.passed) << name << ": " << r.summary;
-}
-
+// The unprocessed render is made once, in a folder of the suite's; every test renders into
+// its own.
 class BuiltinEffects : public testing::Test {
   protected:
-    static void SetUpTestSuite() { plain_ = new Image(render("none", {"--effects", "none"})); }
-    static void TearDownTestSuite() { delete plain_; }
+    static void SetUpTestSuite() {
+        suiteDir_ = new crystals::test::TempDir;
+        plain_ = new Image(::render(suiteDir_->path(), "none", {"--effects", "none"}));
+    }
+    static void TearDownTestSuite() {
+        delete plain_;
+        delete suiteDir_;
+    }
     static const Image& plain() { return *plain_; }
+    Image render(const std::string& name, const std::vector<std::string>& args) const {
+        return ::render(dir_.path(), name, args);
+    }
+    void expectMatch(const Image& actual, const Image& expected, const std::string& name) const {
+        auto r = crystals::test::compareImages(actual, expected, kRounding);
+        if (!r.passed) crystals::test::writeFailureImages(dir_.path(), name, actual, expected);
+        EXPECT_TRUE(r.passed) << name << ": " << r.summary;
+    }
+
+    crystals::test::TempDir dir_;
+    static crystals::test::TempDir* suiteDir_;
     static Image* plain_;
 };
+crystals::test::TempDir* BuiltinEffects::suiteDir_ = nullptr;
 Image* BuiltinEffects::plain_ = nullptr;
 
 TEST_F(BuiltinEffects, CopyIsTheIdentity) {

@@ -1,12 +1,14 @@
 // Golden images on lavapipe: each case of golden_cases.txt rendered headless under validation
-// and compared with its committed golden. On failure the actual, expected and difference
-// images are written to golden-failures/ beside the test log.
+// and compared with its committed golden. Each case runs in its own temporary folder; on
+// failure it is kept, with the actual, expected and difference images in it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "golden_cases.hpp"
+#include "headless_run.hpp"
 #include "support/image_compare.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using crystals::test::GoldenCase;
@@ -18,42 +20,30 @@ namespace {
 // changes far more than 0.5% of a 320x180 frame (the crystals alone cover about 8%).
 const crystals::test::Tolerance kTolerance{24, 0.005, 30.0};
 
-fs::path workDir() {
-    fs::path dir = fs::current_path() / "golden-work";
-    fs::create_directories(dir);
-    return dir;
-}
-
 std::vector<GoldenCase> cases() {
     return crystals::test::loadGoldenCases(CRYSTALS_GOLDEN_CASES);
 }
 
-class Golden : public testing::TestWithParam<GoldenCase> {};
+class Golden : public testing::TestWithParam<GoldenCase> {
+  protected:
+    crystals::test::TempDir dir_;
+};
 
 TEST_P(Golden, MatchesUnderValidation) {
     const GoldenCase& c = GetParam();
-    const fs::path out = workDir() / (c.name + ".png");
-    const fs::path log = workDir() / (c.name + ".log");
-    fs::remove(out);
-    std::vector<std::string> command = {CRYSTALS_BIN, "--headless", "--validate",
-                                        "--size",     "320x180",    "--gpu",
-                                        "llvmpipe",   "--out",      out.string()};
-    command.insert(command.end(), c.args.begin(), c.args.end());
-    const int status = crystals::test::runProgram(command, log.string());
-    const std::string output = crystals::test::readFile(log.string());
-    ASSERT_EQ(status, 0) << output;
-    EXPECT_EQ(output.find("[warning]"), std::string::npos) << output;
-    EXPECT_EQ(output.find("[error]"), std::string::npos) << output;
+    const auto run = crystals::test::runHeadless(dir_.path(), c.name, "320x180", c.args);
+    ASSERT_EQ(run.status, 0) << run.log;
+    EXPECT_EQ(run.log.find("[warning]"), std::string::npos) << run.log;
+    EXPECT_EQ(run.log.find("[error]"), std::string::npos) << run.log;
 
     const fs::path golden = fs::path(CRYSTALS_GOLDEN_DIR) / (c.name + ".png");
     ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run scripts/regen-goldens";
-    auto actual = crystals::test::loadPng(out);
+    auto actual = crystals::test::loadPng(run.out);
     auto expected = crystals::test::loadPng(golden);
     auto result = crystals::test::compareImages(actual, expected, kTolerance);
     if (!result.passed) {
-        const fs::path failures = fs::current_path() / "golden-failures";
-        crystals::test::writeFailureImages(failures, c.name, actual, expected);
-        ADD_FAILURE() << c.name << ": " << result.summary << "; images in " << failures;
+        crystals::test::writeFailureImages(dir_.path(), c.name, actual, expected);
+        ADD_FAILURE() << c.name << ": " << result.summary;
     }
 }
 
