@@ -12,18 +12,12 @@
 
 #include "managed_display.hpp"
 #include "support/process.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 namespace t = crystals::test;
 
 namespace {
-
-fs::path workDir(const std::string& name) {
-    fs::path dir = fs::current_path() / "minimise-work" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 // User plus system CPU time of a process so far, in seconds (/proc/PID/stat).
 double cpuSeconds(pid_t pid) {
@@ -36,12 +30,22 @@ double cpuSeconds(pid_t pid) {
     return ticks / double(sysconf(_SC_CLK_TCK));
 }
 
+// The display (and twm's files) in a folder of the suite's; each test runs in its own.
 class Minimised : public testing::TestWithParam<std::string> {
   protected:
-    static void SetUpTestSuite() { display_ = new t::ManagedDisplay(workDir("display")); }
+    static void SetUpTestSuite() {
+        suiteDir_ = new t::TempDir;
+        display_ = new t::ManagedDisplay(suiteDir_->path());
+    }
     static void TearDownTestSuite() {
         delete display_;
         display_ = nullptr;
+        delete suiteDir_;
+    }
+    fs::path workDir(const std::string& name) const {
+        const fs::path dir = dir_ / name;
+        fs::create_directories(dir);
+        return dir;
     }
     std::vector<std::string> program(std::vector<std::string> args) const {
         std::vector<std::string> argv = {CRYSTALS_BIN, "--validate", "--gpu",  "llvmpipe",
@@ -52,8 +56,13 @@ class Minimised : public testing::TestWithParam<std::string> {
     t::SpawnOptions options(const fs::path& dir) const {
         return {.cwd = dir, .log = dir / "log.txt", .env = {{"DISPLAY", display_->name()}}};
     }
+    static t::TempDir* suiteDir_;
     static t::ManagedDisplay* display_;
+
+  private:
+    t::TempDir dir_;
 };
+t::TempDir* Minimised::suiteDir_ = nullptr;
 t::ManagedDisplay* Minimised::display_ = nullptr;
 
 // 80 ticks, 60 of them iconified: only the ticks before and after are drawn.

@@ -14,6 +14,7 @@
 
 #include "support/image_compare.hpp"
 #include "support/process.hpp"
+#include "support/temp_dir.hpp"
 #include "test_display.hpp"
 
 namespace fs = std::filesystem;
@@ -23,13 +24,6 @@ namespace {
 
 const t::Tolerance kGolden{24, 0.005, 30.0};
 constexpr const char* kSize = "480x270";
-
-fs::path workDir(const std::string& name) {
-    fs::path dir = fs::current_path() / "window-work" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 struct WindowRun {
     int status = -1;
@@ -48,40 +42,10 @@ std::vector<fs::path> screenshotsIn(const fs::path& dir, const std::string& log)
     return paths;
 }
 
-WindowRun runWindow(const std::string& name, std::vector<std::string> args) {
-    const fs::path dir = workDir(name);
-    std::vector<std::string> argv = {CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe"};
-    argv.insert(argv.end(), args.begin(), args.end());
-    WindowRun r;
-    r.dir = dir;
-    r.status = t::run(argv, {dir, dir / "log.txt", {}});
-    r.log = t::readFile(dir / "log.txt");
-    r.paths = screenshotsIn(dir, r.log);
-    for (const auto& p : r.paths) r.shots.push_back(t::loadPng(p));
-    return r;
-}
-
-t::Image headless(const std::string& name, std::vector<std::string> args) {
-    const fs::path dir = workDir(name);
-    std::vector<std::string> argv = {CRYSTALS_BIN, "--headless", "--validate", "--gpu",
-                                     "llvmpipe",   "--out",      "h.png"};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const int status = t::run(argv, {dir, dir / "log.txt", {}});
-    EXPECT_EQ(status, 0) << t::readFile(dir / "log.txt");
-    return t::loadPng(dir / "h.png");
-}
-
 void expectClean(const WindowRun& r) {
     EXPECT_EQ(r.status, 0) << r.log;
     EXPECT_EQ(r.log.find("[warning]"), std::string::npos) << r.log;
     EXPECT_EQ(r.log.find("[error]"), std::string::npos) << r.log;
-}
-
-void expectMatch(const t::Image& actual, const t::Image& expected, const std::string& what) {
-    const auto r = t::compareImages(actual, expected, kGolden);
-    if (!r.passed)
-        t::writeFailureImages(fs::current_path() / "window-failures", what, actual, expected);
-    EXPECT_TRUE(r.passed) << what << ": " << r.summary;
 }
 
 void expectDiffer(const t::Image& a, const t::Image& b, const std::string& what) {
@@ -143,8 +107,52 @@ TimedExit exitAfter(pid_t pid) {
     return {status, seconds};
 }
 
+// Every test runs in a temporary folder of its own (kept when it fails, with the failure
+// images), one subfolder per program run.
+class WindowTest : public testing::Test {
+  protected:
+    fs::path workDir(const std::string& name) const {
+        const fs::path dir = dir_ / name;
+        fs::create_directories(dir);
+        return dir;
+    }
+
+    WindowRun runWindow(const std::string& name, std::vector<std::string> args) const {
+        const fs::path dir = workDir(name);
+        std::vector<std::string> argv = {CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        WindowRun r;
+        r.dir = dir;
+        r.status = t::run(argv, {.cwd = dir, .log = dir / "log.txt"});
+        r.log = t::readFile(dir / "log.txt");
+        r.paths = screenshotsIn(dir, r.log);
+        for (const auto& p : r.paths) r.shots.push_back(t::loadPng(p));
+        return r;
+    }
+
+    t::Image headless(const std::string& name, std::vector<std::string> args) const {
+        const fs::path dir = workDir(name);
+        std::vector<std::string> argv = {CRYSTALS_BIN, "--headless", "--validate", "--gpu",
+                                         "llvmpipe",   "--out",      "h.png"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        const int status = t::run(argv, {.cwd = dir, .log = dir / "log.txt"});
+        EXPECT_EQ(status, 0) << t::readFile(dir / "log.txt");
+        return t::loadPng(dir / "h.png");
+    }
+
+    void expectMatch(const t::Image& actual, const t::Image& expected,
+                     const std::string& what) const {
+        const auto r = t::compareImages(actual, expected, kGolden);
+        if (!r.passed) t::writeFailureImages(dir_.path(), what, actual, expected);
+        EXPECT_TRUE(r.passed) << what << ": " << r.summary;
+    }
+
+  private:
+    t::TempDir dir_;
+};
+
 // The parameter: the --present value every window run of the test uses.
-class Window : public testing::TestWithParam<std::string> {
+class Window : public WindowTest, public testing::WithParamInterface<std::string> {
   protected:
     std::string present() const { return GetParam(); }
     WindowRun run(const std::string& name, std::vector<std::string> args) const {
@@ -325,8 +333,8 @@ TEST_P(Window, HeldArrowKeyMovesTheCamera) {
 // what the window shows, and Escape exits within a second.
 TEST_P(Window, RealX11KeysResizeAndEscape) {
     const fs::path dir = this->dir("x11");
-    const pid_t pid =
-        t::spawn(program({"--size", kSize, "--effects", "blur"}), {dir, dir / "log.txt", {}});
+    const pid_t pid = t::spawn(program({"--size", kSize, "--effects", "blur"}),
+                               {.cwd = dir, .log = dir / "log.txt"});
     const std::string id = windowOf(pid);
     if (id.empty()) {
         t::kill(pid);
@@ -390,7 +398,7 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
 
 TEST_P(Window, CloseButtonExitsWithinASecond) {
     const fs::path dir = this->dir("close");
-    const pid_t pid = t::spawn(program({"--size", kSize}), {dir, dir / "log.txt", {}});
+    const pid_t pid = t::spawn(program({"--size", kSize}), {.cwd = dir, .log = dir / "log.txt"});
     const std::string id = windowOf(pid);
     if (id.empty()) {
         t::kill(pid);
@@ -410,8 +418,11 @@ INSTANTIATE_TEST_SUITE_P(Present, Window, testing::Values("swapchain", "x11"),
                              return info.param;
                          });
 
+class WindowPresentation : public WindowTest {};
+class WindowOptions : public WindowTest {};
+
 // Without --present, lavapipe on Xvfb (no DRI3) presents X11 images, and says so.
-TEST(WindowPresentation, AutoTakesX11ImagesForACpuDeviceWithoutDri3) {
+TEST_F(WindowPresentation, AutoTakesX11ImagesForACpuDeviceWithoutDri3) {
     const auto r = runWindow("auto", {"--size", kSize, "--script", "P@0,Escape@1"});
     expectClean(r);
     EXPECT_NE(r.log.find("presentation: X11 images (a CPU device on an X server without DRI3"),
@@ -421,16 +432,17 @@ TEST(WindowPresentation, AutoTakesX11ImagesForACpuDeviceWithoutDri3) {
     expectMatch(r.shots[0], headless("auto_headless", {"--size", kSize}), "auto");
 }
 
-TEST(WindowPresentation, BadPresentIsAUsageError) {
+TEST_F(WindowPresentation, BadPresentIsAUsageError) {
     const fs::path dir = workDir("bad_present");
-    const int status = t::run({CRYSTALS_BIN, "--present", "wsi"}, {dir, dir / "log.txt", {}});
+    const int status =
+        t::run({CRYSTALS_BIN, "--present", "wsi"}, {.cwd = dir, .log = dir / "log.txt"});
     const std::string log = t::readFile(dir / "log.txt");
     EXPECT_EQ(status, 2) << log;
     EXPECT_NE(log.find("--present"), std::string::npos) << log;
     EXPECT_NE(log.find("auto, swapchain or x11"), std::string::npos) << log;
 }
 
-TEST(WindowOptions, NoDisplayExits4AndNamesHeadless) {
+TEST_F(WindowOptions, NoDisplayExits4AndNamesHeadless) {
     const fs::path dir = workDir("no_display");
     const int status =
         t::run({CRYSTALS_BIN, "--size", kSize},
@@ -451,9 +463,10 @@ TEST(WindowOptions, NoDisplayExits4AndNamesHeadless) {
     EXPECT_NE(log2.find("--headless"), std::string::npos) << log2;
 }
 
-TEST(WindowOptions, OutWithoutFramesIsAUsageError) {
+TEST_F(WindowOptions, OutWithoutFramesIsAUsageError) {
     const fs::path dir = workDir("out_without_frames");
-    const int status = t::run({CRYSTALS_BIN, "--out", "x.png"}, {dir, dir / "log.txt", {}});
+    const int status =
+        t::run({CRYSTALS_BIN, "--out", "x.png"}, {.cwd = dir, .log = dir / "log.txt"});
     const std::string log = t::readFile(dir / "log.txt");
     EXPECT_EQ(status, 2) << log;
     EXPECT_NE(log.find("--out: in the window"), std::string::npos) << log;
@@ -461,9 +474,10 @@ TEST(WindowOptions, OutWithoutFramesIsAUsageError) {
     EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
-TEST(WindowOptions, BadScriptIsAUsageError) {
+TEST_F(WindowOptions, BadScriptIsAUsageError) {
     const fs::path dir = workDir("bad_script");
-    const int status = t::run({CRYSTALS_BIN, "--script", "F@x"}, {dir, dir / "log.txt", {}});
+    const int status =
+        t::run({CRYSTALS_BIN, "--script", "F@x"}, {.cwd = dir, .log = dir / "log.txt"});
     const std::string log = t::readFile(dir / "log.txt");
     EXPECT_EQ(status, 2) << log;
     EXPECT_NE(log.find("--script"), std::string::npos) << log;
