@@ -2,13 +2,12 @@
 // region or a different size fails, and the failure images are written.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "support/image_compare.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -91,9 +90,8 @@ TEST(ImageCompare, SizeMismatchFails) {
 }
 
 TEST(ImageCompare, WritesFailureImagesAndLoadsThem) {
-    const fs::path dir = fs::temp_directory_path() /
-                         ("crystals-compare-test-" + std::to_string(::getpid())) / "nested";
-    fs::remove_all(dir.parent_path());
+    const TempDir temp;
+    const fs::path dir = temp / "nested";
     const Image expected = gradient(32, 16);
     Image actual = expected;
     actual.rgba[4 * 5] = static_cast<uint8_t>(actual.rgba[4 * 5] ^ 0x40);
@@ -108,7 +106,6 @@ TEST(ImageCompare, WritesFailureImagesAndLoadsThem) {
     EXPECT_EQ(d.rgba[4 * 5], 255);  // 64 * 4 saturates: amplified
     EXPECT_EQ(d.rgba[0], 0);        // identical pixel: black
     EXPECT_EQ(d.rgba[3], 255);
-    fs::remove_all(dir.parent_path());
 }
 
 TEST(ImageCompare, LoadMissingThrowsNamingThePath) {

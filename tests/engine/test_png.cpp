@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "io/png.hpp"
+#include "support/temp_dir.hpp"
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -26,15 +28,6 @@ namespace {
 
 class Png : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("crystals-png-test-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     // The folder's entries, to check that nothing was left behind.
     std::vector<std::string> entries() const {
         std::vector<std::string> names;
@@ -42,7 +35,8 @@ class Png : public ::testing::Test {
         return names;
     }
 
-    fs::path dir_;
+    crystals::test::TempDir tempDir_;
+    const fs::path dir_ = tempDir_.path();
 };
 
 // A 5x3 picture whose every byte is distinct enough to catch a swapped row or channel.
@@ -173,12 +167,16 @@ TEST_F(Png, CheckWritable) {
 }
 
 TEST_F(Png, CheckWritableRelativePath) {
-    // A bare file name refers to the working directory.
-    const fs::path previous = fs::current_path();
-    fs::current_path(dir_);
-    EXPECT_NO_THROW(checkWritable("relative.png"));
-    writePng("relative.png", 1, 1, pattern(1, 1), false);
-    fs::current_path(previous);
+    // A bare file name refers to the working directory: changed in a child process only, so
+    // that this one keeps its own.
+    EXPECT_EXIT(
+        {
+            fs::current_path(dir_);
+            checkWritable("relative.png");
+            writePng("relative.png", 1, 1, pattern(1, 1), false);
+            std::exit(0);
+        },
+        ::testing::ExitedWithCode(0), "");
     EXPECT_EQ(entries(), std::vector<std::string>{"relative.png"});
 }
 
