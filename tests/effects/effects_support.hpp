@@ -13,8 +13,6 @@
 
 namespace crystals::test {
 
-inline const Tolerance kGolden{24, 0.005, 30.0};
-
 std::string effect(const std::string& file);  // EFFECTS_DIR/file
 
 struct RunResult {
@@ -63,7 +61,7 @@ class EffectsTest : public testing::Test {
     }
     // EXPECTs the two images match within `t`, writing the failure images when they do not.
     void expectMatch(const Image& actual, const Image& expected, const std::string& name,
-                     const Tolerance& t = kGolden) const;
+                     const Tolerance& t = kGoldenTolerance) const;
 
   private:
     TempDir dir_;

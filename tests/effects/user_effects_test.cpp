@@ -50,7 +50,7 @@ TEST_F(UserEffects, SepiaIsAFixedMatrixOnEachPixel) {
     const Image expected = mapPixels(plain(), sepia);
     expectMatch(render("sepia", {"--effect", effect("sepia.frag")}), expected, "sepia");
     // The reference can fail: sepia changes the picture.
-    EXPECT_FALSE(compareImages(expected, plain(), kGolden).passed);
+    EXPECT_FALSE(compareImages(expected, plain(), kGoldenTolerance).passed);
 }
 
 TEST_F(UserEffects, VignetteFromGlFragCoordHasItsOriginAtTheBottom) {
@@ -91,7 +91,7 @@ TEST_F(UserEffects, TimeDrivesAWave) {
                 "wave");
     // At time 0 the wave is elsewhere.
     const Image wave0 = render("wave0", {"--effect", effect("wave.frag")});
-    EXPECT_FALSE(compareImages(wave0, expected, kGolden).passed);
+    EXPECT_FALSE(compareImages(wave0, expected, kGoldenTolerance).passed);
 }
 
 TEST_F(UserEffects, EngineUniformsAreFilledByName) {

@@ -1,5 +1,6 @@
 // The golden-image comparison itself: identical images pass, small noise passes, a different
-// region or a different size fails, and the failure images are written.
+// region, a different size or a uniform shift of three levels fails, and the failure images
+// are written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,7 +32,7 @@ Image gradient(uint32_t w, uint32_t h) {
 
 TEST(ImageCompare, IdenticalPasses) {
     const Image a = gradient(64, 48);
-    const CompareResult r = compareImages(a, a, Tolerance{});
+    const CompareResult r = compareImages(a, a, kGoldenTolerance);
     EXPECT_TRUE(r.passed) << r.summary;
     EXPECT_TRUE(std::isinf(r.psnr));
     EXPECT_EQ(r.maxDiff, 0.0);
@@ -47,7 +48,7 @@ TEST(ImageCompare, TinyNoisePasses) {
         const int delta = static_cast<int>((seed >> 24) % 7) - 3;  // -3..3
         actual.rgba[i] = static_cast<uint8_t>(std::clamp(actual.rgba[i] + delta, 0, 255));
     }
-    const CompareResult r = compareImages(actual, expected, Tolerance{});
+    const CompareResult r = compareImages(actual, expected, kGoldenTolerance);
     EXPECT_TRUE(r.passed) << r.summary;
     EXPECT_LE(r.maxDiff, 3.0);
     EXPECT_GT(r.psnr, 40.0);
@@ -63,7 +64,7 @@ TEST(ImageCompare, DifferentRegionFails) {
                 uint8_t& v = actual.rgba[(size_t{y} * 64 + x) * 4 + c];
                 v = static_cast<uint8_t>(255 - v);
             }
-    const CompareResult r = compareImages(actual, expected, Tolerance{});
+    const CompareResult r = compareImages(actual, expected, kGoldenTolerance);
     EXPECT_FALSE(r.passed) << r.summary;
     EXPECT_GT(r.differingShare, 0.02);
     EXPECT_GT(r.maxDiff, 100.0);
@@ -74,16 +75,46 @@ TEST(ImageCompare, OneBadPixelWithinShareStillChecksPsnr) {
     const Image expected = gradient(100, 100);
     Image actual = expected;
     actual.rgba[0] = static_cast<uint8_t>(255 - actual.rgba[0]);
-    const CompareResult loose = compareImages(actual, expected, Tolerance{});
+    const CompareResult loose = compareImages(actual, expected, kGoldenTolerance);
     EXPECT_TRUE(loose.passed) << loose.summary;  // 0.01% of the pixels, high PSNR
     EXPECT_DOUBLE_EQ(loose.differingShare, 1e-4);
-    Tolerance strict;
+    Tolerance strict = kGoldenTolerance;
     strict.maxDifferingShare = 0.0;
     EXPECT_FALSE(compareImages(actual, expected, strict).passed);
 }
 
+// Three levels brighter or darker in R, G and B fails, on a smooth picture and on every golden
+// (real lavapipe renders). That today's renders pass is Golden.MatchesUnderValidation's part,
+// on the device: it also checks that each render shifted by three levels fails.
+TEST(ImageCompare, UniformShiftOfThreeLevelsFails) {
+    const Image smooth = gradient(64, 48);
+    for (int levels : {3, -3}) {
+        const CompareResult r = compareImages(shifted(smooth, levels), smooth, kGoldenTolerance);
+        EXPECT_FALSE(r.passed) << levels << ": " << r.summary;
+        EXPECT_EQ(r.maxDiff, 3.0);
+    }
+    size_t goldens = 0;
+    for (const auto& entry : fs::directory_iterator(CRYSTALS_GOLDEN_DIR)) {
+        if (entry.path().extension() != ".png") continue;
+        ++goldens;
+        const Image golden = loadPng(entry.path());
+        for (int levels : {3, -3}) {
+            const CompareResult r =
+                compareImages(shifted(golden, levels), golden, kGoldenTolerance);
+            EXPECT_FALSE(r.passed) << entry.path().filename() << " " << levels << ": " << r.summary;
+        }
+    }
+    EXPECT_GT(goldens, 0u);
+}
+
+// One level everywhere, the size of the rounding between the GPU and the CPU references, passes.
+TEST(ImageCompare, UniformShiftOfOneLevelPasses) {
+    const Image smooth = gradient(64, 48);
+    EXPECT_TRUE(compareImages(shifted(smooth, 1), smooth, kGoldenTolerance).passed);
+}
+
 TEST(ImageCompare, SizeMismatchFails) {
-    const CompareResult r = compareImages(gradient(64, 48), gradient(48, 64), Tolerance{});
+    const CompareResult r = compareImages(gradient(64, 48), gradient(48, 64), kGoldenTolerance);
     EXPECT_FALSE(r.passed);
     EXPECT_NE(r.summary.find("64x48"), std::string::npos) << r.summary;
     EXPECT_NE(r.summary.find("48x64"), std::string::npos) << r.summary;

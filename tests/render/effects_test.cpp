@@ -1,7 +1,7 @@
 // The built-in effects against their definition: each is applied on the CPU to the
-// unprocessed render of the same frame, and the GPU's result must match it pixel for pixel
-// (within rounding). This checks the effects' maths and the chain's ordering, independently
-// of the goldens.
+// unprocessed render of the same frame, and the GPU's result must match it within the golden
+// tolerance (they differ by rounding: at most 1 level). This checks the effects' maths and the
+// chain's ordering, independently of the goldens.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,9 +16,6 @@ namespace fs = std::filesystem;
 using crystals::test::Image;
 
 namespace {
-
-// Bilinear filtering and 8-bit storage round differently from the CPU's exact maths.
-const crystals::test::Tolerance kRounding{3, 0.001, 40.0};
 
 Image render(const fs::path& dir, const std::string& name, const std::vector<std::string>& args) {
     const auto run = crystals::test::runHeadless(dir, name, "160x90", args);
@@ -76,7 +73,7 @@ class BuiltinEffects : public testing::Test {
         return ::render(dir_.path(), name, args);
     }
     void expectMatch(const Image& actual, const Image& expected, const std::string& name) const {
-        auto r = crystals::test::compareImages(actual, expected, kRounding);
+        auto r = crystals::test::compareImages(actual, expected, crystals::test::kGoldenTolerance);
         if (!r.passed) crystals::test::writeFailureImages(dir_.path(), name, actual, expected);
         EXPECT_TRUE(r.passed) << name << ": " << r.summary;
     }
@@ -107,9 +104,11 @@ TEST_F(BuiltinEffects, ChainRunsInOrder) {
                 "copy_invert_copy");
 }
 
-// The reference must be able to fail: the blurred and plain pictures differ beyond rounding.
+// The reference must be able to fail: the blurred and plain pictures differ beyond the
+// tolerance.
 TEST_F(BuiltinEffects, BlurChangesThePicture) {
-    auto r = crystals::test::compareImages(blur(plain()), plain(), kRounding);
+    auto r =
+        crystals::test::compareImages(blur(plain()), plain(), crystals::test::kGoldenTolerance);
     EXPECT_FALSE(r.passed) << r.summary;
 }
 

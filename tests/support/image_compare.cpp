@@ -82,6 +82,14 @@ CompareResult compareImages(const Image& actual, const Image& expected, const To
     return result;
 }
 
+Image shifted(const Image& image, int levels) {
+    Image out = image;
+    for (size_t i = 0; i < out.rgba.size(); ++i)
+        if (i % 4 != 3)
+            out.rgba[i] = static_cast<uint8_t>(std::clamp(out.rgba[i] + levels, 0, 255));
+    return out;
+}
+
 void writeFailureImages(const std::filesystem::path& dir, const std::string& name,
                         const Image& actual, const Image& expected) {
     std::filesystem::create_directories(dir);

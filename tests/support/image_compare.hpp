@@ -17,11 +17,19 @@ struct Image {
 // Any PNG, converted to RGBA8. Throws std::runtime_error naming the path.
 Image loadPng(const std::filesystem::path& path);
 
+// The defaults are the golden tolerance: for any render compared with the expected picture of
+// the same frame (a golden, the headless render of a window's frame, a CPU reference).
+// Measured on lavapipe (Mesa 22.3.6): renders against their goldens differ by at most 5 levels
+// with PSNR >= 48.9 dB (the goldens predate the sky LOD of 6bc1cce); window against headless
+// and GPU effects against their CPU references by at most 1 level. A uniform shift of 3 levels
+// in R, G and B is 39.8 dB, of 2 levels 43.3 dB: both fail. MSAA against none is 37.8 dB with
+// 1.4% of pixels over 8: it fails too.
 struct Tolerance {
-    int perPixelThreshold = 24;        // max channel abs diff for a pixel to count as differing
-    double maxDifferingShare = 0.005;  // share of differing pixels allowed, 0..1
-    double minPsnr = 30.0;             // dB, over all four channels
+    int perPixelThreshold = 8;         // max channel abs diff for a pixel to count as differing
+    double maxDifferingShare = 0.001;  // share of differing pixels allowed, 0..1
+    double minPsnr = 45.0;             // dB, over all four channels
 };
+inline constexpr Tolerance kGoldenTolerance{};
 
 struct CompareResult {
     bool passed = false;
@@ -33,6 +41,9 @@ struct CompareResult {
 
 // Images of different sizes never pass.
 CompareResult compareImages(const Image& actual, const Image& expected, const Tolerance& t);
+
+// `image` with `levels` added to R, G and B (clamped to 0..255), alpha unchanged.
+Image shifted(const Image& image, int levels);
 
 // Writes dir/name.actual.png, dir/name.expected.png and dir/name.diff.png (channel differences
 // amplified 4x; magenta where only one image has pixels). Creates `dir` if needed.

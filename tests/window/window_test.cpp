@@ -22,7 +22,6 @@ namespace t = crystals::test;
 
 namespace {
 
-const t::Tolerance kGolden{24, 0.005, 30.0};
 constexpr const char* kSize = "480x270";
 
 struct WindowRun {
@@ -49,7 +48,8 @@ void expectClean(const WindowRun& r) {
 }
 
 void expectDiffer(const t::Image& a, const t::Image& b, const std::string& what) {
-    EXPECT_FALSE(t::compareImages(a, b, kGolden).passed) << what << ": the images match";
+    EXPECT_FALSE(t::compareImages(a, b, t::kGoldenTolerance).passed)
+        << what << ": the images match";
 }
 
 // The share of pixels that differ by more than the golden threshold in a rectangle given in
@@ -63,7 +63,7 @@ double changedShare(const t::Image& a, const t::Image& b, double x0, double y0, 
             const size_t i = (size_t(y) * a.width + x) * 4;
             int d = 0;
             for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a.rgba[i + c] - b.rgba[i + c]));
-            changed += d > kGolden.perPixelThreshold;
+            changed += d > t::kGoldenTolerance.perPixelThreshold;
             ++total;
         }
     return total ? double(changed) / double(total) : 0.0;
@@ -142,7 +142,7 @@ class WindowTest : public testing::Test {
 
     void expectMatch(const t::Image& actual, const t::Image& expected,
                      const std::string& what) const {
-        const auto r = t::compareImages(actual, expected, kGolden);
+        const auto r = t::compareImages(actual, expected, t::kGoldenTolerance);
         if (!r.passed) t::writeFailureImages(dir_.path(), what, actual, expected);
         EXPECT_TRUE(r.passed) << what << ": " << r.summary;
     }
