@@ -2,7 +2,7 @@
 # of the GL-to-Vulkan conventions.
 include(GoogleTest)
 
-add_executable(render_golden_test golden_test.cpp golden_cases.cpp headless_run.cpp)
+add_executable(render_golden_test golden_test.cpp msaa_test.cpp golden_cases.cpp headless_run.cpp)
 target_link_libraries(render_golden_test PRIVATE crystals_options crystals_test_support
                                                  crystals_test_process GTest::gtest GTest::gtest_main)
 target_compile_definitions(render_golden_test PRIVATE

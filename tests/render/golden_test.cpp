@@ -75,11 +75,4 @@ TEST(GoldenTolerance, DistinctCasesDoNotMatchEachOther) {
         }
 }
 
-// MSAA took effect: edges change, and nothing else does.
-TEST(GoldenTolerance, MsaaSmoothsEdgesOnly) {
-    auto r = t::compareImages(golden("msaa4"), golden("first_frame"), {24, 0.05, 20.0});
-    EXPECT_TRUE(r.passed) << r.summary;
-    EXPECT_GT(r.maxDiff, 24.0) << r.summary;
-}
-
 }  // namespace
