@@ -27,8 +27,7 @@ target_compile_definitions(shaders_glslbake_test PRIVATE CRYSTALS_ARCHIVE_DIR="$
                                                          CRYSTALS_PROGRAM_FILES="${program_files}")
 add_dependencies(shaders_glslbake_test crystals_programs)
 
-# Pipelines on a real Vulkan device (lavapipe without a GPU), under the validation layer; skipped
-# when the loader offers no device. Not under ASAN: the drivers are not built for it.
-crystals_add_gtest(shaders_pipeline_test SOURCES pipeline_test.cpp support.cpp LIBS glsl_compiler
-                   crystals_test_process Vulkan::Vulkan LABELS vulkan)
+# The engine's pipelines for the built-in programs on lavapipe, under the validation layer. Not
+# under ASAN: the drivers are not built for it.
+crystals_add_gtest(shaders_pipeline_test SOURCES pipeline_test.cpp LIBS crystals_engine LABELS vulkan)
 target_compile_definitions(shaders_pipeline_test PRIVATE ${shader_test_definitions})
