@@ -8,3 +8,5 @@ target_link_libraries(crystals_test_support PUBLIC crystals_base PRIVATE crystal
 add_library(crystals_test_process STATIC process.cpp)
 target_include_directories(crystals_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(crystals_test_process PUBLIC GTest::gtest PRIVATE crystals_options)
+
+crystals_add_gtest(support_process_test SOURCES process_test.cpp LIBS crystals_test_process ASAN)
