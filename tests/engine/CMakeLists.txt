@@ -6,5 +6,8 @@ foreach(module_layer options:app animation:scene matrices:scene camera:scene png
   list(GET pair 1 layer)
   crystals_add_gtest(engine_${module}_test SOURCES test_${module}.cpp LIBS crystals_${layer} stb ASAN)
 endforeach()
+target_include_directories(engine_png_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/temp_dir.hpp
 crystals_add_gtest(engine_image_compare_test SOURCES test_image_compare.cpp
                    LIBS crystals_test_support ASAN)
+target_compile_definitions(engine_image_compare_test PRIVATE
+                           CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens")
