@@ -172,6 +172,15 @@ TEST_F(Cli, NoVulkanLoaderNamesThePackages) {
     const std::string path = fs::canonical(info.dli_fname).string();
     dlclose(loader);
     if (geteuid() != 0) GTEST_SKIP() << "hiding " << path << " needs root (unshare -m)";
+    // A container or chroot may refuse mount namespaces even to root: then skip, saying why.
+    const fs::path probeLog = work() / "unshare-probe.log";
+    const fs::path probeTarget = work() / "unshare-probe";
+    std::ofstream(probeTarget).put('x');
+    if (crystals::test::run({"/usr/bin/unshare", "-m", "/bin/sh", "-c",
+                             "mount --bind /dev/null \"$0\"", probeTarget.string()},
+                            {.cwd = work(), .log = probeLog}) != 0)
+        GTEST_SKIP() << "hiding " << path << " needs a private mount namespace, which this "
+                     << "system refuses: " << readFile(probeLog);
     const fs::path out = work() / "no-loader.png";
     fs::remove(out);
     const auto r = run({"--headless", "--out", out.string()});  // first, with the loader
