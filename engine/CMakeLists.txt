@@ -2,7 +2,16 @@
 # is unit-tested alone; the Vulkan layers and the program come on top.
 add_library(crystals_base STATIC
   core/log.cpp
+  app/builtin_effects.cpp
+  app/frame_pattern.cpp
+  app/option_parser.cpp
+  app/option_rules.cpp
+  app/option_values.cpp
   app/options.cpp
+  app/script_keys.cpp
+  app/script_language.cpp
+  app/text_values.cpp
+  app/usage_error.cpp
   io/png.cpp
   scene/animation.cpp
   scene/camera.cpp

@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 
+#include "app/frame_pattern.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"

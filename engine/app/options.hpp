@@ -1,45 +1,28 @@
-// The command line of `crystals`, table-driven: every option, its value syntax, its range and
-// its help line live in one table (options.cpp), from which parsing and --help are generated.
+// The command line of `crystals`: what each option sets, with its default. Every option, its
+// value syntax and its help line live in one table (options.cpp) that parsing and --help walk
+// (app/option_parser.hpp).
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "app/script_language.hpp"
+#include "app/usage_error.hpp"
+
 namespace crystals {
 
-// A bad option or value: the message names the option and what was expected. Exit code 2.
-class UsageError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
+// A sanity bound on --size and script sizes; the device's own limit (checked once it is
+// chosen) is usually lower.
+inline constexpr uint32_t kMaxImageSide = 65536;
 
 struct KeyEvent {
     char key;  // upper case: 'F', 'G', 'H'
     uint32_t frame;
-};
-
-// One step of a window test script (--script): what happens before frame `frame` is drawn.
-struct ScriptStep {
-    enum class Kind {
-        Tap,      // key pressed and released
-        Press,    // key held down ("+KEY")
-        Release,  // key let go ("-KEY")
-        Size,     // window resized to x by y ("size=WxH")
-        Drag,     // left-button drag by x, y window units ("drag=DX:DY")
-        Iconify,  // minimised
-        Restore,  // restored from minimised
-        Close,    // the window's close button
-    };
-    Kind kind;
-    std::string key;  // Tap, Press, Release: a name from scriptKeyNames()
-    int x = 0, y = 0;
-    uint32_t frame = 0;
 };
 
 // One entry of the post-processing chain: a program name (built in, or found in the --assets
@@ -97,20 +80,9 @@ struct Options {
     std::vector<std::string> windowOnly;
 };
 
-// The key names a --script may use: A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right,
-// Space, Enter.
-std::span<const char* const> scriptKeyNames();
-
-// The built-in post-processing effects, in the order --help lists them.
-std::span<const char* const> builtinEffectNames();
-
-// args excludes argv[0]. Throws UsageError.
+// args excludes argv[0]. Throws UsageError, for a bad value or a combination
+// (app/option_rules.hpp).
 Options parseOptions(std::span<const char* const> args);
 std::string usageText();
-
-// True when `out` holds one printf-style frame-number conversion such as %04d.
-bool isFramePattern(const std::string& out);
-// The file name for frame `frame` (the pattern expanded, or `out` itself).
-std::string framePath(const std::string& out, uint32_t frame);
 
 }  // namespace crystals

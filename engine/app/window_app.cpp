@@ -17,6 +17,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "app/frame_pattern.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"

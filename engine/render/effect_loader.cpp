@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/builtin_effects.hpp"
 #include "assets/asset_source.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "app/builtin_effects.hpp"
+#include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 
 namespace crystals {

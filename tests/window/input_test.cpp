@@ -5,7 +5,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/options.hpp"
+#include "app/script_keys.hpp"
 #include "window/input.hpp"
 
 namespace {

@@ -1,0 +1,18 @@
+// --out names: one PNG path, or a printf-style pattern with one integer conversion (%d, %04u,
+// %-5i ...) that numbers every frame; %% is a literal %.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace crystals {
+
+// True for a non-empty name with at most one integer conversion and no other % use.
+bool isValidOutput(std::string_view out);
+// True when `out` holds one printf-style frame-number conversion such as %04d.
+bool isFramePattern(const std::string& out);
+// The file name for frame `frame` (the pattern expanded as printf would, or `out` itself).
+std::string framePath(const std::string& out, uint32_t frame);
+
+}  // namespace crystals

@@ -1,0 +1,20 @@
+// The error of a bad command line: exit code 2, and a message that names the option as the
+// user spelled it and what it expected.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace crystals {
+
+class UsageError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Throws `OPTION: expected EXPECTED, got "GOT"`.
+[[noreturn]] void failExpected(const std::string& option, std::string_view expected,
+                               std::string_view got);
+
+}  // namespace crystals
