@@ -3,6 +3,7 @@
 add_library(crystals_base STATIC
   core/log.cpp
   app/builtin_effects.cpp
+  app/crystal_keys.cpp
   app/frame_pattern.cpp
   app/option_parser.cpp
   app/option_rules.cpp

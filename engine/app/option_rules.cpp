@@ -1,5 +1,6 @@
 #include "app/option_rules.hpp"
 
+#include "app/crystal_keys.hpp"
 #include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 #include "app/usage_error.hpp"
@@ -9,8 +10,8 @@ namespace crystals {
 void checkOptionRules(const Options& o) {
     const bool window = !o.headless && !o.benchmark && !o.listGpus;
     if (!window && !o.listGpus && !o.script.empty())
-        throw UsageError(
-            "--script drives the window; off screen, --events presses F, G, H by frame");
+        throw UsageError("--script drives the window; off screen, --events presses " +
+                         crystalKeyList() + " by frame");
     if (window && o.outGiven && !o.framesGiven && !isFramePattern(o.out))
         throw UsageError(
             "--out: in the window the frame written is the last of --frames N; add "

@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "app/builtin_effects.hpp"
+#include "app/crystal_keys.hpp"
 #include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 #include "app/text_values.hpp"
 #include "app/usage_error.hpp"
 #include "scene/camera.hpp"
+#include "scene/scene.hpp"
 
 namespace crystals {
 namespace {
@@ -81,17 +83,16 @@ void parseEvents(Options& o, std::string_view value, const std::string& name) {
     for (const std::string_view rawItem : split(value, ',')) {
         const std::string_view item = trim(rawItem);
         const size_t at = item.find('@');
-        const char key = item.empty() ? '\0' : item[0];
-        const char upper = (key >= 'a' && key <= 'z') ? static_cast<char>(key - 'a' + 'A') : key;
+        const auto crystal = item.empty() ? std::nullopt : crystalForKey(item[0]);
         const auto frame = at == 1
                                ? toUnsigned(item.substr(2), 0, std::numeric_limits<uint32_t>::max())
                                : std::nullopt;
-        if ((upper != 'F' && upper != 'G' && upper != 'H') || !frame) {
+        if (!crystal || !frame) {
             throw UsageError(name + ": bad item \"" + std::string(item) +
-                             "\": expected KEY@FRAME with KEY one of F, G, H and FRAME >= 0, "
-                             "as in \"F@0,G@12\"");
+                             "\": expected KEY@FRAME with KEY one of " + crystalKeyList() +
+                             " and FRAME >= 0, as in \"F@0,G@12\"");
         }
-        events.push_back({upper, static_cast<uint32_t>(*frame)});
+        events.push_back({kCrystals[*crystal].key, static_cast<uint32_t>(*frame)});
     }
     // Playback walks the events in frame order; stable, so same-frame events keep theirs.
     std::stable_sort(events.begin(), events.end(),

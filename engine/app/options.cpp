@@ -1,6 +1,7 @@
 // The options of `crystals`: one row each (app/option_parser.hpp), and the text of --help.
 #include "app/options.hpp"
 
+#include "app/crystal_keys.hpp"
 #include "app/option_parser.hpp"
 #include "app/option_rules.hpp"
 #include "app/option_values.hpp"
@@ -37,7 +38,7 @@ const OptionSpec kOptions[] = {
      "Output: one PNG (the last frame), or a pattern such as frame-%04d.png (every frame); "
      "headless default crystals.png. In the window the last frame is that of --frames.",
      parseOut},
-    {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys F, G, H).",
+    {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",
      parseEvents},
     {"benchmark", 0, nullptr, "Render as fast as possible and report frame times.",
      [](Options& o, std::string_view, const std::string&) { o.benchmark = true; }},
@@ -83,10 +84,14 @@ Options parseOptions(std::span<const char* const> args) {
 }
 
 std::string usageText() {
-    const HelpPlaceholder placeholders[] = {{"{effects}", builtinEffectList()}};
+    const HelpPlaceholder placeholders[] = {
+        {"{effects}", builtinEffectList()},
+        {"{keys}", crystalKeyList()},
+    };
     return "Usage: crystals [OPTIONS]\n"
-           "The crystals scene: three animated crystals in a skybox (keys F, G, H animate "
-           "them).\n"
+           "The crystals scene: three animated crystals in a skybox (keys " +
+           crystalKeyList() +
+           " animate them).\n"
            "Values go as --option VALUE or --option=VALUE.\n\nOptions:\n" +
            optionHelp(kOptions, placeholders);
 }

@@ -21,7 +21,7 @@ namespace crystals {
 inline constexpr uint32_t kMaxImageSide = 65536;
 
 struct KeyEvent {
-    char key;  // upper case: 'F', 'G', 'H'
+    char key;  // upper case: a kCrystals key
     uint32_t frame;
 };
 

@@ -1,18 +1,16 @@
 #include "app/simulation.hpp"
 
-#include <cctype>
-
 #include "render/gl_conventions.hpp"
-#include "scene/scene.hpp"
 
 namespace crystals {
 
+bool triggerCrystal(SceneState& scene, size_t crystal, double now) {
+    return trigger(scene.animations[crystal], kCrystals[crystal].animation, now);
+}
+
 bool pressKey(SceneState& scene, char key, double now) {
-    const char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(key)));
-    for (size_t i = 0; i < kCrystals.size(); ++i)
-        if (kCrystals[i].key == upper)
-            return trigger(scene.animations[i], kCrystals[i].animation, now);
-    return false;
+    const auto crystal = crystalForKey(key);
+    return crystal && triggerCrystal(scene, *crystal, now);
 }
 
 FrameState makeFrameState(const SceneState& scene, double time, uint32_t frame, uint32_t width,

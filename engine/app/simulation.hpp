@@ -2,20 +2,24 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 
 #include "render/frame_state.hpp"
 #include "scene/animation.hpp"
 #include "scene/camera.hpp"
+#include "scene/scene.hpp"
 
 namespace crystals {
 
 struct SceneState {
-    std::array<AnimationState, 3> animations{};  // one per kCrystals entry
+    std::array<AnimationState, kCrystals.size()> animations{};  // one per kCrystals entry
     Camera camera{};
 };
 
-// F, G or H (either case) starts its crystal's animation; returns false for other keys and
-// while that animation runs.
+// Starts crystal `crystal`'s animation (an index in kCrystals); false while it runs.
+bool triggerCrystal(SceneState& scene, size_t crystal, double now);
+// A crystal's key (either case) starts its animation; returns false for other keys and while
+// that animation runs.
 bool pressKey(SceneState& scene, char key, double now);
 
 FrameState makeFrameState(const SceneState& scene, double time, uint32_t frame, uint32_t width,

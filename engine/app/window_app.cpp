@@ -344,7 +344,7 @@ int WindowApp::run() {
         last = now_;
         const GamepadSample pad = gamepads_.poll();
         for (size_t i = 0; i < pad.buttons.size(); ++i)
-            if (pad.buttons[i]) pressKey(scene_, "FGH"[i], now_);
+            if (pad.buttons[i]) triggerCrystal(scene_, i, now_);
         const Motion keys = input_.keyboardMotion();
         const float step = kMoveSpeed * dt;
         if (keys.forward != 0.0f || keys.right != 0.0f)

@@ -19,7 +19,7 @@ struct CrystalDesc {
     glm::vec3 ambient;      // Phong ambient colour
     float refractionMix;    // k in: lit * refracted * k + reflected * (1 - k)
     AnimationKind animation;
-    char key;  // 'F', 'G', 'H'
+    char key;  // upper case: the key (window, --events) that starts its animation
 };
 
 inline constexpr glm::vec3 kLightPosition{2.0f, 3.0f, 1.0f};
@@ -48,6 +48,14 @@ inline constexpr std::array<CrystalDesc, 3> kCrystals{{
      AnimationKind::Rotate,
      'H'},
 }};
+
+// The crystal whose key is `key`, in either case.
+constexpr std::optional<size_t> crystalForKey(char key) {
+    const char upper = key >= 'a' && key <= 'z' ? static_cast<char>(key - 'a' + 'A') : key;
+    for (size_t i = 0; i < kCrystals.size(); ++i)
+        if (kCrystals[i].key == upper) return i;
+    return std::nullopt;
+}
 
 inline constexpr std::string_view kSkyboxMesh = "meshes/skybox_cube.obj";
 // Cubemap faces in +X, -X, +Y, -Y, +Z, -Z order.

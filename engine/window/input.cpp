@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+
+#include "scene/scene.hpp"
 
 namespace crystals {
 namespace {
@@ -20,6 +23,11 @@ constexpr NamedKey kNamedKeys[] = {
     {"Right", GLFW_KEY_RIGHT},   {"Space", GLFW_KEY_SPACE}, {"Enter", GLFW_KEY_ENTER},
 };
 
+// The gamepad button of each kCrystals entry.
+constexpr int kCrystalButtons[] = {GLFW_GAMEPAD_BUTTON_A, GLFW_GAMEPAD_BUTTON_X,
+                                   GLFW_GAMEPAD_BUTTON_B};
+static_assert(std::size(kCrystalButtons) == kCrystals.size());
+
 bool held(const std::set<int>& keys, int a, int b) {
     return keys.count(a) > 0 || keys.count(b) > 0;
 }
@@ -28,13 +36,11 @@ bool held(const std::set<int>& keys, int a, int b) {
 
 KeyCommand commandForKey(int key) {
     using Kind = KeyCommand::Kind;
+    // GLFW's key codes for letters are their ASCII codes.
+    if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z)
+        if (const auto crystal = crystalForKey(static_cast<char>(key)))
+            return {Kind::Animate, kCrystals[*crystal].key};
     switch (key) {
-        case GLFW_KEY_F:
-            return {Kind::Animate, 'F'};
-        case GLFW_KEY_G:
-            return {Kind::Animate, 'G'};
-        case GLFW_KEY_H:
-            return {Kind::Animate, 'H'};
         case GLFW_KEY_P:
         case GLFW_KEY_F12:
             return {Kind::Screenshot};
@@ -111,10 +117,8 @@ GamepadSample Gamepads::poll() {
         sample.move.right += applyDeadZone(axes[GLFW_GAMEPAD_AXIS_LEFT_X]);
         sample.turn.x += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_RIGHT_X]);
         sample.turn.y += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_RIGHT_Y]);
-        const int buttons[3] = {GLFW_GAMEPAD_BUTTON_A, GLFW_GAMEPAD_BUTTON_X,
-                                GLFW_GAMEPAD_BUTTON_B};
-        for (size_t i = 0; i < 3; ++i) {
-            const bool down = state.buttons[buttons[i]] == GLFW_PRESS;
+        for (size_t i = 0; i < kCrystals.size(); ++i) {
+            const bool down = state.buttons[kCrystalButtons[i]] == GLFW_PRESS;
             if (down && !last[i]) sample.buttons[i] = true;
             last[i] = down;
         }

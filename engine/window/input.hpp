@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/scene.hpp"
+
 namespace crystals {
 
 inline constexpr float kStickDeadZone = 0.25f;
@@ -21,13 +23,13 @@ inline constexpr float kStickTurnRadiansPerSecond = glm::radians(90.0f);
 struct KeyCommand {
     enum class Kind { None, Animate, ToggleEffect, Screenshot, ToggleFullscreen, Quit };
     Kind kind = Kind::None;
-    char animation = 0;  // Animate: 'F', 'G' or 'H' (pressKey's keys)
+    char animation = 0;  // Animate: a kCrystals key (pressKey's keys)
     int effect = 0;      // ToggleEffect: index in the chain, from 0 (key 1)
 };
 
 // What pressing `glfwKey` does (movement keys act while held, not here).
 KeyCommand commandForKey(int glfwKey);
-// The GLFW key of a --script key name (options.hpp scriptKeyNames()); nullopt if unknown.
+// The GLFW key of a --script key name (app/script_keys.hpp); nullopt if unknown.
 std::optional<int> glfwKeyForName(std::string_view name);
 
 // A stick axis with the dead zone removed and the rest rescaled to 0..1, so motion starts
@@ -60,9 +62,10 @@ class InputState {
 
 // One gamepad's sample, already through the dead zone.
 struct GamepadSample {
-    Motion move;                    // left stick
-    glm::vec2 turn{0.0f};           // right stick: yaw, pitch rates, -1..1
-    std::array<bool, 3> buttons{};  // A, X, B: emerald, polyhedron, torus knot
+    Motion move;           // left stick
+    glm::vec2 turn{0.0f};  // right stick: yaw, pitch rates, -1..1
+    // A, X, B: one per kCrystals entry, in order (emerald, polyhedron, torus knot).
+    std::array<bool, kCrystals.size()> buttons{};
 };
 
 // Polls every connected gamepad (plugged in before or after start). Buttons report presses:
@@ -72,7 +75,7 @@ class Gamepads {
     GamepadSample poll();
 
   private:
-    std::array<std::array<bool, 3>, 16> down_{};  // per joystick id: A, X, B last seen
+    std::array<std::array<bool, kCrystals.size()>, 16> down_{};  // per joystick id: A, X, B
 };
 
 }  // namespace crystals
