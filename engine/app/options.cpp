@@ -1,6 +1,9 @@
 // The options of `crystals`: one row each (app/option_parser.hpp), and the text of --help.
 #include "app/options.hpp"
 
+#include <array>
+#include <charconv>
+
 #include "app/crystal_keys.hpp"
 #include "app/option_parser.hpp"
 #include "app/option_rules.hpp"
@@ -30,7 +33,7 @@ const OptionSpec kOptions[] = {
     {"headless", 0, nullptr, "Render off-screen, without a window, and write PNG files.",
      [](Options& o, std::string_view, const std::string&) { o.headless = true; }},
     {"size", 0, "WxH",
-     "Image or window size, each side 1..65536 and within the device's limits (default 1280x720).",
+     "Image or window size, each side 1..65536 and within the device's limits (default {size}).",
      parseSize},
     {"frames", 0, "N", "Frames to render, N >= 1 (headless: default 1; the window closes after N).",
      parseFrames},
@@ -56,7 +59,8 @@ const OptionSpec kOptions[] = {
      parseShaderDir},
     {"camera", 0, "X,Y,Z:DX,DY,DZ",
      "Start the camera at X,Y,Z (at most 9 from the origin) looking along DX,DY,DZ.", parseCamera},
-    {"fov", 0, "DEG", "Vertical field of view in degrees, 0 < DEG < 180 (default 58.3).", parseFov},
+    {"fov", 0, "DEG", "Vertical field of view in degrees, 0 < DEG < 180 (default {fov}).",
+     parseFov},
     {"msaa", 'a', "N", "Multisampling: 0 or 1 off (the default), else a power of two up to 64.",
      parseMsaa},
     {"fullscreen", 'f', nullptr, "Full screen on the primary monitor.", parseFullscreen},
@@ -74,6 +78,13 @@ const OptionSpec kOptions[] = {
      parseScriptOption},
 };
 
+// The shortest text that reads back as `value` ("58.3").
+std::string shortest(float value) {
+    std::array<char, 32> text{};
+    const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+    return std::string(text.data(), result.ptr);
+}
+
 }  // namespace
 
 Options parseOptions(std::span<const char* const> args) {
@@ -87,6 +98,8 @@ std::string usageText() {
     const HelpPlaceholder placeholders[] = {
         {"{effects}", builtinEffectList()},
         {"{keys}", crystalKeyList()},
+        {"{size}", std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight)},
+        {"{fov}", shortest(kDefaultFovDegrees)},
     };
     return "Usage: crystals [OPTIONS]\n"
            "The crystals scene: three animated crystals in a skybox (keys " +

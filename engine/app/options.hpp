@@ -13,9 +13,12 @@
 
 #include "app/script_language.hpp"
 #include "app/usage_error.hpp"
+#include "scene/camera.hpp"
 
 namespace crystals {
 
+// The default image (headless) and window size.
+inline constexpr uint32_t kDefaultWidth = 1280, kDefaultHeight = 720;
 // A sanity bound on --size and script sizes; the device's own limit (checked once it is
 // chosen) is usually lower.
 inline constexpr uint32_t kMaxImageSide = 65536;
@@ -53,23 +56,23 @@ struct Options {
     bool validate = false;
     bool headless = false;
     bool benchmark = false;
-    int logLevel = 1;                     // -l N, 0..5
-    uint32_t width = 1280, height = 720;  // --size WxH, each >= 1
-    uint32_t frames = 1;                  // --frames N, >= 1
-    std::string out = "crystals.png";     // --out PATH: one PNG, or a printf-style %d pattern
+    int logLevel = 1;                                         // -l N, 0..5
+    uint32_t width = kDefaultWidth, height = kDefaultHeight;  // --size WxH, each >= 1
+    uint32_t frames = 1;                                      // --frames N, >= 1
+    std::string out = "crystals.png";  // --out PATH: one PNG, or a printf-style %d pattern
     // Given on the command line: the window then stops after --frames and writes --out.
     bool framesGiven = false, outGiven = false;
     std::vector<KeyEvent> events;  // --events "F@0,G@12"
     // The post-processing chain in command-line order: --effects names and --effect files.
     // "--effects none" empties the chain built so far.
     std::vector<EffectEntry> chain;
-    std::vector<std::string> effects;      // one label per chain entry: its name or file path
-    std::optional<std::string> shaderDir;  // --shader-dir DIR: engine shaders compiled from DIR
-    std::optional<CameraPose> camera;      // --camera X,Y,Z:DX,DY,DZ
-    float fovDegrees = 58.3f;              // --fov DEG, in (0, 180)
-    uint32_t msaa = 1;                     // --msaa N / -a N: power of two; 0 and 1 mean off
-    std::optional<std::string> gpu;        // --gpu INDEX|NAME
-    std::optional<std::string> assets;     // --assets ARCHIVE
+    std::vector<std::string> effects;       // one label per chain entry: its name or file path
+    std::optional<std::string> shaderDir;   // --shader-dir DIR: engine shaders compiled from DIR
+    std::optional<CameraPose> camera;       // --camera X,Y,Z:DX,DY,DZ
+    float fovDegrees = kDefaultFovDegrees;  // --fov DEG, in (0, 180)
+    uint32_t msaa = 1;                      // --msaa N / -a N: power of two; 0 and 1 mean off
+    std::optional<std::string> gpu;         // --gpu INDEX|NAME
+    std::optional<std::string> assets;      // --assets ARCHIVE
     // Window mode (desktop demo).
     bool fullscreen = false;                    // -f
     int sensitivity = 100;                      // -s N, 0..100

@@ -33,6 +33,7 @@
 namespace crystals {
 namespace {
 
+constexpr const char* kWindowTitle = "Demo Math";
 constexpr double kTitleRefreshSeconds = 0.5;
 constexpr double kScriptFrameSeconds = 1.0 / 60.0;  // --script: frame k at k/60 s, as headless
 
@@ -71,7 +72,7 @@ class WindowApp {
     WindowApp(const Options& o, const Log& log, vk::ValidationReport& report)
         : o_(o),
           log_(log),
-          window_(glfw_, {o.width, o.height, "Demo Math", o.fullscreen}),
+          window_(glfw_, {o.width, o.height, kWindowTitle, o.fullscreen}),
           instance_({o.validate, glfw_.surfaceExtensions()}, log, report),
           surface_(instance_, window_),
           gpu_(vk::chooseGpu(vk::listGpus(instance_), o.gpu)),
@@ -291,7 +292,7 @@ void WindowApp::updateTitle() {
     for (size_t i = 0; i < renderer_->effectCount(); ++i)
         effects += (effects.empty() ? "" : ", ") + effectLabel(i) +
                    (renderer_->effectEnabled(i) ? "" : " (off)");
-    window_.setTitle("Demo Math" + std::string(fps) +
+    window_.setTitle(kWindowTitle + std::string(fps) +
                      " - effects: " + (effects.empty() ? "none" : effects));
     titleFrames_ = 0;
     titleSince_ = now;

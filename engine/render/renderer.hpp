@@ -25,7 +25,7 @@ class Log;
 inline constexpr uint32_t kFramesInFlight = 2;
 
 struct RendererConfig {
-    VkExtent2D extent{1280, 720};
+    VkExtent2D extent{};
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     std::vector<std::string> effects;  // program names, in chain order (used when chain is empty)
     std::vector<EffectEntry> chain;    // the post chain (--effects names and --effect files)

@@ -33,8 +33,8 @@ class GlfwLibrary {
 };
 
 struct WindowConfig {
-    uint32_t width = 1280, height = 720;  // window units (screen coordinates)
-    std::string title = "Demo Math";
+    uint32_t width = 0, height = 0;  // window units (screen coordinates)
+    std::string title;
     bool fullscreen = false;
 };
 
