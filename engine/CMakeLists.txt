@@ -52,6 +52,10 @@ add_library(crystals_engine STATIC
   render/renderer.cpp
   render/readback.cpp
   app/simulation.cpp
+  app/render_setup.cpp
+  app/event_playback.cpp
+  app/frame_output.cpp
+  app/frame_stats.cpp
   app/headless.cpp
   vk/swapchain.cpp
   render/present.cpp

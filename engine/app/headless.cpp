@@ -2,18 +2,17 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <map>
-#include <numeric>
 
-#include "app/frame_pattern.hpp"
+#include "app/event_playback.hpp"
+#include "app/frame_output.hpp"
+#include "app/frame_stats.hpp"
+#include "app/render_setup.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
-#include "io/png.hpp"
 #include "render/gl_conventions.hpp"
 #include "render/readback.hpp"
 #include "vk/device.hpp"
@@ -44,24 +43,17 @@ std::string jsonString(const std::string& s) {
     return out + "\"";
 }
 
-void printBenchmark(std::vector<double> frameMs, double firstMs, double totalMs, const Options& o,
-                    const std::string& device) {
-    std::sort(frameMs.begin(), frameMs.end());
-    auto pct = [&](double p) {
-        if (frameMs.empty()) return 0.0;
-        size_t i = static_cast<size_t>(p * double(frameMs.size() - 1) + 0.5);
-        return frameMs[std::min(i, frameMs.size() - 1)];
-    };
-    double mean = frameMs.empty() ? 0.0
-                                  : std::accumulate(frameMs.begin(), frameMs.end(), 0.0) /
-                                        double(frameMs.size());
+void printBenchmark(const FrameTimes& times, const Options& o, const std::string& device) {
+    const FrameTimeStats stats = frameTimeStats(times.intervals());
+    const double totalMs = times.last();
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "{\"frames\": %u, \"mean_ms\": %.3f, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
                   "\"p99_ms\": %.3f, \"fps\": %.2f, \"first_frame_ms\": %.3f, \"width\": %u, "
                   "\"height\": %u, ",
-                  o.frames, mean, pct(0.5), pct(0.95), pct(0.99),
-                  totalMs > 0 ? 1000.0 * o.frames / totalMs : 0.0, firstMs, o.width, o.height);
+                  o.frames, stats.mean, stats.median, stats.p95, stats.p99,
+                  totalMs > 0 ? 1000.0 * o.frames / totalMs : 0.0, times.first(), o.width,
+                  o.height);
     std::cout << buf << "\"effects\": " << jsonString(effectsText(o.effects))
               << ", \"device\": " << jsonString(device) << "}" << std::endl;
 }
@@ -95,9 +87,9 @@ int listDevices(const Options& options, const Log& log, vk::ValidationReport& re
 }
 
 int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) {
-    const bool pattern = isFramePattern(o.out);
+    const FrameOutput output(o.out, o.frames, log);
     // An output that cannot be written fails before any rendering.
-    if (!o.benchmark) checkWritable(framePath(o.out, 0));
+    if (!o.benchmark) output.checkWritable();
 
     vk::Instance instance({o.validate, {}}, log, report);
     const auto gpus = vk::listGpus(instance);
@@ -113,57 +105,33 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     checkExtent(device, extent);
 
     AssetSource assets(o.assets);
-    RendererConfig config{extent, chooseSampleCount(device, o.msaa, log), o.effects};
-    config.chain = o.chain;
-    config.shaderDir = o.shaderDir;
-    config.log = &log;
-    Renderer renderer(device, assets, config);
+    Renderer renderer(device, assets, rendererConfig(o, extent, device, log));
     OffscreenFrames frames(device, extent);
-
-    std::map<uint32_t, std::vector<char>> events;
-    for (const auto& e : o.events) events[e.frame].push_back(e.key);
-
-    SceneState scene;
-    if (o.camera) {
-        scene.camera.position = o.camera->position;
-        scene.camera.direction = o.camera->direction;
-    }
+    EventPlayback events(o.events);
+    SceneState scene = startScene(o);
     Progress progress(o.frames);
-    std::vector<double> frameMs;
     const auto start = Clock::now();
-    auto lastDone = start;
-    double firstMs = 0.0;
+    FrameTimes times(0.0);  // ms since start
 
     // Writes (or times) frame k once the GPU is done with it.
     auto finish = [&](uint32_t k) {
         auto pixels = frames.wait(k % kFramesInFlight);
-        const auto now = Clock::now();
-        if (k == 0)
-            firstMs = msSince(start, now);
-        else
-            frameMs.push_back(msSince(lastDone, now));
-        lastDone = now;
-        const bool last = k + 1 == o.frames;
-        if (!o.benchmark && (pattern || last)) {
-            const std::string path = framePath(o.out, k);
-            writePng(path, o.width, o.height, pixels, gl::kImagesBottomUp);
-            if (!pattern) log.normal("wrote " + path);
-        }
+        times.frameDone(msSince(start, Clock::now()));
+        if (!o.benchmark && output.wants(k))
+            output.write(k, o.width, o.height, pixels, gl::kImagesBottomUp);
         progress.update(k + 1);
     };
 
     for (uint32_t k = 0; k < o.frames; ++k) {
-        const double t = k / 60.0;  // headless frame k is at k/60 s
-        for (char key : events[k]) pressKey(scene, key, t);
+        const double t = fixedFrameTime(k);
+        events.pressThrough(k, scene, t);
         const FrameState state = makeFrameState(scene, t, k, o.width, o.height, o.fovDegrees);
-        const bool readback = !o.benchmark && (pattern || k + 1 == o.frames);
-        frames.submit(k % kFramesInFlight, renderer, state, readback);
+        frames.submit(k % kFramesInFlight, renderer, state, !o.benchmark && output.wants(k));
         if (k > 0) finish(k - 1);
     }
     finish(o.frames - 1);
-    if (pattern) log.normal("wrote " + std::to_string(o.frames) + " frames as " + o.out);
-    if (o.benchmark)
-        printBenchmark(frameMs, firstMs, msSince(start, lastDone), o, gpu.properties.deviceName);
+    output.finish(o.frames);
+    if (o.benchmark) printBenchmark(times, o, gpu.properties.deviceName);
     return 0;
 }
 

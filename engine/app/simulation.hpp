@@ -11,6 +11,12 @@
 
 namespace crystals {
 
+// Frames on a fixed clock (headless, and the window under --script): frame k at k/60 s.
+inline constexpr double kFixedFrameRate = 60.0;
+inline double fixedFrameTime(uint32_t frame) {
+    return frame / kFixedFrameRate;
+}
+
 struct SceneState {
     std::array<AnimationState, kCrystals.size()> animations{};  // one per kCrystals entry
     Camera camera{};

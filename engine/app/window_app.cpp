@@ -11,13 +11,14 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <map>
-#include <numeric>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/frame_pattern.hpp"
+#include "app/event_playback.hpp"
+#include "app/frame_output.hpp"
+#include "app/frame_stats.hpp"
+#include "app/render_setup.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
@@ -35,7 +36,6 @@ namespace {
 
 constexpr const char* kWindowTitle = "Demo Math";
 constexpr double kTitleRefreshSeconds = 0.5;
-constexpr double kScriptFrameSeconds = 1.0 / 60.0;  // --script: frame k at k/60 s, as headless
 
 // crystals-YYYYMMDD-HHMMSS-mmm.png in the working folder, never overwriting an earlier one.
 std::filesystem::path screenshotPath() {
@@ -77,9 +77,14 @@ class WindowApp {
           surface_(instance_, window_),
           gpu_(vk::chooseGpu(vk::listGpus(instance_), o.gpu)),
           device_(gpu_, surface_),
-          assets_(o.assets) {
+          assets_(o.assets),
+          scene_(startScene(o)),
+          events_(o.events) {
         log.info(std::string("device: ") + gpu_.properties.deviceName);
-        if (o.outGiven) checkWritable(framePath(o.out, 0));  // before any frame, as headless
+        if (o.outGiven) {
+            out_.emplace(o.out, o.framesGiven ? std::optional(o.frames) : std::nullopt, log);
+            out_->checkWritable();  // before any frame, as headless
+        }
         if (presentsX11Images(o, gpu_, window_.handle())) {
             x11_.emplace(window_.handle());
             log.info("presentation: X11 images (" +
@@ -98,19 +103,11 @@ class WindowApp {
             extent = window_.framebufferExtent();
         }
         if (swapchain_) extent = swapchain_->extent();
-        RendererConfig config{extent, chooseSampleCount(device_, o.msaa, log), o.effects};
-        config.chain = o.chain;
-        config.shaderDir = o.shaderDir;
-        config.log = &log;
-        renderer_.emplace(device_, assets_, config);
+        renderer_.emplace(device_, assets_, rendererConfig(o, extent, device_, log));
         if (swapchain_)
             frames_.emplace(device_, *swapchain_);
         else
             images_.emplace(device_, *x11_, extent);
-        if (o.camera) {
-            scene_.camera.position = o.camera->position;
-            scene_.camera.direction = o.camera->direction;
-        }
         glfwSetWindowUserPointer(window_.handle(), this);
         glfwSetKeyCallback(window_.handle(), [](GLFWwindow* w, int key, int, int action, int) {
             self(w).onKey(key, action);
@@ -163,6 +160,8 @@ class WindowApp {
     std::optional<X11Frames> images_;      // X11 images
 
     SceneState scene_;
+    EventPlayback events_;
+    std::optional<FrameOutput> out_;  // --out
     InputState input_;
     Gamepads gamepads_;
     double now_ = 0.0;  // the clock of the frame being prepared
@@ -307,20 +306,15 @@ void WindowApp::saveScreenshot(const Screenshot& shot) {
 
 int WindowApp::run() {
     const bool scripted = !o_.script.empty();
-    std::map<uint32_t, std::vector<char>> events;  // --events, by frame drawn
-    for (const KeyEvent& e : o_.events) events[e.frame].push_back(e.key);
-    const bool outPattern = o_.outGiven && isFramePattern(o_.out);
-    uint32_t eventsDone = 0;  // frames whose --events were pressed (a frame may be drawn again)
     const float sensitivity = static_cast<float>(o_.sensitivity) / 100.0f;
-    std::vector<double> frameSeconds;
-    double lastFrameWall = 0.0;
-    double last = 0.0;  // the previous frame's clock
+    FrameTimes times(0.0);  // wall clock
+    double last = 0.0;      // the previous frame's clock
     bool stale = false;
     uint32_t frame = 0;
     start_ = glfwGetTime();
     updateTitle();
     for (uint32_t tick = 0; !glfwWindowShouldClose(window_.handle()); ++tick) {
-        now_ = scripted ? tick * kScriptFrameSeconds : wallClock();
+        now_ = scripted ? fixedFrameTime(tick) : wallClock();
         glfwPollEvents();
         runScript(tick);
         if (glfwWindowShouldClose(window_.handle())) break;
@@ -330,7 +324,7 @@ int WindowApp::run() {
             // Minimised (0x0 on some systems, iconified with its size kept on X11): sleep until
             // something happens; a script keeps its pace.
             if (scripted)
-                glfwWaitEventsTimeout(kScriptFrameSeconds);
+                glfwWaitEventsTimeout(1.0 / kFixedFrameRate);
             else
                 glfwWaitEvents();
             continue;
@@ -357,9 +351,7 @@ int WindowApp::run() {
             turnCamera(scene_.camera, pad.turn.x * kStickTurnRadiansPerSecond * dt * sensitivity,
                        pad.turn.y * kStickTurnRadiansPerSecond * dt * sensitivity);
 
-        for (; eventsDone <= frame; ++eventsDone)
-            if (const auto it = events.find(eventsDone); it != events.end())
-                for (const char key : it->second) pressKey(scene_, key, now_);
+        events_.pressThrough(frame, scene_, now_);  // once, though a frame may be drawn again
 
         const VkExtent2D extent = outputExtent();
         FrameState state =
@@ -371,8 +363,7 @@ int WindowApp::run() {
                            extent.height - cursor.y * extent.height / size.height};
 
         // --out: every frame of a pattern, else the last of --frames.
-        const bool writeOut =
-            o_.outGiven && (outPattern || (o_.framesGiven && frame + 1 == o_.frames));
+        const bool writeOut = out_ && out_->wants(frame);
         Screenshot shot;
         const auto status = draw(state, screenshotWanted_ || writeOut ? &shot : nullptr);
         if (status == PresentFrames::Status::OutOfDate) {
@@ -384,14 +375,9 @@ int WindowApp::run() {
             saveScreenshot(shot);
             screenshotWanted_ = false;
         }
-        if (writeOut) {
-            const std::string path = framePath(o_.out, frame);
-            writePng(path, shot.width, shot.height, shot.rgba, false);
-            if (!outPattern) log_.normal("wrote " + path);
-        }
+        if (writeOut) out_->write(frame, shot.width, shot.height, shot.rgba, false);
         const double wall = wallClock();
-        if (frame > 0) frameSeconds.push_back(wall - lastFrameWall);
-        lastFrameWall = wall;
+        times.frameDone(wall);
         ++frame;
         if (o_.framesGiven && frame >= o_.frames)
             glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
@@ -399,11 +385,9 @@ int WindowApp::run() {
         if (wall - titleSince_ >= kTitleRefreshSeconds) updateTitle();
     }
 
-    if (outPattern && frame > 0)
-        log_.normal("wrote " + std::to_string(frame) + " frames as " + o_.out);
-    if (!frameSeconds.empty()) {
-        const double total = std::accumulate(frameSeconds.begin(), frameSeconds.end(), 0.0);
-        std::sort(frameSeconds.begin(), frameSeconds.end());
+    if (out_) out_->finish(frame);
+    if (!times.intervals().empty()) {
+        const FrameTimeStats stats = frameTimeStats(times.intervals());
         char line[256];
         const std::string presentation =
             swapchain_
@@ -412,10 +396,9 @@ int WindowApp::run() {
         std::snprintf(line, sizeof line,
                       "window: %u frames presented, %.2f frames/s after the first (median %.2f "
                       "ms, p95 %.2f ms), %ux%u, %s",
-                      frame, frameSeconds.size() / total,
-                      1000.0 * frameSeconds[frameSeconds.size() / 2],
-                      1000.0 * frameSeconds[frameSeconds.size() * 95 / 100], outputExtent().width,
-                      outputExtent().height, presentation.c_str());
+                      frame, times.intervals().size() / stats.total, 1000.0 * stats.median,
+                      1000.0 * stats.p95, outputExtent().width, outputExtent().height,
+                      presentation.c_str());
         log_.normal(line);
     }
     return 0;

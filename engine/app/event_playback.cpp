@@ -1,0 +1,10 @@
+#include "app/event_playback.hpp"
+
+namespace crystals {
+
+void EventPlayback::pressThrough(uint32_t frame, SceneState& scene, double now) {
+    for (; next_ < events_.size() && events_[next_].frame <= frame; ++next_)
+        pressKey(scene, events_[next_].key, now);
+}
+
+}  // namespace crystals

@@ -1,0 +1,25 @@
+// --events played back: each key pressed once, before the first drawing of its frame.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "app/options.hpp"
+#include "app/simulation.hpp"
+
+namespace crystals {
+
+class EventPlayback {
+  public:
+    // `events` in frame order, as parseOptions leaves them; they must outlive the playback.
+    explicit EventPlayback(std::span<const KeyEvent> events) : events_(events) {}
+
+    // Presses the keys of every frame up to `frame` not pressed yet, at time `now`.
+    void pressThrough(uint32_t frame, SceneState& scene, double now);
+
+  private:
+    std::span<const KeyEvent> events_;
+    size_t next_ = 0;
+};
+
+}  // namespace crystals

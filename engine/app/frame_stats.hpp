@@ -1,0 +1,35 @@
+// Frame times and their statistics, for --benchmark and the window's closing line.
+#pragma once
+
+#include <span>
+#include <vector>
+
+namespace crystals {
+
+// The moments frames finish, in any unit: the first frame's time since the start is kept
+// apart (it includes the warm-up), then each frame's time since the one before.
+class FrameTimes {
+  public:
+    explicit FrameTimes(double start) : last_(start) {}
+    void frameDone(double now);
+
+    double first() const { return first_; }
+    double last() const { return last_; }  // when the latest frame finished
+    std::span<const double> intervals() const { return intervals_; }
+
+  private:
+    double last_;
+    double first_ = 0.0;
+    bool started_ = false;
+    std::vector<double> intervals_;
+};
+
+struct FrameTimeStats {
+    double total = 0.0, mean = 0.0;
+    double median = 0.0, p95 = 0.0, p99 = 0.0;  // nearest rank, rounded
+};
+
+// All zero when `times` is empty.
+FrameTimeStats frameTimeStats(std::span<const double> times);
+
+}  // namespace crystals

@@ -1,0 +1,21 @@
+// What a run starts from, headless or in the window: the renderer's configuration and the
+// scene, both from the options.
+#pragma once
+
+#include "app/options.hpp"
+#include "app/simulation.hpp"
+#include "render/renderer.hpp"
+
+namespace crystals {
+
+class Log;
+
+// The renderer for `extent`: the options' sample count (lowered to what `device` supports,
+// with a warning), post chain and shader folder, logging to `log`.
+RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Device& device,
+                              const Log& log);
+
+// The scene at frame 0: no animation running, the camera at --camera if given.
+SceneState startScene(const Options& o);
+
+}  // namespace crystals
