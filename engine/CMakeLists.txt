@@ -63,6 +63,13 @@ add_library(crystals_engine STATIC
   window/window.cpp
   window/input.cpp
   window/x11_image_present.cpp
+  app/presentation_choice.cpp
+  app/window_output.cpp
+  app/glfw_callbacks.cpp
+  app/script_playback.cpp
+  app/camera_motion.cpp
+  app/screenshot.cpp
+  app/window_stats.cpp
   app/window_app.cpp
 )
 target_link_libraries(crystals_engine

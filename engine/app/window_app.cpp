@@ -1,73 +1,35 @@
-// The window loop: events, script steps and gamepad; camera motion scaled by the frame time;
-// one frame drawn and presented; the title's frames/s refreshed twice a second. Frames reach
-// the window through the swapchain, or as X11 images for a CPU device on an X server without
-// DRI3 (window/x11_image_present.hpp). The output is recreated when the framebuffer changes
-// size or presentation reports it stale, and the loop sleeps in glfwWaitEvents while the window
-// is minimised.
+// The window loop: events, script steps and gamepad; the camera moved by the frame time; one
+// frame drawn and presented (app/window_output.hpp), which is recreated when the framebuffer
+// changes size or presentation reports it stale; the loop sleeps in glfwWaitEvents while the
+// window is minimised.
 #include "app/window_app.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <ctime>
-#include <filesystem>
+#include <optional>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "app/camera_motion.hpp"
 #include "app/event_playback.hpp"
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
+#include "app/glfw_callbacks.hpp"
 #include "app/render_setup.hpp"
+#include "app/screenshot.hpp"
+#include "app/script_playback.hpp"
 #include "app/simulation.hpp"
+#include "app/window_output.hpp"
+#include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
-#include "io/png.hpp"
-#include "render/present.hpp"
-#include "render/present_x11.hpp"
 #include "vk/instance.hpp"
-#include "vk/swapchain.hpp"
 #include "window/input.hpp"
 #include "window/window.hpp"
-#include "window/x11_image_present.hpp"
 
 namespace crystals {
 namespace {
 
-constexpr const char* kWindowTitle = "Demo Math";
-constexpr double kTitleRefreshSeconds = 0.5;
-
-// crystals-YYYYMMDD-HHMMSS-mmm.png in the working folder, never overwriting an earlier one.
-std::filesystem::path screenshotPath() {
-    using namespace std::chrono;
-    const auto now = system_clock::now();
-    const std::time_t seconds = system_clock::to_time_t(now);
-    const auto ms = duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000;
-    std::tm local{};
-    localtime_r(&seconds, &local);
-    char stamp[64];
-    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-    char name[96];
-    std::snprintf(name, sizeof name, "crystals-%s-%03d", stamp, static_cast<int>(ms));
-    std::filesystem::path path = std::string(name) + ".png";
-    for (int n = 2; std::filesystem::exists(path); ++n)
-        path = std::string(name) + "-" + std::to_string(n) + ".png";
-    return path;
-}
-
-bool presentsX11Images(const Options& o, const vk::GpuInfo& gpu, GLFWwindow* window) {
-    switch (o.present) {
-        case Presentation::Swapchain:
-            return false;
-        case Presentation::X11Images:
-            return true;
-        case Presentation::Auto:
-            break;
-    }
-    return gpu.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU && x11ServerLacksDri3(window);
-}
-
-class WindowApp {
+class WindowApp final : public InputHandler {
   public:
     WindowApp(const Options& o, const Log& log, vk::ValidationReport& report)
         : o_(o),
@@ -79,69 +41,29 @@ class WindowApp {
           device_(gpu_, surface_),
           assets_(o.assets),
           scene_(startScene(o)),
-          events_(o.events) {
+          events_(o.events),
+          script_(o.script, window_.handle(), *this, input_),
+          motion_(o.sensitivity),
+          title_(window_, o.effects) {
         log.info(std::string("device: ") + gpu_.properties.deviceName);
         if (o.outGiven) {
             out_.emplace(o.out, o.framesGiven ? std::optional(o.frames) : std::nullopt, log);
             out_->checkWritable();  // before any frame, as headless
         }
-        if (presentsX11Images(o, gpu_, window_.handle())) {
-            x11_.emplace(window_.handle());
-            log.info("presentation: X11 images (" +
-                     std::string(o.present == Presentation::Auto
-                                     ? "a CPU device on an X server without DRI3"
-                                     : "--present x11") +
-                     "; no vertical sync)");
-        } else {
-            swapchain_.emplace(device_, surface_, o.vsync, log);
-            log.info("presentation: swapchain");
-        }
-        VkExtent2D extent = window_.framebufferExtent();
-        while (swapchain_ ? !swapchain_->recreate(extent)
-                          : extent.width == 0 || extent.height == 0) {
-            glfwWaitEvents();  // minimised from the start
-            extent = window_.framebufferExtent();
-        }
-        if (swapchain_) extent = swapchain_->extent();
-        renderer_.emplace(device_, assets_, rendererConfig(o, extent, device_, log));
-        if (swapchain_)
-            frames_.emplace(device_, *swapchain_);
-        else
-            images_.emplace(device_, *x11_, extent);
-        glfwSetWindowUserPointer(window_.handle(), this);
-        glfwSetKeyCallback(window_.handle(), [](GLFWwindow* w, int key, int, int action, int) {
-            self(w).onKey(key, action);
-        });
-        glfwSetMouseButtonCallback(window_.handle(),
-                                   [](GLFWwindow* w, int button, int action, int) {
-                                       self(w).onMouseButton(button, action);
-                                   });
-        glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) {
-            self(w).onCursor({x, y});
-        });
+        output_.emplace(o, gpu_, device_, surface_, window_, log);
+        renderer_.emplace(device_, assets_, rendererConfig(o, output_->extent(), device_, log));
+        forwardInput(window_.handle(), *this);
     }
 
     int run();
 
   private:
-    static WindowApp& self(GLFWwindow* w) {
-        return *static_cast<WindowApp*>(glfwGetWindowUserPointer(w));
-    }
-    void onKey(int key, int action);
-    void onMouseButton(int button, int action);
-    void onCursor(glm::dvec2 position);
-    void runScript(uint32_t tick);
-    VkExtent2D outputExtent() const {
-        return swapchain_ ? swapchain_->extent() : renderer_->extent();
-    }
-    void recreateOutput();
-    PresentFrames::Status draw(const FrameState& state, Screenshot* shot);
+    void onKey(int key, int action) override;
+    void onMouseButton(int button, int action) override;
+    void onCursor(glm::dvec2 position) override;
+    void toggleEffect(size_t i);
+    FrameState frameState(uint32_t frame) const;
     double wallClock() const { return glfwGetTime() - start_; }
-    void updateTitle();
-    std::string effectLabel(size_t i) const {
-        return i < o_.effects.size() ? o_.effects[i] : "effect " + std::to_string(i + 1);
-    }
-    void saveScreenshot(const Screenshot& shot);
 
     const Options& o_;
     const Log& log_;
@@ -151,25 +73,23 @@ class WindowApp {
     Surface surface_;
     vk::GpuInfo gpu_;
     vk::Device device_;
-    std::optional<vk::Swapchain> swapchain_;  // or, presenting X11 images:
-    std::optional<X11ImagePresenter> x11_;
     AssetSource assets_;
     std::optional<Renderer> renderer_;
-    // After the renderer: destroyed first (they wait for the device to be idle).
-    std::optional<PresentFrames> frames_;  // swapchain
-    std::optional<X11Frames> images_;      // X11 images
+    // Made before the renderer (which takes its size) but destroyed first: its frames wait for
+    // the device to be idle.
+    std::optional<WindowOutput> output_;
 
     SceneState scene_;
     EventPlayback events_;
     std::optional<FrameOutput> out_;  // --out
     InputState input_;
+    ScriptPlayback script_;
     Gamepads gamepads_;
+    CameraMotion motion_;
+    WindowTitle title_;
     double now_ = 0.0;  // the clock of the frame being prepared
     bool screenshotWanted_ = false;
-    size_t nextStep_ = 0;  // --script
     double start_ = glfwGetTime();
-    uint32_t titleFrames_ = 0;
-    double titleSince_ = 0.0;  // wall clock
 };
 
 void WindowApp::onKey(int key, int action) {
@@ -181,20 +101,9 @@ void WindowApp::onKey(int key, int action) {
         case KeyCommand::Kind::Animate:
             pressKey(scene_, command.animation, now_);
             break;
-        case KeyCommand::Kind::ToggleEffect: {
-            const size_t i = static_cast<size_t>(command.effect);
-            if (i >= renderer_->effectCount()) {
-                log_.info("key " + std::to_string(i + 1) + ": the chain has " +
-                          std::to_string(renderer_->effectCount()) + " effect(s)");
-                break;
-            }
-            vkDeviceWaitIdle(device_);  // the chain's bindings change
-            renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
-            log_.info("effect " + effectLabel(i) +
-                      (renderer_->effectEnabled(i) ? " enabled" : " disabled"));
-            updateTitle();
+        case KeyCommand::Kind::ToggleEffect:
+            toggleEffect(static_cast<size_t>(command.effect));
             break;
-        }
         case KeyCommand::Kind::Screenshot:
             screenshotWanted_ = true;
             break;
@@ -219,104 +128,42 @@ void WindowApp::onCursor(glm::dvec2 position) {
     if (turn != glm::vec2(0.0f)) turnCamera(scene_.camera, turn.x, turn.y);
 }
 
-// Steps of tick `tick` go through the same handlers as the GLFW callbacks.
-void WindowApp::runScript(uint32_t tick) {
-    using Kind = ScriptStep::Kind;
-    for (; nextStep_ < o_.script.size() && o_.script[nextStep_].frame <= tick; ++nextStep_) {
-        const ScriptStep& step = o_.script[nextStep_];
-        const int key = step.key.empty() ? GLFW_KEY_UNKNOWN : glfwKeyForName(step.key).value_or(0);
-        switch (step.kind) {
-            case Kind::Tap:
-                onKey(key, GLFW_PRESS);
-                onKey(key, GLFW_RELEASE);
-                break;
-            case Kind::Press:
-                onKey(key, GLFW_PRESS);
-                break;
-            case Kind::Release:
-                onKey(key, GLFW_RELEASE);
-                break;
-            case Kind::Size:
-                glfwSetWindowSize(window_.handle(), step.x, step.y);
-                break;
-            case Kind::Drag: {
-                const glm::dvec2 from = input_.cursorPosition();
-                onMouseButton(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS);
-                onCursor(from + glm::dvec2(step.x, step.y));
-                onMouseButton(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE);
-                break;
-            }
-            case Kind::Iconify:
-                glfwIconifyWindow(window_.handle());
-                break;
-            case Kind::Restore:
-                glfwRestoreWindow(window_.handle());
-                break;
-            case Kind::Close:
-                glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
-                break;
-        }
+void WindowApp::toggleEffect(size_t i) {
+    if (i >= renderer_->effectCount()) {
+        log_.info("key " + std::to_string(i + 1) + ": the chain has " +
+                  std::to_string(renderer_->effectCount()) + " effect(s)");
+        return;
     }
+    vkDeviceWaitIdle(device_);  // the chain's bindings change
+    renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
+    log_.info("effect " + effectLabel(o_.effects, i) +
+              (renderer_->effectEnabled(i) ? " enabled" : " disabled"));
+    title_.refresh(wallClock(), *renderer_);
 }
 
-void WindowApp::recreateOutput() {
-    vkDeviceWaitIdle(device_);
-    VkExtent2D extent = window_.framebufferExtent();
-    if (swapchain_) {
-        if (!swapchain_->recreate(extent)) return;  // minimised
-        frames_->swapchainChanged();
-        extent = swapchain_->extent();
-    }
-    if (extent.width != renderer_->extent().width || extent.height != renderer_->extent().height) {
-        renderer_->resize(extent);
-        if (images_) images_->resize(extent);
-    }
-    log_.info(std::string(swapchain_ ? "swapchain: " : "X11 images: ") +
-              std::to_string(extent.width) + "x" + std::to_string(extent.height));
-}
-
-PresentFrames::Status WindowApp::draw(const FrameState& state, Screenshot* shot) {
-    if (frames_) return frames_->draw(*renderer_, state, shot);
-    images_->draw(*renderer_, state, shot);
-    return PresentFrames::Status::Presented;
-}
-
-void WindowApp::updateTitle() {
-    const double now = wallClock();
-    const double elapsed = now - titleSince_;
-    char fps[64] = "";
-    if (elapsed > 0 && titleFrames_ > 0)
-        std::snprintf(fps, sizeof fps, " - %.1f frames/s", titleFrames_ / elapsed);
-    std::string effects;
-    for (size_t i = 0; i < renderer_->effectCount(); ++i)
-        effects += (effects.empty() ? "" : ", ") + effectLabel(i) +
-                   (renderer_->effectEnabled(i) ? "" : " (off)");
-    window_.setTitle(kWindowTitle + std::string(fps) +
-                     " - effects: " + (effects.empty() ? "none" : effects));
-    titleFrames_ = 0;
-    titleSince_ = now;
-}
-
-void WindowApp::saveScreenshot(const Screenshot& shot) {
-    const std::filesystem::path path = screenshotPath();
-    writePng(path, shot.width, shot.height, shot.rgba, false);
-    log_.normal("screenshot: wrote " + path.string() + " (" + std::to_string(shot.width) + "x" +
-                std::to_string(shot.height) + ")");
+FrameState WindowApp::frameState(uint32_t frame) const {
+    const VkExtent2D extent = output_->extent();
+    FrameState state =
+        makeFrameState(scene_, now_, frame, extent.width, extent.height, o_.fovDegrees);
+    const glm::dvec2 cursor = input_.cursorPosition();
+    const VkExtent2D size = window_.windowSize();
+    if (size.width > 0 && size.height > 0)  // GL window coordinates: pixels, origin bottom-left
+        state.mouse = {cursor.x * extent.width / size.width,
+                       extent.height - cursor.y * extent.height / size.height};
+    return state;
 }
 
 int WindowApp::run() {
     const bool scripted = !o_.script.empty();
-    const float sensitivity = static_cast<float>(o_.sensitivity) / 100.0f;
     FrameTimes times(0.0);  // wall clock
-    double last = 0.0;      // the previous frame's clock
     bool stale = false;
     uint32_t frame = 0;
     start_ = glfwGetTime();
-    updateTitle();
+    title_.refresh(wallClock(), *renderer_);
     for (uint32_t tick = 0; !glfwWindowShouldClose(window_.handle()); ++tick) {
         now_ = scripted ? fixedFrameTime(tick) : wallClock();
         glfwPollEvents();
-        runScript(tick);
+        script_.play(tick);
         if (glfwWindowShouldClose(window_.handle())) break;
 
         const VkExtent2D fb = window_.framebufferExtent();
@@ -329,50 +176,30 @@ int WindowApp::run() {
                 glfwWaitEvents();
             continue;
         }
-        if (stale || fb.width != outputExtent().width || fb.height != outputExtent().height) {
-            recreateOutput();
+        const VkExtent2D extent = output_->extent();
+        if (stale || fb.width != extent.width || fb.height != extent.height) {
+            output_->recreate(*renderer_);
             stale = false;
         }
 
-        // Motion: keys and the left stick move, the right stick turns, all per second.
-        const float dt = static_cast<float>(std::clamp(now_ - last, 0.0, 0.25));
-        last = now_;
         const GamepadSample pad = gamepads_.poll();
         for (size_t i = 0; i < pad.buttons.size(); ++i)
             if (pad.buttons[i]) triggerCrystal(scene_, i, now_);
-        const Motion keys = input_.keyboardMotion();
-        const float step = kMoveSpeed * dt;
-        if (keys.forward != 0.0f || keys.right != 0.0f)
-            moveCamera(scene_.camera, keys.forward * step, keys.right * step);
-        if (pad.move.forward != 0.0f || pad.move.right != 0.0f)
-            moveCamera(scene_.camera, pad.move.forward * step * sensitivity,
-                       pad.move.right * step * sensitivity);
-        if (pad.turn != glm::vec2(0.0f))
-            turnCamera(scene_.camera, pad.turn.x * kStickTurnRadiansPerSecond * dt * sensitivity,
-                       pad.turn.y * kStickTurnRadiansPerSecond * dt * sensitivity);
-
+        motion_.update(scene_.camera, now_, input_.keyboardMotion(), pad);
         events_.pressThrough(frame, scene_, now_);  // once, though a frame may be drawn again
-
-        const VkExtent2D extent = outputExtent();
-        FrameState state =
-            makeFrameState(scene_, now_, frame, extent.width, extent.height, o_.fovDegrees);
-        const glm::dvec2 cursor = input_.cursorPosition();
-        const VkExtent2D size = window_.windowSize();
-        if (size.width > 0 && size.height > 0)  // GL window coordinates: pixels, origin bottom-left
-            state.mouse = {cursor.x * extent.width / size.width,
-                           extent.height - cursor.y * extent.height / size.height};
 
         // --out: every frame of a pattern, else the last of --frames.
         const bool writeOut = out_ && out_->wants(frame);
         Screenshot shot;
-        const auto status = draw(state, screenshotWanted_ || writeOut ? &shot : nullptr);
+        const auto status = output_->draw(*renderer_, frameState(frame),
+                                          screenshotWanted_ || writeOut ? &shot : nullptr);
         if (status == PresentFrames::Status::OutOfDate) {
             stale = true;  // drawn again after recreation; a screenshot stays wanted
             continue;
         }
         stale = status == PresentFrames::Status::Stale;
         if (screenshotWanted_) {
-            saveScreenshot(shot);
+            saveScreenshot(shot, log_);
             screenshotWanted_ = false;
         }
         if (writeOut) out_->write(frame, shot.width, shot.height, shot.rgba, false);
@@ -381,26 +208,12 @@ int WindowApp::run() {
         ++frame;
         if (o_.framesGiven && frame >= o_.frames)
             glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
-        ++titleFrames_;
-        if (wall - titleSince_ >= kTitleRefreshSeconds) updateTitle();
+        title_.frameDrawn(wall, *renderer_);
     }
 
     if (out_) out_->finish(frame);
-    if (!times.intervals().empty()) {
-        const FrameTimeStats stats = frameTimeStats(times.intervals());
-        char line[256];
-        const std::string presentation =
-            swapchain_
-                ? std::string("present mode ") + vk::presentModeName(swapchain_->presentMode())
-                : "X11 images";
-        std::snprintf(line, sizeof line,
-                      "window: %u frames presented, %.2f frames/s after the first (median %.2f "
-                      "ms, p95 %.2f ms), %ux%u, %s",
-                      frame, times.intervals().size() / stats.total, 1000.0 * stats.median,
-                      1000.0 * stats.p95, outputExtent().width, outputExtent().height,
-                      presentation.c_str());
-        log_.normal(line);
-    }
+    const std::string summary = windowSummary(frame, times, output_->extent(), output_->describe());
+    if (!summary.empty()) log_.normal(summary);
     return 0;
 }
 

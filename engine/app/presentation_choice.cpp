@@ -1,0 +1,28 @@
+#include "app/presentation_choice.hpp"
+
+#include "vk/physical_device.hpp"
+#include "window/x11_image_present.hpp"
+
+namespace crystals {
+
+bool presentsX11Images(Presentation requested, const vk::GpuInfo& gpu, GLFWwindow* window) {
+    switch (requested) {
+        case Presentation::Swapchain:
+            return false;
+        case Presentation::X11Images:
+            return true;
+        case Presentation::Auto:
+            break;
+    }
+    return gpu.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU && x11ServerLacksDri3(window);
+}
+
+std::string presentationText(Presentation requested, bool x11Images) {
+    if (!x11Images) return "presentation: swapchain";
+    return "presentation: X11 images (" +
+           std::string(requested == Presentation::Auto ? "a CPU device on an X server without DRI3"
+                                                       : "--present x11") +
+           "; no vertical sync)";
+}
+
+}  // namespace crystals

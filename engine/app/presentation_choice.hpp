@@ -1,0 +1,22 @@
+// How the window's frames reach the screen (--present): the Vulkan swapchain, or X11 images
+// for a CPU device on an X server without DRI3 (window/x11_image_present.hpp).
+#pragma once
+
+#include <string>
+
+#include "app/options.hpp"
+
+struct GLFWwindow;
+
+namespace crystals {
+
+namespace vk {
+struct GpuInfo;
+}
+
+// True for X11 images: asked for, or chosen by `auto` for `gpu` and `window`.
+bool presentsX11Images(Presentation requested, const vk::GpuInfo& gpu, GLFWwindow* window);
+// "presentation: ..." for the log: which one, and why X11 images.
+std::string presentationText(Presentation requested, bool x11Images);
+
+}  // namespace crystals

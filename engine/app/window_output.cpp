@@ -1,0 +1,69 @@
+#include "app/window_output.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/presentation_choice.hpp"
+#include "core/log.hpp"
+
+namespace crystals {
+
+WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::Device& device,
+                           const Surface& surface, const Window& window, const Log& log)
+    : device_(&device), window_(&window), log_(&log) {
+    const bool x11 = presentsX11Images(o.present, gpu, window.handle());
+    if (x11)
+        x11_.emplace(window.handle());
+    else
+        swapchain_.emplace(device, surface, o.vsync, log);
+    log.info(presentationText(o.present, x11));
+    VkExtent2D extent = window.framebufferExtent();
+    while (swapchain_ ? !swapchain_->recreate(extent) : extent.width == 0 || extent.height == 0) {
+        glfwWaitEvents();  // minimised from the start
+        extent = window.framebufferExtent();
+    }
+    if (swapchain_) {
+        frames_.emplace(device, *swapchain_);
+    } else {
+        x11Extent_ = extent;
+        images_.emplace(device, *x11_, extent);
+    }
+}
+
+VkExtent2D WindowOutput::extent() const {
+    return swapchain_ ? swapchain_->extent() : x11Extent_;
+}
+
+void WindowOutput::recreate(Renderer& renderer) {
+    vkDeviceWaitIdle(*device_);
+    VkExtent2D extent = window_->framebufferExtent();
+    if (swapchain_) {
+        if (!swapchain_->recreate(extent)) return;  // minimised
+        frames_->swapchainChanged();
+        extent = swapchain_->extent();
+    }
+    if (extent.width != renderer.extent().width || extent.height != renderer.extent().height) {
+        renderer.resize(extent);
+        if (images_) {
+            images_->resize(extent);
+            x11Extent_ = extent;
+        }
+    }
+    log_->info(std::string(swapchain_ ? "swapchain: " : "X11 images: ") +
+               std::to_string(extent.width) + "x" + std::to_string(extent.height));
+}
+
+PresentFrames::Status WindowOutput::draw(Renderer& renderer, const FrameState& state,
+                                         Screenshot* shot) {
+    if (frames_) return frames_->draw(renderer, state, shot);
+    images_->draw(renderer, state, shot);
+    return PresentFrames::Status::Presented;
+}
+
+std::string WindowOutput::describe() const {
+    return swapchain_
+               ? std::string("present mode ") + vk::presentModeName(swapchain_->presentMode())
+               : "X11 images";
+}
+
+}  // namespace crystals

@@ -1,0 +1,43 @@
+// What the window says about its frames: the title (frames/s and the effects, refreshed
+// twice a second) and the closing statistics line.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "app/frame_stats.hpp"
+#include "render/renderer.hpp"
+#include "window/window.hpp"
+
+namespace crystals {
+
+inline constexpr const char* kWindowTitle = "Demo Math";
+
+// Chain entry `i`'s label: its --effects name or --effect path (`labels`), else "effect N".
+std::string effectLabel(std::span<const std::string> labels, size_t i);
+
+class WindowTitle {
+  public:
+    // `window` and `labels` must outlive the title.
+    WindowTitle(Window& window, std::span<const std::string> labels)
+        : window_(&window), labels_(labels) {}
+
+    // Sets the title now: the frames/s since the last refresh, and each effect, on or off.
+    void refresh(double now, const Renderer& renderer);
+    // Counts a frame drawn at `now`, refreshing when the last refresh is half a second old.
+    void frameDrawn(double now, const Renderer& renderer);
+
+  private:
+    Window* window_;
+    std::span<const std::string> labels_;
+    uint32_t frames_ = 0;  // since `since_`
+    double since_ = 0.0;
+};
+
+// "window: N frames presented, F frames/s after the first (median, p95), WxH, PRESENTATION";
+// empty when fewer than two frames were drawn.
+std::string windowSummary(uint32_t frames, const FrameTimes& times, VkExtent2D extent,
+                          const std::string& presentation);
+
+}  // namespace crystals
