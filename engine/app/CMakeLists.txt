@@ -1,5 +1,29 @@
 crystals_add_layer(app
-  SOURCES options.cpp simulation.cpp headless.cpp window_app.cpp
+  SOURCES
+    camera_motion.cpp
+    crystal_keys.cpp
+    event_playback.cpp
+    frame_output.cpp
+    frame_pattern.cpp
+    frame_stats.cpp
+    glfw_callbacks.cpp
+    headless.cpp
+    option_parser.cpp
+    option_rules.cpp
+    option_values.cpp
+    options.cpp
+    presentation_choice.cpp
+    render_setup.cpp
+    screenshot.cpp
+    script_keys.cpp
+    script_language.cpp
+    script_playback.cpp
+    simulation.cpp
+    text_values.cpp
+    usage_error.cpp
+    window_app.cpp
+    window_output.cpp
+    window_stats.cpp
   LAYERS core vk scene io assets render window
   PRIVATE_LIBS glfw)
 
