@@ -34,6 +34,16 @@ find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 add_library(stb INTERFACE)
 target_include_directories(stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
 
+# volk (Debian libvulkan-volk-dev) ships volk.h and volk.c, without a CMake config: its source
+# is built here, as C, without our warnings. It opens the Vulkan loader at run time.
+find_path(VOLK_INCLUDE_DIR volk.h REQUIRED)
+find_file(VOLK_SOURCE volk.c PATHS ${VOLK_INCLUDE_DIR} NO_DEFAULT_PATH REQUIRED)
+enable_language(C)
+add_library(volk STATIC ${VOLK_SOURCE})
+target_include_directories(volk SYSTEM PUBLIC ${VOLK_INCLUDE_DIR})
+target_compile_definitions(volk PUBLIC VK_NO_PROTOTYPES)
+target_link_libraries(volk PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS})
+
 include(cmake/ResgenArchive.cmake)
 include(cmake/Testing.cmake)
 enable_testing()

@@ -12,7 +12,7 @@ target_link_libraries(crystals_base PUBLIC crystals_options glm::glm PRIVATE stb
 target_compile_definitions(crystals_base PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 
 # The renderer: Vulkan concerns (vk/), render passes and draws (render/), assets and meshes.
-# The loader is opened at run time (vk/loader.cpp), so nothing links libvulkan itself.
+# volk opens the loader at run time (vk/loader.cpp), so nothing links libvulkan itself.
 add_library(crystals_engine STATIC
   assets/asset_source.cpp
   io/image_decode.cpp
@@ -52,7 +52,7 @@ add_library(crystals_engine STATIC
   app/window_app.cpp
 )
 target_link_libraries(crystals_engine
-  PUBLIC crystals_base res glsl_compiler Vulkan::Headers Threads::Threads ${CMAKE_DL_LIBS}
+  PUBLIC crystals_base res glsl_compiler volk Vulkan::Headers Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE stb tinyobjloader::tinyobjloader glfw X11::X11)
 target_compile_definitions(crystals_engine PUBLIC VK_NO_PROTOTYPES)
 resgen_add_archive(crystals_engine NAME crystals_assets BASE_DIR ${CMAKE_BINARY_DIR}/archive

@@ -65,7 +65,7 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface)
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
-    loadDeviceFunctions(device_);
+    volkLoadDevice(device_);
     depthResolve_ = depthResolve_ && vkCreateRenderPass2KHR != nullptr;
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 }

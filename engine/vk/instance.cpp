@@ -53,8 +53,8 @@ std::vector<VkExtensionProperties> instanceExtensions() {
 Instance::Instance(const InstanceConfig& config, const Log& log, ValidationReport& report)
     : counter_(std::make_unique<Counter>(Counter{&log, &report})) {
     loadLoader();
-    uint32_t version = 0;
-    VK_CHECK(vkEnumerateInstanceVersion(&version));
+    uint32_t version = VK_API_VERSION_1_0;  // a 1.0 loader lacks vkEnumerateInstanceVersion
+    if (vkEnumerateInstanceVersion) VK_CHECK(vkEnumerateInstanceVersion(&version));
     if (version < VK_API_VERSION_1_1) {
         throw Error("the Vulkan loader offers version " +
                     std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
@@ -123,7 +123,9 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
             "no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER): install a "
             "driver, e.g. the mesa-vulkan-drivers package for lavapipe");
     VK_CHECK(result);
-    loadInstanceFunctions(instance_);
+    // Instance level only: the device's entry points come from the device itself once it
+    // exists (volkLoadDevice), bypassing the loader's dispatch.
+    volkLoadInstanceOnly(instance_);
 
     if (config.validation) {
         VkResult r =

@@ -1,26 +1,15 @@
-// The Vulkan loader, opened at run time so that a machine without it gets a clear message
-// instead of the dynamic linker's. Entry points are global function pointers, as the loader's
-// own prototypes would be, filled level by level: global, instance, device.
+// The Vulkan entry points: volk's global function pointers (volk.h), filled level by level.
+// The loader itself is opened at run time, so that a machine without it gets a clear message
+// instead of the dynamic linker's.
 #pragma once
 
-#include <vulkan/vulkan.h>  // VK_NO_PROTOTYPES is set for every engine target
-
-#define CRYSTALS_VK_DECLARE(name) extern PFN_##name name;
-#define CRYSTALS_VK_GLOBAL CRYSTALS_VK_DECLARE
-#define CRYSTALS_VK_INSTANCE CRYSTALS_VK_DECLARE
-#define CRYSTALS_VK_INSTANCE_OPTIONAL CRYSTALS_VK_DECLARE
-#define CRYSTALS_VK_DEVICE CRYSTALS_VK_DECLARE
-#define CRYSTALS_VK_DEVICE_OPTIONAL CRYSTALS_VK_DECLARE
-extern PFN_vkGetInstanceProcAddr vkGetInstanceProcAddr;
-#include "vk/functions.inl"
-#undef CRYSTALS_VK_DECLARE
+#include <volk.h>  // VK_NO_PROTOTYPES is set for every engine target
 
 namespace crystals::vk {
 
-// Opens libvulkan.so.1 (once; later calls do nothing). Throws crystals::Error naming the
-// package that provides it when it is missing.
+// Opens libvulkan.so.1 and loads the global entry points (once; later calls do nothing).
+// Throws crystals::Error naming the packages that provide it when it is missing. The instance
+// and device entry points follow with volkLoadInstanceOnly and volkLoadDevice.
 void loadLoader();
-void loadInstanceFunctions(VkInstance instance);
-void loadDeviceFunctions(VkDevice device);
 
 }  // namespace crystals::vk

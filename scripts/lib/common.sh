@@ -7,6 +7,7 @@ CRYSTALS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 CRYSTALS_PACKAGES=(
     cmake ninja-build g++ pkg-config
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
+    libvulkan-volk-dev  # crystals_engine (engine/vk): volk.h and volk.c, the Vulkan entry points
     glslang-tools glslang-dev spirv-tools
     libglm-dev libglfw3-dev libx11-dev libtinyobjloader-dev libstb-dev libgtest-dev zlib1g-dev
     xvfb xdotool twm time
