@@ -6,7 +6,7 @@
 
 namespace crystals::vk {
 
-const char* resultName(VkResult result) {
+std::string resultName(VkResult result) {
     switch (result) {
 #define CRYSTALS_RESULT(name) \
     case name:                \
@@ -42,7 +42,7 @@ const char* resultName(VkResult result) {
         CRYSTALS_RESULT(VK_ERROR_VALIDATION_FAILED_EXT)
 #undef CRYSTALS_RESULT
         default:
-            return "VK_RESULT_UNKNOWN";
+            return "VkResult " + std::to_string(result);
     }
 }
 

@@ -3,11 +3,14 @@
 // SUBOPTIMAL, TIMEOUT) are handled where they occur, not here.
 #pragma once
 
+#include <string>
+
 #include "vk/loader.hpp"
 
 namespace crystals::vk {
 
-const char* resultName(VkResult result);
+// "VK_ERROR_DEVICE_LOST"; a code without a name here prints as its number ("VkResult -13").
+std::string resultName(VkResult result);
 [[noreturn]] void throwResult(const char* call, VkResult result, const char* file, int line);
 
 }  // namespace crystals::vk
