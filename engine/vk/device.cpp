@@ -64,14 +64,12 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface)
     info.pQueueCreateInfos = &queueInfo;
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
-    volkLoadDevice(device_);
+    VkDevice device;
+    VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device));
+    volkLoadDevice(device);  // first: vkDestroyDevice is one of the entry points it loads
+    device_ = UniqueDevice(device);
     depthResolve_ = depthResolve_ && vkCreateRenderPass2KHR != nullptr;
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-}
-
-Device::~Device() {
-    if (device_) vkDestroyDevice(device_, nullptr);
 }
 
 uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {

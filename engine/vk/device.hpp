@@ -1,6 +1,7 @@
 // The logical device and its one queue: graphics, and presentation when a surface is given.
 #pragma once
 
+#include "vk/handle.hpp"
 #include "vk/physical_device.hpp"
 
 namespace crystals::vk {
@@ -9,7 +10,6 @@ class Device {
   public:
     // `surface` may be VK_NULL_HANDLE (headless): then no swapchain extension is enabled.
     Device(const GpuInfo& gpu, VkSurfaceKHR surface);
-    ~Device();
     Device(const Device&) = delete;
     Device& operator=(const Device&) = delete;
 
@@ -34,7 +34,7 @@ class Device {
     VkPhysicalDeviceProperties properties_;
     VkPhysicalDeviceMemoryProperties memory_;
     uint32_t queueFamily_ = 0;
-    VkDevice device_ = VK_NULL_HANDLE;
+    UniqueDevice device_;
     VkQueue queue_ = VK_NULL_HANDLE;
     bool depthResolve_ = false;
 };

@@ -2,35 +2,39 @@
 // so destruction runs in reverse order of construction, never by hand-kept lists.
 #pragma once
 
+#include <cstddef>
+#include <type_traits>
 #include <utility>
 
 #include "vk/loader.hpp"
 
 namespace crystals::vk {
 
-// A handle created from a VkDevice and destroyed by `Destroy(device, handle, nullptr)`.
-// `Destroy` names the global entry point itself (read at destruction time, once loaded).
-template <typename Handle, auto& Destroy>
-class DeviceHandle {
+// Owns `Handle` and what releasing it needs (`Parent`: the device it came from, say), and
+// releases it with `Release(parent, handle)` when it is reset, replaced or destroyed.
+template <typename Handle, typename Parent, auto Release>
+class Unique {
   public:
-    DeviceHandle() = default;
-    DeviceHandle(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
-    DeviceHandle(DeviceHandle&& other) noexcept
-        : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
-    DeviceHandle& operator=(DeviceHandle&& other) noexcept {
+    Unique() = default;
+    Unique(Parent parent, Handle handle) : parent_(parent), handle_(handle) {}
+    explicit Unique(Handle handle) requires std::is_same_v<Parent, std::nullptr_t>
+        : handle_(handle) {}
+    Unique(Unique&& other) noexcept
+        : parent_(other.parent_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
+    Unique& operator=(Unique&& other) noexcept {
         if (this != &other) {
             reset();
-            device_ = other.device_;
+            parent_ = other.parent_;
             handle_ = std::exchange(other.handle_, VK_NULL_HANDLE);
         }
         return *this;
     }
-    DeviceHandle(const DeviceHandle&) = delete;
-    DeviceHandle& operator=(const DeviceHandle&) = delete;
-    ~DeviceHandle() { reset(); }
+    Unique(const Unique&) = delete;
+    Unique& operator=(const Unique&) = delete;
+    ~Unique() { reset(); }
 
-    void reset() {
-        if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    void reset() noexcept {
+        if (handle_ != VK_NULL_HANDLE) Release(parent_, handle_);
         handle_ = VK_NULL_HANDLE;
     }
     Handle get() const { return handle_; }
@@ -38,9 +42,36 @@ class DeviceHandle {
     explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
 
   private:
-    VkDevice device_ = VK_NULL_HANDLE;
+    Parent parent_{};
     Handle handle_ = VK_NULL_HANDLE;
 };
+
+// `Destroy` names volk's global entry point itself: the pointer is read at destruction time,
+// once it is loaded.
+template <typename Handle, auto& Destroy>
+void destroyTopLevel(std::nullptr_t, Handle handle) noexcept {
+    Destroy(handle, nullptr);
+}
+template <typename Parent, typename Handle, auto& Destroy>
+void destroyChild(Parent parent, Handle handle) noexcept {
+    Destroy(parent, handle, nullptr);
+}
+
+// Destroyed by `Destroy(handle, nullptr)`: VkInstance, VkDevice.
+template <typename Handle, auto& Destroy>
+using TopLevelHandle = Unique<Handle, std::nullptr_t, destroyTopLevel<Handle, Destroy>>;
+// Created from a VkInstance, destroyed by `Destroy(instance, handle, nullptr)`.
+template <typename Handle, auto& Destroy>
+using InstanceHandle = Unique<Handle, VkInstance, destroyChild<VkInstance, Handle, Destroy>>;
+// Created from a VkDevice, destroyed by `Destroy(device, handle, nullptr)`.
+template <typename Handle, auto& Destroy>
+using DeviceHandle = Unique<Handle, VkDevice, destroyChild<VkDevice, Handle, Destroy>>;
+
+using UniqueInstance = TopLevelHandle<VkInstance, vkDestroyInstance>;
+using UniqueDebugMessenger =
+    InstanceHandle<VkDebugUtilsMessengerEXT, vkDestroyDebugUtilsMessengerEXT>;
+using UniqueSurface = InstanceHandle<VkSurfaceKHR, vkDestroySurfaceKHR>;
+using UniqueDevice = TopLevelHandle<VkDevice, vkDestroyDevice>;
 
 using UniqueBuffer = DeviceHandle<VkBuffer, vkDestroyBuffer>;
 using UniqueMemory = DeviceHandle<VkDeviceMemory, vkFreeMemory>;

@@ -117,29 +117,23 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    VkResult result = vkCreateInstance(&info, nullptr, &instance_);
+    VkInstance instance;
+    VkResult result = vkCreateInstance(&info, nullptr, &instance);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
         throw Error(
             "no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER): install a "
             "driver, e.g. the mesa-vulkan-drivers package for lavapipe");
     VK_CHECK(result);
+    instance_ = UniqueInstance(instance);
     // Instance level only: the device's entry points come from the device itself once it
     // exists (volkLoadDevice), bypassing the loader's dispatch.
     volkLoadInstanceOnly(instance_);
 
     if (config.validation) {
-        VkResult r =
-            vkCreateDebugUtilsMessengerEXT(instance_, &messengerInfo, nullptr, &messenger_);
-        if (r != VK_SUCCESS) {
-            vkDestroyInstance(instance_, nullptr);
-            throwResult("vkCreateDebugUtilsMessengerEXT", r, __FILE__, __LINE__);
-        }
+        VkDebugUtilsMessengerEXT messenger;
+        VK_CHECK(vkCreateDebugUtilsMessengerEXT(instance_, &messengerInfo, nullptr, &messenger));
+        messenger_ = UniqueDebugMessenger(instance_, messenger);
     }
-}
-
-Instance::~Instance() {
-    if (messenger_) vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
-    vkDestroyInstance(instance_, nullptr);
 }
 
 }  // namespace crystals::vk

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "vk/loader.hpp"
+#include "vk/handle.hpp"
 
 namespace crystals {
 class Log;
@@ -29,13 +29,12 @@ struct ValidationReport {
 class Instance {
   public:
     Instance(const InstanceConfig& config, const Log& log, ValidationReport& report);
-    ~Instance();
     Instance(const Instance&) = delete;
     Instance& operator=(const Instance&) = delete;
 
     VkInstance get() const { return instance_; }
     operator VkInstance() const { return instance_; }  // NOLINT
-    bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+    bool validation() const { return static_cast<bool>(messenger_); }
 
     struct Counter {
         const Log* log;
@@ -43,9 +42,11 @@ class Instance {
     };
 
   private:
-    VkInstance instance_ = VK_NULL_HANDLE;
-    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-    std::unique_ptr<Counter> counter_;  // stable address for the messenger's user data
+    // Destroyed in reverse: the messenger, then the instance (whose destruction may still
+    // send messages, through the messenger chained at creation), then the counter.
+    std::unique_ptr<Counter> counter_;  // stable address for the messengers' user data
+    UniqueInstance instance_;
+    UniqueDebugMessenger messenger_;
 };
 
 }  // namespace crystals::vk

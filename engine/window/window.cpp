@@ -107,16 +107,14 @@ void Window::setTitle(const std::string& title) {
     glfwSetWindowTitle(window_, title.c_str());
 }
 
-Surface::Surface(VkInstance instance, const Window& window) : instance_(instance) {
-    const VkResult result = glfwCreateWindowSurface(instance, window.handle(), nullptr, &surface_);
+Surface::Surface(VkInstance instance, const Window& window) {
+    VkSurfaceKHR surface;
+    const VkResult result = glfwCreateWindowSurface(instance, window.handle(), nullptr, &surface);
     if (result != VK_SUCCESS)
         throw NoWindowError(
             std::string("no Vulkan surface for the window (glfwCreateWindowSurface: ") +
             vk::resultName(result) + "); --headless renders off screen to a PNG");
-}
-
-Surface::~Surface() {
-    if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
+    surface_ = vk::UniqueSurface(instance, surface);
 }
 
 }  // namespace crystals

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "vk/loader.hpp"
+#include "vk/handle.hpp"
 
 struct GLFWwindow;
 
@@ -65,15 +65,11 @@ class Window {
 class Surface {
   public:
     Surface(VkInstance instance, const Window& window);
-    ~Surface();
-    Surface(const Surface&) = delete;
-    Surface& operator=(const Surface&) = delete;
     VkSurfaceKHR get() const { return surface_; }
     operator VkSurfaceKHR() const { return surface_; }  // NOLINT
 
   private:
-    VkInstance instance_;
-    VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+    vk::UniqueSurface surface_;
 };
 
 }  // namespace crystals
