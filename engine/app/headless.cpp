@@ -107,7 +107,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
         for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
         log.warning(names + ": for the window; ignored off screen");
     }
-    vk::Device device(gpu, VK_NULL_HANDLE);
+    vk::Device device(gpu, VK_NULL_HANDLE, log);
     const VkExtent2D extent{o.width, o.height};
     checkExtent(device, extent);
 

@@ -23,6 +23,7 @@
 #include "io/png.hpp"
 #include "render/present.hpp"
 #include "render/present_x11.hpp"
+#include "vk/check.hpp"
 #include "vk/instance.hpp"
 #include "vk/swapchain.hpp"
 #include "window/input.hpp"
@@ -74,7 +75,7 @@ class WindowApp {
           instance_({o.validate, glfw_.surfaceExtensions()}, log, report),
           surface_(instance_, window_),
           gpu_(vk::chooseGpu(vk::listGpus(instance_), o.gpu)),
-          device_(gpu_, surface_),
+          device_(gpu_, surface_, log),
           assets_(o.assets) {
         log.info(std::string("device: ") + gpu_.properties.deviceName);
         if (o.outGiven) checkWritable(framePath(o.out, 0));  // before any frame, as headless
@@ -187,7 +188,7 @@ void WindowApp::onKey(int key, int action) {
                           std::to_string(renderer_->effectCount()) + " effect(s)");
                 break;
             }
-            vkDeviceWaitIdle(device_);  // the chain's bindings change
+            VK_CHECK(vkDeviceWaitIdle(device_));  // the chain's bindings change
             renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
             log_.info("effect " + effectLabel(i) +
                       (renderer_->effectEnabled(i) ? " enabled" : " disabled"));
@@ -259,7 +260,7 @@ void WindowApp::runScript(uint32_t tick) {
 }
 
 void WindowApp::recreateOutput() {
-    vkDeviceWaitIdle(device_);
+    VK_CHECK(vkDeviceWaitIdle(device_));
     VkExtent2D extent = window_.framebufferExtent();
     if (swapchain_) {
         if (!swapchain_->recreate(extent)) return;  // minimised

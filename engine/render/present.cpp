@@ -21,8 +21,9 @@ PresentFrames::PresentFrames(const vk::Device& device, const vk::Swapchain& swap
 }
 
 PresentFrames::~PresentFrames() {
-    // Nothing may be destroyed while the GPU still runs a frame.
-    vkDeviceWaitIdle(*device_);
+    // Nothing may be destroyed while the GPU still runs a frame. A destructor must not throw:
+    // a failed wait is logged.
+    VK_CHECK_LOG(device_->log(), vkDeviceWaitIdle(*device_));
 }
 
 void PresentFrames::swapchainChanged() {

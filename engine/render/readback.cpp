@@ -18,8 +18,9 @@ OffscreenFrames::OffscreenFrames(const vk::Device& device, VkExtent2D extent)
 }
 
 OffscreenFrames::~OffscreenFrames() {
-    // Nothing may be destroyed while the GPU still runs a frame.
-    vkDeviceWaitIdle(*device_);
+    // Nothing may be destroyed while the GPU still runs a frame. A destructor must not throw:
+    // a failed wait is logged.
+    VK_CHECK_LOG(device_->log(), vkDeviceWaitIdle(*device_));
 }
 
 void OffscreenFrames::submit(uint32_t slot, Renderer& renderer, const FrameState& state,

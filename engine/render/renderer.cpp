@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "scene/scene.hpp"
+#include "vk/check.hpp"
 
 namespace crystals {
 namespace {
@@ -139,7 +140,7 @@ void Renderer::reloadChangedShaders() {
     if (reloads.empty()) return;
     // The frames in flight still use the old pipelines and descriptor sets.
     const auto waitStart = std::chrono::steady_clock::now();
-    vkDeviceWaitIdle(*device_);
+    VK_CHECK(vkDeviceWaitIdle(*device_));
     const double waitMs = msSince(waitStart);
     auto figures = [&](double compileMs, double pipelineMs) {
         char text[160];

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 
 namespace crystals::vk {
 
@@ -46,9 +47,25 @@ std::string resultName(VkResult result) {
     }
 }
 
+namespace {
+
+std::string failure(const char* call, VkResult result, const char* file, int line) {
+    return std::string(call) + " failed with " + resultName(result) + " (" + file + ":" +
+           std::to_string(line) + ")";
+}
+
+}  // namespace
+
 void throwResult(const char* call, VkResult result, const char* file, int line) {
-    throw Error(std::string(call) + " failed with " + resultName(result) + " (" + file + ":" +
-                std::to_string(line) + ")");
+    throw Error(failure(call, result, file, line));
+}
+
+void logResult(const Log& log, const char* call, VkResult result, const char* file,
+               int line) noexcept {
+    try {
+        log.error(failure(call, result, file, line));
+    } catch (...) {  // out of memory for the message: nothing more can be said
+    }
 }
 
 }  // namespace crystals::vk

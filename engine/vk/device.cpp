@@ -8,8 +8,8 @@
 
 namespace crystals::vk {
 
-Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface)
-    : physical_(gpu.handle), properties_(gpu.properties) {
+Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
+    : log_(&log), physical_(gpu.handle), properties_(gpu.properties) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
     uint32_t count = 0;

@@ -4,12 +4,17 @@
 #include "vk/handle.hpp"
 #include "vk/physical_device.hpp"
 
+namespace crystals {
+class Log;
+}
+
 namespace crystals::vk {
 
 class Device {
   public:
     // `surface` may be VK_NULL_HANDLE (headless): then no swapchain extension is enabled.
-    Device(const GpuInfo& gpu, VkSurfaceKHR surface);
+    // `log` outlives the device: failures in destructors, which must not throw, go there.
+    Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log);
     Device(const Device&) = delete;
     Device& operator=(const Device&) = delete;
 
@@ -19,6 +24,7 @@ class Device {
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
     VkQueue queue() const { return queue_; }
+    const Log& log() const { return *log_; }
     uint32_t queueFamily() const { return queueFamily_; }
 
     // A memory type allowed by `typeBits` with all of `required`; throws when there is none.
@@ -30,6 +36,7 @@ class Device {
     bool depthResolve() const { return depthResolve_; }
 
   private:
+    const Log* log_;
     VkPhysicalDevice physical_;
     VkPhysicalDeviceProperties properties_;
     VkPhysicalDeviceMemoryProperties memory_;
