@@ -20,18 +20,19 @@ DescriptorPool::DescriptorPool(const vk::Device& device, uint32_t maxSets) : dev
     pool_ = vk::UniqueDescriptorPool(device, pool);
 }
 
-VkDescriptorSet DescriptorPool::allocate(VkDescriptorSetLayout layout) {
+DescriptorSet DescriptorPool::allocate(VkDescriptorSetLayout layout) {
     VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     info.descriptorPool = pool_;
     info.descriptorSetCount = 1;
     info.pSetLayouts = &layout;
     VkDescriptorSet set;
     VK_CHECK(vkAllocateDescriptorSets(*device_, &info, &set));
-    return set;
+    return DescriptorSet(this, set);
 }
 
-void DescriptorPool::free(VkDescriptorSet set) {
-    VK_CHECK(vkFreeDescriptorSets(*device_, pool_, 1, &set));
+void freeDescriptorSet(DescriptorPool* pool, VkDescriptorSet set) noexcept {
+    // Runs in destructors, where throwing is wrong: a failure is logged.
+    VK_CHECK_LOG(pool->device_->log(), vkFreeDescriptorSets(*pool->device_, pool->pool_, 1, &set));
 }
 
 void writeProgramSet(const vk::Device& device, VkDescriptorSet set, const GpuProgram& program,

@@ -10,14 +10,21 @@
 
 namespace crystals {
 
+class DescriptorPool;
+void freeDescriptorSet(DescriptorPool* pool, VkDescriptorSet set) noexcept;
+// A set, returned to its pool when its owner goes (a reloaded program's old set): the GPU
+// must be done with it by then.
+using DescriptorSet = vk::Unique<VkDescriptorSet, DescriptorPool*, freeDescriptorSet>;
+
 class DescriptorPool {
   public:
     DescriptorPool(const vk::Device& device, uint32_t maxSets);
-    VkDescriptorSet allocate(VkDescriptorSetLayout layout);
-    // Returns a set to the pool (a reloaded program's old set); the GPU must be done with it.
-    void free(VkDescriptorSet set);
+    DescriptorPool(const DescriptorPool&) = delete;  // its sets point at it
+    DescriptorPool& operator=(const DescriptorPool&) = delete;
+    DescriptorSet allocate(VkDescriptorSetLayout layout);
 
   private:
+    friend void freeDescriptorSet(DescriptorPool* pool, VkDescriptorSet set) noexcept;
     const vk::Device* device_;
     vk::UniqueDescriptorPool pool_;
 };

@@ -82,17 +82,16 @@ PostChain::Effect PostChain::makeEffect(ProgramBinary binary) {
     desc.renderPass = renderPass_;
     desc.frontFace = gl::kFrontFace;
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(*device_, desc);
-    VkDescriptorSet set = pool_->allocate(program->setLayout());
+    DescriptorSet set = pool_->allocate(program->setLayout());
     UniformBlock uniforms(program->reflection(), program->name());
-    return {std::move(program), std::move(pipeline), set, std::move(uniforms)};
+    return {std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
 }
 
 void PostChain::replaceProgram(size_t index, ProgramBinary program) {
     Effect& old = effects_.at(index);
     Effect effect = makeEffect(std::move(program));
     effect.enabled = old.enabled;
-    pool_->free(old.set);
-    old = std::move(effect);
+    old = std::move(effect);  // the old set goes back to the pool
 }
 
 bool PostChain::needsDepth() const {
@@ -186,8 +185,9 @@ const vk::Image& PostChain::record(VkCommandBuffer cmd, UniformRing& ring,
         effect.uniforms.set("mouse", state.mouse);
         uint32_t offset = ring.push(effect.uniforms.bytes());
         const uint32_t offsets = effect.program->reflection().uniformBlockSize ? 1 : 0;
+        const VkDescriptorSet set = effect.set;
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, effect.program->layout(), 0,
-                                1, &effect.set, offsets, &offset);
+                                1, &set, offsets, &offset);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRenderPass(cmd);
         ++k;

@@ -46,7 +46,7 @@ class PostChain {
     struct Effect {
         std::unique_ptr<GpuProgram> program;
         vk::UniquePipeline pipeline;
-        VkDescriptorSet set;
+        DescriptorSet set;
         UniformBlock uniforms;
         bool enabled = true;
     };

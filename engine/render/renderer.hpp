@@ -74,7 +74,7 @@ class Renderer {
     std::vector<int> sceneSlots_;
     vk::CommandPool uploadPool_;
     UniformRing ring_;
-    DescriptorPool descriptors_;
+    DescriptorPool descriptors_;  // before the draws and the chain: their sets go back first
     MeshBuffers meshes_;
     Cubemap cubemap_;
     ScenePass scenePass_;

@@ -50,16 +50,11 @@ SceneDraws::Draw SceneDraws::makeDraw(ProgramBinary binary, bool isSkybox) {
     // skybox is seen from inside.
     desc.cullMode = isSkybox ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(device, desc);
-    VkDescriptorSet set = pool_->allocate(program->setLayout());
+    DescriptorSet set = pool_->allocate(program->setLayout());
     const SamplerBinding samplers[] = {{"skybox", cubemap_->image.view, cubemap_->sampler}};
-    try {
-        writeProgramSet(device, set, *program, ring_->buffer(), samplers);
-    } catch (...) {
-        pool_->free(set);
-        throw;
-    }
+    writeProgramSet(device, set, *program, ring_->buffer(), samplers);
     UniformBlock uniforms(program->reflection(), program->name());
-    return Draw{std::move(program), std::move(pipeline), set, std::move(uniforms)};
+    return Draw{std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
 }
 
 SceneDraws::SceneDraws(const vk::Device& device, ProgramBinary crystal, ProgramBinary skybox,
@@ -77,16 +72,15 @@ SceneDraws::SceneDraws(const vk::Device& device, ProgramBinary crystal, ProgramB
 void SceneDraws::replaceProgram(ProgramBinary program) {
     const bool isSkybox = program.name == "skybox";
     Draw& old = isSkybox ? skybox_ : crystal_;
-    Draw draw = makeDraw(std::move(program), isSkybox);
-    pool_->free(old.set);
-    old = std::move(draw);
+    old = makeDraw(std::move(program), isSkybox);  // the old set goes back to the pool
 }
 
 void SceneDraws::bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring) {
     uint32_t offset = ring.push(draw.uniforms.bytes());
     const uint32_t offsets = draw.program->reflection().uniformBlockSize ? 1 : 0;
+    const VkDescriptorSet set = draw.set;
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.program->layout(), 0, 1,
-                            &draw.set, offsets, &offset);
+                            &set, offsets, &offset);
 }
 
 void SceneDraws::record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,

@@ -35,7 +35,7 @@ class SceneDraws {
     struct Draw {
         std::unique_ptr<GpuProgram> program;  // stable: the uniform block points at it
         vk::UniquePipeline pipeline;
-        VkDescriptorSet set;
+        DescriptorSet set;
         UniformBlock uniforms;
     };
     Draw makeDraw(ProgramBinary binary, bool isSkybox);
