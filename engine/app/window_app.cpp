@@ -23,6 +23,7 @@
 #include "io/png.hpp"
 #include "render/present.hpp"
 #include "render/present_x11.hpp"
+#include "render/targets.hpp"
 #include "vk/check.hpp"
 #include "vk/instance.hpp"
 #include "vk/swapchain.hpp"
@@ -87,7 +88,7 @@ class WindowApp {
                                      : "--present x11") +
                      "; no vertical sync)");
         } else {
-            swapchain_.emplace(device_, surface_, o.vsync, log);
+            swapchain_.emplace(device_, surface_, o.vsync, kColorFormat, log);
             log.info("presentation: swapchain");
         }
         VkExtent2D extent = window_.framebufferExtent();

@@ -5,7 +5,6 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "render/targets.hpp"
 #include "vk/check.hpp"
 
 namespace crystals::vk {
@@ -44,9 +43,9 @@ VkPresentModeKHR choosePresentMode(const Device& device, VkSurfaceKHR surface, b
     return VK_PRESENT_MODE_FIFO_KHR;
 }
 
-void checkBlit(const Device& device, VkFormat target) {
+void checkBlit(const Device& device, VkFormat source, VkFormat target) {
     VkFormatProperties src, dst;
-    vkGetPhysicalDeviceFormatProperties(device.physical(), kColorFormat, &src);
+    vkGetPhysicalDeviceFormatProperties(device.physical(), source, &src);
     vkGetPhysicalDeviceFormatProperties(device.physical(), target, &dst);
     if (!(src.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
         !(dst.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
@@ -78,12 +77,13 @@ const char* presentModeName(VkPresentModeKHR mode) {
     }
 }
 
-Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, const Log& log)
+Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, VkFormat blitSource,
+                     const Log& log)
     : device_(&device),
       surface_(surface),
       format_(chooseFormat(device, surface)),
       presentMode_(choosePresentMode(device, surface, vsync)) {
-    checkBlit(device, format_.format);
+    checkBlit(device, blitSource, format_.format);
     if (!vsync && presentMode_ == VK_PRESENT_MODE_FIFO_KHR)
         log.warning("--vsync off: the window offers neither MAILBOX nor IMMEDIATE; using FIFO");
     log.info(std::string("swapchain: ") + formatName(format_.format) + ", sRGB non-linear, " +

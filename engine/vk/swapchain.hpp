@@ -17,8 +17,10 @@ namespace crystals::vk {
 
 class Swapchain {
   public:
-    // Chooses format and present mode; creates nothing until recreate().
-    Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, const Log& log);
+    // Chooses format and present mode; creates nothing until recreate(). Throws when images of
+    // `blitSource` (what is presented) cannot be blitted to the chosen format.
+    Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, VkFormat blitSource,
+              const Log& log);
 
     // (Re)creates the swapchain for a framebuffer of `framebuffer` pixels (the surface's own
     // extent wins where it has one); the device must be idle. Returns false, keeping the old
