@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "app/simulation.hpp"
+#include "app/vk_options.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
@@ -88,7 +89,7 @@ class Progress {
 }  // namespace
 
 int listDevices(const Options& options, const Log& log, vk::ValidationReport& report) {
-    vk::Instance instance({options.validate, {}}, log, report);
+    vk::Instance instance = createInstanceFor(options, {}, log, report);
     std::cout << vk::describeGpus(vk::listGpus(instance));
     return 0;
 }
@@ -98,9 +99,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     // An output that cannot be written fails before any rendering.
     if (!o.benchmark) checkWritable(framePath(o.out, 0));
 
-    vk::Instance instance({o.validate, {}}, log, report);
+    vk::Instance instance = createInstanceFor(o, {}, log, report);
     const auto gpus = vk::listGpus(instance);
-    const vk::GpuInfo& gpu = vk::chooseGpu(gpus, o.gpu);
+    const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
     log.info(std::string("device: ") + gpu.properties.deviceName);
     if (!o.windowOnly.empty()) {
         std::string names;

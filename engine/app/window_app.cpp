@@ -18,6 +18,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/simulation.hpp"
+#include "app/vk_options.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
@@ -73,9 +74,9 @@ class WindowApp {
         : o_(o),
           log_(log),
           window_(glfw_, {o.width, o.height, "Demo Math", o.fullscreen}),
-          instance_({o.validate, glfw_.surfaceExtensions()}, log, report),
+          instance_(createInstanceFor(o, glfw_.surfaceExtensions(), log, report)),
           surface_(instance_, window_),
-          gpu_(vk::chooseGpu(vk::listGpus(instance_), o.gpu)),
+          gpu_(chooseGpuFor(o, vk::listGpus(instance_))),
           device_(gpu_, surface_, log),
           assets_(o.assets) {
         log.info(std::string("device: ") + gpu_.properties.deviceName);
@@ -88,7 +89,10 @@ class WindowApp {
                                      : "--present x11") +
                      "; no vertical sync)");
         } else {
-            swapchain_.emplace(device_, surface_, o.vsync, kColorFormat, log);
+            swapchain_.emplace(device_, surface_, o.vsync, kColorFormat);
+            if (!swapchain_->presentModeFallback().empty())
+                log.warning("--vsync off: " + swapchain_->presentModeFallback());
+            log.info("swapchain: " + swapchain_->describe());
             log.info("presentation: swapchain");
         }
         VkExtent2D extent = window_.framebufferExtent();

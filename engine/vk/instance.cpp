@@ -83,11 +83,11 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     std::vector<const char*> layers;
     if (config.validation) {
         if (!hasLayer(kValidationLayer))
-            throw Error(
-                "--validate: the Khronos validation layer is not installed (Debian package "
+            throw ValidationUnavailable(
+                "the Khronos validation layer is not installed (Debian package "
                 "vulkan-validationlayers)");
         if (!offered(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
-            throw Error("--validate: the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+            throw ValidationUnavailable("the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "vk/handle.hpp"
 
 namespace crystals {
@@ -21,6 +22,12 @@ struct InstanceConfig {
     std::vector<std::string> extensions;  // e.g. what GLFW needs for a surface
 };
 
+// Validation was asked for and cannot be had: what() says what is missing.
+class ValidationUnavailable : public Error {
+  public:
+    using Error::Error;
+};
+
 // Outlives the Instance, so that messages sent while it is destroyed (leaked objects) count.
 struct ValidationReport {
     uint32_t messages = 0;  // warnings and errors
@@ -28,6 +35,7 @@ struct ValidationReport {
 
 class Instance {
   public:
+    // Throws ValidationUnavailable when `config.validation` cannot be honoured.
     Instance(const InstanceConfig& config, const Log& log, ValidationReport& report);
     Instance(const Instance&) = delete;
     Instance& operator=(const Instance&) = delete;

@@ -100,10 +100,12 @@ const GpuInfo& chooseGpu(const std::vector<GpuInfo>& gpus,
         const char* end = request->data() + request->size();
         auto [ptr, ec] = std::from_chars(request->data(), end, index);
         const GpuInfo* match = nullptr;
+        using Reason = GpuRequestError::Reason;
         if (ec == std::errc() && ptr == end) {
             if (index >= gpus.size())
-                throw Error("--gpu " + *request + ": no device has that index (there are " +
-                            std::to_string(gpus.size()) + "; see --list-gpus)");
+                throw GpuRequestError(Reason::NoSuchIndex,
+                                      "no device has index " + std::to_string(index) +
+                                          " (there are " + std::to_string(gpus.size()) + ")");
             match = &gpus[index];
         } else {
             for (const auto& gpu : gpus)
@@ -112,12 +114,13 @@ const GpuInfo& chooseGpu(const std::vector<GpuInfo>& gpus,
                     break;
                 }
             if (!match)
-                throw Error("--gpu " + *request + ": no device name contains it; devices:\n" +
-                            describeGpus(gpus));
+                throw GpuRequestError(Reason::NoSuchName, "no device name contains \"" + *request +
+                                                              "\"; devices:\n" +
+                                                              describeGpus(gpus));
         }
         if (!match->usable)
-            throw Error(std::string("--gpu ") + *request + ": " + match->properties.deviceName +
-                        " lacks Vulkan 1.1 or a graphics queue");
+            throw GpuRequestError(Reason::Unusable, std::string(match->properties.deviceName) +
+                                                        " lacks Vulkan 1.1 or a graphics queue");
         return *match;
     }
     const GpuInfo* best = nullptr;

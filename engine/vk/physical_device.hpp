@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "vk/loader.hpp"
 
 namespace crystals::vk {
@@ -17,10 +18,20 @@ struct GpuInfo {
     bool usable;  // Vulkan 1.1 and a graphics queue
 };
 
+// A request (an index or a name) that names no device, or an unusable one. what() says the
+// fact; `reason` lets the caller word it as the option it came from.
+class GpuRequestError : public Error {
+  public:
+    enum class Reason { NoSuchIndex, NoSuchName, Unusable };
+    GpuRequestError(Reason reason, const std::string& fact) : Error(fact), reason(reason) {}
+    Reason reason;
+};
+
 std::vector<GpuInfo> listGpus(VkInstance instance);
 // One line per device: index, name, type, API and driver versions.
 std::string describeGpus(const std::vector<GpuInfo>& gpus);
-// Throws crystals::Error when none fits (naming what `request` matched, or the driver package).
+// Throws GpuRequestError when `request` fits no device, crystals::Error when there is none to
+// choose (naming the driver package).
 const GpuInfo& chooseGpu(const std::vector<GpuInfo>& gpus,
                          const std::optional<std::string>& request);
 

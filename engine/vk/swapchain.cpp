@@ -4,7 +4,6 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/log.hpp"
 #include "vk/check.hpp"
 
 namespace crystals::vk {
@@ -77,17 +76,19 @@ const char* presentModeName(VkPresentModeKHR mode) {
     }
 }
 
-Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, VkFormat blitSource,
-                     const Log& log)
+Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, VkFormat blitSource)
     : device_(&device),
       surface_(surface),
       format_(chooseFormat(device, surface)),
       presentMode_(choosePresentMode(device, surface, vsync)) {
     checkBlit(device, blitSource, format_.format);
     if (!vsync && presentMode_ == VK_PRESENT_MODE_FIFO_KHR)
-        log.warning("--vsync off: the window offers neither MAILBOX nor IMMEDIATE; using FIFO");
-    log.info(std::string("swapchain: ") + formatName(format_.format) + ", sRGB non-linear, " +
-             presentModeName(presentMode_));
+        fallback_ = "the window offers neither MAILBOX nor IMMEDIATE; using FIFO";
+}
+
+std::string Swapchain::describe() const {
+    return std::string(formatName(format_.format)) + ", sRGB non-linear, " +
+           presentModeName(presentMode_);
 }
 
 bool Swapchain::recreate(VkExtent2D framebuffer) {
