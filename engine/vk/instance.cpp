@@ -124,10 +124,11 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
             "no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER): install a "
             "driver, e.g. the mesa-vulkan-drivers package for lavapipe");
     VK_CHECK(result);
-    instance_ = UniqueInstance(instance);
     // Instance level only: the device's entry points come from the device itself once it
-    // exists (volkLoadDevice), bypassing the loader's dispatch.
-    volkLoadInstanceOnly(instance_);
+    // exists (volkLoadDevice), bypassing the loader's dispatch. Loaded before the instance is
+    // owned, since vkDestroyInstance is one of them.
+    volkLoadInstanceOnly(instance);
+    instance_ = UniqueInstance(instance);
 
     if (config.validation) {
         VkDebugUtilsMessengerEXT messenger;
