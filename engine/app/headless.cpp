@@ -11,6 +11,7 @@
 #include "app/frame_stats.hpp"
 #include "app/render_setup.hpp"
 #include "app/simulation.hpp"
+#include "app/vk_options.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"
@@ -81,7 +82,7 @@ class Progress {
 }  // namespace
 
 int listDevices(const Options& options, const Log& log, vk::ValidationReport& report) {
-    vk::Instance instance({options.validate, {}}, log, report);
+    vk::Instance instance = createInstanceFor(options, {}, log, report);
     std::cout << vk::describeGpus(vk::listGpus(instance));
     return 0;
 }
@@ -91,16 +92,16 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     // An output that cannot be written fails before any rendering.
     if (!o.benchmark) output.checkWritable();
 
-    vk::Instance instance({o.validate, {}}, log, report);
+    vk::Instance instance = createInstanceFor(o, {}, log, report);
     const auto gpus = vk::listGpus(instance);
-    const vk::GpuInfo& gpu = vk::chooseGpu(gpus, o.gpu);
+    const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
     log.info(std::string("device: ") + gpu.properties.deviceName);
     if (!o.windowOnly.empty()) {
         std::string names;
         for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
         log.warning(names + ": for the window; ignored off screen");
     }
-    vk::Device device(gpu, VK_NULL_HANDLE);
+    vk::Device device(gpu, VK_NULL_HANDLE, log);
     const VkExtent2D extent{o.width, o.height};
     checkExtent(device, extent);
 

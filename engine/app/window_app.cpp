@@ -18,10 +18,12 @@
 #include "app/screenshot.hpp"
 #include "app/script_playback.hpp"
 #include "app/simulation.hpp"
+#include "app/vk_options.hpp"
 #include "app/window_output.hpp"
 #include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
+#include "vk/check.hpp"
 #include "vk/instance.hpp"
 #include "window/input.hpp"
 #include "window/window.hpp"
@@ -35,10 +37,10 @@ class WindowApp final : public InputHandler {
         : o_(o),
           log_(log),
           window_(glfw_, {o.width, o.height, kWindowTitle, o.fullscreen}),
-          instance_({o.validate, glfw_.surfaceExtensions()}, log, report),
+          instance_(createInstanceFor(o, glfw_.surfaceExtensions(), log, report)),
           surface_(instance_, window_),
-          gpu_(vk::chooseGpu(vk::listGpus(instance_), o.gpu)),
-          device_(gpu_, surface_),
+          gpu_(chooseGpuFor(o, vk::listGpus(instance_))),
+          device_(gpu_, surface_, log),
           assets_(o.assets),
           scene_(startScene(o)),
           events_(o.events),
@@ -134,7 +136,7 @@ void WindowApp::toggleEffect(size_t i) {
                   std::to_string(renderer_->effectCount()) + " effect(s)");
         return;
     }
-    vkDeviceWaitIdle(device_);  // the chain's bindings change
+    VK_CHECK(vkDeviceWaitIdle(device_));  // the chain's bindings change
     renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
     log_.info("effect " + effectLabel(o_.effects, i) +
               (renderer_->effectEnabled(i) ? " enabled" : " disabled"));

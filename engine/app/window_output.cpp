@@ -5,6 +5,8 @@
 
 #include "app/presentation_choice.hpp"
 #include "core/log.hpp"
+#include "render/targets.hpp"
+#include "vk/check.hpp"
 
 namespace crystals {
 
@@ -12,10 +14,14 @@ WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::D
                            const Surface& surface, const Window& window, const Log& log)
     : device_(&device), window_(&window), log_(&log) {
     const bool x11 = presentsX11Images(o.present, gpu, window.handle());
-    if (x11)
+    if (x11) {
         x11_.emplace(window.handle());
-    else
-        swapchain_.emplace(device, surface, o.vsync, log);
+    } else {
+        swapchain_.emplace(device, surface, o.vsync, kColorFormat);
+        if (!swapchain_->presentModeFallback().empty())
+            log.warning("--vsync off: " + swapchain_->presentModeFallback());
+        log.info("swapchain: " + swapchain_->describe());
+    }
     log.info(presentationText(o.present, x11));
     VkExtent2D extent = window.framebufferExtent();
     while (swapchain_ ? !swapchain_->recreate(extent) : extent.width == 0 || extent.height == 0) {
@@ -35,7 +41,7 @@ VkExtent2D WindowOutput::extent() const {
 }
 
 void WindowOutput::recreate(Renderer& renderer) {
-    vkDeviceWaitIdle(*device_);
+    VK_CHECK(vkDeviceWaitIdle(*device_));
     VkExtent2D extent = window_->framebufferExtent();
     if (swapchain_) {
         if (!swapchain_->recreate(extent)) return;  // minimised

@@ -1,4 +1,4 @@
-# The loader is opened at run time (loader.cpp), so nothing links libvulkan itself.
+# volk opens the loader at run time (loader.cpp), so nothing links libvulkan itself.
 crystals_add_layer(vk
   SOURCES
     loader.cpp
@@ -13,5 +13,4 @@ crystals_add_layer(vk
     sampler.cpp
     swapchain.cpp
   LAYERS core
-  PUBLIC_LIBS Vulkan::Headers ${CMAKE_DL_LIBS})
-target_compile_definitions(crystals_vk PUBLIC VK_NO_PROTOTYPES)
+  PUBLIC_LIBS volk)

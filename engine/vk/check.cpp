@@ -3,10 +3,11 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 
 namespace crystals::vk {
 
-const char* resultName(VkResult result) {
+std::string resultName(VkResult result) {
     switch (result) {
 #define CRYSTALS_RESULT(name) \
     case name:                \
@@ -42,13 +43,29 @@ const char* resultName(VkResult result) {
         CRYSTALS_RESULT(VK_ERROR_VALIDATION_FAILED_EXT)
 #undef CRYSTALS_RESULT
         default:
-            return "VK_RESULT_UNKNOWN";
+            return "VkResult " + std::to_string(result);
     }
 }
 
+namespace {
+
+std::string failure(const char* call, VkResult result, const char* file, int line) {
+    return std::string(call) + " failed with " + resultName(result) + " (" + file + ":" +
+           std::to_string(line) + ")";
+}
+
+}  // namespace
+
 void throwResult(const char* call, VkResult result, const char* file, int line) {
-    throw Error(std::string(call) + " failed with " + resultName(result) + " (" + file + ":" +
-                std::to_string(line) + ")");
+    throw Error(failure(call, result, file, line));
+}
+
+void logResult(const Log& log, const char* call, VkResult result, const char* file,
+               int line) noexcept {
+    try {
+        log.error(failure(call, result, file, line));
+    } catch (...) {  // out of memory for the message: nothing more can be said
+    }
 }
 
 }  // namespace crystals::vk

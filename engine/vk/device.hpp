@@ -1,15 +1,20 @@
 // The logical device and its one queue: graphics, and presentation when a surface is given.
 #pragma once
 
+#include "vk/handle.hpp"
 #include "vk/physical_device.hpp"
+
+namespace crystals {
+class Log;
+}
 
 namespace crystals::vk {
 
 class Device {
   public:
     // `surface` may be VK_NULL_HANDLE (headless): then no swapchain extension is enabled.
-    Device(const GpuInfo& gpu, VkSurfaceKHR surface);
-    ~Device();
+    // `log` outlives the device: failures in destructors, which must not throw, go there.
+    Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log);
     Device(const Device&) = delete;
     Device& operator=(const Device&) = delete;
 
@@ -19,6 +24,7 @@ class Device {
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
     VkQueue queue() const { return queue_; }
+    const Log& log() const { return *log_; }
     uint32_t queueFamily() const { return queueFamily_; }
 
     // A memory type allowed by `typeBits` with all of `required`; throws when there is none.
@@ -30,11 +36,12 @@ class Device {
     bool depthResolve() const { return depthResolve_; }
 
   private:
+    const Log* log_;
     VkPhysicalDevice physical_;
     VkPhysicalDeviceProperties properties_;
     VkPhysicalDeviceMemoryProperties memory_;
     uint32_t queueFamily_ = 0;
-    VkDevice device_ = VK_NULL_HANDLE;
+    UniqueDevice device_;
     VkQueue queue_ = VK_NULL_HANDLE;
     bool depthResolve_ = false;
 };

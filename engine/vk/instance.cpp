@@ -53,8 +53,8 @@ std::vector<VkExtensionProperties> instanceExtensions() {
 Instance::Instance(const InstanceConfig& config, const Log& log, ValidationReport& report)
     : counter_(std::make_unique<Counter>(Counter{&log, &report})) {
     loadLoader();
-    uint32_t version = 0;
-    VK_CHECK(vkEnumerateInstanceVersion(&version));
+    uint32_t version = VK_API_VERSION_1_0;  // a 1.0 loader lacks vkEnumerateInstanceVersion
+    if (vkEnumerateInstanceVersion) VK_CHECK(vkEnumerateInstanceVersion(&version));
     if (version < VK_API_VERSION_1_1) {
         throw Error("the Vulkan loader offers version " +
                     std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
@@ -83,11 +83,11 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     std::vector<const char*> layers;
     if (config.validation) {
         if (!hasLayer(kValidationLayer))
-            throw Error(
-                "--validate: the Khronos validation layer is not installed (Debian package "
+            throw ValidationUnavailable(
+                "the Khronos validation layer is not installed (Debian package "
                 "vulkan-validationlayers)");
         if (!offered(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
-            throw Error("--validate: the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+            throw ValidationUnavailable("the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
@@ -117,27 +117,24 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    VkResult result = vkCreateInstance(&info, nullptr, &instance_);
+    VkInstance instance;
+    VkResult result = vkCreateInstance(&info, nullptr, &instance);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
         throw Error(
             "no Vulkan driver found (vkCreateInstance: VK_ERROR_INCOMPATIBLE_DRIVER): install a "
             "driver, e.g. the mesa-vulkan-drivers package for lavapipe");
     VK_CHECK(result);
-    loadInstanceFunctions(instance_);
+    // Instance level only: the device's entry points come from the device itself once it
+    // exists (volkLoadDevice), bypassing the loader's dispatch. Loaded before the instance is
+    // owned, since vkDestroyInstance is one of them.
+    volkLoadInstanceOnly(instance);
+    instance_ = UniqueInstance(instance);
 
     if (config.validation) {
-        VkResult r =
-            vkCreateDebugUtilsMessengerEXT(instance_, &messengerInfo, nullptr, &messenger_);
-        if (r != VK_SUCCESS) {
-            vkDestroyInstance(instance_, nullptr);
-            throwResult("vkCreateDebugUtilsMessengerEXT", r, __FILE__, __LINE__);
-        }
+        VkDebugUtilsMessengerEXT messenger;
+        VK_CHECK(vkCreateDebugUtilsMessengerEXT(instance_, &messengerInfo, nullptr, &messenger));
+        messenger_ = UniqueDebugMessenger(instance_, messenger);
     }
-}
-
-Instance::~Instance() {
-    if (messenger_) vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
-    vkDestroyInstance(instance_, nullptr);
 }
 
 }  // namespace crystals::vk

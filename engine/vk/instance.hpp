@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "vk/loader.hpp"
+#include "core/error.hpp"
+#include "vk/handle.hpp"
 
 namespace crystals {
 class Log;
@@ -21,6 +22,12 @@ struct InstanceConfig {
     std::vector<std::string> extensions;  // e.g. what GLFW needs for a surface
 };
 
+// Validation was asked for and cannot be had: what() says what is missing.
+class ValidationUnavailable : public Error {
+  public:
+    using Error::Error;
+};
+
 // Outlives the Instance, so that messages sent while it is destroyed (leaked objects) count.
 struct ValidationReport {
     uint32_t messages = 0;  // warnings and errors
@@ -28,14 +35,14 @@ struct ValidationReport {
 
 class Instance {
   public:
+    // Throws ValidationUnavailable when `config.validation` cannot be honoured.
     Instance(const InstanceConfig& config, const Log& log, ValidationReport& report);
-    ~Instance();
     Instance(const Instance&) = delete;
     Instance& operator=(const Instance&) = delete;
 
     VkInstance get() const { return instance_; }
     operator VkInstance() const { return instance_; }  // NOLINT
-    bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+    bool validation() const { return static_cast<bool>(messenger_); }
 
     struct Counter {
         const Log* log;
@@ -43,9 +50,11 @@ class Instance {
     };
 
   private:
-    VkInstance instance_ = VK_NULL_HANDLE;
-    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-    std::unique_ptr<Counter> counter_;  // stable address for the messenger's user data
+    // Destroyed in reverse: the messenger, then the instance (whose destruction may still
+    // send messages, through the messenger chained at creation), then the counter.
+    std::unique_ptr<Counter> counter_;  // stable address for the messengers' user data
+    UniqueInstance instance_;
+    UniqueDebugMessenger messenger_;
 };
 
 }  // namespace crystals::vk

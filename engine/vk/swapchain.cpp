@@ -4,7 +4,6 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/log.hpp"
 #include "vk/check.hpp"
 
 namespace crystals::vk {
@@ -43,6 +42,17 @@ VkPresentModeKHR choosePresentMode(const Device& device, VkSurfaceKHR surface, b
     return VK_PRESENT_MODE_FIFO_KHR;
 }
 
+void checkBlit(const Device& device, VkFormat source, VkFormat target) {
+    VkFormatProperties src, dst;
+    vkGetPhysicalDeviceFormatProperties(device.physical(), source, &src);
+    vkGetPhysicalDeviceFormatProperties(device.physical(), target, &dst);
+    if (!(src.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
+        !(dst.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
+        throw Error(std::string(device.properties().deviceName) +
+                    " cannot blit the rendered image to the window's format " +
+                    std::to_string(target));
+}
+
 }  // namespace
 
 const char* formatName(VkFormat format) {
@@ -66,15 +76,19 @@ const char* presentModeName(VkPresentModeKHR mode) {
     }
 }
 
-Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, const Log& log)
+Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, bool vsync, VkFormat blitSource)
     : device_(&device),
       surface_(surface),
       format_(chooseFormat(device, surface)),
       presentMode_(choosePresentMode(device, surface, vsync)) {
+    checkBlit(device, blitSource, format_.format);
     if (!vsync && presentMode_ == VK_PRESENT_MODE_FIFO_KHR)
-        log.warning("--vsync off: the window offers neither MAILBOX nor IMMEDIATE; using FIFO");
-    log.info(std::string("swapchain: ") + formatName(format_.format) + ", sRGB non-linear, " +
-             presentModeName(presentMode_));
+        fallback_ = "the window offers neither MAILBOX nor IMMEDIATE; using FIFO";
+}
+
+std::string Swapchain::describe() const {
+    return std::string(formatName(format_.format)) + ", sRGB non-linear, " +
+           presentModeName(presentMode_);
 }
 
 bool Swapchain::recreate(VkExtent2D framebuffer) {

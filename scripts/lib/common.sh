@@ -11,6 +11,7 @@ CRYSTALS_PACKAGES=(
     libvulkan-dev                            # vulkan/vulkan.h, the loader libvulkan.so.1
     mesa-vulkan-drivers                      # lavapipe: the device of headless runs and tests
     vulkan-validationlayers                  # --validate, on in every test
+    libvulkan-volk-dev                       # engine/vk: volk.h and volk.c, the entry points
     glslang-tools glslang-dev spirv-tools    # glsl_compiler (shaders/compiler), glslbake
     libglm-dev                               # scene maths (engine/scene)
     libglfw3-dev                             # engine/window: GLFW/glfw3.h

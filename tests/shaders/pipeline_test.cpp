@@ -63,7 +63,7 @@ struct Engine {
         : log(&log),
           instance({.validation = true}, log, report),
           gpus(vk::listGpus(instance)),
-          device(vk::chooseGpu(gpus, "llvmpipe"), VK_NULL_HANDLE),
+          device(vk::chooseGpu(gpus, "llvmpipe"), VK_NULL_HANDLE, log),
           assets(std::nullopt),
           uploads(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT),
           ring(device, 64 * 1024, 2),
