@@ -110,7 +110,13 @@ TEST_P(Minimised, TheLoopSleepsWhileIconified) {
         return cpuSeconds(pid) - before;
     };
     xdotool({"windowminimize", "--sync", id});
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // The frames already in flight finish first (slowly on a loaded machine): wait, at most 5 s,
+    // for a quiet tenth of a second before measuring. A loop that keeps drawing never gets one.
+    for (int i = 0; i < 50; ++i) {
+        const double before = cpuSeconds(pid);
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        if (cpuSeconds(pid) - before < 0.005) break;
+    }
     const double minimised = cpuOverASecond();
     xdotool({"windowmap", "--sync", id});
     std::this_thread::sleep_for(std::chrono::milliseconds(300));

@@ -20,8 +20,8 @@ PrivateXvfb startXvfb() {
         if (std::filesystem::exists(socket) || std::filesystem::exists(lock)) continue;
         char name[16];
         std::snprintf(name, sizeof name, ":%d", n);
-        const pid_t pid =
-            spawn({"Xvfb", name, "-screen", "0", "1920x1080x24", "-nolisten", "tcp"}, {});
+        const pid_t pid = spawn(
+            {"Xvfb", name, "-screen", "0", "1920x1080x24", "-nolisten", "tcp", "-noreset"}, {});
         for (int i = 0; i < 100 && !std::filesystem::exists(socket); ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
         if (waitFor(pid, 0.0)) continue;  // exited: the number was taken after all
