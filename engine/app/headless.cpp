@@ -9,9 +9,9 @@
 #include "app/event_playback.hpp"
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
+#include "app/option_wording.hpp"
 #include "app/render_setup.hpp"
 #include "app/simulation.hpp"
-#include "app/vk_options.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"
@@ -103,10 +103,10 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     }
     vk::Device device(gpu, VK_NULL_HANDLE, log);
     const VkExtent2D extent{o.width, o.height};
-    checkExtent(device, extent);
+    checkSize(o, device);
 
-    AssetSource assets(o.assets);
-    Renderer renderer(device, assets, rendererConfig(o, extent, device, log));
+    AssetSource assets = openAssets(o);
+    Renderer renderer = createRenderer(o, extent, device, assets, log);
     OffscreenFrames frames(device, extent);
     EventPlayback events(o.events);
     SceneState scene = startScene(o);

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
             status = runWindow(options, log, report);
         }
     } catch (const NoWindowError& e) {
-        log.error(e.what());
+        log.error(std::string(e.what()) + "; --headless renders off screen to a PNG");
         return kExitNoWindow;
     } catch (const std::exception& e) {
         log.error(e.what());

@@ -5,12 +5,12 @@
 #include <limits>
 #include <vector>
 
-#include "render/builtin_effects.hpp"
 #include "app/crystal_keys.hpp"
 #include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 #include "app/text_values.hpp"
 #include "app/usage_error.hpp"
+#include "render/builtin_effects.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 

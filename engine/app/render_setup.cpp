@@ -1,10 +1,20 @@
 #include "app/render_setup.hpp"
 
+#include <string>
+
+#include "app/option_wording.hpp"
+#include "core/log.hpp"
+
 namespace crystals {
 
 RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Device& device,
                               const Log& log) {
-    RendererConfig config{extent, chooseSampleCount(device, o.msaa, log), o.effects};
+    const VkSampleCountFlagBits samples = chooseSampleCount(device, o.msaa);
+    if (samples != o.msaa)
+        log.warning("--msaa " + std::to_string(o.msaa) + " is not supported by " +
+                    device.properties().deviceName + " (supported: " +
+                    supportedSampleCounts(device) + "); using " + std::to_string(int(samples)));
+    RendererConfig config{extent, samples, o.effects};
     config.chain = o.chain;
     config.shaderDir = o.shaderDir;
     config.log = &log;
@@ -18,6 +28,21 @@ SceneState startScene(const Options& o) {
         scene.camera.direction = o.camera->direction;
     }
     return scene;
+}
+
+Renderer createRenderer(const Options& o, VkExtent2D extent, const vk::Device& device,
+                        const AssetSource& assets, const Log& log) {
+    return wordedAs<UnknownEffect>("--effects: ", [&] {
+        return Renderer(device, assets, rendererConfig(o, extent, device, log));
+    });
+}
+
+AssetSource openAssets(const Options& o) {
+    return wordedAs("--assets: ", [&] { return AssetSource(o.assets); });
+}
+
+void checkSize(const Options& o, const vk::Device& device) {
+    wordedAs("--size ", [&] { checkExtent(device, {o.width, o.height}); });
 }
 
 }  // namespace crystals

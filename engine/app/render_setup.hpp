@@ -4,6 +4,7 @@
 
 #include "app/options.hpp"
 #include "app/simulation.hpp"
+#include "assets/asset_source.hpp"
 #include "render/renderer.hpp"
 
 namespace crystals {
@@ -14,6 +15,14 @@ class Log;
 // with a warning), post chain and shader folder, logging to `log`.
 RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Device& device,
                               const Log& log);
+
+// The renderer of rendererConfig(), its unknown --effects names worded as that option.
+Renderer createRenderer(const Options& o, VkExtent2D extent, const vk::Device& device,
+                        const AssetSource& assets, const Log& log);
+// The embedded assets, with the --assets archive over them (its faults worded as --assets).
+AssetSource openAssets(const Options& o);
+// Throws when `device` cannot render --size (worded as --size).
+void checkSize(const Options& o, const vk::Device& device);
 
 // The scene at frame 0: no animation running, the camera at --camera if given.
 SceneState startScene(const Options& o);

@@ -14,11 +14,11 @@
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
 #include "app/glfw_callbacks.hpp"
+#include "app/option_wording.hpp"
 #include "app/render_setup.hpp"
 #include "app/screenshot.hpp"
 #include "app/script_playback.hpp"
 #include "app/simulation.hpp"
-#include "app/vk_options.hpp"
 #include "app/window_output.hpp"
 #include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
@@ -41,7 +41,7 @@ class WindowApp final : public InputHandler {
           surface_(instance_, window_),
           gpu_(chooseGpuFor(o, vk::listGpus(instance_))),
           device_(gpu_, surface_, log),
-          assets_(o.assets),
+          assets_(openAssets(o)),
           scene_(startScene(o)),
           events_(o.events),
           script_(o.script, window_.handle(), *this, input_),
@@ -53,7 +53,9 @@ class WindowApp final : public InputHandler {
             out_->checkWritable();  // before any frame, as headless
         }
         output_.emplace(o, gpu_, device_, surface_, window_, log);
-        renderer_.emplace(device_, assets_, rendererConfig(o, output_->extent(), device_, log));
+        wordedAs<UnknownEffect>("--effects: ", [&] {
+            renderer_.emplace(device_, assets_, rendererConfig(o, output_->extent(), device_, log));
+        });
         forwardInput(window_.handle(), *this);
     }
 

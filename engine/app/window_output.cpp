@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/presentation_choice.hpp"
+#include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/targets.hpp"
 #include "vk/check.hpp"
@@ -15,7 +16,11 @@ WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::D
     : device_(&device), window_(&window), log_(&log) {
     const bool x11 = presentsX11Images(o.present, gpu, window.handle());
     if (x11) {
-        x11_.emplace(window.handle());
+        try {
+            x11_.emplace(window.handle());
+        } catch (const Error& e) {  // the window layer states the fact; this is the option's
+            throw Error("--present x11: " + std::string(e.what()) + " (use --present swapchain)");
+        }
     } else {
         swapchain_.emplace(device, surface, o.vsync, kColorFormat);
         if (!swapchain_->presentModeFallback().empty())

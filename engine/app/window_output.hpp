@@ -8,9 +8,9 @@
 
 #include "app/options.hpp"
 #include "render/present.hpp"
-#include "window/x11_frames.hpp"
 #include "vk/swapchain.hpp"
 #include "window/window.hpp"
+#include "window/x11_frames.hpp"
 #include "window/x11_image_present.hpp"
 
 namespace crystals {

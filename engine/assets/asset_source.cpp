@@ -12,7 +12,7 @@ AssetSource::AssetSource(const std::optional<std::string>& overridePath)
             override_.emplace(res::Archive::open(*overridePath));
             if (override_->hasChecksums()) override_->verify();
         } catch (const res::Error& e) {
-            throw Error(std::string("--assets: ") + e.what());
+            throw Error(e.what());
         }
     }
 }

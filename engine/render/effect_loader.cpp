@@ -170,15 +170,15 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
     if (!inArchive) {
         std::vector<std::string> builtins;
         for (const char* b : builtinEffectNames()) builtins.emplace_back(b);
-        std::string message = "--effects: unknown effect \"" + entry.value +
-                              "\"; the built-in effects are " + joined(builtins);
+        std::string message =
+            "unknown effect \"" + entry.value + "\"; the built-in effects are " + joined(builtins);
         if (!extra)
             message += " (programs baked by resgen bake load with --assets ARCHIVE)";
         else if (archived.empty())
             message += "; the archive " + extra->label() + " holds no effect program";
         else
             message += "; the archive " + extra->label() + " holds " + joined(archived);
-        throw Error(message);
+        throw UnknownEffect(message);
     }
     ProgramBinary binary = loadProgram(*assets_, entry.value);
     if (binary.reflection.fragmentOutputs > 1)

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/error.hpp"
 #include "io/file_watch.hpp"
 #include "render/effect_entry.hpp"
 #include "render/program.hpp"
@@ -23,6 +24,12 @@ namespace crystals {
 
 class AssetSource;
 class Log;
+
+// A --effects name that is neither built in nor a program of the --assets archive.
+class UnknownEffect : public Error {
+  public:
+    using Error::Error;
+};
 
 struct LoadedProgram {
     ProgramBinary binary;

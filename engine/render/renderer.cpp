@@ -44,12 +44,12 @@ bool declaresDepth(const std::vector<LoadedProgram>& chain, VkSampleCountFlagBit
     if (user == chain.end()) return false;
     // Under MSAA the depth is resolved by the scene pass (VK_KHR_depth_stencil_resolve).
     if (samples != VK_SAMPLE_COUNT_1_BIT && !device.depthResolve())
-        throw Error("effect " + user->binary.name + ": depthTexture under --msaa " +
-                    std::to_string(int(samples)) +
+        throw Error("effect " + user->binary.name + ": depthTexture with " +
+                    std::to_string(int(samples)) + " samples per pixel" +
                     " needs a depth resolve (Vulkan 1.2 or "
                     "VK_KHR_depth_stencil_resolve), which " +
                     device.properties().deviceName +
-                    " does not offer; use --msaa 1 with depthTexture");
+                    " does not offer; depthTexture needs single-sampled rendering there");
     return true;
 }
 
@@ -71,21 +71,20 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested,
-                                        const Log& log) {
+VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested) {
     const VkSampleCountFlags supported = device.framebufferSampleCounts();
     uint32_t chosen = 1;
     for (uint32_t n = 1; n <= requested && n <= 64; n *= 2)
         if (supported & n) chosen = n;
-    if (chosen != requested) {
-        std::string counts;
-        for (uint32_t n = 1; n <= 64; n *= 2)
-            if (supported & n) counts += (counts.empty() ? "" : ", ") + std::to_string(n);
-        log.warning("--msaa " + std::to_string(requested) + " is not supported by " +
-                    device.properties().deviceName + " (supported: " + counts + "); using " +
-                    std::to_string(chosen));
-    }
     return static_cast<VkSampleCountFlagBits>(chosen);
+}
+
+std::string supportedSampleCounts(const vk::Device& device) {
+    const VkSampleCountFlags supported = device.framebufferSampleCounts();
+    std::string counts;
+    for (uint32_t n = 1; n <= 64; n *= 2)
+        if (supported & n) counts += (counts.empty() ? "" : ", ") + std::to_string(n);
+    return counts;
 }
 
 void checkExtent(const vk::Device& device, VkExtent2D extent) {
@@ -93,8 +92,8 @@ void checkExtent(const vk::Device& device, VkExtent2D extent) {
     const uint32_t maxW = std::min(limits.maxImageDimension2D, limits.maxFramebufferWidth);
     const uint32_t maxH = std::min(limits.maxImageDimension2D, limits.maxFramebufferHeight);
     if (extent.width == 0 || extent.height == 0 || extent.width > maxW || extent.height > maxH)
-        throw Error("--size " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
-                    ": " + device.properties().deviceName + " renders from 1x1 up to " +
+        throw Error(std::to_string(extent.width) + "x" + std::to_string(extent.height) + ": " +
+                    device.properties().deviceName + " renders from 1x1 up to " +
                     std::to_string(maxW) + "x" + std::to_string(maxH));
 }
 

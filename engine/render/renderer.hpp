@@ -34,11 +34,13 @@ struct RendererConfig {
 };
 
 // The sample count to use for `requested` (a power of two; 1 = off): the largest supported
-// one not above it, with a warning naming the supported counts when it had to be lowered.
-VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested,
-                                        const Log& log);
+// one not above it.
+VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested);
+// The sample counts `device` renders with, as "1, 2, 4".
+std::string supportedSampleCounts(const vk::Device& device);
 
-// Throws crystals::Error naming --size when the device cannot render that size.
+// Throws crystals::Error ("WxH: DEVICE renders from 1x1 up to MxN") when the device cannot
+// render that size.
 void checkExtent(const vk::Device& device, VkExtent2D extent);
 
 class Renderer {

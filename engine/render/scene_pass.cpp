@@ -168,7 +168,7 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
         if (!device.depthResolve())
             throw Error(std::string(device.properties().deviceName) +
                         " does not offer VK_KHR_depth_stencil_resolve: depthTexture cannot be "
-                        "used with MSAA; use --msaa 1");
+                        "used with MSAA");
         resolveDepth_ = true;
         renderPass_ = vk::UniqueRenderPass(
             device, createDepthResolvingPass(device, attachments, dependencies));

@@ -21,13 +21,12 @@ std::string glfwReason() {
 
 GlfwLibrary::GlfwLibrary() {
     if (!glfwInit())
-        throw NoWindowError("no window could be opened (glfwInit: " + glfwReason() +
-                            "); --headless renders off screen to a PNG");
+        throw NoWindowError("no window could be opened (glfwInit: " + glfwReason() + ")");
     if (!glfwVulkanSupported()) {
         const std::string reason = glfwReason();
         glfwTerminate();
         throw NoWindowError("GLFW finds no Vulkan loader with window-surface support (" + reason +
-                            "); --headless renders off screen to a PNG");
+                            ")");
     }
 }
 
@@ -40,7 +39,7 @@ std::vector<std::string> GlfwLibrary::surfaceExtensions() const {
     const char** names = glfwGetRequiredInstanceExtensions(&count);
     if (!names)
         throw NoWindowError("the Vulkan loader lacks the surface extensions for this display (" +
-                            glfwReason() + "); --headless renders off screen to a PNG");
+                            glfwReason() + ")");
     return {names, names + count};
 }
 
@@ -63,8 +62,7 @@ Window::Window(const GlfwLibrary&, const WindowConfig& config) : fullscreen_(con
     }
     window_ = glfwCreateWindow(width, height, config.title.c_str(), monitor, nullptr);
     if (!window_)
-        throw NoWindowError("no window could be opened (glfwCreateWindow: " + glfwReason() +
-                            "); --headless renders off screen to a PNG");
+        throw NoWindowError("no window could be opened (glfwCreateWindow: " + glfwReason() + ")");
 }
 
 Window::~Window() {
@@ -113,7 +111,7 @@ Surface::Surface(VkInstance instance, const Window& window) {
     if (result != VK_SUCCESS)
         throw NoWindowError(
             std::string("no Vulkan surface for the window (glfwCreateWindowSurface: ") +
-            vk::resultName(result) + "); --headless renders off screen to a PNG");
+            vk::resultName(result) + ")");
     surface_ = vk::UniqueSurface(instance, surface);
 }
 

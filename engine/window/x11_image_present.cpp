@@ -41,13 +41,12 @@ bool x11ServerLacksDri3(GLFWwindow* window) {
 
 X11ImagePresenter::X11ImagePresenter(GLFWwindow* window) {
     const GlfwX11 x = glfwX11(window);
-    if (!x.display || !x.window)
-        throw Error("--present x11: the window is not an X11 window (use --present swapchain)");
+    if (!x.display || !x.window) throw Error("the window is not an X11 window");
     display_ = x.display;
     window_ = x.window;
     XWindowAttributes attributes{};
     if (!XGetWindowAttributes(display_, window_, &attributes))
-        throw Error("--present x11: XGetWindowAttributes failed for the window");
+        throw Error("XGetWindowAttributes failed for the window");
     const Visual* visual = attributes.visual;
     const bool blueLow =
         visual->red_mask == 0xff0000 && visual->green_mask == 0xff00 && visual->blue_mask == 0xff;
@@ -61,10 +60,9 @@ X11ImagePresenter::X11ImagePresenter(GLFWwindow* window) {
         XFree(list);
     }
     if (visual->c_class != TrueColor || !(blueLow || redLow) || bitsPerPixel != 32)
-        throw Error("--present x11: the window's visual (depth " +
-                    std::to_string(attributes.depth) + ", " + std::to_string(bitsPerPixel) +
-                    " bits per pixel) is not TrueColor with 8-bit channels in 32-bit pixels "
-                    "(use --present swapchain)");
+        throw Error("the window's visual (depth " + std::to_string(attributes.depth) + ", " +
+                    std::to_string(bitsPerPixel) +
+                    " bits per pixel) is not TrueColor with 8-bit channels in 32-bit pixels");
     visual_ = attributes.visual;
     depth_ = attributes.depth;
     redFirst_ = redLow;

@@ -1,8 +1,10 @@
-// The Vulkan layer states facts; here the ones an option caused are worded as that option:
-// --validate and --gpu. (--vsync off is worded where the window makes its swapchain.)
+// Lower layers state facts; here the ones an option caused are worded as that option:
+// --validate, --gpu, --size, --assets, --effects, --present x11. (--vsync off and --msaa are
+// worded where the swapchain and the sample count are chosen.)
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -12,6 +14,17 @@
 #include "vk/physical_device.hpp"
 
 namespace crystals {
+
+// Runs `f`; a `Fact` it throws states the fact behind an option, and is thrown again as an
+// Error of `prefix` (the option as the user wrote it, e.g. "--assets: ") and the fact.
+template <class Fact = Error, class F>
+decltype(auto) wordedAs(std::string_view prefix, F&& f) {
+    try {
+        return f();
+    } catch (const Fact& e) {
+        throw Error(std::string(prefix) + e.what());
+    }
+}
 
 // The instance for `o` (--validate), with `extensions` (a window's surface needs some).
 inline vk::Instance createInstanceFor(const Options& o, std::vector<std::string> extensions,
