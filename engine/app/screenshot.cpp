@@ -1,10 +1,9 @@
 #include "app/screenshot.hpp"
 
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 
+#include "core/local_time.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
 
@@ -12,16 +11,11 @@ namespace crystals {
 namespace {
 
 std::filesystem::path screenshotPath() {
-    using namespace std::chrono;
-    const auto now = system_clock::now();
-    const std::time_t seconds = system_clock::to_time_t(now);
-    const auto ms = duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000;
-    std::tm local{};
-    localtime_r(&seconds, &local);
+    const LocalTime now = localTimeNow();
     char stamp[64];
-    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &now.fields);
     char name[96];
-    std::snprintf(name, sizeof name, "crystals-%s-%03d", stamp, static_cast<int>(ms));
+    std::snprintf(name, sizeof name, "crystals-%s-%03d", stamp, now.millis);
     std::filesystem::path path = std::string(name) + ".png";
     for (int n = 2; std::filesystem::exists(path); ++n)
         path = std::string(name) + "-" + std::to_string(n) + ".png";

@@ -1,1 +1,1 @@
-crystals_add_layer(core SOURCES log.cpp)
+crystals_add_layer(core SOURCES local_time.cpp log.cpp)

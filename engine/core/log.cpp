@@ -4,9 +4,9 @@
 
 #include <unistd.h>
 
-#include <chrono>
-#include <ctime>
 #include <string>
+
+#include "core/local_time.hpp"
 
 namespace crystals {
 namespace {
@@ -35,15 +35,10 @@ LevelStyle styleOf(LogLevel level) {
 }
 
 std::string timeStamp() {
-    using namespace std::chrono;
-    const auto now = system_clock::now();
-    const std::time_t seconds = system_clock::to_time_t(now);
-    const auto millis = duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000;
-    std::tm local{};
-    localtime_r(&seconds, &local);
+    const LocalTime now = localTimeNow();
     char text[16];
-    std::snprintf(text, sizeof text, "%02d:%02d:%02d.%03d", local.tm_hour, local.tm_min,
-                  local.tm_sec, static_cast<int>(millis));
+    std::snprintf(text, sizeof text, "%02d:%02d:%02d.%03d", now.fields.tm_hour, now.fields.tm_min,
+                  now.fields.tm_sec, now.millis);
     return text;
 }
 
