@@ -10,6 +10,7 @@
 
 namespace {
 
+using restest::contains;
 using restest::readFile;
 using restest::run;
 using restest::TempDir;
@@ -17,10 +18,6 @@ using restest::writeFile;
 
 const std::string resgen = RESGEN_EXE;
 const std::string resread = RESREAD_EXE;
-
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
 
 // A source tree: in/a.txt, in/sub/b.bin, in/empty.
 struct Fixture : ::testing::Test {

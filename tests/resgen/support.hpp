@@ -30,4 +30,9 @@ struct RunResult {
 RunResult run(const std::vector<std::string>& argv,
               const std::optional<std::filesystem::path>& cwd = std::nullopt);
 
+// Whether `text` holds `part`.
+inline bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
 }  // namespace restest

@@ -11,16 +11,13 @@
 namespace {
 
 namespace fs = std::filesystem;
+using restest::contains;
 using restest::readFile;
 using restest::run;
 using restest::TempDir;
 using restest::writeFile;
 
 const std::string resgen = RESGEN_EXE;
-
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
 
 std::string text(const fs::path& p) {
     const auto b = readFile(p);
