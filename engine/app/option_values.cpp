@@ -5,12 +5,12 @@
 #include <limits>
 #include <vector>
 
-#include "render/builtin_effects.hpp"
 #include "app/crystal_keys.hpp"
 #include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 #include "app/text_values.hpp"
 #include "app/usage_error.hpp"
+#include "render/builtin_effects.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 
@@ -72,6 +72,15 @@ void parseOut(Options& o, std::string_view value, const std::string& name) {
         failExpected(name,
                      "a PNG path, or a pattern with exactly one integer conversion such as "
                      "frame-%04d.png (%% for a literal %)",
+                     value);
+    }
+    // A pattern writes one file per frame: none of them can be standard output or a descriptor.
+    if (isFramePattern(std::string(value)) &&
+        (value.starts_with("-") || value.starts_with("/dev/fd/") ||
+         value.starts_with("/proc/self/fd/") || value.starts_with("/dev/std"))) {
+        failExpected(name,
+                     "a pattern naming files (- is standard output, for one PNG, not a "
+                     "pattern)",
                      value);
     }
     o.out = std::string(value);

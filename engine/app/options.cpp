@@ -38,8 +38,9 @@ const OptionSpec kOptions[] = {
     {"frames", 0, "N", "Frames to render, N >= 1 (headless: default 1; the window closes after N).",
      parseFrames},
     {"out", 0, "PATH",
-     "Output: one PNG (the last frame), or a pattern such as frame-%04d.png (every frame); "
-     "headless default crystals.png. In the window the last frame is that of --frames.",
+     "Output: one PNG (the last frame; - for standard output), or a pattern such as "
+     "frame-%04d.png (every frame); headless default crystals.png. In the window the last frame is "
+     "that of --frames.",
      parseOut},
     {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",
      parseEvents},

@@ -1,10 +1,18 @@
-// PNG encoding with stb_image_write into memory, then an atomic replace of the target: write a
-// temporary file in the same folder (same file system), rename it over the target. No fsync:
-// the guarantee wanted is "never a half-written picture under the final name", not durability.
+// PNG encoding with stb_image_write into memory, then an atomic replace of a regular file or a
+// new path: write a temporary file in the same folder (same file system), rename it over the
+// target. No fsync: the guarantee wanted is "never a half-written picture under the final name",
+// not durability. "-" and names of our own descriptors (/dev/stdout, /dev/fd/N,
+// /proc/self/fd/N) are written through the descriptor; any other existing file that is not a
+// regular file (a device, a FIFO) is opened and written in place, as a rename would replace it.
 #include "io/png.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <charconv>
+#include <optional>
+#include <string_view>
 
 #include <algorithm>
 #include <atomic>
@@ -73,10 +81,8 @@ std::filesystem::path tempPathFor(const std::filesystem::path& path) {
     return folderOf(path) / name;
 }
 
-// Creates `temp` exclusively and writes all of `bytes` to it. Returns 0 or the errno.
-int writeFile(const std::filesystem::path& temp, const std::vector<uint8_t>& bytes) {
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0) return errno;
+// Writes all of `bytes` to `fd`. Returns 0 or the errno.
+int writeAll(int fd, const std::vector<uint8_t>& bytes) {
     size_t done = 0;
     int error = 0;
     while (done < bytes.size()) {
@@ -88,6 +94,14 @@ int writeFile(const std::filesystem::path& temp, const std::vector<uint8_t>& byt
         }
         done += static_cast<size_t>(n);
     }
+    return error;
+}
+
+// Creates `temp` exclusively and writes all of `bytes` to it. Returns 0 or the errno.
+int writeFile(const std::filesystem::path& temp, const std::vector<uint8_t>& bytes) {
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) return errno;
+    int error = writeAll(fd, bytes);
     // close() can report a deferred write error (NFS, quota): it counts as a failed write.
     if (::close(fd) != 0 && error == 0) error = errno;
     return error;
@@ -97,6 +111,83 @@ void appendBytes(void* context, void* data, int size) {
     auto* bytes = static_cast<std::vector<uint8_t>*>(context);
     const auto* begin = static_cast<const uint8_t*>(data);
     bytes->insert(bytes->end(), begin, begin + size);
+}
+
+// "-", "/dev/stdout", "/dev/stderr", "/dev/fd/N" and "/proc/self/fd/N" name a descriptor of
+// ours: written through it. Opening the name anew would lose its offset and O_APPEND and fails
+// for sockets; renaming over it would replace the file the shell opened.
+std::optional<int> namedDescriptor(std::string_view path) {
+    if (path == "-" || path == "/dev/stdout") return STDOUT_FILENO;
+    if (path == "/dev/stderr") return STDERR_FILENO;
+    for (const std::string_view prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+        if (!path.starts_with(prefix)) continue;
+        const std::string_view digits = path.substr(prefix.size());
+        int fd = -1;
+        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), fd);
+        if (ec == std::errc() && end == digits.data() + digits.size() && !digits.empty()) return fd;
+    }
+    return std::nullopt;
+}
+
+std::string labelOf(const std::filesystem::path& path) {
+    return path == "-" ? std::string("standard output") : path.string();
+}
+
+// The descriptor must be open for writing and not a terminal (a PNG is binary).
+void checkDescriptor(const std::filesystem::path& path, int fd) {
+    const int flags = ::fcntl(fd, F_GETFL);
+    if (flags < 0) fail(labelOf(path), "descriptor " + std::to_string(fd) + " is not open");
+    if ((flags & O_ACCMODE) == O_RDONLY)
+        fail(labelOf(path), "descriptor " + std::to_string(fd) + " is open for reading only");
+    if (::isatty(fd))
+        fail(labelOf(path), "refusing to write a PNG to a terminal: redirect it to a file");
+}
+
+// An existing file that is not regular: a device or a FIFO, written in place. Opening a FIFO
+// waits for its reader.
+void writeInPlace(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) fail(path, errnoText(errno));
+    if (::isatty(fd)) {
+        ::close(fd);
+        fail(path, "refusing to write a PNG to a terminal");
+    }
+    int error = writeAll(fd, bytes);
+    if (::close(fd) != 0 && error == 0) error = errno;
+    if (error != 0) fail(path, errnoText(error));
+}
+
+void replaceAtomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+    const std::filesystem::path temp = tempPathFor(path);
+    if (const int error = writeFile(temp, bytes); error != 0) {
+        ::unlink(temp.c_str());
+        fail(path, errnoText(error));
+    }
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+        const int error = errno;
+        ::unlink(temp.c_str());
+        fail(path, errnoText(error));
+    }
+}
+
+void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+    if (const auto fd = namedDescriptor(path.string())) {
+        checkDescriptor(path, *fd);
+        if (const int error = writeAll(*fd, bytes); error != 0)
+            fail(labelOf(path), errnoText(error));
+        return;
+    }
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) {
+        if (errno != ENOENT) fail(path, errnoText(errno));
+        replaceAtomically(path, bytes);  // a new path (or a dangling link, replaced as today)
+    } else if (S_ISREG(st.st_mode)) {
+        replaceAtomically(path, bytes);  // a link to a regular file: the link is replaced
+    } else if (S_ISDIR(st.st_mode)) {
+        fail(path, "it is a folder");
+    } else {
+        writeInPlace(path, bytes);
+    }
 }
 
 }  // namespace
@@ -139,20 +230,16 @@ void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height
                                static_cast<int>(rowBytes)) == 0) {
         fail(path, "PNG encoding failed");
     }
-
-    const std::filesystem::path temp = tempPathFor(path);
-    if (const int error = writeFile(temp, encoded); error != 0) {
-        ::unlink(temp.c_str());
-        fail(path, errnoText(error));
-    }
-    if (::rename(temp.c_str(), path.c_str()) != 0) {
-        const int error = errno;
-        ::unlink(temp.c_str());
-        fail(path, errnoText(error));
-    }
+    writeBytes(path, encoded);
 }
 
 void checkWritable(const std::filesystem::path& path) {
+    if (const auto fd = namedDescriptor(path.string())) return checkDescriptor(path, *fd);
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+        if (::access(path.c_str(), W_OK) != 0) fail(path, errnoText(errno));
+        return;  // written in place: nothing is created beside it
+    }
     const std::filesystem::path folder = folderOf(path);
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec))

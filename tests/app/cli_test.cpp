@@ -4,9 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -43,10 +51,16 @@ class Cli : public testing::Test {
         return {status, readFile(log)};
     }
 
-    Result headless(std::vector<std::string> args) {
-        std::vector<std::string> all = {"--headless", "--validate", "--gpu",
+    static std::vector<std::string> headlessArgs(std::vector<std::string> args) {
+        std::vector<std::string> all = {CRYSTALS_BIN, "--headless", "--validate", "--gpu",
                                         "llvmpipe",   "--size",     "64x36"};
         all.insert(all.end(), args.begin(), args.end());
+        return all;
+    }
+
+    Result headless(std::vector<std::string> args) {
+        std::vector<std::string> all = headlessArgs(std::move(args));
+        all.erase(all.begin());
         return run(all);
     }
 
@@ -71,6 +85,15 @@ class Cli : public testing::Test {
 
 #define EXPECT_CONTAINS(haystack, needle) \
     EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
+
+// A whole PNG and nothing else: the signature first, the IEND chunk last.
+void expectOnlyAPng(const std::string& bytes) {
+    const std::string signature = "\x89PNG\r\n\x1a\n";
+    const std::string iend = std::string("IEND\xae\x42\x60\x82", 8);
+    ASSERT_GT(bytes.size(), signature.size() + iend.size()) << "got " << bytes.size() << " bytes";
+    EXPECT_EQ(bytes.substr(0, signature.size()), signature);
+    EXPECT_EQ(bytes.substr(bytes.size() - iend.size()), iend);
+}
 
 TEST_F(Cli, UnknownOptionIsAUsageError) {
     auto r = run({"--bogus"});
@@ -254,3 +277,73 @@ TEST_F(Cli, WithoutDisplayTheWindowSaysSoAndHowToRenderHeadless) {
 }
 
 }  // namespace
+
+TEST_F(Cli, OutDashWritesOnePngToStandardOutputAndLogsElsewhere) {
+    const auto r = crystals::test::capture(headlessArgs({"--out", "-"}), {.cwd = work()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    expectOnlyAPng(r.out);
+    EXPECT_FALSE(fs::exists(work() / "-"));
+}
+
+TEST_F(Cli, OutNamingOurStandardOutputWritesThroughIt) {
+    // /dev/stdout (a link to /proc/self/fd/1) goes the same way; that name is not tried here
+    // because the old behaviour renamed a file over /dev/stdout itself.
+    const auto r =
+        crystals::test::capture(headlessArgs({"--out", "/proc/self/fd/1"}), {.cwd = work()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    expectOnlyAPng(r.out);
+}
+
+TEST_F(Cli, PatternOnStandardOutputIsAUsageError) {
+    for (const char* out : {"-%d.png", "/dev/fd/%d"}) {
+        const auto r = headless({"--out", out});
+        EXPECT_EQ(r.status, 2) << out;
+        EXPECT_CONTAINS(r.output, "--out");
+        EXPECT_CONTAINS(r.output, out);
+    }
+}
+
+TEST_F(Cli, OutFifoIsWrittenInPlaceForItsReader) {
+    const fs::path fifo = work() / "frames.fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    // Opened for reading first, without waiting, so that the writer's open never blocks.
+    const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    ASSERT_GE(fd, 0) << std::strerror(errno);
+    std::vector<std::string> args = headlessArgs({"--out", fifo.string()});
+    const pid_t pid = crystals::test::spawn(args, {.cwd = work(), .log = work() / "fifo.log"});
+    std::string got;
+    std::optional<int> status;
+    auto drain = [&] {
+        char buffer[65536];
+        for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) got.append(buffer, n);
+    };
+    // Until it exits, at most 300 s; poll returns at once (POLLHUP) while no writer has it open.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+    while (!status && std::chrono::steady_clock::now() < deadline) {
+        pollfd p{fd, POLLIN, 0};
+        ::poll(&p, 1, 50);
+        drain();
+        status = crystals::test::waitFor(pid, 0.01);
+    }
+    if (!status) crystals::test::kill(pid);
+    drain();
+    ::close(fd);
+    ASSERT_TRUE(status) << "crystals did not finish";
+    EXPECT_EQ(*status, 0) << readFile(work() / "fifo.log");
+    struct stat st {};
+    ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the FIFO was replaced";
+    expectOnlyAPng(got);
+}
+
+TEST_F(Cli, OutCharacterDeviceIsWrittenInPlace) {
+    const fs::path device = work() / "null";
+    if (::mknod(device.c_str(), S_IFCHR | 0666, ::makedev(1, 3)) != 0)
+        GTEST_SKIP() << "mknod of a character device (1,3) refused: " << std::strerror(errno)
+                     << " (needs root with CAP_MKNOD)";
+    const auto r = headless({"--out", device.string()});
+    EXPECT_EQ(r.status, 0) << r.output;
+    struct stat st {};
+    ASSERT_EQ(::lstat(device.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced by a file";
+}
