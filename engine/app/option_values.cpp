@@ -147,6 +147,8 @@ void parseShaderDir(Options& o, std::string_view value, const std::string& name)
     o.shaderDir = std::string(value);
 }
 
+constexpr float kMinCameraDirection = 1e-6f;
+
 void parseCamera(Options& o, std::string_view value, const std::string& name) {
     const auto halves = split(value, ':');
     const char* expected = "X,Y,Z:DX,DY,DZ (finite numbers, non-zero direction)";
@@ -157,6 +159,10 @@ void parseCamera(Options& o, std::string_view value, const std::string& name) {
         !std::isfinite(glm::length(*direction))) {
         failExpected(name, expected, value);
     }
+    // A direction too short to normalise in single precision (its squared length underflows)
+    // is refused rather than turned into NaN.
+    if (!(glm::length(*direction) >= kMinCameraDirection))
+        failExpected(name, "a direction DX,DY,DZ of length at least 1e-6", value);
     // The window's moves keep the camera in this sphere; a start outside it is refused too.
     if (!(glm::length(*position) <= kCameraLimitRadius))
         failExpected(name, "a position X,Y,Z at most 9 from the origin (the camera's sphere)",

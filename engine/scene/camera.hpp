@@ -16,7 +16,9 @@ inline constexpr float kFar = 10.0f;
 
 struct Camera {
     glm::vec3 position{-1.5f, 1.3f, -0.81f};
-    glm::vec3 direction{0.7f, -0.5f, 0.5f};  // need not be normalised; viewMatrix normalises
+    // Need not be normalised (viewMatrix normalises, tiny vectors too); any direction works,
+    // straight up or down included (up is then replaced by one not parallel to it).
+    glm::vec3 direction{0.7f, -0.5f, 0.5f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
 };
 

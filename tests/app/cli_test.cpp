@@ -20,6 +20,7 @@
 #include <map>
 #include <optional>
 
+#include "support/image_compare.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -346,4 +347,22 @@ TEST_F(Cli, OutCharacterDeviceIsWrittenInPlace) {
     struct stat st {};
     ASSERT_EQ(::lstat(device.c_str(), &st), 0);
     EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced by a file";
+}
+
+TEST_F(Cli, CameraStraightDownRendersAPicture) {
+    const fs::path out = work() / "down.png";
+    const auto r = headless({"--camera", "0,3,0:0,-1,0", "--out", out.string()});
+    ASSERT_EQ(r.status, 0) << r.output;
+    const crystals::test::Image image = crystals::test::loadPng(out);
+    int lit = 0;
+    for (size_t i = 0; i < image.rgba.size(); i += 4)
+        if (image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2] > 30) ++lit;
+    EXPECT_GT(lit, static_cast<int>(image.width * image.height / 10)) << "black";
+}
+
+TEST_F(Cli, CameraDirectionTooShortToNormaliseIsAUsageError) {
+    const auto r = headless({"--camera", "0,0,5:1e-30,0,0", "--out", (work() / "t.png").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_CONTAINS(r.output, "--camera");
+    EXPECT_CONTAINS(r.output, "1e-30,0,0");
 }

@@ -2,6 +2,7 @@
 // direction away from the vertical.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/constants.hpp>
@@ -113,4 +114,44 @@ TEST(Camera, TurnKeepsPositionAndElevationOnYaw) {
 }
 
 }  // namespace
+// The view's rotation: finite rows, unit length, perpendicular, right-handed; the direction
+// maps to -Z.
+void expectOrthonormalView(const Camera& camera) {
+    const glm::mat4 view = viewMatrix(camera);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) ASSERT_TRUE(std::isfinite(view[c][r])) << c << "," << r;
+    const glm::mat3 m(view);
+    const glm::mat3 product = glm::transpose(m) * m;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) EXPECT_NEAR(product[c][r], c == r ? 1.0f : 0.0f, 1e-5f);
+    EXPECT_NEAR(glm::determinant(m), 1.0f, 1e-5f);
+    const glm::vec3 d = camera.direction;
+    const float largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    expectNear(m * glm::normalize(d / largest), glm::vec3(0, 0, -1), 1e-4f);
+}
+
+TEST(Camera, LooksStraightUpAndDown) {
+    for (const glm::vec3 direction :
+         {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), glm::vec3(0, -5, 0), glm::vec3(1e-7f, 1, 0),
+          glm::vec3(0, -1, 1e-6f), glm::vec3(3e-4f, -1, -2e-4f)}) {
+        Camera camera;
+        camera.direction = direction;
+        SCOPED_TRACE(testing::Message() << direction.x << "," << direction.y << "," << direction.z);
+        expectOrthonormalView(camera);
+        Camera moved = camera;
+        EXPECT_TRUE(moveCamera(moved, 0.0f, 0.5f));
+        for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(moved.position[i]));
+    }
+}
+
+TEST(Camera, TinyDirectionsNormalise) {
+    for (const glm::vec3 direction :
+         {glm::vec3(1e-30f, 0, 0), glm::vec3(0, -1e-25f, 0), glm::vec3(1e-20f, 2e-20f, -1e-20f)}) {
+        Camera camera;
+        camera.direction = direction;
+        SCOPED_TRACE(testing::Message() << direction.x << "," << direction.y << "," << direction.z);
+        expectOrthonormalView(camera);
+    }
+}
+
 }  // namespace crystals

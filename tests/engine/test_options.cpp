@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "render/builtin_effects.hpp"
 #include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 #include "render/builtin_effects.hpp"
@@ -268,6 +267,13 @@ TEST(Options, Camera) {
         EXPECT_CONTAINS(e, "--camera: expected X,Y,Z:DX,DY,DZ");
         EXPECT_CONTAINS(e, bad);
     }
+    // Directions too short to normalise are refused, not turned into NaN.
+    for (const char* tiny : {"0,0,5:1e-30,0,0", "0,0,5:0,-1e-7,0"}) {
+        const std::string e = errorOf({"--camera", tiny});
+        EXPECT_CONTAINS(e, "--camera: expected a direction DX,DY,DZ of length at least 1e-6");
+        EXPECT_CONTAINS(e, tiny);
+    }
+    EXPECT_TRUE(parse({"--camera", "0,3,0:0,-1,0"}).camera);
     // The camera's sphere: radius 9, as the window's moves keep it.
     EXPECT_TRUE(parse({"--camera", "9,0,0:-1,0,0"}).camera);
     EXPECT_TRUE(parse({"--camera", "0,-5.196,5.196:0,1,-1"}).camera);
