@@ -1,4 +1,4 @@
-// OBJ meshes (the original's subset) read through tinyobjloader, with identical corners
+// OBJ meshes (the original's subset: v, vt, vn, triangular f), with identical corners
 // deduplicated so the mesh is drawn indexed.
 #pragma once
 
@@ -24,8 +24,13 @@ struct MeshData {
     std::vector<uint32_t> indices;
 };
 
-// `label` names the source in errors (archive and entry). Throws crystals::Error on malformed
-// input, non-triangular faces or an empty mesh.
+// The largest coordinate (position, uv, normal) accepted, in absolute value.
+inline constexpr double kMaxObjCoordinate = 1e6;
+
+// `label` names the source in errors (archive and entry), each error its line too. Throws
+// crystals::Error on malformed input, an index out of range (indices are 1-based; negative ones
+// count back from the end of the list so far), a coordinate that is not finite or beyond
+// kMaxObjCoordinate, non-triangular faces or an empty mesh.
 MeshData parseObj(std::string_view text, const std::string& label);
 
 }  // namespace crystals

@@ -15,7 +15,7 @@ CRYSTALS_PACKAGES=(
     libglm-dev                               # scene maths (engine/scene)
     libglfw3-dev                             # engine/window: GLFW/glfw3.h
     libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h
-    libtinyobjloader-dev                     # engine/scene/obj_mesh.cpp
+    libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
     libstb-dev                               # stb_image (decode), stb_image_write (PNG filters)
     zlib1g-dev                               # engine/io/png.cpp: deflate
     libgtest-dev                             # tests/

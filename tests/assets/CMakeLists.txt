@@ -9,7 +9,7 @@ set(asset_definitions
 
 crystals_add_gtest(assets_mesh_test
   SOURCES mesh_test.cpp
-  LIBS glm::glm tinyobjloader::tinyobjloader
+  LIBS glm::glm tinyobjloader::tinyobjloader crystals_scene
   ASAN
 )
 crystals_add_gtest(assets_skybox_test

@@ -1,6 +1,8 @@
-// The generated meshes, read from the build's archive folder through tinyobjloader: well-formed
-// triangles, the agreed sizes, closed and consistently wound surfaces, unit normals that agree
-// with the winding and point outward.
+// The engine's OBJ reader (parseObj): indices by the OBJ rules, range-checked, coordinates
+// finite and bounded, each error naming the entry and the line. Then the generated meshes, read
+// from the build's archive folder through tinyobjloader: well-formed triangles, the agreed sizes,
+// closed and consistently wound surfaces, unit normals that agree with the winding and point
+// outward.
 #include <gtest/gtest.h>
 #include <tiny_obj_loader.h>
 
@@ -16,6 +18,9 @@
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+
+#include "core/error.hpp"
+#include "scene/obj_mesh.hpp"
 
 namespace {
 
@@ -258,6 +263,63 @@ TEST(SkyboxCube, HasItsCornersAtPlusMinusOne) {
     for (const glm::dvec3& p : mesh.positions) {
         for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(std::abs(p[k]), 1.0);
     }
+}
+
+// parseObj's error for `text`, labelled "test.res:meshes/bad.obj"; empty when it is accepted.
+std::string objError(const std::string& text) {
+    try {
+        crystals::parseObj(text, "test.res:meshes/bad.obj");
+    } catch (const crystals::Error& e) {
+        return e.what();
+    }
+    return {};
+}
+
+#define EXPECT_OBJ_ERROR(text, line, what)                                               \
+    do {                                                                                 \
+        const std::string e = objError(text);                                            \
+        EXPECT_NE(e.find("test.res:meshes/bad.obj: line " line ": "), std::string::npos) \
+            << "got \"" << e << "\" for:\n"                                              \
+            << (text);                                                                   \
+        EXPECT_NE(e.find(what), std::string::npos) << e;                                 \
+    } while (0)
+
+const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";
+
+TEST(ObjReader, NegativeIndicesCountBackFromTheEnd) {
+    const auto mesh = crystals::parseObj(kTriangle + "f -3/-1/-1 -2/-1/-1 -1/-1/-1\n", "t");
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    EXPECT_EQ(mesh.vertices[0].position, glm::vec3(0, 0, 0));
+    EXPECT_EQ(mesh.vertices[2].position, glm::vec3(0, 1, 0));
+    EXPECT_EQ(mesh.vertices[1].normal, glm::vec3(0, 0, 1));
+    // Relative to the list so far: -1 is the latest position when the face is read.
+    const auto later = crystals::parseObj(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 5 5 5\n"
+        "f 1 2 -1\n",
+        "t");
+    ASSERT_EQ(later.indices.size(), 6u);
+    EXPECT_EQ(later.vertices[later.indices[5]].position, glm::vec3(5, 5, 5));
+}
+
+TEST(ObjReader, IndicesOutOfRangeNameTheLine) {
+    EXPECT_OBJ_ERROR("f -1 -1 -1\n", "1", "position -1");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1 2 -4\n", "6", "position -4, but 3 are defined so far");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1 2 4\n", "6", "position 4");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1 2 0\n", "6", "position 0");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1/2 2/1 3/1\n", "6", "uv 2");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1//-2 2//1 3//1\n", "6", "normal -2");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1 2 3 1\n", "6", "expected triangles");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1 2 x\n", "6", "\"x\"");
+}
+
+TEST(ObjReader, CoordinatesMustBeFiniteAndBounded) {
+    for (const char* bad : {"nan", "inf", "-inf", "1e7", "-1000001", "1e39", "0x"}) {
+        SCOPED_TRACE(bad);
+        const std::string text = "v 0 0 0\nv 1 0 0\nv 0 " + std::string(bad) + " 0\nf 1 2 3\n";
+        EXPECT_OBJ_ERROR(text, "3", bad);
+        EXPECT_OBJ_ERROR(kTriangle + "vn 0 " + bad + " 1\nf 1//2 2//2 3//2\n", "6", bad);
+    }
+    EXPECT_TRUE(objError("v 0 0 0\nv 1e6 0 0\nv 0 -1e6 0\nf 1 2 3\n").empty());
 }
 
 }  // namespace
