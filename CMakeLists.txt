@@ -28,6 +28,8 @@ find_package(X11 REQUIRED)  # window/x11_image_present.cpp (libx11-dev)
 find_package(tinyobjloader REQUIRED)
 find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # engine/io/image_decode.cpp (libspng-dev)
 
 # stb ships headers only, without a CMake config: wrap them in a SYSTEM target.
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)

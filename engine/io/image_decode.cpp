@@ -1,29 +1,52 @@
+// PNG decoding to RGBA8 through libspng, from bytes in memory. spng checks every chunk's CRC and
+// the zlib stream's Adler-32 (stb_image checks neither), so a corrupted file is an error naming
+// `label`, not a picture with wrong pixels.
 #include "io/image_decode.hpp"
 
-#include <cstring>
-#include <limits>
+#include <memory>
 
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#define STBI_FAILURE_USERMSG
-#include <stb_image.h>
+#include <spng.h>
 
 #include "core/error.hpp"
 
 namespace crystals {
+namespace {
+
+// Beyond any cube face or texture we load; spng refuses larger headers before allocating.
+constexpr uint32_t kMaxSide = 16384;
+
+struct ContextFree {
+    void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+};
+
+void check(int result, const std::string& label) {
+    if (result == 0) return;
+    std::string why = spng_strerror(result);
+    // What a flipped byte in the pixel data gives: inflate fails, or its Adler-32 does not match.
+    if (result == SPNG_EZLIB) why += " (corrupt compressed pixel data or a wrong zlib Adler-32)";
+    throw Error(label + ": not a valid PNG image: " + why);
+}
+
+}  // namespace
 
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label) {
-    if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
-        throw Error(label + ": image too large to decode");
-    int w = 0, h = 0, channels = 0;
-    stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                                            static_cast<int>(bytes.size()), &w, &h, &channels, 4);
-    if (!pixels) throw Error(label + ": not a valid PNG image: " + stbi_failure_reason());
+    const std::unique_ptr<spng_ctx, ContextFree> ctx(spng_ctx_new(0));
+    if (!ctx) throw Error(label + ": out of memory for the PNG decoder");
+    // Critical and ancillary chunks alike: a bad CRC is an error (spng's default, made explicit).
+    check(spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_ERROR), label);
+    check(spng_set_image_limits(ctx.get(), kMaxSide, kMaxSide), label);
+    check(spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()), label);
+    spng_ihdr ihdr{};
+    check(spng_get_ihdr(ctx.get(), &ihdr), label);
+    size_t size = 0;
+    check(spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size), label);
     DecodedImage image;
-    image.width = static_cast<uint32_t>(w);
-    image.height = static_cast<uint32_t>(h);
-    image.rgba.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
-    stbi_image_free(pixels);
+    image.width = ihdr.width;
+    image.height = ihdr.height;
+    image.rgba.resize(size);
+    // SPNG_DECODE_TRNS: a tRNS chunk becomes alpha, as stb_image did.
+    check(spng_decode_image(ctx.get(), image.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS),
+          label);
     return image;
 }
 

@@ -1,4 +1,5 @@
-// PNG (and other stb_image formats) decoding to RGBA8, from bytes in memory.
+// PNG decoding to RGBA8 (libspng, checking chunk CRCs and the zlib Adler-32), from bytes in
+// memory.
 #pragma once
 
 #include <cstddef>
@@ -14,7 +15,7 @@ struct DecodedImage {
     std::vector<uint8_t> rgba;  // rows top to bottom, as stored in the file
 };
 
-// Throws crystals::Error naming `label` when the bytes are not a decodable image.
+// Throws crystals::Error naming `label` when the bytes are not a well-formed PNG.
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label);
 
 }  // namespace crystals

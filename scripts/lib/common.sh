@@ -18,6 +18,8 @@ CRYSTALS_PACKAGES=(
     libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
     libstb-dev                               # stb_image (decode), stb_image_write (PNG filters)
     zlib1g-dev                               # engine/io/png.cpp: deflate
+    libspng-dev                              # engine/io/image_decode.cpp: PNG decoding that
+                                             # checks chunk CRCs and the zlib Adler-32
     libgtest-dev                             # tests/
     xvfb xdotool                             # tests/window: an X server and its input
     twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm

@@ -10,6 +10,7 @@
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
 #include <chrono>
@@ -365,4 +366,72 @@ TEST_F(Cli, CameraDirectionTooShortToNormaliseIsAUsageError) {
     EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "--camera");
     EXPECT_CONTAINS(r.output, "1e-30,0,0");
+}
+
+// A 1024x1024 RGB PNG (the embedded faces' size), its pixels in stored (level 0) deflate
+// blocks so that flipping one of them keeps the stream decodable: only the checksums tell.
+struct PngParts {
+    std::string ihdr, idat;  // chunk data
+};
+
+PngParts facePng() {
+    const uint32_t side = 1024;
+    std::string raw;
+    for (uint32_t y = 0; y < side; ++y) {
+        raw += '\0';  // filter: none
+        for (uint32_t x = 0; x < side; ++x) raw += {char(x), char(y), char(x ^ y)};
+    }
+    std::string z(compressBound(raw.size()), '\0');
+    uLongf size = z.size();
+    EXPECT_EQ(compress2(reinterpret_cast<Bytef*>(z.data()), &size,
+                        reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 0),
+              Z_OK);
+    z.resize(size);
+    const std::string ihdr = {0, 0, 4, 0, 0, 0, 4, 0, 8, 2, 0, 0, 0};
+    return {ihdr, z};
+}
+
+std::string bigEndian(uint32_t v) {
+    return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+// A chunk of `type` and `data`, its CRC that of `crcData` (the same data unless a test breaks it).
+std::string chunk(const std::string& type, const std::string& data, const std::string& crcData) {
+    const std::string typed = type + crcData;
+    const uLong crc =
+        crc32(0, reinterpret_cast<const Bytef*>(typed.data()), static_cast<uInt>(typed.size()));
+    return bigEndian(static_cast<uint32_t>(data.size())) + type + data +
+           bigEndian(static_cast<uint32_t>(crc));
+}
+
+std::string png(const PngParts& parts, const std::string& idatForCrc) {
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", parts.ihdr, parts.ihdr) +
+           chunk("IDAT", parts.idat, idatForCrc) + chunk("IEND", "", "");
+}
+
+TEST_F(Cli, SkyboxFaceWithABadChunkCrcNamesTheEntry) {
+    PngParts parts = facePng();
+    const std::string good = parts.idat;
+    parts.idat[parts.idat.size() / 2] ^= 0x10;  // a pixel byte; the CRC is that of the original
+    auto archive = archiveWith("textures/skybox/top.png", png(parts, good));
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "crc.png").string()});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output, "textures/skybox/top.png");
+}
+
+TEST_F(Cli, SkyboxFaceWithABadAdler32NamesTheEntry) {
+    PngParts parts = facePng();
+    parts.idat[parts.idat.size() / 2] ^= 0x10;  // a pixel byte, the CRC fixed up: only the
+                                                // zlib stream's Adler-32 is wrong now
+    auto archive = archiveWith("textures/skybox/left.png", png(parts, parts.idat));
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "adler.png").string()});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output, "textures/skybox/left.png");
+}
+
+TEST_F(Cli, SkyboxFaceWellFormedIsAccepted) {
+    const PngParts parts = facePng();  // the test's own PNG writer, checked once
+    auto archive = archiveWith("textures/skybox/top.png", png(parts, parts.idat));
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "ok.png").string()});
+    EXPECT_EQ(r.status, 0) << r.output;
 }
