@@ -16,9 +16,11 @@ CRYSTALS_PACKAGES=(
     libglm-dev                               # scene maths (engine/scene)
     libglfw3-dev                             # engine/window: GLFW/glfw3.h
     libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h
-    libtinyobjloader-dev                     # engine/scene/obj_mesh.cpp
+    libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
     libstb-dev                               # stb_image (decode), stb_image_write (PNG filters)
     zlib1g-dev                               # engine/io/png.cpp: deflate
+    libspng-dev                              # engine/io/image_decode.cpp: PNG decoding that
+                                             # checks chunk CRCs and the zlib Adler-32
     libgtest-dev                             # tests/
     xvfb xdotool                             # tests/window: an X server and its input
     twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm

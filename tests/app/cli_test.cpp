@@ -4,14 +4,24 @@
 #include <gtest/gtest.h>
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
 
+#include "support/image_compare.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -43,10 +53,16 @@ class Cli : public testing::Test {
         return {status, readFile(log)};
     }
 
-    Result headless(std::vector<std::string> args) {
-        std::vector<std::string> all = {"--headless", "--validate", "--gpu",
+    static std::vector<std::string> headlessArgs(std::vector<std::string> args) {
+        std::vector<std::string> all = {CRYSTALS_BIN, "--headless", "--validate", "--gpu",
                                         "llvmpipe",   "--size",     "64x36"};
         all.insert(all.end(), args.begin(), args.end());
+        return all;
+    }
+
+    Result headless(std::vector<std::string> args) {
+        std::vector<std::string> all = headlessArgs(std::move(args));
+        all.erase(all.begin());
         return run(all);
     }
 
@@ -71,6 +87,15 @@ class Cli : public testing::Test {
 
 #define EXPECT_CONTAINS(haystack, needle) \
     EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
+
+// A whole PNG and nothing else: the signature first, the IEND chunk last.
+void expectOnlyAPng(const std::string& bytes) {
+    const std::string signature = "\x89PNG\r\n\x1a\n";
+    const std::string iend = std::string("IEND\xae\x42\x60\x82", 8);
+    ASSERT_GT(bytes.size(), signature.size() + iend.size()) << "got " << bytes.size() << " bytes";
+    EXPECT_EQ(bytes.substr(0, signature.size()), signature);
+    EXPECT_EQ(bytes.substr(bytes.size() - iend.size()), iend);
+}
 
 TEST_F(Cli, UnknownOptionIsAUsageError) {
     auto r = run({"--bogus"});
@@ -254,3 +279,159 @@ TEST_F(Cli, WithoutDisplayTheWindowSaysSoAndHowToRenderHeadless) {
 }
 
 }  // namespace
+
+TEST_F(Cli, OutDashWritesOnePngToStandardOutputAndLogsElsewhere) {
+    const auto r = crystals::test::capture(headlessArgs({"--out", "-"}), {.cwd = work()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    expectOnlyAPng(r.out);
+    EXPECT_FALSE(fs::exists(work() / "-"));
+}
+
+TEST_F(Cli, OutNamingOurStandardOutputWritesThroughIt) {
+    // /dev/stdout (a link to /proc/self/fd/1) goes the same way; that name is not tried here
+    // because the old behaviour renamed a file over /dev/stdout itself.
+    const auto r =
+        crystals::test::capture(headlessArgs({"--out", "/proc/self/fd/1"}), {.cwd = work()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    expectOnlyAPng(r.out);
+}
+
+TEST_F(Cli, PatternOnStandardOutputIsAUsageError) {
+    for (const char* out : {"-%d.png", "/dev/fd/%d"}) {
+        const auto r = headless({"--out", out});
+        EXPECT_EQ(r.status, 2) << out;
+        EXPECT_CONTAINS(r.output, "--out");
+        EXPECT_CONTAINS(r.output, out);
+    }
+}
+
+TEST_F(Cli, OutFifoIsWrittenInPlaceForItsReader) {
+    const fs::path fifo = work() / "frames.fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    // Opened for reading first, without waiting, so that the writer's open never blocks.
+    const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    ASSERT_GE(fd, 0) << std::strerror(errno);
+    std::vector<std::string> args = headlessArgs({"--out", fifo.string()});
+    const pid_t pid = crystals::test::spawn(args, {.cwd = work(), .log = work() / "fifo.log"});
+    std::string got;
+    std::optional<int> status;
+    auto drain = [&] {
+        char buffer[65536];
+        for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) got.append(buffer, n);
+    };
+    // Until it exits, at most 300 s; poll returns at once (POLLHUP) while no writer has it open.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+    while (!status && std::chrono::steady_clock::now() < deadline) {
+        pollfd p{fd, POLLIN, 0};
+        ::poll(&p, 1, 50);
+        drain();
+        status = crystals::test::waitFor(pid, 0.01);
+    }
+    if (!status) crystals::test::kill(pid);
+    drain();
+    ::close(fd);
+    ASSERT_TRUE(status) << "crystals did not finish";
+    EXPECT_EQ(*status, 0) << readFile(work() / "fifo.log");
+    struct stat st {};
+    ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the FIFO was replaced";
+    expectOnlyAPng(got);
+}
+
+TEST_F(Cli, OutCharacterDeviceIsWrittenInPlace) {
+    const fs::path device = work() / "null";
+    if (::mknod(device.c_str(), S_IFCHR | 0666, ::makedev(1, 3)) != 0)
+        GTEST_SKIP() << "mknod of a character device (1,3) refused: " << std::strerror(errno)
+                     << " (needs root with CAP_MKNOD)";
+    const auto r = headless({"--out", device.string()});
+    EXPECT_EQ(r.status, 0) << r.output;
+    struct stat st {};
+    ASSERT_EQ(::lstat(device.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced by a file";
+}
+
+TEST_F(Cli, CameraStraightDownRendersAPicture) {
+    const fs::path out = work() / "down.png";
+    const auto r = headless({"--camera", "0,3,0:0,-1,0", "--out", out.string()});
+    ASSERT_EQ(r.status, 0) << r.output;
+    const crystals::test::Image image = crystals::test::loadPng(out);
+    int lit = 0;
+    for (size_t i = 0; i < image.rgba.size(); i += 4)
+        if (image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2] > 30) ++lit;
+    EXPECT_GT(lit, static_cast<int>(image.width * image.height / 10)) << "black";
+}
+
+TEST_F(Cli, CameraDirectionTooShortToNormaliseIsAUsageError) {
+    const auto r = headless({"--camera", "0,0,5:1e-30,0,0", "--out", (work() / "t.png").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_CONTAINS(r.output, "--camera");
+    EXPECT_CONTAINS(r.output, "1e-30,0,0");
+}
+
+// A 1024x1024 RGB PNG (the embedded faces' size), its pixels in stored (level 0) deflate
+// blocks so that flipping one of them keeps the stream decodable: only the checksums tell.
+struct PngParts {
+    std::string ihdr, idat;  // chunk data
+};
+
+PngParts facePng() {
+    const uint32_t side = 1024;
+    std::string raw;
+    for (uint32_t y = 0; y < side; ++y) {
+        raw += '\0';  // filter: none
+        for (uint32_t x = 0; x < side; ++x) raw += {char(x), char(y), char(x ^ y)};
+    }
+    std::string z(compressBound(raw.size()), '\0');
+    uLongf size = z.size();
+    EXPECT_EQ(compress2(reinterpret_cast<Bytef*>(z.data()), &size,
+                        reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 0),
+              Z_OK);
+    z.resize(size);
+    const std::string ihdr = {0, 0, 4, 0, 0, 0, 4, 0, 8, 2, 0, 0, 0};
+    return {ihdr, z};
+}
+
+std::string bigEndian(uint32_t v) {
+    return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+// A chunk of `type` and `data`, its CRC that of `crcData` (the same data unless a test breaks it).
+std::string chunk(const std::string& type, const std::string& data, const std::string& crcData) {
+    const std::string typed = type + crcData;
+    const uLong crc =
+        crc32(0, reinterpret_cast<const Bytef*>(typed.data()), static_cast<uInt>(typed.size()));
+    return bigEndian(static_cast<uint32_t>(data.size())) + type + data +
+           bigEndian(static_cast<uint32_t>(crc));
+}
+
+std::string png(const PngParts& parts, const std::string& idatForCrc) {
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", parts.ihdr, parts.ihdr) +
+           chunk("IDAT", parts.idat, idatForCrc) + chunk("IEND", "", "");
+}
+
+TEST_F(Cli, SkyboxFaceWithABadChunkCrcNamesTheEntry) {
+    PngParts parts = facePng();
+    const std::string good = parts.idat;
+    parts.idat[parts.idat.size() / 2] ^= 0x10;  // a pixel byte; the CRC is that of the original
+    auto archive = archiveWith("textures/skybox/top.png", png(parts, good));
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "crc.png").string()});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output, "textures/skybox/top.png");
+}
+
+TEST_F(Cli, SkyboxFaceWithABadAdler32NamesTheEntry) {
+    PngParts parts = facePng();
+    parts.idat[parts.idat.size() / 2] ^= 0x10;  // a pixel byte, the CRC fixed up: only the
+                                                // zlib stream's Adler-32 is wrong now
+    auto archive = archiveWith("textures/skybox/left.png", png(parts, parts.idat));
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "adler.png").string()});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output, "textures/skybox/left.png");
+}
+
+TEST_F(Cli, SkyboxFaceWellFormedIsAccepted) {
+    const PngParts parts = facePng();  // the test's own PNG writer, checked once
+    auto archive = archiveWith("textures/skybox/top.png", png(parts, parts.idat));
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "ok.png").string()});
+    EXPECT_EQ(r.status, 0) << r.output;
+}
