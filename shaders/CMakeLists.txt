@@ -9,6 +9,7 @@ add_library(
   compiler/src/interface_check.cpp
   compiler/src/linked_program.cpp
   compiler/src/reflection.cpp
+  compiler/src/reflection_check.cpp
   compiler/src/reflection_text.cpp
   compiler/src/spirv_generation.cpp
   compiler/src/spirv_interface.cpp

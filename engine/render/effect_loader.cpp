@@ -55,6 +55,13 @@ double msSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// An effect without an output leaves its target undefined (stripes on lavapipe).
+void checkHasOutput(const ProgramBinary& effect, const std::string& where) {
+    if (effect.reflection.fragmentOutputs == 0)
+        throw Error(where + ": effect " + effect.name +
+                    " declares no fragment output (expected one `out vec4`, at location 0)");
+}
+
 }  // namespace
 
 void checkEffectInterface(const ProgramBinary& effect, const Log& log) {
@@ -118,7 +125,10 @@ ProgramBinary ProgramLoader::compile(const Slot& slot) const {
     for (const std::string& w : program.warnings) log_->warning(w);
     ProgramBinary binary{slot.name, std::move(program.vertexSpirv),
                          std::move(program.fragmentSpirv), std::move(program.reflection)};
-    if (slot.effect) checkEffectInterface(binary, *log_);
+    if (slot.effect) {
+        checkHasOutput(binary, slot.fragment.path);
+        checkEffectInterface(binary, *log_);
+    }
     return binary;
 }
 
@@ -185,6 +195,7 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
         throw Error(extra->label() + ": program " + entry.value + " has " +
                     std::to_string(binary.reflection.fragmentOutputs) +
                     " fragment outputs; exactly one is supported");
+    checkHasOutput(binary, extra->label() + ": programs/" + entry.value + ".frag.spv");
     checkEffectInterface(binary, *log_);
     return {std::move(binary), -1};
 }

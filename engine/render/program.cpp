@@ -22,6 +22,25 @@ std::vector<uint32_t> spirvWords(const AssetSource& assets, const std::string& e
     return words;
 }
 
+// A .reflect that disagrees with its SPIR-V would bind and fill the wrong resources: refused
+// before any pipeline is built.
+void checkAgainstSpirv(const AssetSource& assets, std::string_view name,
+                       const ProgramBinary& binary) {
+    const std::string base = "programs/" + std::string(name);
+    std::vector<std::string> mismatches;
+    try {
+        mismatches = glsl::reflectionMismatches(binary.reflection, binary.vertex, binary.fragment);
+    } catch (const std::runtime_error& e) {
+        throw Error(assets.origin(base + ".frag.spv") + ": program " + std::string(name) + ": " +
+                    e.what());
+    }
+    if (mismatches.empty()) return;
+    std::string message = assets.origin(base + ".reflect") + ": " + base +
+                          ".reflect disagrees with " + base + ".vert.spv and .frag.spv:";
+    for (const std::string& m : mismatches) message += "\n  " + m;
+    throw Error(message);
+}
+
 }  // namespace
 
 ProgramBinary loadProgram(const AssetSource& assets, std::string_view name) {
@@ -37,6 +56,7 @@ ProgramBinary loadProgram(const AssetSource& assets, std::string_view name) {
     } catch (const std::runtime_error& e) {
         throw Error(e.what());
     }
+    checkAgainstSpirv(assets, name, binary);
     return binary;
 }
 

@@ -10,6 +10,14 @@ namespace {
 constexpr uint32_t kMagic = 0x07230203;
 constexpr uint32_t kOpName = 5;
 constexpr uint32_t kOpMemberName = 6;
+constexpr uint32_t kOpTypeBool = 20;
+constexpr uint32_t kOpTypeInt = 21;
+constexpr uint32_t kOpTypeFloat = 22;
+constexpr uint32_t kOpTypeVector = 23;
+constexpr uint32_t kOpTypeMatrix = 24;
+constexpr uint32_t kOpTypeImage = 25;
+constexpr uint32_t kOpTypeSampledImage = 27;
+constexpr uint32_t kOpConstant = 43;
 constexpr uint32_t kOpTypeArray = 28;
 constexpr uint32_t kOpTypeStruct = 30;
 constexpr uint32_t kOpTypePointer = 32;
@@ -23,6 +31,9 @@ constexpr uint32_t kDecorationBinding = 33;
 constexpr uint32_t kDecorationDescriptorSet = 34;
 constexpr uint32_t kDecorationOffset = 35;
 constexpr uint32_t kDecorationLocation = 30;
+constexpr uint32_t kDim2D = 1;
+constexpr uint32_t kDimCube = 3;
+constexpr uint32_t kStorageUniformConstant = 0;
 constexpr uint32_t kStorageInput = 1;
 constexpr uint32_t kStorageUniform = 2;
 constexpr uint32_t kStorageOutput = 3;
@@ -38,6 +49,50 @@ std::string literalString(const uint32_t* words, size_t count) {
     }
     throw std::runtime_error("SPIR-V: unterminated literal string");
 }
+
+// The scalar, vector and matrix types of a module, named as GLSL names them.
+struct Types {
+    std::map<uint32_t, std::string> names;       // type id -> "float", "ivec3", "mat4"...
+    std::map<uint32_t, uint32_t> constants;      // constant id -> its first value word
+    std::map<uint32_t, uint32_t> arrayElement;   // array type -> element type
+    std::map<uint32_t, uint32_t> arrayLength;    // array type -> length constant id
+    std::map<uint32_t, uint32_t> sampledImages;  // sampled image type -> image type
+    std::map<uint32_t, uint32_t> imageDims;      // image type -> Dim
+
+    void add(uint32_t opcode, const uint32_t* op, uint32_t wordCount) {
+        if (opcode == kOpTypeBool && wordCount >= 2) names[op[1]] = "bool";
+        if (opcode == kOpTypeInt && wordCount >= 4 && op[2] == 32)
+            names[op[1]] = op[3] ? "int" : "uint";
+        if (opcode == kOpTypeFloat && wordCount >= 3 && op[2] == 32) names[op[1]] = "float";
+        if (opcode == kOpTypeVector && wordCount >= 4) {
+            const auto c = names.find(op[2]);
+            if (c != names.end() && op[3] >= 2 && op[3] <= 4) {
+                const std::string prefix = c->second == "float"  ? ""
+                                           : c->second == "int"  ? "i"
+                                           : c->second == "uint" ? "u"
+                                                                 : "b";
+                names[op[1]] = prefix + "vec" + std::to_string(op[3]);
+            }
+        }
+        if (opcode == kOpTypeMatrix && wordCount >= 4) {
+            const auto c = names.find(op[2]);
+            if (c != names.end() && c->second == "vec" + std::to_string(op[3]))
+                names[op[1]] = "mat" + std::to_string(op[3]);
+        }
+        if (opcode == kOpTypeArray && wordCount >= 4) {
+            arrayElement[op[1]] = op[2];
+            arrayLength[op[1]] = op[3];
+        }
+        if (opcode == kOpConstant && wordCount >= 4) constants[op[2]] = op[3];
+        if (opcode == kOpTypeSampledImage && wordCount >= 3) sampledImages[op[1]] = op[2];
+        if (opcode == kOpTypeImage && wordCount >= 4) imageDims[op[1]] = op[3];
+    }
+
+    std::string nameOf(uint32_t type) const {
+        const auto n = names.find(type);
+        return n == names.end() ? std::string() : n->second;
+    }
+};
 
 }  // namespace
 
@@ -59,6 +114,7 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
     std::map<std::pair<uint32_t, uint32_t>, std::string> memberNames;  // (struct, index)
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> memberOffsets;   // (struct, index)
     std::vector<Variable> variables;
+    Types types;
 
     for (size_t at = 5; at < spirv.size();) {
         const uint32_t wordCount = spirv[at] >> 16;
@@ -66,6 +122,7 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
         if (wordCount == 0 || at + wordCount > spirv.size())
             throw std::runtime_error("SPIR-V: truncated instruction");
         const uint32_t* op = &spirv[at];
+        types.add(opcode, op, wordCount);
         switch (opcode) {
             case kOpName:
                 if (wordCount >= 3) names[op[1]] = literalString(op + 2, wordCount - 2);
@@ -125,15 +182,37 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
             if (offset == memberOffsets.end())
                 throw std::runtime_error("SPIR-V: block member without an Offset");
             m.offset = offset->second;
+            m.type = types.nameOf(memberTypes[i]);
             if (arrays.count(memberTypes[i])) {
                 const auto stride = arrayStrides.find(memberTypes[i]);
                 if (stride == arrayStrides.end())
                     throw std::runtime_error("SPIR-V: block array without an ArrayStride");
                 m.arrayStride = stride->second;
+                m.type = types.nameOf(types.arrayElement[memberTypes[i]]);
+                const auto length = types.constants.find(types.arrayLength[memberTypes[i]]);
+                m.arrayCount = length == types.constants.end() ? 0 : length->second;
             }
             block.members.push_back(std::move(m));
         }
         result.uniformBlocks.push_back(std::move(block));
+    }
+    for (const Variable& v : variables) {
+        if (v.storage != kStorageUniformConstant) continue;
+        const auto type = pointee.find(v.pointerType);
+        if (type == pointee.end()) continue;
+        const auto image = types.sampledImages.find(type->second);
+        if (image == types.sampledImages.end()) continue;
+        SamplerVariable sv;
+        if (const auto n = names.find(v.id); n != names.end()) sv.name = n->second;
+        if (const auto b = bindings.find(v.id); b != bindings.end()) {
+            sv.hasBinding = true;
+            sv.binding = b->second;
+        }
+        if (const auto d = sets.find(v.id); d != sets.end()) sv.set = d->second;
+        const auto dim = types.imageDims.find(image->second);
+        if (dim != types.imageDims.end() && dim->second == kDim2D) sv.kind = "sampler2D";
+        if (dim != types.imageDims.end() && dim->second == kDimCube) sv.kind = "samplerCube";
+        result.samplers.push_back(std::move(sv));
     }
     for (const Variable& v : variables) {
         if (v.storage != kStorageInput && v.storage != kStorageOutput) continue;

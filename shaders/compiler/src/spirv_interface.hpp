@@ -17,6 +17,8 @@ struct BlockMember {
     std::string name;
     uint32_t offset = 0;
     uint32_t arrayStride = 0;  // 0 when the member is not an array
+    std::string type;          // "float", "uint", "vec3", "mat4"...; "" for any other type
+    uint32_t arrayCount = 1;   // 1 when the member is not an array
     bool operator==(const BlockMember&) const = default;
 };
 
@@ -27,9 +29,18 @@ struct UniformBlock {
     std::vector<BlockMember> members;  // in member order
 };
 
+// A UniformConstant variable of a sampled-image type.
+struct SamplerVariable {
+    std::string name;
+    bool hasBinding = false;
+    uint32_t set = 0, binding = 0;
+    std::string kind;  // "sampler2D", "samplerCube"; "" for another dimension
+};
+
 struct ModuleInterface {
     std::vector<InterfaceVariable> inputs, outputs;  // built-ins excluded
     std::vector<UniformBlock> uniformBlocks;
+    std::vector<SamplerVariable> samplers;
 };
 
 // Throws std::runtime_error on a malformed module.

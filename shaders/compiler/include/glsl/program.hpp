@@ -118,6 +118,16 @@ std::string serializeReflection(const Reflection& r);
 // block, a duplicate name or binding...), throws std::runtime_error("LABEL:LINE: message").
 Reflection parseReflection(std::string_view text, std::string_view label);
 
+// What a reflection (a .reflect read back) says that the program's SPIR-V modules do not: one
+// message per disagreement ("sampler 'noise': binding 2 in the reflection, 1 in the SPIR-V"),
+// empty when they agree. Checked: the uniform block's binding and size, each uniform's offset,
+// type, array count and stride, each sampler's name, binding and kind (both ways), the vertex
+// inputs' names and locations (both ways), the number of fragment outputs. Throws
+// std::runtime_error on a malformed module.
+std::vector<std::string> reflectionMismatches(const Reflection& r,
+                                              const std::vector<uint32_t>& vertexSpirv,
+                                              const std::vector<uint32_t>& fragmentSpirv);
+
 std::string_view uniformTypeName(UniformType);  // "float", "vec3", "mat4"...
 std::string_view samplerKindName(SamplerKind);  // "sampler2D", "samplerCube"
 

@@ -1,0 +1,147 @@
+// Programs that would draw a wrong picture are refused before any pipeline is built: an effect
+// with no fragment output, and a baked program (resgen bake, then --assets) whose .reflect
+// disagrees with its SPIR-V (taken from another program, or edited).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "effects_support.hpp"
+#include "support/process.hpp"
+
+namespace fs = std::filesystem;
+using namespace crystals::test;
+
+namespace {
+
+#define EXPECT_CONTAINS(text, part)                            \
+    EXPECT_NE(std::string(text).find(part), std::string::npos) \
+        << "\"" << (text) << "\" lacks \"" << (part) << "\""
+
+class ProgramChecks : public EffectsTest {
+  protected:
+    // resgen bake --name NAME --frag effect(FRAG) -o DIR/NAME.res
+    fs::path bake(const std::string& name, const std::string& frag) const {
+        const fs::path archive = workDir() / (name + ".res");
+        const fs::path log = workDir() / ("bake_" + name + ".log");
+        const int status = run(
+            {RESGEN_BIN, "bake", "--name", name, "--frag", effect(frag), "-o", archive.string()},
+            {.cwd = workDir(), .log = log});
+        EXPECT_EQ(status, 0) << readFile(log);
+        return archive;
+    }
+    // The entry of an archive, as text.
+    std::string extract(const fs::path& archive, const std::string& entry) const {
+        const fs::path out = workDir() / "extracted";
+        fs::remove(out);
+        const fs::path log = workDir() / "extract.log";
+        const int status = run({RESGEN_BIN, "extract", archive.string(), entry, "-o", out.string()},
+                               {.cwd = workDir(), .log = log});
+        EXPECT_EQ(status, 0) << readFile(log);
+        return readFile(out);
+    }
+    // An archive of programs/NAME.{vert.spv,frag.spv} of `spirv` and the given .reflect text.
+    fs::path repack(const fs::path& spirv, const std::string& name,
+                    const std::string& reflect) const {
+        const fs::path dir = workDir() / "repack";
+        fs::create_directories(dir / "programs");
+        for (const std::string stage : {".vert.spv", ".frag.spv"}) {
+            std::ofstream(dir / "programs" / (name + stage), std::ios::binary)
+                << extract(spirv, "programs/" + name + stage);
+        }
+        std::ofstream(dir / "programs" / (name + ".reflect"), std::ios::binary) << reflect;
+        const fs::path archive = workDir() / (name + "_repacked.res");
+        const fs::path log = workDir() / "repack.log";
+        const int status = run({RESGEN_BIN, "-o", archive.string(), "-C", dir.string(),
+                                "programs/" + name + ".vert.spv", "programs/" + name + ".frag.spv",
+                                "programs/" + name + ".reflect"},
+                               {.cwd = workDir(), .log = log});
+        EXPECT_EQ(status, 0) << readFile(log);
+        return archive;
+    }
+    // A run of the archive's effect NAME, expected to fail with exit status 1.
+    std::string refused(const fs::path& archive, const std::string& name) const {
+        const RunResult r =
+            runCrystals("refused", {"--assets", archive.string(), "--effects", name});
+        EXPECT_EQ(r.status, 1) << r.log;
+        EXPECT_FALSE(fs::exists(workDir() / "refused.png"));
+        return r.log;
+    }
+};
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "\"" << text << "\" lacks \"" << from << "\"";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
+TEST_F(ProgramChecks, EffectWithoutOutputIsRefused) {
+    const RunResult run = runCrystals("no_output", {"--effect", effect("no_output.frag")});
+    EXPECT_EQ(run.status, 1) << run.log;
+    EXPECT_CONTAINS(run.log, effect("no_output.frag") + ": effect ");
+    EXPECT_CONTAINS(run.log, "declares no fragment output");
+}
+
+TEST_F(ProgramChecks, BakedEffectWithoutOutputIsRefused) {
+    const fs::path archive = bake("silent", "no_output.frag");
+    const std::string log = refused(archive, "silent");
+    EXPECT_CONTAINS(log, archive.string());
+    EXPECT_CONTAINS(log, "effect silent declares no fragment output");
+}
+
+// The reference: the baked archive as resgen wrote it runs.
+TEST_F(ProgramChecks, RepackedArchiveRuns) {
+    const fs::path baked = bake("pulse", "pulse.frag");
+    const fs::path archive = repack(baked, "pulse", extract(baked, "programs/pulse.reflect"));
+    const RunResult r = runCrystals("ok", {"--assets", archive.string(), "--effects", "pulse"});
+    EXPECT_EQ(r.status, 0) << r.log;
+}
+
+TEST_F(ProgramChecks, ReflectOfAnotherProgramIsRefused) {
+    const fs::path pulse = bake("pulse", "pulse.frag");
+    const fs::path uniforms = bake("uniforms", "uniforms.frag");
+    const fs::path archive = repack(pulse, "pulse", extract(uniforms, "programs/uniforms.reflect"));
+    const std::string log = refused(archive, "pulse");
+    EXPECT_CONTAINS(log, archive.string());
+    EXPECT_CONTAINS(log, "programs/pulse.reflect disagrees with programs/pulse.vert.spv");
+    EXPECT_CONTAINS(log, "uniform 'frame': not in the SPIR-V's uniform block");
+    EXPECT_CONTAINS(log,
+                    "sampler 'screenTexture': in the SPIR-V (binding 1), not in the "
+                    "reflection");
+}
+
+TEST_F(ProgramChecks, MovedSamplerBindingIsRefused) {
+    const fs::path baked = bake("pulse", "pulse.frag");
+    const std::string reflect = extract(baked, "programs/pulse.reflect");
+    const fs::path archive = repack(baked, "pulse",
+                                    replaced(reflect, "sampler screenTexture sampler2D 1\n",
+                                             "sampler screenTexture sampler2D 2\n"));
+    const std::string log = refused(archive, "pulse");
+    EXPECT_CONTAINS(log, archive.string());
+    EXPECT_CONTAINS(log, "programs/pulse.reflect disagrees");
+    EXPECT_CONTAINS(log,
+                    "sampler 'screenTexture': binding 2 in the reflection, set 0 binding 1 in "
+                    "the SPIR-V");
+}
+
+TEST_F(ProgramChecks, WrongMemberOffsetIsRefused) {
+    const fs::path baked = bake("pulse", "pulse.frag");
+    const std::string reflect = extract(baked, "programs/pulse.reflect");
+    const fs::path archive =
+        repack(baked, "pulse",
+               replaced(reflect, "uniform time float 0 4 1 0\n", "uniform time float 4 4 1 0\n"));
+    const std::string log = refused(archive, "pulse");
+    EXPECT_CONTAINS(log, archive.string());
+    EXPECT_CONTAINS(log, "uniform 'time': offset 4 in the reflection, 0 in the SPIR-V");
+}
+
+TEST_F(ProgramChecks, WrongBlockSizeIsRefused) {
+    const fs::path baked = bake("pulse", "pulse.frag");
+    const std::string reflect = extract(baked, "programs/pulse.reflect");
+    const fs::path archive =
+        repack(baked, "pulse", replaced(reflect, "block 0 16\n", "block 0 32\n"));
+    const std::string log = refused(archive, "pulse");
+    EXPECT_CONTAINS(log, "uniform block: size 32 in the reflection, 16 from the SPIR-V's members");
+}
+
+}  // namespace
