@@ -5,11 +5,17 @@
 
 namespace crystals {
 
+FrameTimes::FrameTimes(double start, bool keepIntervals, size_t expectedFrames)
+    : last_(start), keep_(keepIntervals) {
+    if (keep_) intervals_.reserve(expectedFrames);
+}
+
 void FrameTimes::frameDone(double now) {
-    if (started_)
-        intervals_.push_back(now - last_);
-    else
+    if (started_) {
+        if (keep_) intervals_.push_back(now - last_);
+    } else {
         first_ = now - last_;
+    }
     started_ = true;
     last_ = now;
 }

@@ -1,26 +1,30 @@
 // Frame times and their statistics, for --benchmark and the window's closing line.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
 namespace crystals {
 
 // The moments frames finish, in any unit: the first frame's time since the start is kept
-// apart (it includes the warm-up), then each frame's time since the one before.
+// apart (it includes the warm-up), then each frame's time since the one before. The intervals
+// (8 bytes a frame, for ever) are kept only when `keepIntervals`: for the statistics that need
+// them all (exact percentiles); `expectedFrames` reserves room for that many.
 class FrameTimes {
   public:
-    explicit FrameTimes(double start) : last_(start) {}
+    FrameTimes(double start, bool keepIntervals, size_t expectedFrames = 0);
     void frameDone(double now);
 
     double first() const { return first_; }
     double last() const { return last_; }  // when the latest frame finished
-    std::span<const double> intervals() const { return intervals_; }
+    std::span<const double> intervals() const { return intervals_; }  // empty unless kept
 
   private:
     double last_;
     double first_ = 0.0;
     bool started_ = false;
+    bool keep_;
     std::vector<double> intervals_;
 };
 

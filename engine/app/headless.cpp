@@ -111,7 +111,8 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     SceneState scene = startScene(o);
     Progress progress(o.frames);
     const auto start = Clock::now();
-    FrameTimes times(0.0);  // ms since start
+    // ms since start; the intervals only for --benchmark's exact percentiles.
+    FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
 
     // Writes (or times) frame k once the GPU is done with it.
     auto finish = [&](uint32_t k) {

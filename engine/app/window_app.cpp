@@ -155,7 +155,7 @@ FrameState WindowApp::frameState(uint32_t frame) const {
 
 int WindowApp::run() {
     const bool scripted = !o_.script.empty();
-    FrameTimes times(0.0);  // wall clock
+    FrameTimes times(0.0, true);  // wall clock; the closing line's median needs every interval
     bool stale = false;
     uint32_t frame = 0;
     start_ = glfwGetTime();

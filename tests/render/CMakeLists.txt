@@ -24,3 +24,13 @@ add_dependencies(render_effects_test crystals)
 add_test(NAME render_effects_test COMMAND render_effects_test --gtest_brief=1)
 set_tests_properties(render_effects_test PROPERTIES LABELS render WORKING_DIRECTORY
                                                     ${CMAKE_CURRENT_BINARY_DIR})
+
+# A long headless run's resident memory, sampled from /proc while it runs.
+add_executable(render_memory_test constant_memory_test.cpp)
+target_link_libraries(render_memory_test PRIVATE crystals_options crystals_test_support
+                                                 crystals_test_process GTest::gtest GTest::gtest_main)
+target_compile_definitions(render_memory_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
+add_dependencies(render_memory_test crystals)
+add_test(NAME render_memory_test COMMAND render_memory_test --gtest_brief=1)
+set_tests_properties(render_memory_test PROPERTIES LABELS render TIMEOUT 300 WORKING_DIRECTORY
+                                                   ${CMAKE_CURRENT_BINARY_DIR})
