@@ -11,6 +11,7 @@ crystals_add_layer(render
     scene_pass.cpp
     scene_draws.cpp
     post_chain.cpp
+    background_compile.cpp
     effect_loader.cpp
     renderer.cpp
     readback.cpp

@@ -51,10 +51,6 @@ std::string joined(const std::vector<std::string>& items) {
     return s;
 }
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // An effect without an output leaves its target undefined (stripes on lavapipe).
 void checkHasOutput(const ProgramBinary& effect, const std::string& where) {
     if (effect.reflection.fragmentOutputs == 0)
@@ -200,25 +196,78 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
     return {std::move(binary), -1};
 }
 
+ProgramLoader::~ProgramLoader() {
+    if (!pending_.empty() && !BackgroundCompile::waitForAll(kExitWaitSeconds))
+        log_->warning("a shader compile is still running at exit; not waiting for it");
+}
+
+void ProgramLoader::startReload(size_t i) {
+    const Slot& slot = slots_[i];
+    try {
+        const std::string fragment = readStage(slot.fragment);
+        std::string vertex = readStage(slot.vertex);
+        if (slot.effect) vertex = glsl::fullscreenVertexFor(std::move(vertex), fragment);
+        // A compile still running for this program is superseded: its result is dropped.
+        std::erase_if(pending_, [&](const Pending& p) { return p.slot == i; });
+        pending_.push_back({i, std::make_unique<BackgroundCompile>(
+                                   glsl::Source{slot.vertex.path, std::move(vertex)},
+                                   glsl::Source{slot.fragment.path, fragment}, slot.effect)});
+    } catch (const std::exception& e) {
+        log_->error(std::string(e.what()) + "\n" + slot.name +
+                    ": reload failed; the last good version keeps running");
+    }
+}
+
+std::optional<ProgramLoader::Reload> ProgramLoader::finishReload(
+    size_t i, BackgroundCompile::Result result) const {
+    const Slot& slot = slots_[i];
+    try {
+        if (!result.program) throw Error(result.error);
+        for (const std::string& w : result.program->warnings) log_->warning(w);
+        ProgramBinary binary{slot.name, std::move(result.program->vertexSpirv),
+                             std::move(result.program->fragmentSpirv),
+                             std::move(result.program->reflection)};
+        if (slot.effect) {
+            checkHasOutput(binary, slot.fragment.path);
+            checkEffectInterface(binary, *log_);
+        }
+        return Reload{static_cast<int>(i), std::move(binary), result.compileMs};
+    } catch (const std::exception& e) {
+        log_->error(std::string(e.what()) + "\n" + slot.name +
+                    ": reload failed; the last good version keeps running");
+        return std::nullopt;
+    }
+}
+
 std::vector<ProgramLoader::Reload> ProgramLoader::poll() {
     std::vector<Reload> reloads;
     if (watch_.empty()) return reloads;
     const std::vector<std::string> changed = watch_.poll();
-    if (changed.empty()) return reloads;
-    for (size_t i = 0; i < slots_.size(); ++i) {
+    for (size_t i = 0; i < slots_.size() && !changed.empty(); ++i) {
         const Slot& slot = slots_[i];
         const bool touched = std::any_of(changed.begin(), changed.end(), [&](const std::string& p) {
             return (!slot.vertex.entry && p == slot.vertex.path) || p == slot.fragment.path;
         });
-        if (!touched) continue;
-        const auto t0 = std::chrono::steady_clock::now();
-        try {
-            ProgramBinary binary = compile(slot);
-            reloads.push_back({static_cast<int>(i), std::move(binary), msSince(t0)});
-        } catch (const std::exception& e) {
-            log_->error(std::string(e.what()) + "\n" + slot.name +
-                        ": reload failed; the last good version keeps running");
+        if (touched) startReload(i);
+    }
+    for (auto p = pending_.begin(); p != pending_.end();) {
+        std::optional<BackgroundCompile::Result> result = p->job->take();
+        if (result) {
+            if (std::optional<Reload> reload = finishReload(p->slot, std::move(*result)))
+                reloads.push_back(std::move(*reload));
+        } else if (p->job->secondsRunning() > kCompileBudgetSeconds) {
+            const Slot& slot = slots_[p->slot];
+            char seconds[32];
+            std::snprintf(seconds, sizeof seconds, "%.0f", kCompileBudgetSeconds);
+            log_->error(slot.fragment.path + ": the compile of " + slot.name +
+                        " is still running after " + seconds +
+                        " s: abandoned (its result will be dropped); the last good version "
+                        "keeps running");
+        } else {
+            ++p;
+            continue;
         }
+        p = pending_.erase(p);
     }
     return reloads;
 }

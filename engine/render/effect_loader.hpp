@@ -7,15 +7,18 @@
 // - --effect files are GL 3.3 fragment shaders compiled at run time with the vertex stage
 //   post/fullscreen.vert (the embedded archive's sources/post/fullscreen.vert, or the
 //   --shader-dir copy).
-// Programs compiled from files are watched: poll() recompiles those whose files changed.
+// Programs compiled from files are watched: poll() recompiles those whose files changed, each
+// on a thread of its own (BackgroundCompile), so that frames keep coming while it compiles.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "io/file_watch.hpp"
+#include "render/background_compile.hpp"
 #include "render/effect_entry.hpp"
 #include "render/program.hpp"
 
@@ -40,6 +43,14 @@ void checkEffectInterface(const ProgramBinary& effect, const Log& log);
 class ProgramLoader {
   public:
     ProgramLoader(const AssetSource& assets, std::optional<std::string> shaderDir, const Log& log);
+    // Waits a little (kExitWaitSeconds) for compiles still running, never longer.
+    ~ProgramLoader();
+    ProgramLoader(const ProgramLoader&) = delete;
+    ProgramLoader& operator=(const ProgramLoader&) = delete;
+
+    // A reload compile running longer than this is reported and abandoned.
+    static constexpr double kCompileBudgetSeconds = 10.0;
+    static constexpr double kExitWaitSeconds = 2.0;
 
     // A built-in program by name (crystal, skybox, copy, invert, blur).
     LoadedProgram loadBuiltin(std::string_view name);
@@ -54,9 +65,11 @@ class ProgramLoader {
         ProgramBinary binary;
         double compileMs;
     };
-    // Recompiles every program one of whose files changed since the last poll. A program that
-    // fails to compile is left out (its error is logged as "file:line: message"): the caller
-    // keeps the last good one.
+    // Starts recompiling, in the background, every program one of whose files changed since the
+    // last poll (a newer change supersedes a compile still running), and returns the programs
+    // whose compiles ended since. Never waits for a compile. A program that fails to compile is
+    // left out (its error is logged as "file:line: message"), as is one still compiling after
+    // kCompileBudgetSeconds (logged, naming the file): the caller keeps the last good one.
     std::vector<Reload> poll();
 
   private:
@@ -69,7 +82,13 @@ class ProgramLoader {
         Stage vertex, fragment;
         bool effect;
     };
+    struct Pending {
+        size_t slot;
+        std::unique_ptr<BackgroundCompile> job;
+    };
     LoadedProgram compileSlot(Slot slot);
+    void startReload(size_t slot);
+    std::optional<Reload> finishReload(size_t slot, BackgroundCompile::Result result) const;
     ProgramBinary compile(const Slot& slot) const;
     std::string readStage(const Stage& stage) const;
     Stage effectVertexStage() const;
@@ -79,6 +98,7 @@ class ProgramLoader {
     const Log* log_;
     std::vector<Slot> slots_;
     FileWatch watch_;
+    std::vector<Pending> pending_;
 };
 
 }  // namespace crystals

@@ -101,6 +101,25 @@ int framesLater(const fs::path& dir, int count) {
     return last;
 }
 
+// A long run writing every frame to DIR/f%06d.png, with `extra` options.
+std::vector<std::string> reloadCommand(const fs::path& dir, const std::vector<std::string>& extra) {
+    std::vector<std::string> command = {CRYSTALS_BIN,
+                                        "--headless",
+                                        "--validate",
+                                        "--gpu",
+                                        "llvmpipe",
+                                        "--size",
+                                        "32x18",
+                                        "--frames",
+                                        "1000000",
+                                        "--log-level",
+                                        "2",
+                                        "--out",
+                                        (dir / "f%06d.png").string()};
+    command.insert(command.end(), extra.begin(), extra.end());
+    return command;
+}
+
 class HotReload : public EffectsTest {
   protected:
     void runReload(const std::string& name, const fs::path& effectFile,
@@ -117,20 +136,7 @@ void HotReload::runReload(const std::string& name, const fs::path& effectFile,
     const fs::path dir = workDir() / name;
     fs::create_directories(dir);
     const fs::path log = workDir() / (name + ".log");
-    std::vector<std::string> command = {CRYSTALS_BIN,
-                                        "--headless",
-                                        "--validate",
-                                        "--gpu",
-                                        "llvmpipe",
-                                        "--size",
-                                        "32x18",
-                                        "--frames",
-                                        "1000000",
-                                        "--log-level",
-                                        "2",
-                                        "--out",
-                                        (dir / "f%06d.png").string()};
-    command.insert(command.end(), extra.begin(), extra.end());
+    const std::vector<std::string> command = reloadCommand(dir, extra);
     Process p(command, {.cwd = workDir(), .log = log});
     ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log);
     checkOld(0);
@@ -190,6 +196,76 @@ TEST_F(HotReload, ShaderDirBuiltinRewrittenWhileRunning) {
             EXPECT_NE(first.rgba[2], 0);
         },
         [&](int k) { expectSolid(framePath(workDir() / "reload_builtin", k), 255, 255, 0); });
+}
+
+// A fragment shader glslang takes seconds to compile (tens of thousands of functions, none
+// called: the SPIR-V, and so the pipeline, stay small) that shows the screen as it is.
+std::string slowToCompile(int functions) {
+    std::string text =
+        "#version 330 core\nin vec2 TexCoords;\nuniform sampler2D screenTexture;\nout vec4 "
+        "FragColor;\n";
+    for (int i = 0; i < functions; ++i) {
+        const std::string n = std::to_string(i);
+        text +=
+            "vec3 f" + n + "(vec3 v) { return v * 0.999 + sin(v.yzx + " + n + ".0) * 0.001; }\n";
+    }
+    return text +
+           "void main() {\n    FragColor = vec4(texture(screenTexture, TexCoords).rgb, 1.0);\n}\n";
+}
+
+// The compile runs off the frame loop: frames keep coming, drawn by the old program, until
+// the new one is ready. Frames are counted as the test sees them written (sampled every 20 ms)
+// within the compile's span, from the time the reload reports; nothing is asserted about speed.
+TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
+    const fs::path dir = workDir() / "slow";
+    fs::create_directories(dir);
+    const fs::path file = workDir() / "slow.frag";
+    const fs::path log = workDir() / "slow.log";
+    saveAtomically(file, solid("1.0, 0.0, 0.0"));
+    Process p(reloadCommand(dir, {"--effect", file.string()}), {.cwd = workDir(), .log = log});
+    ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log);
+
+    const std::string slow = slowToCompile(30000);
+    const int before = lastFrame(dir);
+    const auto saved = std::chrono::steady_clock::now();
+    saveAtomically(file, slow);
+    std::vector<std::pair<double, int>> seen;  // (ms since the save, last frame written)
+    std::string text;
+    ASSERT_TRUE(waitFor(
+        [&] {
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - saved)
+                    .count();
+            seen.emplace_back(ms, lastFrame(dir));
+            text = readFile(log);
+            return text.find("reloaded ") != std::string::npos;
+        },
+        120.0))
+        << text;
+    const size_t at = text.find(" ms (compile ");
+    ASSERT_NE(at, std::string::npos) << text;
+    const double compileMs = std::stod(text.substr(at + 13));
+    ASSERT_GT(compileMs, 500.0) << "the generated shader compiled too quickly to show anything";
+    // The compile ended just before the reload was logged (the last sample), and began
+    // compileMs before that: the frames written in between, 100 ms spared at each end.
+    const double end = seen.back().first, begin = end - compileMs;
+    int first = before, during = before;
+    for (const auto& [ms, k] : seen) {
+        if (ms <= begin + 100.0) first = std::max(first, k);
+        if (ms <= end - 100.0) during = std::max(during, k);
+    }
+    std::printf("compile %.0f ms: frames %d to %d written meanwhile\n", compileMs, first, during);
+    EXPECT_GE(during - first, 10) << "frames stopped while the shader compiled: " << text;
+    // The old program drew them.
+    expectSolid(framePath(dir, during), 255, 0, 0);
+    // Then the new one: the scene, not solid red.
+    const Image after = loadPng(framePath(dir, framesLater(dir, 3)));
+    ASSERT_FALSE(after.rgba.empty());
+    bool red = true;
+    for (size_t i = 0; i < after.rgba.size() && red; i += 4)
+        red = after.rgba[i] == 255 && after.rgba[i + 1] == 0 && after.rgba[i + 2] == 0;
+    EXPECT_FALSE(red) << "the reloaded program does not draw";
+    EXPECT_TRUE(p.stop()) << "it did not end on SIGTERM";
 }
 
 }  // namespace
