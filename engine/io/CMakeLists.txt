@@ -2,4 +2,4 @@ crystals_add_layer(io
   SOURCES png.cpp image_decode.cpp file_watch.cpp
   LAYERS core
   PUBLIC_LIBS Threads::Threads
-  PRIVATE_LIBS stb ZLIB::ZLIB PkgConfig::SPNG)
+  PRIVATE_LIBS res stb ZLIB::ZLIB PkgConfig::SPNG)

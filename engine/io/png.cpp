@@ -10,7 +10,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <charconv>
 #include <optional>
 #include <string_view>
 
@@ -22,6 +21,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "res/io.hpp"
 
 #include <zlib.h>
 
@@ -113,20 +113,10 @@ void appendBytes(void* context, void* data, int size) {
     bytes->insert(bytes->end(), begin, begin + size);
 }
 
-// "-", "/dev/stdout", "/dev/stderr", "/dev/fd/N" and "/proc/self/fd/N" name a descriptor of
-// ours: written through it. Opening the name anew would lose its offset and O_APPEND and fails
-// for sockets; renaming over it would replace the file the shell opened.
+// "-" is standard output; the other names of a descriptor of ours are res's.
 std::optional<int> namedDescriptor(std::string_view path) {
-    if (path == "-" || path == "/dev/stdout") return STDOUT_FILENO;
-    if (path == "/dev/stderr") return STDERR_FILENO;
-    for (const std::string_view prefix : {"/dev/fd/", "/proc/self/fd/"}) {
-        if (!path.starts_with(prefix)) continue;
-        const std::string_view digits = path.substr(prefix.size());
-        int fd = -1;
-        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), fd);
-        if (ec == std::errc() && end == digits.data() + digits.size() && !digits.empty()) return fd;
-    }
-    return std::nullopt;
+    if (path == "-") return STDOUT_FILENO;
+    return res::namedDescriptor(path);
 }
 
 std::string labelOf(const std::filesystem::path& path) {

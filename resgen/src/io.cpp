@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdlib>
 #include <cstring>
 
@@ -225,6 +226,19 @@ void AtomicOutput::commit() {
         throw Error(destination_.string() + ": cannot rename " + temporary_.string() +
                     " over it: " + detail::errnoText(errno));
     committed_ = true;
+}
+
+std::optional<int> namedDescriptor(std::string_view path) {
+    if (path == "/dev/stdout") return STDOUT_FILENO;
+    if (path == "/dev/stderr") return STDERR_FILENO;
+    for (const std::string_view prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+        if (!path.starts_with(prefix)) continue;
+        const std::string_view digits = path.substr(prefix.size());
+        int fd = -1;
+        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), fd);
+        if (ec == std::errc() && end == digits.data() + digits.size() && !digits.empty()) return fd;
+    }
+    return std::nullopt;
 }
 
 }  // namespace res

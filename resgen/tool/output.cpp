@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -41,22 +40,6 @@ std::filesystem::path replaced(const std::filesystem::path& out) {
     if (!target)
         throw res::Error(out.string() + ": cannot resolve the symbolic link: " + errorText(errno));
     return target.get();
-}
-
-// "/dev/stdout", "/dev/fd/N" and "/proc/self/fd/N" name a descriptor of ours: written through
-// it, as standard output is. Opening the name anew would lose its offset and O_APPEND (`3>>log`)
-// and fails for sockets; following the link would replace the file the shell opened.
-std::optional<int> namedDescriptor(std::string_view path) {
-    if (path == "/dev/stdout") return STDOUT_FILENO;
-    if (path == "/dev/stderr") return STDERR_FILENO;
-    for (const std::string_view prefix : {"/dev/fd/", "/proc/self/fd/"}) {
-        if (!path.starts_with(prefix)) continue;
-        const std::string_view digits = path.substr(prefix.size());
-        int fd = -1;
-        const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), fd);
-        if (ec == std::errc() && end == digits.data() + digits.size() && !digits.empty()) return fd;
-    }
-    return std::nullopt;
 }
 
 void writeToDescriptor(int fd, const std::string& label, const WriteFn& write) {
@@ -95,7 +78,7 @@ void writeOutput(const std::optional<std::filesystem::path>& out, const WriteFn&
         return;
     }
     const std::string label = out->string();
-    if (const auto fd = namedDescriptor(label)) return writeToDescriptor(*fd, label, write);
+    if (const auto fd = res::namedDescriptor(label)) return writeToDescriptor(*fd, label, write);
     struct stat st {};
     if (::stat(out->c_str(), &st) != 0) {
         const int err = errno;

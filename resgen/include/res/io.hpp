@@ -5,8 +5,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace res {
@@ -30,6 +32,11 @@ class FileDescriptor {
 };
 
 FileDescriptor openForReading(const std::filesystem::path& path);  // throws res::Error
+
+// "/dev/stdout", "/dev/stderr", "/dev/fd/N" and "/proc/self/fd/N" name a descriptor of ours,
+// which an output must write through: opening the name anew would lose its offset and O_APPEND
+// (`3>>log`) and fails for sockets; renaming over it would replace the file the shell opened.
+std::optional<int> namedDescriptor(std::string_view path);
 
 // Buffered, checked writes to a descriptor; large writes bypass the buffer.
 class OutputSink {
