@@ -13,11 +13,13 @@ add_library(
   compiler/src/reflection_text.cpp
   compiler/src/spirv_generation.cpp
   compiler/src/spirv_interface.cpp
+  compiler/src/spirv_validation.cpp
   compiler/src/std140_layout.cpp)
 target_include_directories(glsl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/include)
 target_link_libraries(
   glsl_compiler
-  PRIVATE crystals_options glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits Threads::Threads)
+  PRIVATE crystals_options glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+          SPIRV-Tools-static Threads::Threads)
 
 if(CRYSTALS_SANITIZE)
   # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.

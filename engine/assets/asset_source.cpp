@@ -9,7 +9,7 @@ AssetSource::AssetSource(const std::optional<std::string>& overridePath)
     : embedded_(res::Archive::view(res::embedded::crystals_assets(), "embedded assets")) {
     if (overridePath) {
         try {
-            override_.emplace(res::Archive::open(*overridePath));
+            override_.emplace(res::Archive::read(*overridePath, kMaxOverrideBytes));
             if (override_->hasChecksums()) override_->verify();
         } catch (const res::Error& e) {
             throw Error(e.what());

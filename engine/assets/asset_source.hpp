@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -14,7 +15,13 @@ namespace crystals {
 
 class AssetSource {
   public:
-    // Throws crystals::Error naming the archive when --assets cannot be opened or verified.
+    // The largest --assets archive read (the embedded one is about 6 MB).
+    static constexpr std::uint64_t kMaxOverrideBytes = 256ull << 20;
+
+    // The --assets archive is read into memory, not mapped: a file truncated or replaced while
+    // the program runs cannot fault its reads (SIGBUS). Throws crystals::Error naming the
+    // archive when --assets cannot be read (not a regular file, beyond kMaxOverrideBytes) or
+    // verified.
     explicit AssetSource(const std::optional<std::string>& overridePath);
 
     // The entry's bytes, in place (no copy). Throws crystals::Error naming the entry and the

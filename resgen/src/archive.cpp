@@ -12,6 +12,7 @@
 #include "bytes.hpp"
 #include "res/crc32c.hpp"
 #include "res/format.hpp"
+#include "res/io.hpp"
 #include "res/mapped_file.hpp"
 
 namespace res {
@@ -43,6 +44,15 @@ Archive Archive::open(const std::filesystem::path& path, Check check) {
     Archive a;
     a.mapping_ = std::make_unique<MappedFile>(path);
     a.bytes_ = a.mapping_->bytes();
+    a.label_ = path.string();
+    a.parse(check);
+    return a;
+}
+
+Archive Archive::read(const std::filesystem::path& path, std::uint64_t maxBytes, Check check) {
+    Archive a;
+    a.copy_ = readRegularFile(path, maxBytes);
+    a.bytes_ = a.copy_;
     a.label_ = path.string();
     a.parse(check);
     return a;

@@ -20,7 +20,7 @@ MappedFile::MappedFile(const std::filesystem::path& path) {
     struct stat st {};
     if (::fstat(fd.get(), &st) != 0)
         throw Error(path.string() + ": cannot stat: " + detail::errnoText(errno));
-    if (!S_ISREG(st.st_mode)) throw Error(path.string() + ": not a regular file");
+    if (!S_ISREG(st.st_mode)) throw Error(notRegularFile(path, st.st_mode));
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ == 0) return;  // mmap refuses length 0
     void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd.get(), 0);

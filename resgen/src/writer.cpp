@@ -117,7 +117,7 @@ void Writer::addFile(std::string name, const std::filesystem::path& file, std::s
     struct stat st {};
     if (::stat(file.c_str(), &st) != 0)
         throw Error(origin + ": cannot stat: " + detail::errnoText(errno));
-    if (!S_ISREG(st.st_mode)) throw Error(origin + ": not a regular file");
+    if (!S_ISREG(st.st_mode)) throw Error(notRegularFile(origin, st.st_mode));
     Source s;
     s.origin = std::move(origin);
     s.file = file;

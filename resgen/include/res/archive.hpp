@@ -38,6 +38,11 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     static Archive open(const std::filesystem::path& path, Check check = Check::full);  // mmap
     static Archive view(std::span<const std::byte> bytes, std::string label,
                         Check check = Check::full);  // no copy: `bytes` must outlive the Archive
+    // The file copied into memory, then checked as by open(): what the archive hands out stays
+    // valid when the file is truncated or replaced while in use (a mapping would fault, SIGBUS).
+    // Files that are not regular or larger than `maxBytes` are refused (res::Error).
+    static Archive read(const std::filesystem::path& path, std::uint64_t maxBytes,
+                        Check check = Check::full);
 
     Archive(Archive&&) noexcept;
     Archive& operator=(Archive&&) noexcept;
@@ -74,6 +79,7 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     void parse(Check check);
 
     std::unique_ptr<MappedFile> mapping_;
+    std::vector<std::byte> copy_;  // read()'s bytes
     std::span<const std::byte> bytes_;
     std::string label_;
     std::vector<EntryView> entries_;

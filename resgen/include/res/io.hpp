@@ -31,7 +31,19 @@ class FileDescriptor {
     int fd_ = -1;
 };
 
-FileDescriptor openForReading(const std::filesystem::path& path);  // throws res::Error
+// Never blocks (a FIFO without a writer opens at once); throws res::Error.
+FileDescriptor openForReading(const std::filesystem::path& path);
+
+// "PATH: not a regular file (a FIFO); expected a regular file", for a stat's st_mode.
+std::string notRegularFile(const std::filesystem::path& path, unsigned mode);
+
+// A regular file opened for reading, its size in `size`: anything else (a directory, a FIFO,
+// a device such as /dev/zero) and a file of more than `maxBytes` are refused with a res::Error
+// naming the file, the kind or the limit.
+FileDescriptor openRegularFile(const std::filesystem::path& path, std::uint64_t maxBytes,
+                               std::uint64_t& size);
+// The whole of such a file, copied: what is read cannot change when the file does.
+std::vector<std::byte> readRegularFile(const std::filesystem::path& path, std::uint64_t maxBytes);
 
 // "/dev/stdout", "/dev/stderr", "/dev/fd/N" and "/proc/self/fd/N" name a descriptor of ours,
 // which an output must write through: opening the name anew would lose its offset and O_APPEND

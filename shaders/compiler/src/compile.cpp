@@ -1,5 +1,7 @@
 // compileProgram: glslang's front end, then SPIR-V whose interfaces are checked, and the
 // reflection completed from it.
+#include <utility>
+
 #include "compile_log.hpp"
 #include "glsl/program.hpp"
 #include "glslang_process.hpp"
@@ -35,6 +37,11 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
     result.reflection = detail::reflect(linked.program(), paths);
     result.vertexSpirv = detail::generateSpirv(linked.program(), EShLangVertex, vertex.path);
     result.fragmentSpirv = detail::generateSpirv(linked.program(), EShLangFragment, fragment.path);
+    // What a driver is given must be valid and bounded, whatever the source asked for.
+    for (const auto& [spirv, path] : {std::pair{&result.vertexSpirv, &vertex.path},
+                                      std::pair{&result.fragmentSpirv, &fragment.path}})
+        if (const std::string problem = spirvProblem(*spirv); !problem.empty())
+            throw CompileError(*path + ": " + problem);
     const detail::ModuleInterface vsInterface = interfaceOf(result.vertexSpirv, paths);
     const detail::ModuleInterface fsInterface = interfaceOf(result.fragmentSpirv, paths);
     detail::checkInterfaces(vsInterface, fsInterface, paths);

@@ -1,5 +1,6 @@
 #include "spirv_interface.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -58,6 +59,8 @@ struct Types {
     std::map<uint32_t, uint32_t> arrayLength;    // array type -> length constant id
     std::map<uint32_t, uint32_t> sampledImages;  // sampled image type -> image type
     std::map<uint32_t, uint32_t> imageDims;      // image type -> Dim
+    std::map<uint32_t, uint64_t> arrayElements;  // array type -> elements, nested multiplied
+    uint64_t largestArray = 0;
 
     void add(uint32_t opcode, const uint32_t* op, uint32_t wordCount) {
         if (opcode == kOpTypeBool && wordCount >= 2) names[op[1]] = "bool";
@@ -82,6 +85,14 @@ struct Types {
         if (opcode == kOpTypeArray && wordCount >= 4) {
             arrayElement[op[1]] = op[2];
             arrayLength[op[1]] = op[3];
+            const auto length = constants.find(op[3]);
+            const auto inner = arrayElements.find(op[2]);
+            const uint64_t outer = length == constants.end() ? 0 : length->second;
+            const uint64_t each = inner == arrayElements.end() ? 1 : inner->second;
+            // Saturated at 2^40 (the inner count is, the outer one is below 2^32): no overflow.
+            constexpr uint64_t kCap = uint64_t{1} << 40;
+            arrayElements[op[1]] = each != 0 && outer > kCap / each ? kCap : outer * each;
+            largestArray = std::max(largestArray, arrayElements[op[1]]);
         }
         if (opcode == kOpConstant && wordCount >= 4) constants[op[2]] = op[3];
         if (opcode == kOpTypeSampledImage && wordCount >= 3) sampledImages[op[1]] = op[2];
@@ -165,6 +176,7 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
     }
 
     ModuleInterface result;
+    result.largestArray = types.largestArray;
     for (const Variable& v : variables) {
         if (v.storage != kStorageUniform) continue;
         const auto type = pointee.find(v.pointerType);

@@ -41,6 +41,7 @@ struct ModuleInterface {
     std::vector<InterfaceVariable> inputs, outputs;  // built-ins excluded
     std::vector<UniformBlock> uniformBlocks;
     std::vector<SamplerVariable> samplers;
+    uint64_t largestArray = 0;  // elements of the largest array type, nested arrays multiplied
 };
 
 // Throws std::runtime_error on a malformed module.

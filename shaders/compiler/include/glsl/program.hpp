@@ -17,6 +17,7 @@
 // glGetUniformLocation.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -127,6 +128,18 @@ Reflection parseReflection(std::string_view text, std::string_view label);
 std::vector<std::string> reflectionMismatches(const Reflection& r,
                                               const std::vector<uint32_t>& vertexSpirv,
                                               const std::vector<uint32_t>& fragmentSpirv);
+
+// Bounds on a module beyond the Vulkan rules, so that a driver compiles it in bounded time and
+// memory: lavapipe took minutes and gigabytes over a 1 MB shader (7 MB of SPIR-V) or a local
+// array of 10^8 floats.
+inline constexpr size_t kMaxSpirvWords = 512 * 1024;  // 2 MiB
+inline constexpr uint64_t kMaxArrayElements = 65536;  // of one array type, nested ones multiplied
+
+// What is wrong with a module, in one message: the first error of SPIRV-Tools' validator
+// (spirv-val's rules for Vulkan 1.1: ids within the bound, types, layouts...), or a limit
+// above exceeded. Empty when the module is valid and within the limits. Never throws on bad
+// input (the interface is only read once the validator accepted the module).
+std::string spirvProblem(const std::vector<uint32_t>& spirv);
 
 std::string_view uniformTypeName(UniformType);  // "float", "vec3", "mat4"...
 std::string_view samplerKindName(SamplerKind);  // "sampler2D", "samplerCube"
