@@ -27,17 +27,31 @@ void check(int result, const std::string& label) {
     throw Error(label + ": not a valid PNG image: " + why);
 }
 
-}  // namespace
+using Context = std::unique_ptr<spng_ctx, ContextFree>;
 
-DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label) {
-    const std::unique_ptr<spng_ctx, ContextFree> ctx(spng_ctx_new(0));
+// A decoder over `bytes`, its header read into `ihdr`.
+Context openPng(std::span<const std::byte> bytes, const std::string& label, spng_ihdr& ihdr) {
+    Context ctx(spng_ctx_new(0));
     if (!ctx) throw Error(label + ": out of memory for the PNG decoder");
     // Critical and ancillary chunks alike: a bad CRC is an error (spng's default, made explicit).
     check(spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_ERROR), label);
     check(spng_set_image_limits(ctx.get(), kMaxSide, kMaxSide), label);
     check(spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()), label);
-    spng_ihdr ihdr{};
     check(spng_get_ihdr(ctx.get(), &ihdr), label);
+    return ctx;
+}
+
+}  // namespace
+
+ImageSize readImageSize(std::span<const std::byte> bytes, const std::string& label) {
+    spng_ihdr ihdr{};
+    openPng(bytes, label, ihdr);
+    return {ihdr.width, ihdr.height};
+}
+
+DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label) {
+    spng_ihdr ihdr{};
+    const Context ctx = openPng(bytes, label, ihdr);
     size_t size = 0;
     check(spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size), label);
     DecodedImage image;

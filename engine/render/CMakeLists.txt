@@ -2,6 +2,7 @@ crystals_add_layer(render
   SOURCES
     builtin_effects.cpp
     program.cpp
+    program_limits.cpp
     uniforms.cpp
     uniform_ring.cpp
     descriptors.cpp

@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstring>
+#include <functional>
 #include <future>
 
 #include "assets/asset_source.hpp"
@@ -15,6 +16,9 @@ namespace crystals {
 namespace {
 
 constexpr VkFormat kFormat = VK_FORMAT_R8G8B8A8_UNORM;
+// The pixel budget of a face: 4096x4096 RGBA8 is 64 MiB, 85 MiB with its mip chain; two decode
+// at a time.
+constexpr uint32_t kMaxCubeFaceSide = 4096;
 
 // One face and its whole mip chain, level after level, each a 2x2 box average of the one
 // before (what a linear blit at exactly half size gives). Made on the CPU, in the decoding
@@ -56,15 +60,43 @@ FaceChain buildChain(DecodedImage face) {
     return chain;
 }
 
+// The six faces' headers, before any is decoded: square, of one size, within the device's cube
+// limit and the pixel budget. Returns the side.
+uint32_t checkFaceSizes(const vk::Device& device, const AssetSource& assets,
+                        const std::function<std::string(size_t)>& label) {
+    const uint32_t maxSide =
+        std::min(kMaxCubeFaceSide, device.properties().limits.maxImageDimensionCube);
+    uint32_t side = 0;
+    for (size_t i = 0; i < 6; ++i) {
+        const ImageSize size = readImageSize(assets.get(std::string(kSkyboxFaces[i])), label(i));
+        const std::string dims = std::to_string(size.width) + "x" + std::to_string(size.height);
+        if (size.width != size.height)
+            throw Error(label(i) + ": skybox face of " + dims +
+                        " is not square; expected six square faces of one size");
+        if (size.width > maxSide)
+            throw Error(label(i) + ": skybox face of " + dims + " is beyond the limit of " +
+                        std::to_string(maxSide) + "x" + std::to_string(maxSide) +
+                        (maxSide == kMaxCubeFaceSide ? " (the engine's pixel budget)"
+                                                     : " (the device's maxImageDimensionCube)"));
+        if (i == 0) side = size.width;
+        if (size.width != side)
+            throw Error(label(i) + ": skybox face of " + dims + " is not of the size of " +
+                        std::string(kSkyboxFaces[0]) + " (" + std::to_string(side) + "x" +
+                        std::to_string(side) + "); expected six square faces of one size");
+    }
+    return side;
+}
+
 }  // namespace
 
 Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const AssetSource& assets) {
     // Decoding dominates start-up, memory too: faces decode (and get their mip chains) two at
     // a time, each uploaded through one face-sized staging buffer while the next decodes.
-    auto label = [&](size_t i) {
+    const auto label = [&](size_t i) {
         const std::string name(kSkyboxFaces[i]);
         return assets.origin(name) + ":" + name;
     };
+    checkFaceSizes(device, assets, label);
     auto decodeFace = [&](size_t i) {
         auto bytes = assets.get(std::string(kSkyboxFaces[i]));
         return std::async(std::launch::async, [bytes, label = label(i)] {

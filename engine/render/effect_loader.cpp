@@ -5,14 +5,13 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "assets/asset_source.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "render/builtin_effects.hpp"
+#include "res/io.hpp"
 
 namespace crystals {
 namespace {
@@ -99,12 +98,12 @@ ProgramLoader::ProgramLoader(const AssetSource& assets, std::optional<std::strin
 
 std::string ProgramLoader::readStage(const Stage& stage) const {
     if (stage.entry) return std::string(asText(assets_->get(stage.path)));
-    std::ifstream in(stage.path, std::ios::binary);
-    if (!in) throw Error(stage.path + ": cannot read: " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw Error(stage.path + ": read error");
-    return text.str();
+    try {
+        const std::vector<std::byte> bytes = res::readRegularFile(stage.path, kMaxSourceBytes);
+        return std::string(asText(bytes));
+    } catch (const res::Error& e) {
+        throw Error(e.what());
+    }
 }
 
 ProgramBinary ProgramLoader::compile(const Slot& slot) const {
@@ -120,7 +119,8 @@ ProgramBinary ProgramLoader::compile(const Slot& slot) const {
     }
     for (const std::string& w : program.warnings) log_->warning(w);
     ProgramBinary binary{slot.name, std::move(program.vertexSpirv),
-                         std::move(program.fragmentSpirv), std::move(program.reflection)};
+                         std::move(program.fragmentSpirv), std::move(program.reflection),
+                         slot.fragment.path};
     if (slot.effect) {
         checkHasOutput(binary, slot.fragment.path);
         checkEffectInterface(binary, *log_);
@@ -226,7 +226,7 @@ std::optional<ProgramLoader::Reload> ProgramLoader::finishReload(
         for (const std::string& w : result.program->warnings) log_->warning(w);
         ProgramBinary binary{slot.name, std::move(result.program->vertexSpirv),
                              std::move(result.program->fragmentSpirv),
-                             std::move(result.program->reflection)};
+                             std::move(result.program->reflection), slot.fragment.path};
         if (slot.effect) {
             checkHasOutput(binary, slot.fragment.path);
             checkEffectInterface(binary, *log_);

@@ -4,6 +4,7 @@
 
 #include "assets/asset_source.hpp"
 #include "core/error.hpp"
+#include "render/program_limits.hpp"
 #include "vk/check.hpp"
 #include "vk/pipeline.hpp"
 
@@ -12,13 +13,19 @@ namespace {
 
 std::vector<uint32_t> spirvWords(const AssetSource& assets, const std::string& entry) {
     auto bytes = assets.get(entry);
+    const std::string where = assets.origin(entry) + ": " + entry;
+    if (bytes.size() > glsl::kMaxSpirvWords * 4)
+        throw Error(where + ": " + std::to_string(bytes.size()) +
+                    " bytes of SPIR-V, beyond the limit of " +
+                    std::to_string(glsl::kMaxSpirvWords * 4) + " bytes");
     if (bytes.size() < 20 || bytes.size() % 4 != 0)
-        throw Error(assets.origin(entry) + ": " + entry + " is not SPIR-V (size " +
-                    std::to_string(bytes.size()) + ", expected a multiple of 4, at least 20)");
+        throw Error(where + " is not SPIR-V (size " + std::to_string(bytes.size()) +
+                    ", expected a multiple of 4, at least 20)");
     std::vector<uint32_t> words(bytes.size() / 4);
     std::memcpy(words.data(), bytes.data(), bytes.size());
-    if (words[0] != 0x07230203u)
-        throw Error(assets.origin(entry) + ": " + entry + " is not SPIR-V (bad magic number)");
+    if (words[0] != 0x07230203u) throw Error(where + " is not SPIR-V (bad magic number)");
+    if (const std::string problem = glsl::spirvProblem(words); !problem.empty())
+        throw Error(where + ": " + problem);
     return words;
 }
 
@@ -30,9 +37,8 @@ void checkAgainstSpirv(const AssetSource& assets, std::string_view name,
     std::vector<std::string> mismatches;
     try {
         mismatches = glsl::reflectionMismatches(binary.reflection, binary.vertex, binary.fragment);
-    } catch (const std::runtime_error& e) {
-        throw Error(assets.origin(base + ".frag.spv") + ": program " + std::string(name) + ": " +
-                    e.what());
+    } catch (const std::runtime_error& e) {  // not expected: both modules were validated
+        throw Error(assets.origin(base + ".frag.spv") + ": " + base + ": " + e.what());
     }
     if (mismatches.empty()) return;
     std::string message = assets.origin(base + ".reflect") + ": " + base +
@@ -57,11 +63,14 @@ ProgramBinary loadProgram(const AssetSource& assets, std::string_view name) {
         throw Error(e.what());
     }
     checkAgainstSpirv(assets, name, binary);
+    binary.origin = assets.origin(base + ".frag.spv") + ": " + base;
     return binary;
 }
 
-GpuProgram::GpuProgram(const vk::Device& device, ProgramBinary binary)
-    : name_(std::move(binary.name)), reflection_(std::move(binary.reflection)) {
+GpuProgram::GpuProgram(const vk::Device& device, ProgramBinary binary) {
+    checkProgramLimits(binary, device.properties().limits);
+    name_ = std::move(binary.name);
+    reflection_ = std::move(binary.reflection);
     vertex_ = vk::createShaderModule(device, binary.vertex);
     fragment_ = vk::createShaderModule(device, binary.fragment);
 

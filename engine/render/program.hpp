@@ -19,13 +19,18 @@ struct ProgramBinary {
     std::string name;
     std::vector<uint32_t> vertex, fragment;
     glsl::Reflection reflection;
+    std::string origin;  // for messages: "ARCHIVE: programs/NAME" or the source file; may be empty
 };
 
-// Reads programs/NAME.vert.spv, programs/NAME.frag.spv and programs/NAME.reflect.
+// Reads programs/NAME.vert.spv, programs/NAME.frag.spv and programs/NAME.reflect, and checks
+// them before the GPU sees them: each module valid SPIR-V within glsl's limits (spirvProblem),
+// the reflection in agreement with the modules (reflectionMismatches). Throws crystals::Error
+// naming the archive, the entry and what is wrong.
 ProgramBinary loadProgram(const AssetSource& assets, std::string_view name);
 
 class GpuProgram {
   public:
+    // Throws crystals::Error when the program is beyond the device's limits (checkProgramLimits).
     GpuProgram(const vk::Device& device, ProgramBinary binary);
 
     const std::string& name() const { return name_; }

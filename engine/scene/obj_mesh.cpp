@@ -137,10 +137,15 @@ MeshData parseObj(std::string_view text, const std::string& label) {
             if (w.size() != 4)
                 fail(std::string("a face of ") + std::to_string(w.size() - 1) +
                      " corners; expected triangles");
+            if (mesh.indices.size() / 3 == kMaxObjTriangles)
+                fail("more than " + std::to_string(kMaxObjTriangles) + " triangles, the limit");
             for (size_t c = 1; c <= 3; ++c) {
                 const auto key = corner(w[c], lists, fail);
                 auto [it, inserted] =
                     corners.try_emplace(key, static_cast<uint32_t>(mesh.vertices.size()));
+                if (inserted && mesh.vertices.size() == kMaxObjVertices)
+                    fail("more than " + std::to_string(kMaxObjVertices) +
+                         " distinct vertices, the limit");
                 if (inserted) {
                     const auto [v, vt, vn] = key;
                     Vertex vertex{};

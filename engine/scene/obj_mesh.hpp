@@ -26,11 +26,15 @@ struct MeshData {
 
 // The largest coordinate (position, uv, normal) accepted, in absolute value.
 inline constexpr double kMaxObjCoordinate = 1e6;
+// The most distinct corners (vertices) and triangles a mesh may have (32 MiB of vertices).
+inline constexpr size_t kMaxObjVertices = 1u << 20;
+inline constexpr size_t kMaxObjTriangles = 1u << 21;
 
 // `label` names the source in errors (archive and entry), each error its line too. Throws
 // crystals::Error on malformed input, an index out of range (indices are 1-based; negative ones
 // count back from the end of the list so far), a coordinate that is not finite or beyond
-// kMaxObjCoordinate, non-triangular faces or an empty mesh.
+// kMaxObjCoordinate, non-triangular faces, an empty mesh or one beyond kMaxObjVertices or
+// kMaxObjTriangles.
 MeshData parseObj(std::string_view text, const std::string& label);
 
 }  // namespace crystals

@@ -132,7 +132,7 @@ std::vector<std::string> reflectionMismatches(const Reflection& r,
 // Bounds on a module beyond the Vulkan rules, so that a driver compiles it in bounded time and
 // memory: lavapipe took minutes and gigabytes over a 1 MB shader (7 MB of SPIR-V) or a local
 // array of 10^8 floats.
-inline constexpr size_t kMaxSpirvWords = 512 * 1024;  // 2 MiB
+inline constexpr size_t kMaxSpirvWords = 256 * 1024;  // 1 MiB
 inline constexpr uint64_t kMaxArrayElements = 65536;  // of one array type, nested ones multiplied
 
 // What is wrong with a module, in one message: the first error of SPIRV-Tools' validator
