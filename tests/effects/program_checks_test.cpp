@@ -1,9 +1,12 @@
 // Programs that would draw a wrong picture are refused before any pipeline is built: an effect
 // with no fragment output, and a baked program (resgen bake, then --assets) whose .reflect
-// disagrees with its SPIR-V (taken from another program, or edited).
+// disagrees with its SPIR-V (taken from another program, or edited), or whose SPIR-V is not
+// valid (an id bound past the limit, a module cut short: SIGSEGV in the driver before).
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
+#include <functional>
 
 #include "effects_support.hpp"
 #include "support/process.hpp"
@@ -40,13 +43,15 @@ class ProgramChecks : public EffectsTest {
         return readFile(out);
     }
     // An archive of programs/NAME.{vert.spv,frag.spv} of `spirv` and the given .reflect text.
-    fs::path repack(const fs::path& spirv, const std::string& name,
-                    const std::string& reflect) const {
+    // `editFragment`, when given, rewrites the fragment stage's SPIR-V bytes.
+    fs::path repack(const fs::path& spirv, const std::string& name, const std::string& reflect,
+                    const std::function<std::string(std::string)>& editFragment = {}) const {
         const fs::path dir = workDir() / "repack";
         fs::create_directories(dir / "programs");
         for (const std::string stage : {".vert.spv", ".frag.spv"}) {
-            std::ofstream(dir / "programs" / (name + stage), std::ios::binary)
-                << extract(spirv, "programs/" + name + stage);
+            std::string bytes = extract(spirv, "programs/" + name + stage);
+            if (editFragment && stage == ".frag.spv") bytes = editFragment(std::move(bytes));
+            std::ofstream(dir / "programs" / (name + stage), std::ios::binary) << bytes;
         }
         std::ofstream(dir / "programs" / (name + ".reflect"), std::ios::binary) << reflect;
         const fs::path archive = workDir() / (name + "_repacked.res");
@@ -142,6 +147,29 @@ TEST_F(ProgramChecks, WrongBlockSizeIsRefused) {
         repack(baked, "pulse", replaced(reflect, "block 0 16\n", "block 0 32\n"));
     const std::string log = refused(archive, "pulse");
     EXPECT_CONTAINS(log, "uniform block: size 32 in the reflection, 16 from the SPIR-V's members");
+}
+
+// SPIR-V whose header claims more ids than any module may have: the driver crashed on it.
+TEST_F(ProgramChecks, SpirvWithAnIdBoundPastTheLimitIsRefused) {
+    const fs::path baked = bake("pulse", "pulse.frag");
+    const fs::path archive =
+        repack(baked, "pulse", extract(baked, "programs/pulse.reflect"), [](std::string spv) {
+            const uint32_t bound = 0xffffffffu;
+            std::memcpy(spv.data() + 12, &bound, 4);  // word 3: the id bound
+            return spv;
+        });
+    const std::string log = refused(archive, "pulse");
+    EXPECT_CONTAINS(log, archive.string() + ": programs/pulse.frag.spv: not valid SPIR-V");
+    EXPECT_CONTAINS(log, "id bound");
+}
+
+TEST_F(ProgramChecks, SpirvCutShortIsRefused) {
+    const fs::path baked = bake("pulse", "pulse.frag");
+    const fs::path archive =
+        repack(baked, "pulse", extract(baked, "programs/pulse.reflect"),
+               [](std::string spv) { return spv.substr(0, spv.size() / 8 * 4); });
+    const std::string log = refused(archive, "pulse");
+    EXPECT_CONTAINS(log, archive.string() + ": programs/pulse.frag.spv: not valid SPIR-V");
 }
 
 }  // namespace
