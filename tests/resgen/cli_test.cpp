@@ -1,6 +1,7 @@
 // The resgen tool, run as a separate process: packing, -C, merging, list, extract, resread,
 // unpack, verify, --help, exit codes (1 data, 2 usage), messages and atomic output.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstring>
 
@@ -271,6 +272,24 @@ TEST_F(Fixture, WriteToFullDeviceFails) {
     const auto r = run({"/bin/sh", "-c", resgen + " -C in sub/b.bin > /dev/full"}, dir.path());
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.err, "standard output: write failed")) << r.err;
+}
+
+// Inputs that are not regular files are refused at once, naming their kind: a FIFO without a
+// writer used to block `resgen list` forever.
+TEST_F(Fixture, InputsThatAreNotRegularFilesAreRefused) {
+    ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+    const std::string fifo = (dir / "fifo").string();
+    for (const auto& args : std::vector<std::vector<std::string>>{
+             {resgen, "list", fifo}, {resgen, "verify", fifo}, {resgen, "-o", "x.res", fifo}}) {
+        const auto r = run(args, dir.path());
+        EXPECT_EQ(r.exitCode, 1) << args[1];
+        EXPECT_TRUE(contains(r.err, fifo + ": not a regular file (a FIFO)")) << r.err;
+    }
+    const auto zero = run({resgen, "-o", "x.res", "/dev/zero"}, dir.path());
+    EXPECT_EQ(zero.exitCode, 1);
+    EXPECT_TRUE(contains(zero.err, "/dev/zero: not a regular file (a character device)"))
+        << zero.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.res"));
 }
 
 }  // namespace

@@ -2,8 +2,11 @@
 // entry index and byte offset in the message.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 
 #include "golden.hpp"
 #include "res/archive.hpp"
@@ -101,6 +104,60 @@ TEST(Reader, OpenErrorsNameTheFile) {
     restest::writeFile(dir / "empty.res", std::string_view{});
     EXPECT_THROW(res::Archive::open(dir / "empty.res"), res::Error);
     EXPECT_THROW(res::Archive::open(dir.path()), res::Error);  // a folder
+}
+
+// A FIFO with no writer, a device or a folder is refused at once, naming its kind (opening a
+// FIFO used to wait forever for a writer).
+TEST(Reader, WhatIsNotARegularFileIsRefusedWithoutBlocking) {
+    restest::TempDir dir;
+    ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+    const auto errorOpening = [](const std::filesystem::path& p, bool copy) -> std::string {
+        try {
+            copy ? res::Archive::read(p, 1 << 20) : res::Archive::open(p);
+        } catch (const res::Error& e) {
+            return e.what();
+        }
+        return "";
+    };
+    for (const bool copy : {false, true}) {
+        EXPECT_EQ(
+            errorOpening(dir / "fifo", copy),
+            (dir / "fifo").string() + ": not a regular file (a FIFO); expected a regular file");
+        EXPECT_EQ(errorOpening("/dev/zero", copy),
+                  "/dev/zero: not a regular file (a character device); expected a regular file");
+        EXPECT_EQ(
+            errorOpening(dir.path(), copy),
+            dir.path().string() + ": not a regular file (a directory); expected a regular file");
+    }
+}
+
+TEST(Reader, ReadRefusesAFileBeyondItsLimit) {
+    restest::TempDir dir;
+    restest::writeFile(dir / "old.res", golden2014());
+    const std::uint64_t size = std::filesystem::file_size(dir / "old.res");
+    EXPECT_NO_THROW(res::Archive::read(dir / "old.res", size));
+    try {
+        res::Archive::read(dir / "old.res", size - 1);
+        FAIL();
+    } catch (const res::Error& e) {
+        EXPECT_EQ(std::string(e.what()), (dir / "old.res").string() + ": " + std::to_string(size) +
+                                             " bytes, beyond the limit of " +
+                                             std::to_string(size - 1) + " bytes");
+    }
+}
+
+// A mapped archive faults (SIGBUS) when its file is truncated underneath; one read() copied
+// keeps its entries.
+TEST(Reader, ReadArchiveSurvivesItsFileTruncated) {
+    restest::TempDir dir;
+    restest::writeFile(dir / "old.res", golden2014());
+    const res::Archive copied = res::Archive::read(dir / "old.res", 1 << 20);
+    const res::Archive mapped = res::Archive::open(dir / "old.res");
+    std::filesystem::resize_file(dir / "old.res", 0);
+    EXPECT_EQ(text(copied.find("z")->data), "xyz");
+    EXPECT_EQ(copied.label(), (dir / "old.res").string());
+    // Dies by SIGBUS (ASan reports it and exits non-zero instead).
+    EXPECT_DEATH(static_cast<void>(text(mapped.find("z")->data)), "");
 }
 
 TEST(Reader, MappedEmptyFile) {
