@@ -15,10 +15,6 @@ using namespace crystals::test;
 
 namespace {
 
-#define EXPECT_CONTAINS(text, part)                            \
-    EXPECT_NE(std::string(text).find(part), std::string::npos) \
-        << "\"" << (text) << "\" lacks \"" << (part) << "\""
-
 void put32be(std::string& s, uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8) s.push_back(static_cast<char>(v >> shift));
 }

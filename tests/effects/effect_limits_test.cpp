@@ -16,10 +16,6 @@ using namespace crystals::test;
 
 namespace {
 
-#define EXPECT_CONTAINS(text, part)                            \
-    EXPECT_NE(std::string(text).find(part), std::string::npos) \
-        << "\"" << (text) << "\" lacks \"" << (part) << "\""
-
 class EffectLimits : public EffectsTest {
   protected:
     // An effect reading the screen, with `declarations` and `body` added.

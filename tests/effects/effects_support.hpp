@@ -11,6 +11,11 @@
 #include "support/image_compare.hpp"
 #include "support/temp_dir.hpp"
 
+// EXPECTs `text` holds `part`, showing both when it does not.
+#define EXPECT_CONTAINS(text, part)                            \
+    EXPECT_NE(std::string(text).find(part), std::string::npos) \
+        << "\"" << (text) << "\" lacks \"" << (part) << "\""
+
 namespace crystals::test {
 
 std::string effect(const std::string& file);  // EFFECTS_DIR/file

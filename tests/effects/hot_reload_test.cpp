@@ -198,19 +198,23 @@ TEST_F(HotReload, ShaderDirBuiltinRewrittenWhileRunning) {
         [&](int k) { expectSolid(framePath(workDir() / "reload_builtin", k), 255, 255, 0); });
 }
 
-// A fragment shader glslang takes seconds to compile (tens of thousands of functions, none
-// called: the SPIR-V, and so the pipeline, stay small) that shows the screen as it is.
-std::string slowToCompile(int functions) {
+// A fragment shader glslang takes seconds to compile (20000 functions, none called: the SPIR-V,
+// and so the pipeline, stay small) that shows the screen as it is. The functions come from
+// nested macros, so that the source stays far below the size limit on effect sources (which
+// bounds what the driver compiles, not glslang's preprocessing: hence the reload's budget).
+std::string slowToCompile() {
     std::string text =
         "#version 330 core\nin vec2 TexCoords;\nuniform sampler2D screenTexture;\nout vec4 "
-        "FragColor;\n";
-    for (int i = 0; i < functions; ++i) {
-        const std::string n = std::to_string(i);
-        text +=
-            "vec3 f" + n + "(vec3 v) { return v * 0.999 + sin(v.yzx + " + n + ".0) * 0.001; }\n";
+        "FragColor;\n#define F1(n) vec3 f##n(vec3 v) { return v * 0.999 + sin(v.yzx) * 0.001; }\n";
+    for (int level = 2; level <= 5; ++level) {
+        text += "#define F" + std::to_string(level) + "(n)";
+        for (int d = 0; d < 10; ++d)
+            text += " F" + std::to_string(level - 1) + "(n##" + std::to_string(d) + ")";
+        text += "\n";
     }
     return text +
-           "void main() {\n    FragColor = vec4(texture(screenTexture, TexCoords).rgb, 1.0);\n}\n";
+           "F5(a) F5(b)\nvoid main() {\n    FragColor = "
+           "vec4(texture(screenTexture, TexCoords).rgb, 1.0);\n}\n";
 }
 
 // The compile runs off the frame loop: frames keep coming, drawn by the old program, until
@@ -225,7 +229,7 @@ TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
     Process p(reloadCommand(dir, {"--effect", file.string()}), {.cwd = workDir(), .log = log});
     ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log);
 
-    const std::string slow = slowToCompile(30000);
+    const std::string slow = slowToCompile();
     const int before = lastFrame(dir);
     const auto saved = std::chrono::steady_clock::now();
     saveAtomically(file, slow);

@@ -16,10 +16,6 @@ using namespace crystals::test;
 
 namespace {
 
-#define EXPECT_CONTAINS(text, part)                            \
-    EXPECT_NE(std::string(text).find(part), std::string::npos) \
-        << "\"" << (text) << "\" lacks \"" << (part) << "\""
-
 class ProgramChecks : public EffectsTest {
   protected:
     // resgen bake --name NAME --frag effect(FRAG) -o DIR/NAME.res

@@ -14,10 +14,6 @@ using namespace crystals::test;
 
 namespace {
 
-#define EXPECT_CONTAINS(text, part)                            \
-    EXPECT_NE(std::string(text).find(part), std::string::npos) \
-        << "\"" << (text) << "\" lacks \"" << (part) << "\""
-
 // The --effects none render is made once, in a folder of the suite's.
 class UserEffects : public EffectsTest {
   protected:
@@ -208,7 +204,7 @@ TEST_F(UserEffectErrors, SyntaxErrorGivesTheLineAndFails) {
 TEST_F(UserEffectErrors, MissingFileIsNamed) {
     const RunResult run = runCrystals("missing", {"--effect", effect("no_such.frag")});
     EXPECT_NE(run.status, 0);
-    EXPECT_CONTAINS(run.log, effect("no_such.frag") + ": cannot read: No such file or directory");
+    EXPECT_CONTAINS(run.log, effect("no_such.frag") + ": cannot open: No such file or directory");
 }
 
 TEST_F(UserEffectErrors, TwoOutputsAreRefused) {
