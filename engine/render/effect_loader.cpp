@@ -1,10 +1,8 @@
 #include "render/effect_loader.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 
 #include "assets/asset_source.hpp"
 #include "core/error.hpp"
