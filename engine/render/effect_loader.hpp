@@ -56,9 +56,8 @@ class ProgramLoader {
     ProgramLoader& operator=(const ProgramLoader&) = delete;
 
     // A shader source file larger than this is refused, and so is one that is not a regular file
-    // (a FIFO, /dev/zero, a folder). lavapipe's compile grows with the source: a 1 MB effect took
-    // minutes and gigabytes; dense straight-line code took 29 s at 64 KiB, 47 s at 125 KiB.
-    static constexpr uint64_t kMaxSourceBytes = 32 * 1024;
+    // (a FIFO, /dev/zero, a folder).
+    static constexpr uint64_t kMaxSourceBytes = glsl::kMaxSourceBytes;
     // A reload compile running longer than this is reported and abandoned.
     static constexpr double kCompileBudgetSeconds = 10.0;
     static constexpr double kExitWaitSeconds = 2.0;

@@ -3,27 +3,24 @@
 // programs/NAME.reflect), so that `crystals --assets OUT --effects NAME` runs it without the
 // compiler. The default vertex stage is the engine's shaders/post/fullscreen.vert, embedded in
 // resgen at build time; --vert replaces it.
-#include <cstring>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "cli.hpp"
 #include "fullscreen_vert.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "glsl/program.hpp"
 #include "res/archive.hpp"
+#include "res/io.hpp"
 #include "res/writer.hpp"
 
 namespace resgen {
 namespace {
 
+// A regular file within the engine's limit on shader sources (a FIFO would block, /dev/zero
+// never end).
 std::string readSource(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw res::Error(path.string() + ": cannot read: " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    const std::vector<std::byte> bytes = res::readRegularFile(path, glsl::kMaxSourceBytes);
+    return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
 }
 
 bool validName(std::string_view name) {

@@ -280,7 +280,10 @@ TEST_F(Fixture, InputsThatAreNotRegularFilesAreRefused) {
     ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
     const std::string fifo = (dir / "fifo").string();
     for (const auto& args : std::vector<std::vector<std::string>>{
-             {resgen, "list", fifo}, {resgen, "verify", fifo}, {resgen, "-o", "x.res", fifo}}) {
+             {resgen, "list", fifo},
+             {resgen, "verify", fifo},
+             {resgen, "-o", "x.res", fifo},
+             {resgen, "bake", "--name", "x", "--frag", fifo, "-o", "x.res"}}) {
         const auto r = run(args, dir.path());
         EXPECT_EQ(r.exitCode, 1) << args[1];
         EXPECT_TRUE(contains(r.err, fifo + ": not a regular file (a FIFO)")) << r.err;

@@ -134,6 +134,10 @@ std::vector<std::string> reflectionMismatches(const Reflection& r,
 // array of 10^8 floats.
 inline constexpr size_t kMaxSpirvWords = 256 * 1024;  // 1 MiB
 inline constexpr uint64_t kMaxArrayElements = 65536;  // of one array type, nested ones multiplied
+// The largest shader source file the engine and resgen bake read: lavapipe's compile grows with
+// the source (a 1 MB effect took minutes and gigabytes; dense straight-line code took 29 s at
+// 64 KiB, 47 s at 125 KiB).
+inline constexpr uint64_t kMaxSourceBytes = 32 * 1024;
 
 // What is wrong with a module, in one message: the first error of SPIRV-Tools' validator
 // (spirv-val's rules for Vulkan 1.1: ids within the bound, types, layouts...), or a limit
