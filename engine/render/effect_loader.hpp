@@ -55,6 +55,9 @@ class ProgramLoader {
     ProgramLoader(const ProgramLoader&) = delete;
     ProgramLoader& operator=(const ProgramLoader&) = delete;
 
+    // A shader source file larger than this is refused, and so is one that is not a regular file
+    // (a FIFO, /dev/zero, a folder).
+    static constexpr uint64_t kMaxSourceBytes = glsl::kMaxSourceBytes;
     // A reload compile running longer than this is reported and abandoned.
     static constexpr double kCompileBudgetSeconds = 10.0;
     static constexpr double kExitWaitSeconds = 2.0;
