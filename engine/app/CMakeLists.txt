@@ -3,11 +3,13 @@ crystals_add_layer(app
     camera_motion.cpp
     crystal_keys.cpp
     event_playback.cpp
+    encoder_queue.cpp
     frame_output.cpp
     frame_pattern.cpp
     frame_stats.cpp
     glfw_callbacks.cpp
     headless.cpp
+    interrupt.cpp
     option_parser.cpp
     option_rules.cpp
     option_values.cpp
@@ -18,9 +20,11 @@ crystals_add_layer(app
     script_keys.cpp
     script_language.cpp
     script_playback.cpp
+    sequence_output.cpp
     simulation.cpp
     text_values.cpp
     usage_error.cpp
+    video_output.cpp
     window_app.cpp
     window_output.cpp
     window_stats.cpp

@@ -16,6 +16,9 @@ class EventPlayback {
 
     // Presses the keys of every frame up to `frame` not pressed yet, at time `now`.
     void pressThrough(uint32_t frame, SceneState& scene, double now);
+    // Presses the keys of every frame before `frame`, each at its own frame's `timeOf(frame)`:
+    // the scene of a run started at `frame` is that of a run from 0 (--first-frame).
+    void pressBefore(uint32_t frame, SceneState& scene, double (*timeOf)(uint32_t));
 
   private:
     std::span<const KeyEvent> events_;

@@ -4,13 +4,16 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <optional>
 
 #include "app/event_playback.hpp"
-#include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
+#include "app/interrupt.hpp"
 #include "app/option_wording.hpp"
 #include "app/render_setup.hpp"
+#include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "core/log.hpp"
@@ -59,18 +62,24 @@ void printBenchmark(const FrameTimes& times, const Options& o, const std::string
               << ", \"device\": " << jsonString(device) << "}" << std::endl;
 }
 
+// On a terminal: frames drawn of the range, frames/s, time left, and the frames the encoders
+// still hold (the render loop waits for them when their queue is full).
 class Progress {
   public:
     explicit Progress(uint32_t total)
         : total_(total), enabled_(isatty(STDERR_FILENO)), start_(Clock::now()) {}
-    void update(uint32_t done) {
+    void update(uint32_t done, size_t encoding) {
         if (!enabled_) return;
         double s = msSince(start_, Clock::now()) / 1000.0;
         double fps = s > 0 ? done / s : 0.0;
-        double left = fps > 0 ? (total_ - done) / fps : 0.0;
-        std::fprintf(stderr, "\rframe %u/%u  %.1f frames/s  %.1f s left   ", done, total_, fps,
-                     left);
-        if (done == total_) std::fputc('\n', stderr);
+        double left = fps > 0 ? (total_ - done + encoding) / fps : 0.0;
+        std::fprintf(stderr, "\rframe %u/%u  %.1f frames/s  %.1f s left", done, total_, fps, left);
+        if (encoding > 0) std::fprintf(stderr, "  %zu encoding", encoding);
+        std::fputs("   ", stderr);
+    }
+    // After the encoders are done.
+    void end() {
+        if (enabled_) std::fputc('\n', stderr);
     }
 
   private:
@@ -88,9 +97,10 @@ int listDevices(const Options& options, const Log& log, vk::ValidationReport& re
 }
 
 int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) {
-    const FrameOutput output(o.out, o.frames, log);
-    // An output that cannot be written fails before any rendering.
-    if (!o.benchmark) output.checkWritable();
+    const InterruptWatch interrupts;
+    // An output that cannot be written (or a video without ffmpeg) fails before any rendering.
+    std::optional<SequenceOutput> output;
+    if (!o.benchmark) output.emplace(o, log);
 
     vk::Instance instance = createInstanceFor(o, {}, log, report);
     const auto gpus = vk::listGpus(instance);
@@ -110,29 +120,42 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     OffscreenFrames frames(device, extent);
     EventPlayback events(o.events);
     SceneState scene = startScene(o);
+    // A range starting later: the keys of earlier frames pressed at their own times.
+    events.pressBefore(o.firstFrame, scene, fixedFrameTime);
     Progress progress(o.frames);
     const auto start = Clock::now();
     // ms since start; the intervals only for --benchmark's exact percentiles.
     FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
+    const auto wanted = [&](uint32_t k) { return output && output->wants(k); };
 
-    // Writes (or times) frame k once the GPU is done with it.
+    // Hands frame k to the output (or times it) once the GPU is done with it.
     auto finish = [&](uint32_t k) {
         auto pixels = frames.wait(k % kFramesInFlight);
         times.frameDone(msSince(start, Clock::now()));
-        if (!o.benchmark && output.wants(k))
-            output.write(k, o.width, o.height, pixels, gl::kImagesBottomUp);
-        progress.update(k + 1);
+        if (wanted(k)) output->take(k, pixels);
+        progress.update(k + 1 - o.firstFrame, output ? output->pending() : 0);
     };
 
-    for (uint32_t k = 0; k < o.frames; ++k) {
+    // Frames first .. end - 1; a signal stops the loop after the frame in hand.
+    const uint32_t first = o.firstFrame, end = o.firstFrame + o.frames;
+    uint32_t k = first;
+    for (; k < end && interrupts.received() == 0; ++k) {
         const double t = fixedFrameTime(k);
         events.pressThrough(k, scene, t);
         const FrameState state = makeFrameState(scene, t, k, o.width, o.height, o.fovDegrees);
-        frames.submit(k % kFramesInFlight, renderer, state, !o.benchmark && output.wants(k));
-        if (k > 0) finish(k - 1);
+        frames.submit(k % kFramesInFlight, renderer, state, wanted(k));
+        if (k > first) finish(k - 1);
     }
-    finish(o.frames - 1);
-    output.finish(o.frames);
+    if (k > first) finish(k - 1);
+    if (const int signal = interrupts.received()) {
+        if (output) output->interrupt();
+        progress.end();
+        log.warning(std::string(::strsignal(signal)) + ": stopped after " +
+                    std::to_string(k - first) + " frame(s); only complete files are left");
+        return 128 + signal;
+    }
+    if (output) output->finish(o.frames);
+    progress.end();
     if (o.benchmark) printBenchmark(times, o, gpu.properties.deviceName);
     return 0;
 }

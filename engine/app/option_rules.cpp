@@ -4,6 +4,11 @@
 #include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 #include "app/usage_error.hpp"
+#include "app/video_output.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <string>
 
 namespace crystals {
 
@@ -16,6 +21,18 @@ void checkOptionRules(const Options& o) {
         throw UsageError(
             "--out: in the window the frame written is the last of --frames N; add "
             "--frames, or give a pattern such as frame-%04d.png for every frame");
+    if (o.firstFrameGiven) {
+        if (window)
+            throw UsageError("--first-frame: for --headless runs (the window starts at frame 0)");
+        if (!o.benchmark && !isFramePattern(o.out) && !isVideoPath(o.out))
+            throw UsageError("--first-frame: --out \"" + o.out +
+                             "\" is one PNG; a piece of a sequence needs a pattern such as "
+                             "frame-%04d.png (or a video)");
+        if (uint64_t{o.firstFrame} + o.frames - 1 > std::numeric_limits<uint32_t>::max())
+            throw UsageError("--first-frame " + std::to_string(o.firstFrame) + " with --frames " +
+                             std::to_string(o.frames) + ": the last frame number would exceed " +
+                             std::to_string(std::numeric_limits<uint32_t>::max()));
+    }
 }
 
 }  // namespace crystals

@@ -67,6 +67,12 @@ void parseFrames(Options& o, std::string_view value, const std::string& name) {
     o.framesGiven = true;
 }
 
+void parseFirstFrame(Options& o, std::string_view value, const std::string& name) {
+    o.firstFrame =
+        static_cast<uint32_t>(parseInteger(value, name, 0, std::numeric_limits<uint32_t>::max()));
+    o.firstFrameGiven = true;
+}
+
 void parseOut(Options& o, std::string_view value, const std::string& name) {
     if (!isValidOutput(value)) {
         failExpected(name,

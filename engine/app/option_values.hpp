@@ -11,6 +11,7 @@ struct Options;
 
 void parseSize(Options& o, std::string_view value, const std::string& name);
 void parseFrames(Options& o, std::string_view value, const std::string& name);
+void parseFirstFrame(Options& o, std::string_view value, const std::string& name);
 void parseOut(Options& o, std::string_view value, const std::string& name);
 void parseEvents(Options& o, std::string_view value, const std::string& name);
 void parseEffects(Options& o, std::string_view value, const std::string& name);

@@ -37,9 +37,14 @@ const OptionSpec kOptions[] = {
      parseSize},
     {"frames", 0, "N", "Frames to render, N >= 1 (headless: default 1; the window closes after N).",
      parseFrames},
+    {"first-frame", 0, "K",
+     "Headless: start at frame K >= 0 (at time K/60 s; --events keep their frame numbers), so "
+     "that separate runs each draw a piece of one sequence (--out a pattern or a video).",
+     parseFirstFrame},
     {"out", 0, "PATH",
-     "Output: one PNG (the last frame; - for standard output), or a pattern such as "
-     "frame-%04d.png (every frame); headless default crystals.png. In the window the last frame is "
+     "Output: one PNG (the last frame; - for standard output), a pattern such as "
+     "frame-%04d.png (every frame), or a video: .mp4, .webm or .gif at 60 frames/s, encoded by "
+     "the ffmpeg program; headless default crystals.png. In the window the last frame is "
      "that of --frames.",
      parseOut},
     {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",

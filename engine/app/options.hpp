@@ -51,6 +51,8 @@ struct Options {
     int logLevel = 1;                                         // -l N, 0..5
     uint32_t width = kDefaultWidth, height = kDefaultHeight;  // --size WxH, each >= 1
     uint32_t frames = 1;                                      // --frames N, >= 1
+    uint32_t firstFrame = 0;  // --first-frame K: the frames drawn are K .. K + frames - 1
+    bool firstFrameGiven = false;
     std::string out = "crystals.png";  // --out PATH: one PNG, or a printf-style %d pattern
     // Given on the command line: the window then stops after --frames and writes --out.
     bool framesGiven = false, outGiven = false;

@@ -1,4 +1,4 @@
-// PNG encoding with stb_image_write into memory, then an atomic replace of a regular file or a
+// PNG encoding into memory (io/png_encode.hpp), then an atomic replace of a regular file or a
 // new path: write a temporary file in the same folder (same file system), rename it over the
 // target. No fsync: the guarantee wanted is "never a half-written picture under the final name",
 // not durability. "-" and names of our own descriptors (/dev/stdout, /dev/fd/N,
@@ -23,34 +23,7 @@
 #include "core/error.hpp"
 #include "res/io.hpp"
 
-#include <zlib.h>
-
-#include <cstdlib>
-
-namespace {
-
-// stb_image_write's own deflate has no level below 5 and dominated the time to the first PNG;
-// zlib's level 1 is several times faster for files of about the same size.
-unsigned char* zlibCompress(unsigned char* data, int length, int* outLength, int level) {
-    uLongf size = compressBound(static_cast<uLong>(length));
-    auto* out = static_cast<unsigned char*>(std::malloc(size));
-    if (!out) return nullptr;
-    if (compress2(out, &size, data, static_cast<uLong>(length), level) != Z_OK) {
-        std::free(out);
-        return nullptr;
-    }
-    *outLength = static_cast<int>(size);
-    return out;
-}
-
-}  // namespace
-
-// The implementation stays private to this file (STATIC), so another library can embed its own
-// copy of stb_image_write without a duplicate symbol.
-#define STBIW_ZLIB_COMPRESS zlibCompress
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb_image_write.h>
+#include "io/png_encode.hpp"
 
 namespace crystals {
 namespace {
@@ -105,12 +78,6 @@ int writeFile(const std::filesystem::path& temp, const std::vector<uint8_t>& byt
     // close() can report a deferred write error (NFS, quota): it counts as a failed write.
     if (::close(fd) != 0 && error == 0) error = errno;
     return error;
-}
-
-void appendBytes(void* context, void* data, int size) {
-    auto* bytes = static_cast<std::vector<uint8_t>*>(context);
-    const auto* begin = static_cast<const uint8_t*>(data);
-    bytes->insert(bytes->end(), begin, begin + size);
 }
 
 // "-" is standard output; the other names of a descriptor of ours are res's.
@@ -184,41 +151,11 @@ void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& b
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp) {
-    // stb's compression level (passed on to zlib) is a global: set it once, thread-safely.
-    // Level 1 is several times faster than the default 8, at a slightly larger file.
-    static const bool levelSet = [] {
-        stbi_write_png_compression_level = 1;
-        return true;
-    }();
-    (void)levelSet;
-
-    if (width == 0 || height == 0 || width > 65535 || height > 65535)
-        fail(path, "invalid image size " + std::to_string(width) + "x" + std::to_string(height));
-    const size_t rowBytes = size_t{width} * 4;
-    if (rgba.size() != rowBytes * height) {
-        fail(path, "expected " + std::to_string(rowBytes * height) + " bytes of RGBA for " +
-                       std::to_string(width) + "x" + std::to_string(height) + ", got " +
-                       std::to_string(rgba.size()));
-    }
-
-    // Rows go to stb top to bottom; a bottom-up image is flipped into a copy first.
-    std::vector<uint8_t> flipped;
-    const uint8_t* pixels = rgba.data();
-    if (bottomUp) {
-        flipped.resize(rgba.size());
-        for (uint32_t y = 0; y < height; ++y) {
-            const uint8_t* src = rgba.data() + size_t{height - 1 - y} * rowBytes;
-            std::copy(src, src + rowBytes, flipped.data() + size_t{y} * rowBytes);
-        }
-        pixels = flipped.data();
-    }
-
     std::vector<uint8_t> encoded;
-    encoded.reserve(rgba.size() / 4);
-    if (stbi_write_png_to_func(appendBytes, &encoded, static_cast<int>(width),
-                               static_cast<int>(height), 4, pixels,
-                               static_cast<int>(rowBytes)) == 0) {
-        fail(path, "PNG encoding failed");
+    try {
+        encoded = encodePng(width, height, rgba, bottomUp);
+    } catch (const Error& e) {
+        fail(path, e.what());
     }
     writeBytes(path, encoded);
 }

@@ -17,8 +17,9 @@ CRYSTALS_PACKAGES=(
     libglfw3-dev                             # engine/window: GLFW/glfw3.h
     libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h
     libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
-    libstb-dev                               # stb_image (decode), stb_image_write (PNG filters)
-    zlib1g-dev                               # engine/io/png.cpp: deflate
+    libstb-dev                               # tests: stb_image, a second PNG decoder
+    zlib1g-dev                               # tests/app/cli_test: zlib streams of its PNGs
+    libdeflate-dev                           # engine/io/png_encode.cpp: the PNG frames' deflate
     libspng-dev                              # engine/io/image_decode.cpp: PNG decoding that
                                              # checks chunk CRCs and the zlib Adler-32
     libgtest-dev                             # tests/

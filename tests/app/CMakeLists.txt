@@ -8,3 +8,14 @@ target_compile_definitions(app_cli_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crys
 add_dependencies(app_cli_test crystals resgen)
 add_test(NAME app_cli_test COMMAND app_cli_test --gtest_brief=1)
 set_tests_properties(app_cli_test PROPERTIES LABELS app WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
+# (Debian packages parallel and ffmpeg), real signals.
+add_executable(app_sequence_test sequence_test.cpp)
+target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
+                                                crystals_test_support GTest::gtest GTest::gtest_main)
+target_compile_definitions(app_sequence_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
+add_dependencies(app_sequence_test crystals)
+add_test(NAME app_sequence_test COMMAND app_sequence_test --gtest_brief=1)
+set_tests_properties(app_sequence_test PROPERTIES LABELS app TIMEOUT 600 WORKING_DIRECTORY
+                                                  ${CMAKE_CURRENT_BINARY_DIR})

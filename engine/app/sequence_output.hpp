@@ -1,0 +1,47 @@
+// Where a headless run's frames go (--out): one PNG written in the render loop (the last
+// frame), a PNG pattern encoded by a pool of threads, or a video streamed to ffmpeg by one
+// thread; both through a bounded EncoderQueue, so that writing overlaps rendering.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "app/encoder_queue.hpp"
+#include "app/frame_output.hpp"
+#include "app/video_output.hpp"
+
+namespace crystals {
+
+class Log;
+struct Options;
+
+class SequenceOutput {
+  public:
+    // Fails (crystals::Error) before any rendering when the output cannot be written or
+    // ffmpeg is missing.
+    SequenceOutput(const Options& o, const Log& log);
+    ~SequenceOutput();
+
+    bool wants(uint32_t frame) const;
+    // Frame `frame`'s pixels, rows bottom-up; waits while the encoders are behind.
+    void take(uint32_t frame, std::span<const uint8_t> rgba);
+    // Frames taken and not yet on disk (or in ffmpeg).
+    size_t pending() const;
+    // Every frame taken is written; a video is complete and renamed into place.
+    void finish(uint32_t framesDrawn);
+    // After a signal: the PNGs already taken are written; a video is discarded (no file).
+    void interrupt();
+
+  private:
+    const Log* log_;
+    std::string path_;
+    uint32_t width_, height_;
+    FrameOutput files_;
+    std::unique_ptr<VideoOutput> video_;
+    std::optional<EncoderQueue> queue_;  // destroyed before video_, which its thread writes
+};
+
+}  // namespace crystals

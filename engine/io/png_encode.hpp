@@ -1,0 +1,19 @@
+// PNG encoding into memory, chosen by measurement for frame sequences (1280x720 frames of the
+// scene, one core; figures in docs/rendering.md): every row with the Sub filter, deflated by
+// libdeflate at level 1. About twice as fast as stb_image_write's five-filter search with zlib
+// level 1, and smaller.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace crystals {
+
+// rgba: width * height * 4 bytes, rows top to bottom unless `bottomUp`. Returns the PNG file's
+// bytes, or throws crystals::Error (a size of 0 or over 65535, a buffer of the wrong size).
+// Thread-safe: each call uses its own compressor.
+std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
+                               bool bottomUp);
+
+}  // namespace crystals
