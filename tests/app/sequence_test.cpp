@@ -35,6 +35,30 @@ struct Result {
     std::string output;  // stdout and stderr
 };
 
+// The children of `pid` (its threads' children lists), for ffmpeg under crystals.
+std::vector<pid_t> childrenOf(pid_t pid) {
+    std::vector<pid_t> children;
+    const fs::path tasks = "/proc/" + std::to_string(pid) + "/task";
+    std::error_code ec;
+    for (const auto& task : fs::directory_iterator(tasks, ec)) {
+        std::ifstream in(task.path() / "children");
+        pid_t child;
+        while (in >> child) children.push_back(child);
+    }
+    return children;
+}
+
+// Waits up to `seconds` for `ready`; false on time-out.
+template <typename F>
+bool waitUntil(F ready, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!ready()) {
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return true;
+}
+
 class Sequence : public testing::Test {
   protected:
     const fs::path& work() const { return dir_.path(); }
@@ -93,6 +117,22 @@ class Sequence : public testing::Test {
         return png;
     }
 
+    // ffmpeg's pid once `crystals` runs it and its temporary exists, and frames have flowed
+    // for half a second; 0 after 60 s without.
+    pid_t streamingFfmpeg(pid_t crystals) const {
+        pid_t ffmpeg = 0;
+        const bool started = waitUntil(
+            [&] {
+                const auto children = childrenOf(crystals);
+                if (!children.empty()) ffmpeg = children.front();
+                return ffmpeg > 0 && temporariesIn(work()).size() == 1;
+            },
+            60);
+        if (!started) return 0;
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        return ffmpeg;
+    }
+
   private:
     TempDir dir_;
     int runs_ = 0;
@@ -102,30 +142,6 @@ std::string pngName(int frame) {
     char name[32];
     std::snprintf(name, sizeof name, "f-%04d.png", frame);
     return name;
-}
-
-// The children of `pid` (its threads' children lists), for ffmpeg under crystals.
-std::vector<pid_t> childrenOf(pid_t pid) {
-    std::vector<pid_t> children;
-    const fs::path tasks = "/proc/" + std::to_string(pid) + "/task";
-    std::error_code ec;
-    for (const auto& task : fs::directory_iterator(tasks, ec)) {
-        std::ifstream in(task.path() / "children");
-        pid_t child;
-        while (in >> child) children.push_back(child);
-    }
-    return children;
-}
-
-// Waits up to `seconds` for `ready`; false on time-out.
-template <typename F>
-bool waitUntil(F ready, double seconds) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (!ready()) {
-        if (std::chrono::steady_clock::now() > deadline) return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return true;
 }
 
 TEST_F(Sequence, FirstFrameRefusesBadValuesAndASingleFile) {
@@ -248,16 +264,9 @@ TEST_F(Sequence, FfmpegKilledHalfWayIsAnError) {
     const fs::path log = work() / "killed.log";
     const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.mp4"}, "64x36"),
                             {.cwd = work(), .log = log});
-    pid_t ffmpeg = 0;
-    ASSERT_TRUE(waitUntil(
-        [&] {
-            const auto children = childrenOf(pid);
-            if (!children.empty()) ffmpeg = children.front();
-            return ffmpeg > 0 && temporariesIn(work()).size() == 1;
-        },
-        60))
-        << readFile(log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // frames are flowing
+    const pid_t ffmpeg = streamingFfmpeg(pid);
+    ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n"
+                         << readFile(log);  // frames are flowing
     ASSERT_EQ(::kill(ffmpeg, SIGKILL), 0);
     const std::optional<int> status = waitFor(pid, 30);
     if (!status) kill(pid);
@@ -300,16 +309,8 @@ TEST_F(Sequence, SigtermLeavesNoHalfVideo) {
     const fs::path log = work() / "terminated.log";
     const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.webm"}, "64x36"),
                             {.cwd = work(), .log = log});
-    pid_t ffmpeg = 0;
-    ASSERT_TRUE(waitUntil(
-        [&] {
-            const auto children = childrenOf(pid);
-            if (!children.empty()) ffmpeg = children.front();
-            return ffmpeg > 0 && temporariesIn(work()).size() == 1;
-        },
-        60))
-        << readFile(log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const pid_t ffmpeg = streamingFfmpeg(pid);
+    ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n" << readFile(log);
     ASSERT_EQ(::kill(pid, SIGTERM), 0);
     const std::optional<int> status = waitFor(pid, 30);
     if (!status) kill(pid);
