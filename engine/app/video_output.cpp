@@ -50,7 +50,10 @@ std::string findFfmpeg() {
 }
 
 // The encoder settings of each container: quick encodes of good quality, frames flipped to
-// top-down rows. A GIF gets one palette per frame, so that nothing is buffered.
+// top-down rows. A GIF's delays are in hundredths of a second and browsers slow down any below
+// 2, so it is resampled to 50 frames/s; its one palette is made from the first frame (not from
+// all of them, which ffmpeg would hold in memory), so that the GIF encoder stores each frame
+// as the rectangle that changed.
 std::vector<std::string> codecArguments(const std::string& ext) {
     if (ext == "mp4")
         return {"-vf",  "vflip", "-c:v",     "libx264", "-preset", "veryfast",
@@ -59,7 +62,7 @@ std::vector<std::string> codecArguments(const std::string& ext) {
         return {"-vf",       "vflip", "-c:v",     "libvpx-vp9", "-deadline", "realtime",
                 "-cpu-used", "8",     "-row-mt",  "1",          "-crf",      "30",
                 "-b:v",      "0",     "-pix_fmt", "yuv420p",    "-f",        "webm"};
-    return {"-vf", "vflip,split[a][b];[a]palettegen=stats_mode=single[p];[b][p]paletteuse=new=1",
+    return {"-vf", "vflip,fps=50,split[a][b];[a]trim=end_frame=1,palettegen[p];[b][p]paletteuse",
             "-f", "gif"};
 }
 
