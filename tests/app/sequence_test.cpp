@@ -2,8 +2,11 @@
 // encoder threads, --first-frame pieces of one sequence, videos through the real ffmpeg (read
 // back with ffprobe), and runs stopped by real signals or by ffmpeg killed half-way. Each test
 // runs in a temporary folder of its own (kept when the test fails).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -324,6 +327,39 @@ TEST_F(Sequence, SigtermLeavesNoHalfVideo) {
                  readFile("/proc/" + std::to_string(ffmpeg) + "/cmdline").find("ffmpeg") !=
                      std::string::npos)
         << "ffmpeg still runs";
+}
+
+// On a terminal, progress counts frames within the range: a piece of 6 frames from frame 30
+// shows "frame 6/6", never an absolute frame number.
+TEST_F(Sequence, ProgressCountsWithinTheRange) {
+    const int master = posix_openpt(O_RDWR | O_NOCTTY);
+    ASSERT_GE(master, 0);
+    ASSERT_EQ(grantpt(master), 0);
+    ASSERT_EQ(unlockpt(master), 0);
+    const pid_t pid =
+        spawn(command({"--first-frame", "30", "--frames", "6", "--out", "f-%d.png"}),
+              {.cwd = work(), .log = work() / "stdout.log", .errors = ptsname(master)});
+    std::string seen;
+    std::optional<int> status;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!(status = waitFor(pid, 0.0)) && std::chrono::steady_clock::now() < deadline) {
+        pollfd p{master, POLLIN, 0};
+        if (poll(&p, 1, 100) <= 0) continue;
+        char buf[4096];
+        const ssize_t n = read(master, buf, sizeof buf);
+        if (n > 0) seen.append(buf, size_t(n));
+    }
+    ::close(master);
+    if (!status) kill(pid);
+    ASSERT_TRUE(status) << "no end within 120 s";
+    EXPECT_EQ(*status, 0) << seen;
+    EXPECT_CONTAINS(seen, "frame 1/6");
+    EXPECT_CONTAINS(seen, "frame 6/6");
+    EXPECT_CONTAINS(seen, "frames/s");
+    EXPECT_CONTAINS(seen, "s left");
+    EXPECT_EQ(seen.find("/36"), std::string::npos) << seen;
+    EXPECT_TRUE(fs::exists(work() / "f-35.png"));
+    EXPECT_FALSE(fs::exists(work() / "f-29.png"));
 }
 
 }  // namespace
