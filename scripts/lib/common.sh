@@ -27,6 +27,10 @@ CRYSTALS_PACKAGES=(
     twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm
                                              # needs the core font "variable" (xfonts-75dpi)
     time                                     # scripts/bench: peak memory (/usr/bin/time)
+    ffmpeg                                   # crystals --out NAME.mp4|webm|gif (the ffmpeg
+                                             # program, run at that moment); ffprobe in tests/app
+    parallel                                 # tests/app/sequence_test and scripts/bench anim:
+                                             # --first-frame pieces run side by side (GNU parallel)
 )
 
 # Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.

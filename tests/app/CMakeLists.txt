@@ -19,3 +19,5 @@ add_dependencies(app_sequence_test crystals)
 add_test(NAME app_sequence_test COMMAND app_sequence_test --gtest_brief=1)
 set_tests_properties(app_sequence_test PROPERTIES LABELS app TIMEOUT 600 WORKING_DIRECTORY
                                                   ${CMAKE_CURRENT_BINARY_DIR})
+
+crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS crystals_app ASAN)
