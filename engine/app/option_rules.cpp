@@ -21,6 +21,9 @@ void checkOptionRules(const Options& o) {
         throw UsageError(
             "--out: in the window the frame written is the last of --frames N; add "
             "--frames, or give a pattern such as frame-%04d.png for every frame");
+    if (window && o.outGiven && isVideoPath(o.out))
+        throw UsageError("--out " + o.out +
+                         ": videos are written by --headless runs; the window writes PNGs");
     if (o.firstFrameGiven) {
         if (window)
             throw UsageError("--first-frame: for --headless runs (the window starts at frame 0)");

@@ -147,7 +147,7 @@ std::string pngName(int frame) {
     return name;
 }
 
-TEST_F(Sequence, FirstFrameRefusesBadValuesAndASingleFile) {
+TEST_F(Sequence, FirstFrameAndVideoUsageErrors) {
     for (const std::string value : {"-1", "twelve", "1.5", ""}) {
         const Result r = headless({"--first-frame", value, "--out", "f-%04d.png"});
         EXPECT_EQ(r.status, 2) << value;
@@ -162,6 +162,9 @@ TEST_F(Sequence, FirstFrameRefusesBadValuesAndASingleFile) {
     r = run({CRYSTALS_BIN, "--first-frame", "3", "--frames", "2", "--out", "f-%d.png"});
     EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "--headless");
+    r = run({CRYSTALS_BIN, "--frames", "2", "--out", "anim.mp4"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_CONTAINS(r.output, "videos are written by --headless runs");
     EXPECT_TRUE(temporariesIn(work()).empty());
 }
 
