@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -73,19 +74,28 @@ class Progress {
         double s = msSince(start_, Clock::now()) / 1000.0;
         double fps = s > 0 ? done / s : 0.0;
         double left = fps > 0 ? (total_ - done + encoding) / fps : 0.0;
-        std::fprintf(stderr, "\rframe %u/%u  %.1f frames/s  %.1f s left", done, total_, fps, left);
-        if (encoding > 0) std::fprintf(stderr, "  %zu encoding", encoding);
-        std::fputs("   ", stderr);
+        char line[160];
+        int n = std::snprintf(line, sizeof line, "frame %u/%u  %.1f frames/s  %.1f s left", done,
+                              total_, fps, left);
+        if (encoding > 0 && n > 0 && size_t(n) < sizeof line)
+            n += std::snprintf(line + n, sizeof line - size_t(n), "  %zu encoding", encoding);
+        // Spaces over what a longer line before left.
+        const int width = std::max(n, width_);
+        width_ = n;
+        std::fprintf(stderr, "\r%-*s", width, line);
     }
-    // After the encoders are done.
-    void end() {
-        if (enabled_) std::fputc('\n', stderr);
+    // Once the encoders are done: the line without a queue, and a new line.
+    void end(uint32_t done) {
+        if (!enabled_) return;
+        update(done, 0);
+        std::fputc('\n', stderr);
     }
 
   private:
     uint32_t total_;
     bool enabled_;
     Clock::time_point start_;
+    int width_ = 0;
 };
 
 }  // namespace
@@ -149,13 +159,13 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     if (k > first) finish(k - 1);
     if (const int signal = interrupts.received()) {
         if (output) output->interrupt();
-        progress.end();
+        progress.end(k - first);
         log.warning(std::string(::strsignal(signal)) + ": stopped after " +
                     std::to_string(k - first) + " frame(s); only complete files are left");
         return 128 + signal;
     }
     if (output) output->finish(o.frames);
-    progress.end();
+    progress.end(o.frames);
     if (o.benchmark) printBenchmark(times, o, gpu.properties.deviceName);
     return 0;
 }
