@@ -6,7 +6,8 @@
 #   - peak memory (RSS) of the PNG pattern for 600 and for LONG frames (target <= 200 MiB)
 #   - four processes of 150 frames (--first-frame) under GNU parallel against one of 600
 #   - --out anim.mp4 for 600 frames: wall and size
-# Usage: bash scripts/lib/bench-anim.sh BUILD_DIR   (ANIM_ROUNDS=2, ANIM_LONG_FRAMES=6000)
+# Usage: bash scripts/lib/bench-anim.sh BUILD_DIR
+#   (ANIM_ROUNDS=2, ANIM_FRAMES=600 (a multiple of 4), ANIM_LONG_FRAMES=6000)
 set -euo pipefail
 
 build_dir=${1:?usage: bench-anim.sh BUILD_DIR}
@@ -14,6 +15,8 @@ bin="$build_dir/engine/crystals"
 [ -x "$bin" ] || { echo "bench-anim: $bin not found: build the crystals target" >&2; exit 2; }
 rounds=${ANIM_ROUNDS:-2}
 long=${ANIM_LONG_FRAMES:-6000}
+frames=${ANIM_FRAMES:-600}
+quarter=$((frames / 4))
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 scene=(--headless --size 1280x720 --effects blur --events "F@0,G@30,H@60" -l 3)
@@ -21,27 +24,32 @@ scene=(--headless --size 1280x720 --effects blur --events "F@0,G@30,H@60" -l 3)
 # calc EXPRESSION: awk's arithmetic (bc is not in a minimal Debian).
 calc() { awk "BEGIN { printf \"%.2f\", $1 }"; }
 
-# timed LABEL ARGS...: runs crystals, prints "LABEL: W s wall, M MiB peak" and sets $wall, $peak.
+# timed LABEL ARGS...: runs crystals, prints "LABEL: W s wall, C s CPU, M MiB peak" and sets
+# $wall, $cpu, $peak. CPU time says what the wall cannot on a machine others load.
 timed() {
     local label=$1
     shift
-    /usr/bin/time -o "$tmp/time" -f "%e %M" "$bin" "${scene[@]}" "$@"
-    read -r wall peak_kib <"$tmp/time"
+    /usr/bin/time -o "$tmp/time" -f "%e %M %U %S" "$bin" "${scene[@]}" "$@"
+    read -r wall peak_kib user sys <"$tmp/time"
     peak=$((peak_kib / 1024))
-    echo "$label: $wall s wall, $peak MiB peak"
+    cpu=$(calc "$user + $sys")
+    echo "$label: $wall s wall, $cpu s CPU, $peak MiB peak"
 }
 
-echo "== 600 frames: no output (last frame only) against a PNG pattern, $rounds rounds"
-sum_none=0 sum_png=0
+echo "== $frames frames: no output (last frame only) against a PNG pattern, $rounds rounds"
+sum_none=0 sum_png=0 cpu_none=0 cpu_png=0
 for r in $(seq "$rounds"); do
-    timed "round $r, no output" --frames 600 --out "$tmp/last.png"
+    timed "round $r, no output" --frames "$frames" --out "$tmp/last.png"
     sum_none=$(calc "$sum_none + $wall")
+    cpu_none=$(calc "$cpu_none + $cpu")
     rm -rf "$tmp/png" && mkdir "$tmp/png"
-    timed "round $r, PNG pattern" --frames 600 --out "$tmp/png/f-%04d.png"
+    timed "round $r, PNG pattern" --frames "$frames" --out "$tmp/png/f-%04d.png"
     sum_png=$(calc "$sum_png + $wall")
+    cpu_png=$(calc "$cpu_png + $cpu")
     echo "  $(du -sm "$tmp/png" | cut -f1) MiB of PNGs"
 done
-echo "ratio PNG pattern / no output: $(calc "$sum_png / $sum_none") (target <= 1.25)"
+echo "ratio PNG pattern / no output: $(calc "$sum_png / $sum_none") wall (target <= 1.25)," \
+    "$(calc "$cpu_png / $cpu_none") CPU"
 rm -rf "$tmp/png"
 
 echo "== peak memory of $long frames to a PNG pattern (files removed as they land)"
@@ -52,19 +60,19 @@ timed "$long frames, PNG pattern" --frames "$long" --out "$tmp/long/f-%05d.png"
 kill "$sweeper"
 rm -rf "$tmp/long"
 
-echo "== four processes of 150 frames under GNU parallel against one of 600"
+echo "== four processes of $quarter frames under GNU parallel against one of $frames"
 mkdir "$tmp/one" "$tmp/four"
 start=$(date +%s.%N)
-"$bin" "${scene[@]}" --frames 600 --out "$tmp/one/f-%04d.png"
-echo "one process of 600: $(calc "$(date +%s.%N) - $start") s wall"
+"$bin" "${scene[@]}" --frames "$frames" --out "$tmp/one/f-%04d.png"
+echo "one process of $frames: $(calc "$(date +%s.%N) - $start") s wall"
 start=$(date +%s.%N)
-parallel --halt now,fail=1 -j 4 "$bin" "${scene[@]}" --first-frame {} --frames 150 \
-    --out "$tmp/four/f-%04d.png" ::: 0 150 300 450
-echo "four processes of 150 (parallel -j 4): $(calc "$(date +%s.%N) - $start") s wall"
-cmp -s <(cat "$tmp"/one/*.png) <(cat "$tmp"/four/*.png) && echo "  the same 600 files" ||
+parallel --halt now,fail=1 -j 4 "$bin" "${scene[@]}" --first-frame {} --frames "$quarter" \
+    --out "$tmp/four/f-%04d.png" ::: 0 "$quarter" $((2 * quarter)) $((3 * quarter))
+echo "four processes of $quarter (parallel -j 4): $(calc "$(date +%s.%N) - $start") s wall"
+cmp -s <(cat "$tmp"/one/*.png) <(cat "$tmp"/four/*.png) && echo "  the same $frames files" ||
     echo "  THE FILES DIFFER"
 rm -rf "$tmp/one" "$tmp/four"
 
-echo "== --out anim.mp4, 600 frames"
-timed "mp4" --frames 600 --out "$tmp/anim.mp4"
+echo "== --out anim.mp4, $frames frames"
+timed "mp4" --frames "$frames" --out "$tmp/anim.mp4"
 echo "  $(du -k "$tmp/anim.mp4" | cut -f1) KiB"
