@@ -66,7 +66,7 @@ start=$(date +%s.%N)
 "$bin" "${scene[@]}" --frames "$frames" --out "$tmp/one/f-%04d.png"
 echo "one process of $frames: $(calc "$(date +%s.%N) - $start") s wall"
 start=$(date +%s.%N)
-parallel --halt now,fail=1 -j 4 "$bin" "${scene[@]}" --first-frame {} --frames "$quarter" \
+parallel --will-cite --halt now,fail=1 -j 4 "$bin" "${scene[@]}" --first-frame {} --frames "$quarter" \
     --out "$tmp/four/f-%04d.png" ::: 0 "$quarter" $((2 * quarter)) $((3 * quarter))
 echo "four processes of $quarter (parallel -j 4): $(calc "$(date +%s.%N) - $start") s wall"
 cmp -s <(cat "$tmp"/one/*.png) <(cat "$tmp"/four/*.png) && echo "  the same $frames files" ||

@@ -195,7 +195,7 @@ TEST_F(Sequence, PiecesRunByParallelMatchOneRun) {
     ASSERT_EQ(r.status, 0) << r.output;
     std::vector<std::string> piece = command({"--first-frame", "{}", "--frames", "12", "--out",
                                               (work() / "pieces/f-%04d.png").string()});
-    std::vector<std::string> argv = {"parallel", "--halt", "now,fail=1", "-j", "4"};
+    std::vector<std::string> argv = {"parallel", "--will-cite", "--halt", "now,fail=1", "-j", "4"};
     argv.insert(argv.end(), piece.begin(), piece.end());
     argv.insert(argv.end(), {":::", "0", "12", "24", "36"});
     r = run(argv);
