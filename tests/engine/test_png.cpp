@@ -82,6 +82,35 @@ TEST_F(Png, RoundTrip) {
     EXPECT_EQ(entries(), std::vector<std::string>{"out.png"});  // no temporary left
 }
 
+// Every pixel opaque: stored as RGB (colour type 2, a quarter less to deflate), read back as
+// the same RGBA, in both row orders.
+TEST_F(Png, OpaqueImageIsStoredAsRgbAndReadsBackTheSame) {
+    const uint32_t w = 7, h = 5;
+    auto rgba = pattern(w, h);
+    for (size_t p = 0; p < size_t{w} * h; ++p) rgba[p * 4 + 3] = 255;
+    for (const bool bottomUp : {false, true}) {
+        const fs::path path = dir_ / (bottomUp ? "opaque-up.png" : "opaque.png");
+        writePng(path, w, h, rgba, bottomUp);
+        const std::string bytes = readAll(path);
+        ASSERT_GT(bytes.size(), 26u);
+        EXPECT_EQ(bytes[25], 2) << "colour type";  // IHDR data starts at byte 16
+        int lw = 0, lh = 0;
+        const auto loaded = load(path, lw, lh);
+        ASSERT_EQ(loaded.size(), rgba.size());
+        const size_t row = w * 4;
+        for (uint32_t y = 0; y < h; ++y) {
+            const uint32_t source = bottomUp ? h - 1 - y : y;
+            EXPECT_TRUE(std::equal(loaded.begin() + y * row, loaded.begin() + (y + 1) * row,
+                                   rgba.begin() + source * row))
+                << "row " << y << (bottomUp ? " (bottom-up)" : "");
+        }
+    }
+    // One pixel not quite opaque keeps the alpha channel.
+    rgba[3] = 254;
+    writePng(dir_ / "alpha.png", w, h, rgba, false);
+    EXPECT_EQ(readAll(dir_ / "alpha.png")[25], 6) << "colour type";
+}
+
 TEST_F(Png, BottomUpFlipsRows) {
     const uint32_t w = 4, h = 3;
     const auto rgba = pattern(w, h);
