@@ -17,8 +17,9 @@ CRYSTALS_PACKAGES=(
     libglfw3-dev                             # engine/window: GLFW/glfw3.h
     libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h
     libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
-    libstb-dev                               # stb_image (decode), stb_image_write (PNG filters)
-    zlib1g-dev                               # engine/io/png.cpp: deflate
+    libstb-dev                               # tests: stb_image, a second PNG decoder
+    zlib1g-dev                               # tests/app/cli_test: zlib streams of its PNGs
+    libdeflate-dev                           # engine/io/png_encode.cpp: the PNG frames' deflate
     libspng-dev                              # engine/io/image_decode.cpp: PNG decoding that
                                              # checks chunk CRCs and the zlib Adler-32
     libgtest-dev                             # tests/
@@ -26,6 +27,10 @@ CRYSTALS_PACKAGES=(
     twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm
                                              # needs the core font "variable" (xfonts-75dpi)
     time                                     # scripts/bench: peak memory (/usr/bin/time)
+    ffmpeg                                   # crystals --out NAME.mp4|webm|gif (the ffmpeg
+                                             # program, run at that moment); ffprobe in tests/app
+    parallel                                 # tests/app/sequence_test and scripts/bench anim:
+                                             # --first-frame pieces run side by side (GNU parallel)
 )
 
 # Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.
