@@ -7,16 +7,28 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(CRYSTALS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(CRYSTALS_BUILD_TESTS "Build the test suite" ON)
+# The libFuzzer targets (tests/fuzz, preset `fuzz`): needs clang; its build preset builds only
+# the target fuzz_targets, that is the parsers' own libraries, not the renderer.
+option(CRYSTALS_FUZZ "Build the libFuzzer targets (clang, with ASan and UBSan)" OFF)
 
 # Every first-party target links this: warnings are errors, sanitizers when asked.
 add_library(crystals_options INTERFACE)
 # Vulkan structs are filled in place from `{VK_STRUCTURE_TYPE_X}`, the rest zeroed on purpose:
 # that idiom is what -Wmissing-field-initializers (part of -Wextra) would flag.
 target_compile_options(crystals_options INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
-if(CRYSTALS_SANITIZE)
+if(CRYSTALS_SANITIZE OR CRYSTALS_FUZZ)
   target_compile_options(crystals_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)
   target_link_options(crystals_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(CRYSTALS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CRYSTALS_FUZZ needs clang (libFuzzer): configure with the preset `fuzz`")
+  endif()
+  # Coverage for libFuzzer in every first-party library; the fuzzer's main is linked into the
+  # fuzz_* programs only (tests/fuzz).
+  target_compile_options(crystals_options INTERFACE -fsanitize=fuzzer-no-link)
+  add_custom_target(fuzz_targets)
 endif()
 
 find_package(Threads REQUIRED)

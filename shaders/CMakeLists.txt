@@ -19,7 +19,7 @@ target_link_libraries(
   glsl_compiler
   PRIVATE crystals_options glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits Threads::Threads)
 
-if(CRYSTALS_SANITIZE)
+if(CRYSTALS_SANITIZE OR CRYSTALS_FUZZ)
   # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
   set_source_files_properties(
     compiler/src/compile.cpp compiler/src/linked_program.cpp compiler/src/reflection.cpp

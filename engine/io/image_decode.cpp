@@ -27,6 +27,24 @@ void check(int result, const std::string& label) {
     throw Error(label + ": not a valid PNG image: " + why);
 }
 
+// Deflate expands at most 1032 times (258-byte matches of 2 bits each, RFC 1951), so a header
+// promising more pixel bytes than that from the whole file is a lie: refused before the
+// decoded image is allocated (a 33-byte file once asked for 320 MB).
+void checkPlausibleSize(const spng_ihdr& ihdr, size_t fileSize, const std::string& label) {
+    constexpr uint64_t kMaxDeflateRatio = 1032;
+    const unsigned channels = ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR         ? 3
+                              : ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ? 2
+                              : ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA ? 4
+                                                                                   : 1;
+    const uint64_t rowBytes = (uint64_t{ihdr.width} * channels * ihdr.bit_depth + 7) / 8;
+    const uint64_t pixelBytes = rowBytes * ihdr.height;
+    if (pixelBytes > kMaxDeflateRatio * fileSize)
+        throw Error(label + ": not a valid PNG image: the header says " +
+                    std::to_string(ihdr.width) + "x" + std::to_string(ihdr.height) + " (" +
+                    std::to_string(pixelBytes) + " bytes of pixels), more than the file's " +
+                    std::to_string(fileSize) + " bytes can hold compressed");
+}
+
 }  // namespace
 
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label) {
@@ -38,6 +56,7 @@ DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& la
     check(spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()), label);
     spng_ihdr ihdr{};
     check(spng_get_ihdr(ctx.get(), &ihdr), label);
+    checkPlausibleSize(ihdr, bytes.size(), label);
     size_t size = 0;
     check(spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size), label);
     DecodedImage image;

@@ -26,6 +26,8 @@ CRYSTALS_PACKAGES=(
     twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm
                                              # needs the core font "variable" (xfonts-75dpi)
     time                                     # scripts/bench: peak memory (/usr/bin/time)
+    clang libfuzzer-14-dev                   # tests/fuzz (preset fuzz, scripts/fuzz): libFuzzer
+                                             # targets of the parsers, ASan + UBSan
 )
 
 # Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.

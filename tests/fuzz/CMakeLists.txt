@@ -1,0 +1,76 @@
+# Fuzz targets, one per parser that reads what a user or an archive hands in. Each target's
+# LLVMFuzzerTestOneInput is built twice:
+# - always, as fuzz_replay_TARGET with replay_main.cpp: a ctest test (also under ASan) running
+#   it once over corpus/TARGET (the seeds) and regressions/TARGET (inputs that once crashed it);
+# - with CRYSTALS_FUZZ (preset `fuzz`, clang), as the libFuzzer program fuzz_TARGET, plus a
+#   ctest test labelled `fuzz` running it for a few seconds. scripts/fuzz runs them longer.
+set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The command-line parser without the rest of the app layer (the window, the renderer).
+add_library(crystals_fuzz_options STATIC
+  ${PROJECT_SOURCE_DIR}/engine/app/options.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/option_parser.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/option_rules.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/option_values.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/text_values.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/usage_error.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/script_language.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/script_keys.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/crystal_keys.cpp
+  ${PROJECT_SOURCE_DIR}/engine/app/frame_pattern.cpp
+  ${PROJECT_SOURCE_DIR}/engine/render/builtin_effects.cpp)
+target_include_directories(crystals_fuzz_options PUBLIC ${CMAKE_BINARY_DIR}/layers/app
+                           ${CMAKE_BINARY_DIR}/layers/render
+                           PRIVATE ${CMAKE_BINARY_DIR}/engine/render/generated)
+target_link_libraries(crystals_fuzz_options PUBLIC crystals_options crystals_scene)
+
+set(fuzz_targets res_archive reflect obj image effect options)
+set(fuzz_libs_res_archive res)
+set(fuzz_libs_reflect glsl_compiler)
+set(fuzz_libs_obj crystals_scene)
+set(fuzz_libs_image crystals_io)
+set(fuzz_libs_effect glsl_compiler)
+set(fuzz_libs_options crystals_fuzz_options)
+
+# The seconds each target runs in the test suite: enough to exercise the build and the seeds.
+set(CRYSTALS_FUZZ_TEST_SECONDS 3 CACHE STRING "Seconds each fuzz target runs in ctest (label fuzz)")
+
+foreach(target IN LISTS fuzz_targets)
+  set(inputs ${fuzz_dir}/corpus/${target})
+  if(EXISTS ${fuzz_dir}/regressions/${target})
+    list(APPEND inputs ${fuzz_dir}/regressions/${target})
+  endif()
+  foreach(kind replay fuzz)
+    if(kind STREQUAL "fuzz" AND NOT CRYSTALS_FUZZ)
+      continue()
+    endif()
+    set(exe fuzz_${kind}_${target})
+    if(kind STREQUAL "fuzz")
+      set(exe fuzz_${target})
+    endif()
+    add_executable(${exe} fuzz_${target}.cpp)
+    target_link_libraries(${exe} PRIVATE crystals_options ${fuzz_libs_${target}})
+    target_compile_definitions(${exe} PRIVATE
+      CRYSTALS_FULLSCREEN_VERT="${PROJECT_SOURCE_DIR}/shaders/post/fullscreen.vert")
+  endforeach()
+  # Always: every seed and regression input once.
+  target_sources(fuzz_replay_${target} PRIVATE replay_main.cpp)
+  add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${inputs})
+  set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS asan)
+  add_dependencies(asan_tests fuzz_replay_${target})
+  if(CRYSTALS_FUZZ)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzz_targets fuzz_${target})
+    # New inputs go to the build folder's corpus (the first folder), never into the checkout.
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${target})
+    file(MAKE_DIRECTORY ${work}/corpus ${work}/artifacts)
+    add_test(NAME fuzz_${target}
+             COMMAND fuzz_${target} -max_total_time=${CRYSTALS_FUZZ_TEST_SECONDS} -timeout=20
+                     -rss_limit_mb=2560 -artifact_prefix=${work}/artifacts/ ${work}/corpus ${inputs})
+    set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz)
+  endif()
+endforeach()
+
+crystals_add_gtest(fuzz_regressions_test SOURCES regressions_test.cpp LIBS crystals_io ASAN)
+target_compile_definitions(fuzz_regressions_test PRIVATE
+                           CRYSTALS_FUZZ_REGRESSIONS="${fuzz_dir}/regressions")
