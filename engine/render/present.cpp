@@ -52,7 +52,9 @@ PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& 
     const VkResult acquired = vkAcquireNextImageKHR(*device_, swapchain_->get(), UINT64_MAX,
                                                     s.acquired, VK_NULL_HANDLE, &imageIndex);
     if (acquired == VK_ERROR_OUT_OF_DATE_KHR) return Status::OutOfDate;  // semaphore unsignalled
-    if (acquired != VK_SUBOPTIMAL_KHR) VK_CHECK(acquired);  // SUBOPTIMAL: draw, then recreate
+    // SUBOPTIMAL: draw, then recreate.
+    if (acquired != VK_SUCCESS && acquired != VK_SUBOPTIMAL_KHR)
+        vk::throwResult("vkAcquireNextImageKHR", acquired, __FILE__, __LINE__);
     next_ = (next_ + 1) % kFramesInFlight;
 
     VK_CHECK(vkResetFences(*device_, 1, &fence));
@@ -66,12 +68,12 @@ PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& 
     const VkExtent2D extent = swapchain_->extent();
 
     // Output: the final image blitted onto the swapchain image, rows reversed (bottom-up to
-    // top-down) and channels reordered by the blit's format conversion.
-    vk::transitionImage(
-        s.cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-        {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT});
+    // top-down) and channels reordered by the blit's format conversion. The render pass's
+    // external dependency already made the final image's writes visible to transfers.
+    vk::transitionImage(s.cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                        {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_ACCESS_TRANSFER_READ_BIT});
     // The acquire semaphore is waited at the transfer stage: this barrier chains after it.
     vk::transitionImage(s.cmd, target, VK_IMAGE_ASPECT_COLOR_BIT,
                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -157,7 +159,8 @@ PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& 
     if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR ||
         acquired == VK_SUBOPTIMAL_KHR)
         return Status::Stale;
-    VK_CHECK(presented);
+    if (presented != VK_SUCCESS)
+        vk::throwResult("vkQueuePresentKHR", presented, __FILE__, __LINE__);
     return Status::Presented;
 }
 

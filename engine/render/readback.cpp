@@ -36,13 +36,13 @@ void OffscreenFrames::submit(uint32_t slot, Renderer& renderer, const FrameState
 
     const vk::Image& image = renderer.record(s.cmd, slot, state);
 
-    // Output: the final image copied into the slot's host buffer.
+    // Output: the final image copied into the slot's host buffer. The render pass's external
+    // dependency already made its writes visible to transfers: this barrier chains after it.
     if (readback) {
-        vk::transitionImage(
-            s.cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-            {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-             VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-             VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT});
+        vk::transitionImage(s.cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                            {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                             VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                             VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_ACCESS_TRANSFER_READ_BIT});
         vk::copyImageToHost(s.cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, extent_,
                             s.pixels.buffer);
     }

@@ -4,6 +4,7 @@ crystals_add_layer(vk
     loader.cpp
     check.cpp
     instance.cpp
+    validation_allowlist.cpp
     physical_device.cpp
     device.cpp
     memory.cpp

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/check.hpp"
+#include "vk/validation_allowlist.hpp"
 
 namespace crystals::vk {
 namespace {
@@ -18,7 +19,13 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
                                               void* user) {
     auto* counter = static_cast<Instance::Counter*>(user);
     std::string text = std::string("vulkan: ") + (data->pMessage ? data->pMessage : "");
-    if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    const AllowedMessage* allowed =
+        severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT && data->pMessageIdName
+            ? findAllowedMessage(data->pMessageIdName)
+            : nullptr;
+    if (allowed) {
+        counter->log->debug(text + " (allowed: " + std::string(allowed->reason) + ")");
+    } else if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
         ++counter->report->messages;
         counter->log->write(severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT
                                 ? LogLevel::Error
@@ -40,12 +47,19 @@ bool hasLayer(const char* name) {
     });
 }
 
-std::vector<VkExtensionProperties> instanceExtensions() {
+// The instance extensions of the loader and drivers (layer nullptr) or of one layer.
+std::vector<VkExtensionProperties> instanceExtensions(const char* layer = nullptr) {
     uint32_t count = 0;
-    VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr));
+    VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &count, nullptr));
     std::vector<VkExtensionProperties> extensions(count);
-    VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()));
+    VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &count, extensions.data()));
     return extensions;
+}
+
+bool contains(const std::vector<VkExtensionProperties>& extensions, const char* name) {
+    return std::any_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) {
+        return std::strcmp(e.extensionName, name) == 0;
+    });
 }
 
 }  // namespace
@@ -63,11 +77,7 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     }
 
     const auto available = instanceExtensions();
-    auto offered = [&](const char* name) {
-        return std::any_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) {
-            return std::strcmp(e.extensionName, name) == 0;
-        });
-    };
+    auto offered = [&](const char* name) { return contains(available, name); };
     std::vector<const char*> extensions;
     for (const auto& name : config.extensions) {
         if (!offered(name.c_str()))
@@ -88,8 +98,14 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
                 "vulkan-validationlayers)");
         if (!offered(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
             throw ValidationUnavailable("the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        if (!contains(instanceExtensions(kValidationLayer),
+                      VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME))
+            throw ValidationUnavailable(
+                "the Khronos validation layer lacks " VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME
+                " (synchronization validation and best practices)");
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
     }
 
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo{
@@ -108,9 +124,19 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     app.pEngineName = "crystals";
     app.apiVersion = VK_API_VERSION_1_1;
 
+    // Validation at its strictest: core checks plus synchronization validation (hazards between
+    // commands) and best practices (docs/validation.md lists the warnings allowed, and why).
+    const VkValidationFeatureEnableEXT enables[] = {
+        VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT,
+        VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT};
+    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+    features.enabledValidationFeatureCount = static_cast<uint32_t>(std::size(enables));
+    features.pEnabledValidationFeatures = enables;
+    features.pNext = &messengerInfo;
+
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-    // Chained so that instance creation and destruction are validated too.
-    info.pNext = config.validation ? &messengerInfo : nullptr;
+    // The messenger chained so that instance creation and destruction are validated too.
+    info.pNext = config.validation ? &features : nullptr;
     info.flags = flags;
     info.pApplicationInfo = &app;
     info.enabledLayerCount = static_cast<uint32_t>(layers.size());
