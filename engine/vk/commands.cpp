@@ -37,7 +37,13 @@ void CommandPool::submitAndWait(const std::function<void(VkCommandBuffer)>& reco
     submit.pCommandBuffers = &cmd;
     VK_CHECK(vkQueueSubmit(device_->queue(), 1, &submit, fence));
     VkFence f = fence;
-    VK_CHECK(vkWaitForFences(*device_, 1, &f, VK_TRUE, UINT64_MAX));
+    const VkResult waited = vkWaitForFences(*device_, 1, &f, VK_TRUE, UINT64_MAX);
+    if (waited != VK_SUCCESS) {
+        // The fence and the caller's staging buffers go as the error unwinds: the work that
+        // uses them must have ended (on a lost device vkDeviceWaitIdle returns at once).
+        (void)vkDeviceWaitIdle(*device_);
+        throwResult("vkWaitForFences", waited, __FILE__, __LINE__);
+    }
     vkFreeCommandBuffers(*device_, pool_, 1, &cmd);
 }
 
