@@ -3,17 +3,31 @@
 #pragma once
 
 #include <span>
+#include <utility>
 
 #include "vk/device.hpp"
 #include "vk/handle.hpp"
 
 namespace crystals::vk {
 
+// Move assignment replaces the handles in reverse order too: the old buffer or image is
+// destroyed before its memory is freed (members assigned in order freed the memory first,
+// which validation reports).
 struct Buffer {
     UniqueMemory memory;  // declared first: freed after the buffer is destroyed
     UniqueBuffer buffer;
     VkDeviceSize size = 0;
     void* mapped = nullptr;  // host-visible buffers stay mapped; freeing the memory unmaps
+
+    Buffer() = default;
+    Buffer(Buffer&&) = default;
+    Buffer& operator=(Buffer&& other) noexcept {
+        buffer = std::move(other.buffer);
+        memory = std::move(other.memory);
+        size = other.size;
+        mapped = other.mapped;
+        return *this;
+    }
 };
 
 enum class HostAccess { None, Write, Read };
@@ -37,6 +51,16 @@ struct Image {
     UniqueImage image;
     UniqueImageView view;
     ImageDesc desc{};
+
+    Image() = default;
+    Image(Image&&) = default;
+    Image& operator=(Image&& other) noexcept {
+        view = std::move(other.view);
+        image = std::move(other.image);
+        memory = std::move(other.memory);
+        desc = other.desc;
+        return *this;
+    }
 };
 
 Image createImage(const Device& device, const ImageDesc& desc);
