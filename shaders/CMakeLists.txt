@@ -21,7 +21,7 @@ target_link_libraries(
   PRIVATE crystals_options glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
           SPIRV-Tools-static Threads::Threads)
 
-if(CRYSTALS_SANITIZE)
+if(CRYSTALS_SANITIZE OR CRYSTALS_FUZZ)
   # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
   set_source_files_properties(
     compiler/src/compile.cpp compiler/src/linked_program.cpp compiler/src/reflection.cpp

@@ -31,6 +31,8 @@ CRYSTALS_PACKAGES=(
                                              # program, run at that moment); ffprobe in tests/app
     parallel                                 # tests/app/sequence_test and scripts/bench anim:
                                              # --first-frame pieces run side by side (GNU parallel)
+    clang libfuzzer-14-dev                   # tests/fuzz (preset fuzz, scripts/fuzz): libFuzzer
+                                             # targets of the parsers, ASan + UBSan
 )
 
 # Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.
