@@ -1,5 +1,8 @@
 #include "app/frame_pattern.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 namespace crystals {
 namespace {
 
@@ -99,6 +102,20 @@ std::string framePath(const std::string& out, uint32_t frame) {
         }
     }
     return path;
+}
+
+std::string outputExtension(const std::string& out) {
+    const size_t dot = out.rfind('.');
+    if (dot == std::string::npos || out.find('/', dot) != std::string::npos) return "";
+    std::string ext = out.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+bool isVideoPath(const std::string& out) {
+    const std::string ext = outputExtension(out);
+    return ext == "mp4" || ext == "webm" || ext == "gif";
 }
 
 }  // namespace crystals

@@ -1,4 +1,5 @@
-// --out names: one PNG path, or a printf-style pattern with one integer conversion (%d, %04u,
+// --out names: a video (.mp4, .webm, .gif), one PNG path, or a printf-style pattern with one
+// integer conversion (%d, %04u,
 // %-5i ...) that numbers every frame; %% is a literal %.
 #pragma once
 
@@ -14,5 +15,9 @@ bool isValidOutput(std::string_view out);
 bool isFramePattern(const std::string& out);
 // The file name for frame `frame` (the pattern expanded as printf would, or `out` itself).
 std::string framePath(const std::string& out, uint32_t frame);
+// The extension of the last path component, in lower case ("" when there is none).
+std::string outputExtension(const std::string& out);
+// True for a name ending in .mp4, .webm or .gif (any case).
+bool isVideoPath(const std::string& out);
 
 }  // namespace crystals

@@ -4,7 +4,6 @@
 #include "app/frame_pattern.hpp"
 #include "app/options.hpp"
 #include "app/usage_error.hpp"
-#include "app/video_output.hpp"
 
 #include <cstdint>
 #include <limits>

@@ -8,12 +8,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
 
+#include "app/frame_pattern.hpp"
 #include "core/error.hpp"
 #include "res/io.hpp"
 
@@ -21,15 +21,6 @@ extern char** environ;
 
 namespace crystals {
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-    const size_t dot = path.rfind('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
 
 // ffmpeg's path in PATH, or empty.
 std::string findFfmpeg() {
@@ -84,13 +75,8 @@ int waitForExit(pid_t pid) {
 
 }  // namespace
 
-bool isVideoPath(const std::string& out) {
-    const std::string ext = lowerExtension(out);
-    return ext == "mp4" || ext == "webm" || ext == "gif";
-}
-
 VideoOutput::VideoOutput(const std::string& path, uint32_t width, uint32_t height) : path_(path) {
-    const std::string ext = lowerExtension(path);
+    const std::string ext = outputExtension(path);
     const std::string ffmpeg = findFfmpeg();
     if (ffmpeg.empty())
         throw Error("cannot write \"" + path + "\": a video needs the ffmpeg program, which is " +

@@ -16,9 +16,6 @@ class AtomicOutput;
 
 namespace crystals {
 
-// True for a name ending in .mp4, .webm or .gif (any case).
-bool isVideoPath(const std::string& out);
-
 class VideoOutput {
   public:
     // Starts ffmpeg; throws crystals::Error naming the Debian package when it is not in PATH,
