@@ -30,6 +30,12 @@ find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # engine/io/image_decode.cpp (libspng-dev)
+# Dear ImGui (libimgui-dev): the overlay (render/overlay_pass, app/overlay_panel). Its headers
+# are third-party: SYSTEM, so that our warnings do not apply to them.
+pkg_check_modules(IMGUI REQUIRED imgui)
+add_library(imgui INTERFACE)
+target_include_directories(imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIRS})
+target_link_libraries(imgui INTERFACE ${IMGUI_LINK_LIBRARIES})
 
 # stb ships headers only, without a CMake config: wrap them in a SYSTEM target.
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)

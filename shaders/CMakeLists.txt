@@ -54,6 +54,8 @@ endfunction()
 
 crystals_program(crystal scene/crystal.vert scene/crystal.frag)
 crystals_program(skybox scene/skybox.vert scene/skybox.frag)
+# The overlay's draw lists (render/overlay_pass): 2D triangles textured by the font atlas.
+crystals_program(overlay overlay/overlay.vert overlay/overlay.frag)
 # The built-in post-processing effects, in the order --help lists them: the one list that names
 # them (the engine's render/builtin_effects.cpp is generated from it).
 set(CRYSTALS_BUILTIN_EFFECTS copy invert blur)

@@ -11,13 +11,14 @@ crystals_add_layer(render
     scene_pass.cpp
     scene_draws.cpp
     post_chain.cpp
+    overlay_pass.cpp
     background_compile.cpp
     effect_loader.cpp
     renderer.cpp
     readback.cpp
     present.cpp
   LAYERS core vk scene io assets
-  PUBLIC_LIBS glsl_compiler)
+  PUBLIC_LIBS glsl_compiler imgui)
 
 # The built-in effects' names, from the one list that bakes them (shaders/CMakeLists.txt).
 list(TRANSFORM CRYSTALS_BUILTIN_EFFECTS REPLACE "(.+)" "\"\\1\"," OUTPUT_VARIABLE quoted)

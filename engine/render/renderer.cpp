@@ -118,6 +118,10 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       post_(device, takeBinaries(chain_), descriptors_, uploadPool_) {
     chain_.clear();
     scene_.clear();
+    // Always the archive's program: --shader-dir covers the scene and the effects.
+    if (config.overlayAtlas)
+        overlay_.emplace(device, loadProgram(assets, "overlay"), *config.overlayAtlas, uploadPool_,
+                         descriptors_, ring_, kFramesInFlight);
     resize(config.extent);
 }
 
@@ -127,6 +131,7 @@ void Renderer::resize(VkExtent2D extent) {
                              chooseDepthFormat(*device_, keepDepth_), keepDepth_);
     scenePass_.bindTargets(targets_);
     post_.bindTargets(targets_, ring_);
+    if (overlay_) overlay_->bindTargets(targets_);
 }
 
 void Renderer::setEffectEnabled(size_t index, bool enabled) {
@@ -196,7 +201,12 @@ const vk::Image& Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Fram
     vkCmdEndRenderPass(cmd);
 
     // Post-processing chain, one full-screen pass per effect.
-    return post_.record(cmd, ring_, targets_, state);
+    const vk::Image& image = post_.record(cmd, ring_, targets_, state);
+
+    // The overlay over the result: effects never touch it.
+    if (overlay_ && state.overlay)
+        overlay_->record(cmd, slot, ring_, image, targets_.extent, *state.overlay);
+    return image;
 }
 
 }  // namespace crystals

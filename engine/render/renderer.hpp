@@ -12,6 +12,7 @@
 #include "render/descriptors.hpp"
 #include "render/effect_loader.hpp"
 #include "render/mesh_buffers.hpp"
+#include "render/overlay_pass.hpp"
 #include "render/post_chain.hpp"
 #include "render/scene_draws.hpp"
 #include "render/scene_pass.hpp"
@@ -31,6 +32,8 @@ struct RendererConfig {
     std::vector<EffectEntry> chain;    // the post chain (--effects names and --effect files)
     std::optional<std::string> shaderDir;  // --shader-dir: built-in programs compiled from it
     const Log* log = nullptr;              // warnings and reloads (default: stderr, normal)
+    // The overlay's font: given, the frame draws FrameState::overlay over the post chain.
+    std::optional<OverlayAtlas> overlayAtlas;
 };
 
 // The sample count to use for `requested` (a power of two; 1 = off): the largest supported
@@ -82,6 +85,7 @@ class Renderer {
     ScenePass scenePass_;
     SceneDraws sceneDraws_;
     PostChain post_;
+    std::optional<OverlayPass> overlay_;
     RenderTargets targets_;
 };
 

@@ -29,6 +29,8 @@ struct PipelineDesc {
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    // Straight alpha over what is there (the overlay's text and panels); off: replace.
+    bool alphaBlend = false;
 };
 
 UniquePipeline createGraphicsPipeline(const Device& device, const PipelineDesc& desc);

@@ -21,6 +21,8 @@ CRYSTALS_PACKAGES=(
     zlib1g-dev                               # engine/io/png.cpp: deflate
     libspng-dev                              # engine/io/image_decode.cpp: PNG decoding that
                                              # checks chunk CRCs and the zlib Adler-32
+    libimgui-dev                             # render/overlay_pass, app/overlay_panel: the
+                                             # overlay (Dear ImGui builds its draw lists)
     libgtest-dev                             # tests/
     xvfb xdotool                             # tests/window: an X server and its input
     twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm

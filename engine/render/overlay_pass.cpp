@@ -1,0 +1,249 @@
+#include "render/overlay_pass.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <imgui.h>
+
+#include "core/error.hpp"
+#include "render/gl_conventions.hpp"
+#include "vk/check.hpp"
+#include "vk/pipeline.hpp"
+#include "vk/sampler.hpp"
+
+namespace crystals {
+namespace {
+
+static_assert(sizeof(ImDrawIdx) == 2, "the overlay binds 16-bit indices");
+
+vk::UniqueRenderPass createOverlayPass(const vk::Device& device) {
+    // Drawn over the finished frame: its contents are loaded and it stays sampleable.
+    VkAttachmentDescription attachment{0,
+                                       kColorFormat,
+                                       VK_SAMPLE_COUNT_1_BIT,
+                                       VK_ATTACHMENT_LOAD_OP_LOAD,
+                                       VK_ATTACHMENT_STORE_OP_STORE,
+                                       VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                       VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkAttachmentReference color{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &color;
+    VkSubpassDependency dependencies[2]{};
+    // The pass that wrote the image (and earlier reads of it: effects, readback, blit) before
+    // our blending reads and writes it; afterwards, the output stage's sampling or copy.
+    dependencies[0] = {VK_SUBPASS_EXTERNAL,
+                       0,
+                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                           VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                       VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                       0};
+    dependencies[1] = {0,
+                       VK_SUBPASS_EXTERNAL,
+                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT,
+                       0};
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = 1;
+    info.pAttachments = &attachment;
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    info.dependencyCount = 2;
+    info.pDependencies = dependencies;
+    VkRenderPass pass;
+    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
+    return vk::UniqueRenderPass(device, pass);
+}
+
+// ImDrawVert's fields by the overlay program's input names.
+std::vector<vk::VertexAttribute> overlayAttributes(const GpuProgram& program) {
+    std::vector<vk::VertexAttribute> out;
+    for (const auto& input : program.reflection().vertexInputs) {
+        if (input.name == "position")
+            out.push_back({input.location, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)});
+        else if (input.name == "texCoord")
+            out.push_back({input.location, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)});
+        else if (input.name == "color")
+            out.push_back({input.location, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)});
+        else
+            throw Error("program " + program.name() + ": vertex input " + input.name +
+                        " is none of the overlay's position, texCoord, color");
+    }
+    return out;
+}
+
+vk::Image uploadAtlas(const vk::Device& device, vk::CommandPool& uploads,
+                      const OverlayAtlas& atlas) {
+    if (atlas.width == 0 || atlas.height == 0 ||
+        atlas.rgba.size() != size_t(atlas.width) * atlas.height * 4)
+        throw Error("overlay font atlas: expected " + std::to_string(atlas.width) + "x" +
+                    std::to_string(atlas.height) + " RGBA texels, got " +
+                    std::to_string(atlas.rgba.size()) + " bytes");
+    vk::Image image =
+        vk::createImage(device, {kColorFormat,
+                                 {atlas.width, atlas.height},
+                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+    vk::Buffer staging = vk::createBuffer(device, atlas.rgba.size(),
+                                          VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::HostAccess::Write);
+    std::memcpy(staging.mapped, atlas.rgba.data(), atlas.rgba.size());
+    uploads.submitAndWait([&](VkCommandBuffer cmd) {
+        vk::transitionImage(cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                             VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
+                             VK_ACCESS_TRANSFER_WRITE_BIT});
+        VkBufferImageCopy copy{};
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        copy.imageExtent = {atlas.width, atlas.height, 1};
+        vkCmdCopyBufferToImage(cmd, staging.buffer, image.image,
+                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+        vk::transitionImage(
+            cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+            {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+             VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT});
+    });
+    return image;
+}
+
+// A host-visible buffer of at least `bytes`, kept while it is large enough.
+void ensureCapacity(const vk::Device& device, vk::Buffer& buffer, VkDeviceSize bytes,
+                    VkBufferUsageFlags usage) {
+    if (buffer.buffer && buffer.size >= bytes) return;
+    VkDeviceSize size = 64 * 1024;
+    while (size < bytes) size *= 2;
+    buffer = vk::createBuffer(device, size, usage, vk::HostAccess::Write);
+}
+
+}  // namespace
+
+OverlayPass::OverlayPass(const vk::Device& device, ProgramBinary program, const OverlayAtlas& atlas,
+                         vk::CommandPool& uploads, DescriptorPool& pool, const UniformRing& ring,
+                         uint32_t framesInFlight)
+    : device_(&device),
+      renderPass_(createOverlayPass(device)),
+      program_(device, std::move(program)),
+      atlas_(uploadAtlas(device, uploads, atlas)),
+      sampler_(
+          vk::createClampedSampler(device, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, 0.0f)),
+      set_(pool.allocate(program_.setLayout())),
+      uniforms_(program_.reflection(), program_.name()),
+      geometry_(framesInFlight) {
+    vk::PipelineDesc desc;
+    desc.vertex = program_.vertex();
+    desc.fragment = program_.fragment();
+    desc.layout = program_.layout();
+    desc.renderPass = renderPass_;
+    desc.vertexStride = sizeof(ImDrawVert);
+    desc.attributes = overlayAttributes(program_);
+    desc.alphaBlend = true;
+    pipeline_ = vk::createGraphicsPipeline(device, desc);
+    const SamplerBinding samplers[] = {{"fontAtlas", atlas_.view, sampler_}};
+    writeProgramSet(device, set_, program_, ring.buffer(), samplers);
+}
+
+void OverlayPass::bindTargets(const RenderTargets& targets) {
+    const vk::Image* images[] = {&targets.scene, &targets.post[0], &targets.post[1]};
+    for (size_t i = 0; i < targets_.size(); ++i) {
+        VkImageView view = images[i]->view;
+        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        info.renderPass = renderPass_;
+        info.attachmentCount = 1;
+        info.pAttachments = &view;
+        info.width = targets.extent.width;
+        info.height = targets.extent.height;
+        info.layers = 1;
+        VkFramebuffer framebuffer;
+        VK_CHECK(vkCreateFramebuffer(*device_, &info, nullptr, &framebuffer));
+        targets_[i] = {images[i]->image, vk::UniqueFramebuffer(*device_, framebuffer)};
+    }
+}
+
+void OverlayPass::upload(Geometry& g, const ImDrawData& data) {
+    const VkDeviceSize vertexBytes = VkDeviceSize(data.TotalVtxCount) * sizeof(ImDrawVert);
+    const VkDeviceSize indexBytes = VkDeviceSize(data.TotalIdxCount) * sizeof(ImDrawIdx);
+    ensureCapacity(*device_, g.vertices, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    ensureCapacity(*device_, g.indices, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    auto* vertices = static_cast<ImDrawVert*>(g.vertices.mapped);
+    auto* indices = static_cast<ImDrawIdx*>(g.indices.mapped);
+    for (int n = 0; n < data.CmdListsCount; ++n) {
+        const ImDrawList& list = *data.CmdLists[n];
+        std::memcpy(vertices, list.VtxBuffer.Data, list.VtxBuffer.Size * sizeof(ImDrawVert));
+        std::memcpy(indices, list.IdxBuffer.Data, list.IdxBuffer.Size * sizeof(ImDrawIdx));
+        vertices += list.VtxBuffer.Size;
+        indices += list.IdxBuffer.Size;
+    }
+}
+
+void OverlayPass::record(VkCommandBuffer cmd, uint32_t slot, UniformRing& ring,
+                         const vk::Image& image, VkExtent2D extent, const ImDrawData& data) {
+    if (data.TotalVtxCount == 0) return;
+    const auto target = std::find_if(targets_.begin(), targets_.end(),
+                                     [&](const Target& t) { return t.image == image.image; });
+    if (target == targets_.end()) throw Error("overlay: the frame's image is not a render target");
+    Geometry& g = geometry_.at(slot);
+    upload(g, data);
+
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = renderPass_;
+    begin.framebuffer = target->framebuffer;
+    begin.renderArea = {{0, 0}, extent};
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    const VkViewport viewport = gl::viewport(extent);
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+    // ImGui's pixels run from DisplayPos down; the image's rows run bottom-up (GL's order).
+    const glm::vec2 size(data.DisplaySize.x, data.DisplaySize.y);
+    uniforms_.set("scale", glm::vec2(2.0f / size.x, -2.0f / size.y));
+    uniforms_.set("translate", glm::vec2(-1.0f - data.DisplayPos.x * 2.0f / size.x,
+                                         1.0f + data.DisplayPos.y * 2.0f / size.y));
+    const uint32_t offset = ring.push(uniforms_.bytes());
+    const VkDescriptorSet set = set_;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, program_.layout(), 0, 1, &set, 1,
+                            &offset);
+    const VkBuffer vertexBuffer = g.vertices.buffer;
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
+    vkCmdBindIndexBuffer(cmd, g.indices.buffer, 0, VK_INDEX_TYPE_UINT16);
+
+    // Pixels per ImGui unit (1 unless the frame is drawn at another size than the panel's).
+    const glm::vec2 toPixels(extent.width / size.x, extent.height / size.y);
+    int32_t vertexBase = 0;
+    uint32_t indexBase = 0;
+    for (int n = 0; n < data.CmdListsCount; ++n) {
+        const ImDrawList& list = *data.CmdLists[n];
+        for (const ImDrawCmd& c : list.CmdBuffer) {
+            if (c.UserCallback) continue;  // the panel adds none
+            // ImGui's clip rectangle (from the top) as whole pixels; rows count from the bottom.
+            const auto clamp = [](float v, uint32_t max) {
+                return std::clamp(int32_t(v), int32_t(0), int32_t(max));
+            };
+            const int32_t left =
+                clamp((c.ClipRect.x - data.DisplayPos.x) * toPixels.x, extent.width);
+            const int32_t top =
+                clamp((c.ClipRect.y - data.DisplayPos.y) * toPixels.y, extent.height);
+            const int32_t right =
+                clamp(std::ceil((c.ClipRect.z - data.DisplayPos.x) * toPixels.x), extent.width);
+            const int32_t bottom =
+                clamp(std::ceil((c.ClipRect.w - data.DisplayPos.y) * toPixels.y), extent.height);
+            if (right <= left || bottom <= top) continue;
+            const VkRect2D scissor{{left, int32_t(extent.height) - bottom},
+                                   {uint32_t(right - left), uint32_t(bottom - top)}};
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdDrawIndexed(cmd, c.ElemCount, 1, indexBase + c.IdxOffset,
+                             vertexBase + int32_t(c.VtxOffset), 0);
+        }
+        vertexBase += list.VtxBuffer.Size;
+        indexBase += uint32_t(list.IdxBuffer.Size);
+    }
+    vkCmdEndRenderPass(cmd);
+}
+
+}  // namespace crystals
