@@ -12,6 +12,9 @@ crystals_add_layer(app
     option_rules.cpp
     option_values.cpp
     options.cpp
+    overlay.cpp
+    overlay_data.cpp
+    overlay_panel.cpp
     presentation_choice.cpp
     render_setup.cpp
     screenshot.cpp

@@ -10,6 +10,7 @@
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
 #include "app/option_wording.hpp"
+#include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
@@ -106,7 +107,10 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     checkSize(o, device);
 
     AssetSource assets = openAssets(o);
-    Renderer renderer = createRenderer(o, extent, device, assets, log);
+    std::optional<Overlay> overlay;  // --overlay
+    if (o.overlay) overlay.emplace(o, gpu.properties.deviceName, false);
+    Renderer renderer = createRenderer(o, extent, device, assets, log,
+                                       overlay ? std::optional(overlay->atlas()) : std::nullopt);
     OffscreenFrames frames(device, extent);
     EventPlayback events(o.events);
     SceneState scene = startScene(o);
@@ -127,7 +131,13 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     for (uint32_t k = 0; k < o.frames; ++k) {
         const double t = fixedFrameTime(k);
         events.pressThrough(k, scene, t);
-        const FrameState state = makeFrameState(scene, t, k, o.width, o.height, o.fovDegrees);
+        FrameState state = makeFrameState(scene, t, k, o.width, o.height, o.fovDegrees);
+        if (overlay) {  // on the fixed clock, without a mouse: nothing is clicked
+            OverlayActions none;
+            state.overlay = overlay->build(
+                scene, state, o.fovDegrees, renderer, float(1000.0 / kFixedFrameRate),
+                {.displaySize = {float(o.width), float(o.height)}}, none);
+        }
         frames.submit(k % kFramesInFlight, renderer, state, !o.benchmark && output.wants(k));
         if (k > 0) finish(k - 1);
     }

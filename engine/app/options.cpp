@@ -62,6 +62,10 @@ const OptionSpec kOptions[] = {
      "Start the camera at X,Y,Z (at most 9 from the origin) looking along DX,DY,DZ.", parseCamera},
     {"fov", 0, "DEG", "Vertical field of view in degrees, 0 < DEG < 180 (default {fov}).",
      parseFov},
+    {"overlay", 0, nullptr,
+     "Show the overlay from the start: the crystals' matrices, the camera, frame times (Tab or "
+     "gamepad Y toggles it in the window; headless it is drawn into every frame).",
+     [](Options& o, std::string_view, const std::string&) { o.overlay = true; }},
     {"msaa", 'a', "N", "Multisampling: 0 or 1 off (the default), else a power of two up to 64.",
      parseMsaa},
     {"fullscreen", 'f', nullptr, "Full screen on the primary monitor.", parseFullscreen},

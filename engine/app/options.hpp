@@ -62,6 +62,7 @@ struct Options {
     std::optional<std::string> shaderDir;   // --shader-dir DIR: engine shaders compiled from DIR
     std::optional<CameraPose> camera;       // --camera X,Y,Z:DX,DY,DZ
     float fovDegrees = kDefaultFovDegrees;  // --fov DEG, in (0, 180)
+    bool overlay = false;                   // --overlay: the overlay shown from the start
     uint32_t msaa = 1;                      // --msaa N / -a N: power of two; 0 and 1 mean off
     std::optional<std::string> gpu;         // --gpu INDEX|NAME
     std::optional<std::string> assets;      // --assets ARCHIVE

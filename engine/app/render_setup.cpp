@@ -31,10 +31,11 @@ SceneState startScene(const Options& o) {
 }
 
 Renderer createRenderer(const Options& o, VkExtent2D extent, const vk::Device& device,
-                        const AssetSource& assets, const Log& log) {
-    return wordedAs<UnknownEffect>("--effects: ", [&] {
-        return Renderer(device, assets, rendererConfig(o, extent, device, log));
-    });
+                        const AssetSource& assets, const Log& log,
+                        std::optional<OverlayAtlas> overlay) {
+    RendererConfig config = rendererConfig(o, extent, device, log);
+    config.overlayAtlas = std::move(overlay);
+    return wordedAs<UnknownEffect>("--effects: ", [&] { return Renderer(device, assets, config); });
 }
 
 AssetSource openAssets(const Options& o) {

@@ -17,8 +17,10 @@ RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Dev
                               const Log& log);
 
 // The renderer of rendererConfig(), its unknown --effects names worded as that option.
+// `overlay`: the overlay's font, when it is drawn.
 Renderer createRenderer(const Options& o, VkExtent2D extent, const vk::Device& device,
-                        const AssetSource& assets, const Log& log);
+                        const AssetSource& assets, const Log& log,
+                        std::optional<OverlayAtlas> overlay = std::nullopt);
 // The embedded assets, with the --assets archive over them (its faults worded as --assets).
 AssetSource openAssets(const Options& o);
 // Throws when `device` cannot render --size (worded as --size).

@@ -5,7 +5,7 @@
 
 namespace crystals {
 
-// A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right, Space, Enter.
+// A..Z, 0..9, Escape, F11, F12, Up, Down, Left, Right, Space, Enter, Tab.
 std::span<const char* const> scriptKeyNames();
 
 }  // namespace crystals

@@ -55,7 +55,7 @@ std::vector<ScriptStep> parseScript(std::string_view value, const std::string& o
         if (!frame || action.empty() || !parseAction(action, step))
             throw UsageError(option + ": bad item \"" + std::string(item) +
                              "\": expected ACTION@FRAME, ACTION a key (A..Z, 0..9, Escape, F11, "
-                             "F12, Up, Down, Left, Right, Space, Enter; +KEY holds it, -KEY "
+                             "F12, Up, Down, Left, Right, Space, Enter, Tab; +KEY holds it, -KEY "
                              "releases it), size=WxH, drag=DX:DY, iconify, restore or close");
         steps.push_back(step);
     }

@@ -15,6 +15,7 @@
 #include "app/frame_stats.hpp"
 #include "app/glfw_callbacks.hpp"
 #include "app/option_wording.hpp"
+#include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/screenshot.hpp"
 #include "app/script_playback.hpp"
@@ -42,6 +43,7 @@ class WindowApp final : public InputHandler {
           gpu_(chooseGpuFor(o, vk::listGpus(instance_))),
           device_(gpu_, surface_, log),
           assets_(openAssets(o)),
+          overlay_(o, gpu_.properties.deviceName, true),
           scene_(startScene(o)),
           events_(o.events),
           script_(o.script, window_.handle(), *this, input_),
@@ -53,9 +55,10 @@ class WindowApp final : public InputHandler {
             out_->checkWritable();  // before any frame, as headless
         }
         output_.emplace(o, gpu_, device_, surface_, window_, log);
-        wordedAs<UnknownEffect>("--effects: ", [&] {
-            renderer_.emplace(device_, assets_, rendererConfig(o, output_->extent(), device_, log));
-        });
+        RendererConfig config = rendererConfig(o, output_->extent(), device_, log);
+        config.overlayAtlas = overlay_.atlas();
+        wordedAs<UnknownEffect>("--effects: ",
+                                [&] { renderer_.emplace(device_, assets_, config); });
         forwardInput(window_.handle(), *this);
     }
 
@@ -66,7 +69,10 @@ class WindowApp final : public InputHandler {
     void onMouseButton(int button, int action) override;
     void onCursor(glm::dvec2 position) override;
     void toggleEffect(size_t i);
+    void toggleOverlay();
     FrameState frameState(uint32_t frame) const;
+    OverlayInput overlayInput();
+    void apply(const OverlayActions& actions);
     double wallClock() const { return glfwGetTime() - start_; }
 
     const Options& o_;
@@ -78,6 +84,7 @@ class WindowApp final : public InputHandler {
     vk::GpuInfo gpu_;
     vk::Device device_;
     AssetSource assets_;
+    Overlay overlay_;  // before the renderer, which takes its font
     std::optional<Renderer> renderer_;
     // Made before the renderer (which takes its size) but destroyed first: its frames wait for
     // the device to be idle.
@@ -91,7 +98,11 @@ class WindowApp final : public InputHandler {
     Gamepads gamepads_;
     CameraMotion motion_;
     WindowTitle title_;
-    double now_ = 0.0;  // the clock of the frame being prepared
+    double now_ = 0.0;           // the clock of the frame being prepared
+    float fov_ = o_.fovDegrees;  // the overlay's slider changes it
+    // The left button for the overlay: a press is seen by one frame even when the release
+    // comes before it (a quick click).
+    bool leftHeld_ = false, leftPressed_ = false;
     bool screenshotWanted_ = false;
     double start_ = glfwGetTime();
 };
@@ -114,6 +125,9 @@ void WindowApp::onKey(int key, int action) {
         case KeyCommand::Kind::ToggleFullscreen:
             window_.toggleFullscreen();
             break;
+        case KeyCommand::Kind::ToggleOverlay:
+            toggleOverlay();
+            break;
         case KeyCommand::Kind::Quit:
             glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
             break;
@@ -123,7 +137,41 @@ void WindowApp::onKey(int key, int action) {
 }
 
 void WindowApp::onMouseButton(int button, int action) {
-    if (button == GLFW_MOUSE_BUTTON_LEFT) input_.mouseButton(action == GLFW_PRESS);
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    const bool pressed = action == GLFW_PRESS;
+    leftHeld_ = pressed;
+    leftPressed_ = leftPressed_ || pressed;
+    // A press over the panel is the panel's: no camera drag starts.
+    if (!pressed || !overlay_.wantsMouse()) input_.mouseButton(pressed);
+}
+
+void WindowApp::toggleOverlay() {
+    overlay_.toggle();
+    log_.info(overlay_.shown() ? "overlay shown" : "overlay hidden");
+}
+
+OverlayInput WindowApp::overlayInput() {
+    const VkExtent2D extent = output_->extent();
+    const VkExtent2D size = window_.windowSize();
+    OverlayInput in;
+    in.displaySize = {float(extent.width), float(extent.height)};
+    in.contentScale = window_.contentScale();
+    in.deltaSeconds = float(1.0 / kFixedFrameRate);
+    if (size.width > 0 && size.height > 0) {
+        const glm::dvec2 cursor = input_.cursorPosition();
+        in.mouse =
+            glm::vec2(cursor.x * extent.width / size.width, cursor.y * extent.height / size.height);
+    }
+    in.mouseDown = leftHeld_ || leftPressed_;
+    leftPressed_ = false;
+    return in;
+}
+
+void WindowApp::apply(const OverlayActions& actions) {
+    if (actions.trigger && triggerCrystal(scene_, *actions.trigger, now_))
+        log_.info(std::string(kCrystals[*actions.trigger].name) + " started from the overlay");
+    if (actions.fovDegrees) fov_ = *actions.fovDegrees;
+    if (actions.toggleEffect) toggleEffect(*actions.toggleEffect);
 }
 
 void WindowApp::onCursor(glm::dvec2 position) {
@@ -147,8 +195,7 @@ void WindowApp::toggleEffect(size_t i) {
 
 FrameState WindowApp::frameState(uint32_t frame) const {
     const VkExtent2D extent = output_->extent();
-    FrameState state =
-        makeFrameState(scene_, now_, frame, extent.width, extent.height, o_.fovDegrees);
+    FrameState state = makeFrameState(scene_, now_, frame, extent.width, extent.height, fov_);
     const glm::dvec2 cursor = input_.cursorPosition();
     const VkExtent2D size = window_.windowSize();
     if (size.width > 0 && size.height > 0)  // GL window coordinates: pixels, origin bottom-left
@@ -160,6 +207,7 @@ FrameState WindowApp::frameState(uint32_t frame) const {
 int WindowApp::run() {
     const bool scripted = !o_.script.empty();
     FrameTimes times(0.0, true);  // wall clock; the closing line's median needs every interval
+    double lastFrame = 0.0;       // wall clock of the last frame drawn
     bool stale = false;
     uint32_t frame = 0;
     start_ = glfwGetTime();
@@ -187,6 +235,7 @@ int WindowApp::run() {
         }
 
         const GamepadSample pad = gamepads_.poll();
+        if (pad.toggleOverlay) toggleOverlay();
         for (size_t i = 0; i < pad.buttons.size(); ++i)
             if (pad.buttons[i]) triggerCrystal(scene_, i, now_);
         motion_.update(scene_.camera, now_, input_.keyboardMotion(), pad);
@@ -195,8 +244,15 @@ int WindowApp::run() {
         // --out: every frame of a pattern, else the last of --frames.
         const bool writeOut = out_ && out_->wants(frame);
         Screenshot shot;
-        const auto status = output_->draw(*renderer_, frameState(frame),
-                                          screenshotWanted_ || writeOut ? &shot : nullptr);
+        FrameState state = frameState(frame);
+        OverlayActions actions;
+        const double frameMs =
+            scripted ? 1000.0 / kFixedFrameRate : 1000.0 * (wallClock() - lastFrame);
+        state.overlay = overlay_.build(scene_, state, fov_, *renderer_, float(frameMs),
+                                       overlayInput(), actions);
+        const auto status =
+            output_->draw(*renderer_, state, screenshotWanted_ || writeOut ? &shot : nullptr);
+        apply(actions);
         if (status == PresentFrames::Status::OutOfDate) {
             stale = true;  // drawn again after recreation; a screenshot stays wanted
             continue;
@@ -208,6 +264,7 @@ int WindowApp::run() {
         }
         if (writeOut) out_->write(frame, shot.width, shot.height, shot.rgba, false);
         const double wall = wallClock();
+        lastFrame = wall;
         times.frameDone(wall);
         ++frame;
         if (o_.framesGiven && frame >= o_.frames)

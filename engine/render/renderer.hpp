@@ -57,6 +57,7 @@ class Renderer {
     // New target size; the device must be idle.
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }
+    uint32_t samples() const { return uint32_t(scenePass_.samples()); }
     // The post chain's effects (the --effects list), each on or off; a disabled one is skipped.
     // Changing one rebinds the chain's inputs: the device must be idle.
     size_t effectCount() const { return post_.size(); }

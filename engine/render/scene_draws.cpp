@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "render/gl_conventions.hpp"
+#include "scene/animation.hpp"
 #include "scene/scene.hpp"
 #include "vk/pipeline.hpp"
 
@@ -98,7 +99,7 @@ void SceneDraws::record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffer
     for (size_t i = 0; i < kCrystals.size(); ++i) {
         const glm::mat4& model = state.models[i];
         u.set("model", model);
-        u.set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(model))));
+        u.set("normalMatrix", normalMatrix(model));
         u.set("ambient", kCrystals[i].ambient);
         u.set("refractionMix", kCrystals[i].refractionMix);
         bind(cmd, crystal_, ring);

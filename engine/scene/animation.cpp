@@ -117,4 +117,8 @@ glm::mat4 modelMatrix(glm::vec3 base, const Pose& pose) {
            rotationY(pose.rotation.y) * rotationZ(pose.rotation.z) * scaleMatrix(pose.scale);
 }
 
+glm::mat3 normalMatrix(const glm::mat4& model) {
+    return glm::mat3(glm::transpose(glm::inverse(model)));
+}
+
 }  // namespace crystals

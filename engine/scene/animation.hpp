@@ -39,5 +39,7 @@ glm::mat4 rotationY(float radians);
 glm::mat4 rotationZ(float radians);
 // T(base + pose.translation) * Rx * Ry * Rz * S.
 glm::mat4 modelMatrix(glm::vec3 base, const Pose& pose);
+// The inverse transpose of the model's upper 3x3: what normals are transformed by.
+glm::mat3 normalMatrix(const glm::mat4& model);
 
 }  // namespace crystals

@@ -21,12 +21,14 @@ constexpr NamedKey kNamedKeys[] = {
     {"Escape", GLFW_KEY_ESCAPE}, {"F11", GLFW_KEY_F11},     {"F12", GLFW_KEY_F12},
     {"Up", GLFW_KEY_UP},         {"Down", GLFW_KEY_DOWN},   {"Left", GLFW_KEY_LEFT},
     {"Right", GLFW_KEY_RIGHT},   {"Space", GLFW_KEY_SPACE}, {"Enter", GLFW_KEY_ENTER},
+    {"Tab", GLFW_KEY_TAB},
 };
 
 // The gamepad button of each kCrystals entry.
 constexpr int kCrystalButtons[] = {GLFW_GAMEPAD_BUTTON_A, GLFW_GAMEPAD_BUTTON_X,
                                    GLFW_GAMEPAD_BUTTON_B};
 static_assert(std::size(kCrystalButtons) == kCrystals.size());
+constexpr int kOverlayButton = GLFW_GAMEPAD_BUTTON_Y;
 
 bool held(const std::set<int>& keys, int a, int b) {
     return keys.count(a) > 0 || keys.count(b) > 0;
@@ -46,6 +48,8 @@ KeyCommand commandForKey(int key) {
             return {Kind::Screenshot};
         case GLFW_KEY_F11:
             return {Kind::ToggleFullscreen};
+        case GLFW_KEY_TAB:
+            return {Kind::ToggleOverlay};
         case GLFW_KEY_ESCAPE:
             return {Kind::Quit};
         default:
@@ -122,6 +126,9 @@ GamepadSample Gamepads::poll() {
             if (down && !last[i]) sample.buttons[i] = true;
             last[i] = down;
         }
+        const bool overlayDown = state.buttons[kOverlayButton] == GLFW_PRESS;
+        if (overlayDown && !last.back()) sample.toggleOverlay = true;
+        last.back() = overlayDown;
     }
     sample.move.forward = std::clamp(sample.move.forward, -1.0f, 1.0f);
     sample.move.right = std::clamp(sample.move.right, -1.0f, 1.0f);

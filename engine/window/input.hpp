@@ -21,7 +21,15 @@ inline constexpr float kDragTurnRadians = glm::radians(45.0f);
 inline constexpr float kStickTurnRadiansPerSecond = glm::radians(90.0f);
 
 struct KeyCommand {
-    enum class Kind { None, Animate, ToggleEffect, Screenshot, ToggleFullscreen, Quit };
+    enum class Kind {
+        None,
+        Animate,
+        ToggleEffect,
+        Screenshot,
+        ToggleFullscreen,
+        ToggleOverlay,
+        Quit
+    };
     Kind kind = Kind::None;
     char animation = 0;  // Animate: a kCrystals key (pressKey's keys)
     int effect = 0;      // ToggleEffect: index in the chain, from 0 (key 1)
@@ -66,6 +74,7 @@ struct GamepadSample {
     glm::vec2 turn{0.0f};  // right stick: yaw, pitch rates, -1..1
     // A, X, B: one per kCrystals entry, in order (emerald, polyhedron, torus knot).
     std::array<bool, kCrystals.size()> buttons{};
+    bool toggleOverlay = false;  // Y: shows or hides the overlay, as Tab
 };
 
 // Polls every connected gamepad (plugged in before or after start). Buttons report presses:
@@ -75,7 +84,8 @@ class Gamepads {
     GamepadSample poll();
 
   private:
-    std::array<std::array<bool, kCrystals.size()>, 16> down_{};  // per joystick id: A, X, B
+    // Per joystick id: A, X, B, then Y.
+    std::array<std::array<bool, kCrystals.size() + 1>, 16> down_{};
 };
 
 }  // namespace crystals

@@ -50,6 +50,8 @@ class Window {
     VkExtent2D framebufferExtent() const;
     // Screen coordinates (what cursor positions are in).
     VkExtent2D windowSize() const;
+    // The monitor's scale for text and sizes (2 on a typical HiDPI screen), the larger axis.
+    float contentScale() const;
     bool iconified() const;
     bool fullscreen() const { return fullscreen_; }
     void toggleFullscreen();

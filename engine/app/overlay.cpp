@@ -1,0 +1,29 @@
+#include "app/overlay.hpp"
+
+#include "app/window_stats.hpp"
+
+namespace crystals {
+
+Overlay::Overlay(const Options& o, std::string device, bool window)
+    : effectLabels_(o.effects), shown_(o.overlay) {
+    data_.frame.device = std::move(device);
+    data_.frame.fixedClock = !window || !o.script.empty();
+    data_.vsync = o.vsync;
+    data_.window = window;
+}
+
+const ImDrawData* Overlay::build(const SceneState& scene, const FrameState& frame, float fovDegrees,
+                                 const Renderer& renderer, float frameMs, const OverlayInput& input,
+                                 OverlayActions& actions) {
+    history_.add(frameMs);
+    if (!shown_) return nullptr;
+    describeScene(data_, scene, frame, fovDegrees);
+    history_.describe(data_.frame);
+    data_.effects.resize(renderer.effectCount());
+    for (size_t i = 0; i < data_.effects.size(); ++i)
+        data_.effects[i] = {effectLabel(effectLabels_, i), renderer.effectEnabled(i)};
+    data_.samples = renderer.samples();
+    return panel_.build(data_, input, actions);
+}
+
+}  // namespace crystals

@@ -1,0 +1,42 @@
+// The overlay of a run, headless or in the window: shown or hidden, its frame-time history,
+// the data it shows (OverlayData, rebuilt every frame from what that frame is recorded with)
+// and its ImGui panel.
+#pragma once
+
+#include <string>
+
+#include "app/options.hpp"
+#include "app/overlay_data.hpp"
+#include "app/overlay_panel.hpp"
+#include "render/renderer.hpp"
+
+namespace crystals {
+
+class Overlay {
+  public:
+    // `window`: the window's controls apply (vsync); shown at start with --overlay.
+    Overlay(const Options& o, std::string device, bool window);
+
+    OverlayAtlas atlas() const { return panel_.atlas(); }
+    bool shown() const { return shown_; }
+    void toggle() { shown_ = !shown_; }
+
+    // Records the frame's interval and, when shown, builds the panel for `frame` (which must
+    // be the state that frame is recorded with); returns its draw lists, null when hidden.
+    const ImDrawData* build(const SceneState& scene, const FrameState& frame, float fovDegrees,
+                            const Renderer& renderer, float frameMs, const OverlayInput& input,
+                            OverlayActions& actions);
+    // The data the last shown panel was built from.
+    const OverlayData& data() const { return data_; }
+    // The mouse is over the shown panel: clicks and drags are the panel's, not the camera's.
+    bool wantsMouse() const { return shown_ && panel_.wantsMouse(); }
+
+  private:
+    OverlayPanel panel_;
+    OverlayData data_;
+    FrameHistory history_;
+    std::vector<std::string> effectLabels_;
+    bool shown_;
+};
+
+}  // namespace crystals

@@ -1,0 +1,172 @@
+#include "app/overlay_panel.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <string>
+
+#include <imgui.h>
+
+namespace crystals {
+namespace {
+
+const ImVec4 kChanging{1.0f, 0.85f, 0.25f, 1.0f};  // the entries the transformation moves
+
+// A column-major glm matrix as rows of a table, `changes` ([column][row]) highlighted.
+template <int N>
+void matrixTable(const char* id, const glm::mat<N, N, float>& m,
+                 const std::array<std::array<bool, 4>, 4>* changes = nullptr) {
+    if (!ImGui::BeginTable(id, N, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit))
+        return;
+    for (int row = 0; row < N; ++row)
+        for (int column = 0; column < N; ++column) {
+            ImGui::TableNextColumn();
+            float v = m[column][row];
+            if (std::abs(v) < 5e-4f) v = 0.0f;  // no "-0.000" for cos(90 degrees)
+            if (changes && (*changes)[size_t(column)][size_t(row)])
+                ImGui::TextColored(kChanging, "%7.3f", v);
+            else
+                ImGui::Text("%7.3f", v);
+        }
+    ImGui::EndTable();
+}
+
+void crystalSection(const CrystalPanel& c, bool& showNormal) {
+    ImGui::Text("%.*s: %.*s", int(c.name.size()), c.name.data(), int(c.transformation.size()),
+                c.transformation.data());
+    ImGui::Text("%.*s = %.3f", int(c.parameter.size()), c.parameter.data(), c.value);
+    ImGui::SameLine();
+    ImGui::Checkbox("normal matrix", &showNormal);
+    matrixTable<4>("model", c.model, &c.changes);
+    if (showNormal) matrixTable<3>("normal", c.normalMatrix);
+}
+
+void cameraSection(const CameraPanel& camera, OverlayActions& actions) {
+    ImGui::Text("position  %6.3f %6.3f %6.3f", camera.position.x, camera.position.y,
+                camera.position.z);
+    ImGui::Text("direction %6.3f %6.3f %6.3f", camera.direction.x, camera.direction.y,
+                camera.direction.z);
+    ImGui::TextUnformatted("view, then projection");
+    matrixTable<4>("view", camera.view);
+    matrixTable<4>("projection", camera.projection);
+    float fov = camera.fovDegrees;
+    if (ImGui::SliderFloat("field of view", &fov, 10.0f, 120.0f, "%.1f deg"))
+        actions.fovDegrees = fov;
+}
+
+void frameSection(const FramePanel& frame) {
+    ImGui::TextWrapped("%s", frame.device.c_str());
+    ImGui::Text("frame %.2f ms, %.1f frames/s%s", frame.frameMs, frame.framesPerSecond,
+                frame.fixedClock ? "," : "");
+    if (frame.fixedClock) ImGui::TextUnformatted("on the fixed clock: frame k at k/60 s");
+    const float top =
+        std::max(34.0f, frame.history.empty()
+                            ? 0.0f
+                            : 1.2f * *std::max_element(frame.history.begin(), frame.history.end()));
+    ImGui::PlotLines(
+        "##frame times", frame.history.data(), int(frame.history.size()), 0, "last 240 frames (ms)",
+        0.0f, top,
+        ImVec2(ImGui::GetContentRegionAvail().x, 40.0f * ImGui::GetIO().FontGlobalScale));
+}
+
+void effectsSection(const OverlayData& data, OverlayActions& actions) {
+    if (data.effects.empty()) ImGui::TextUnformatted("chain: none (--effects)");
+    for (size_t i = 0; i < data.effects.size(); ++i) {
+        bool on = data.effects[i].enabled;
+        ImGui::PushID(int(i));
+        const std::string label = std::to_string(i + 1) + ": " + data.effects[i].label;
+        if (ImGui::Checkbox(label.c_str(), &on)) actions.toggleEffect = i;
+        ImGui::PopID();
+    }
+    ImGui::Text("MSAA %ux (--msaa)", data.samples);
+    ImGui::Text("vsync %s (--vsync%s)", data.vsync ? "on" : "off",
+                data.window ? "" : ", window only");
+}
+
+}  // namespace
+
+OverlayPanel::OverlayPanel() : context_(ImGui::CreateContext()) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // nothing written next to the program
+    io.LogFilename = nullptr;
+}
+
+OverlayPanel::~OverlayPanel() {
+    ImGui::DestroyContext(context_);
+}
+
+OverlayAtlas OverlayPanel::atlas() const {
+    ImGui::SetCurrentContext(context_);
+    unsigned char* pixels = nullptr;
+    int width = 0, height = 0;
+    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+    OverlayAtlas atlas{uint32_t(width), uint32_t(height), {}};
+    atlas.rgba.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
+    return atlas;
+}
+
+void OverlayPanel::applyScale(float scale) {
+    if (scale == scale_) return;
+    scale_ = scale;
+    ImGuiStyle style;
+    ImGui::StyleColorsDark(&style);
+    style.ScaleAllSizes(scale);
+    ImGui::GetStyle() = style;
+    ImGui::GetIO().FontGlobalScale = scale;
+}
+
+bool OverlayPanel::wantsMouse() const {
+    ImGui::SetCurrentContext(context_);
+    return ImGui::GetIO().WantCaptureMouse;
+}
+
+const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInput& input,
+                                      OverlayActions& actions) {
+    ImGui::SetCurrentContext(context_);
+    applyScale(input.contentScale > 0.0f ? input.contentScale : 1.0f);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = {input.displaySize.x, input.displaySize.y};
+    io.DeltaTime = std::max(input.deltaSeconds, 1e-4f);
+    io.MousePos = input.mouse ? ImVec2(input.mouse->x, input.mouse->y) : ImVec2(-FLT_MAX, -FLT_MAX);
+    io.MouseDown[0] = input.mouseDown;
+    ImGui::NewFrame();
+
+    // The mathematics at the left, the frame and the controls at the top right.
+    constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                        ImGuiWindowFlags_NoCollapse |
+                                        ImGuiWindowFlags_NoSavedSettings;
+    const float width = std::min(330.0f * scale_, 0.5f * input.displaySize.x);
+    ImGui::SetNextWindowPos({0.0f, 0.0f}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({width, input.displaySize.y}, ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.7f);
+    ImGui::Begin("The math on screen", nullptr, kFixed);
+    // The animation buttons first, where they are whatever the sections below show.
+    for (size_t i = 0; i < data.crystals.size(); ++i) {
+        if (i) ImGui::SameLine();
+        const CrystalPanel& c = data.crystals[i];
+        const std::string label = std::string(1, c.key) + " " + std::string(c.name);
+        if (ImGui::Button(label.c_str())) actions.trigger = i;
+    }
+    if (ImGui::CollapsingHeader("Crystals", ImGuiTreeNodeFlags_DefaultOpen))
+        for (size_t i = 0; i < data.crystals.size(); ++i) {
+            ImGui::PushID(int(i));
+            crystalSection(data.crystals[i], showNormal_[i]);
+            ImGui::PopID();
+        }
+    if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))
+        cameraSection(data.camera, actions);
+    ImGui::End();
+
+    const float frameWidth = std::min(290.0f * scale_, input.displaySize.x - width);
+    ImGui::SetNextWindowPos({input.displaySize.x - frameWidth, 0.0f}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({frameWidth, 0.0f}, ImGuiCond_Always);  // 0: the contents' height
+    ImGui::SetNextWindowBgAlpha(0.7f);
+    ImGui::Begin("Frame", nullptr, kFixed);
+    frameSection(data.frame);
+    effectsSection(data, actions);
+    ImGui::End();
+    ImGui::Render();
+    return ImGui::GetDrawData();
+}
+
+}  // namespace crystals

@@ -1,0 +1,58 @@
+// The overlay's panel with Dear ImGui: built each frame from OverlayData alone, laid out at
+// the left of the frame, scaled by the window's content scale. It owns the ImGui context; the
+// draw lists it returns are drawn by render/overlay_pass.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+
+#include <glm/glm.hpp>
+
+#include "app/overlay_data.hpp"
+#include "render/overlay_pass.hpp"
+
+struct ImGuiContext;
+struct ImDrawData;
+
+namespace crystals {
+
+struct OverlayInput {
+    glm::vec2 displaySize{1.0f};     // the frame's pixels
+    float contentScale = 1.0f;       // the window's (HiDPI); 1 headless
+    float deltaSeconds = 1.0f / 60;  // since the last frame
+    std::optional<glm::vec2> mouse;  // frame pixels from the top left; none headless
+    bool mouseDown = false;          // the left button
+};
+
+// What the user asked for on the panel this frame.
+struct OverlayActions {
+    std::optional<size_t> trigger;       // a crystal's button (index in kCrystals)
+    std::optional<size_t> toggleEffect;  // an effect's checkbox (index in the chain)
+    std::optional<float> fovDegrees;     // the field-of-view slider moved
+};
+
+class OverlayPanel {
+  public:
+    OverlayPanel();
+    ~OverlayPanel();
+    OverlayPanel(const OverlayPanel&) = delete;
+    OverlayPanel& operator=(const OverlayPanel&) = delete;
+
+    // The font atlas for the renderer (RendererConfig::overlayAtlas).
+    OverlayAtlas atlas() const;
+    // Builds this frame's panel; the draw data stays valid until the next build.
+    const ImDrawData* build(const OverlayData& data, const OverlayInput& input,
+                            OverlayActions& actions);
+    // After a build: the mouse is over the panel (or dragging on it), so it is not the camera's.
+    bool wantsMouse() const;
+
+  private:
+    void applyScale(float scale);
+
+    ImGuiContext* context_;
+    float scale_ = 0.0f;
+    std::array<bool, kCrystals.size()> showNormal_{};
+};
+
+}  // namespace crystals
