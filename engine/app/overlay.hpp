@@ -28,8 +28,9 @@ class Overlay {
                             OverlayActions& actions);
     // The data the last shown panel was built from.
     const OverlayData& data() const { return data_; }
-    // The mouse is over the shown panel: clicks and drags are the panel's, not the camera's.
-    bool wantsMouse() const { return shown_ && panel_.wantsMouse(); }
+    // `point` (frame pixels from the top left) is on the shown panel: clicks and drags there
+    // are the panel's, not the camera's.
+    bool covers(glm::vec2 point) const { return shown_ && panel_.covers(point); }
 
   private:
     OverlayPanel panel_;

@@ -115,9 +115,15 @@ void OverlayPanel::applyScale(float scale) {
     ImGui::GetIO().FontGlobalScale = scale;
 }
 
-bool OverlayPanel::wantsMouse() const {
-    ImGui::SetCurrentContext(context_);
-    return ImGui::GetIO().WantCaptureMouse;
+bool OverlayPanel::covers(glm::vec2 point) const {
+    return std::any_of(windows_.begin(), windows_.end(), [&](const auto& w) {
+        return point.x >= w[0].x && point.y >= w[0].y && point.x < w[1].x && point.y < w[1].y;
+    });
+}
+
+void OverlayPanel::noteWindow() {
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    windows_.push_back({glm::vec2(pos.x, pos.y), glm::vec2(pos.x + size.x, pos.y + size.y)});
 }
 
 const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInput& input,
@@ -139,7 +145,9 @@ const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInpu
     ImGui::SetNextWindowPos({0.0f, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowSize({width, input.displaySize.y}, ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.7f);
+    windows_.clear();
     ImGui::Begin("The math on screen", nullptr, kFixed);
+    noteWindow();
     // The animation buttons first, where they are whatever the sections below show.
     for (size_t i = 0; i < data.crystals.size(); ++i) {
         if (i) ImGui::SameLine();
@@ -162,6 +170,7 @@ const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInpu
     ImGui::SetNextWindowSize({frameWidth, 0.0f}, ImGuiCond_Always);  // 0: the contents' height
     ImGui::SetNextWindowBgAlpha(0.7f);
     ImGui::Begin("Frame", nullptr, kFixed);
+    noteWindow();
     frameSection(data.frame);
     effectsSection(data, actions);
     ImGui::End();

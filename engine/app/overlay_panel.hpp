@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -44,15 +45,17 @@ class OverlayPanel {
     // Builds this frame's panel; the draw data stays valid until the next build.
     const ImDrawData* build(const OverlayData& data, const OverlayInput& input,
                             OverlayActions& actions);
-    // After a build: the mouse is over the panel (or dragging on it), so it is not the camera's.
-    bool wantsMouse() const;
+    // After a build: `point` (frame pixels from the top left) is on one of its windows.
+    bool covers(glm::vec2 point) const;
 
   private:
     void applyScale(float scale);
+    void noteWindow();  // inside Begin/End: remembers that window's rectangle
 
     ImGuiContext* context_;
     float scale_ = 0.0f;
     std::array<bool, kCrystals.size()> showNormal_{};
+    std::vector<std::array<glm::vec2, 2>> windows_;  // the last build's windows: min, max
 };
 
 }  // namespace crystals

@@ -71,7 +71,8 @@ class WindowApp final : public InputHandler {
     void toggleEffect(size_t i);
     void toggleOverlay();
     FrameState frameState(uint32_t frame) const;
-    OverlayInput overlayInput();
+    OverlayInput overlayInput(float seconds);
+    glm::vec2 cursorInFrame() const;  // frame pixels from the top left
     void apply(const OverlayActions& actions);
     double wallClock() const { return glfwGetTime() - start_; }
 
@@ -142,7 +143,7 @@ void WindowApp::onMouseButton(int button, int action) {
     leftHeld_ = pressed;
     leftPressed_ = leftPressed_ || pressed;
     // A press over the panel is the panel's: no camera drag starts.
-    if (!pressed || !overlay_.wantsMouse()) input_.mouseButton(pressed);
+    if (!pressed || !overlay_.covers(cursorInFrame())) input_.mouseButton(pressed);
 }
 
 void WindowApp::toggleOverlay() {
@@ -150,18 +151,21 @@ void WindowApp::toggleOverlay() {
     log_.info(overlay_.shown() ? "overlay shown" : "overlay hidden");
 }
 
-OverlayInput WindowApp::overlayInput() {
+glm::vec2 WindowApp::cursorInFrame() const {
     const VkExtent2D extent = output_->extent();
     const VkExtent2D size = window_.windowSize();
+    if (size.width == 0 || size.height == 0) return glm::vec2(-1.0f);
+    const glm::dvec2 cursor = input_.cursorPosition();
+    return glm::vec2(cursor.x * extent.width / size.width, cursor.y * extent.height / size.height);
+}
+
+OverlayInput WindowApp::overlayInput(float seconds) {
+    const VkExtent2D extent = output_->extent();
     OverlayInput in;
     in.displaySize = {float(extent.width), float(extent.height)};
     in.contentScale = window_.contentScale();
-    in.deltaSeconds = float(1.0 / kFixedFrameRate);
-    if (size.width > 0 && size.height > 0) {
-        const glm::dvec2 cursor = input_.cursorPosition();
-        in.mouse =
-            glm::vec2(cursor.x * extent.width / size.width, cursor.y * extent.height / size.height);
-    }
+    in.deltaSeconds = seconds;
+    in.mouse = cursorInFrame();
     in.mouseDown = leftHeld_ || leftPressed_;
     leftPressed_ = false;
     return in;
@@ -249,7 +253,7 @@ int WindowApp::run() {
         const double frameMs =
             scripted ? 1000.0 / kFixedFrameRate : 1000.0 * (wallClock() - lastFrame);
         state.overlay = overlay_.build(scene_, state, fov_, *renderer_, float(frameMs),
-                                       overlayInput(), actions);
+                                       overlayInput(float(frameMs / 1000.0)), actions);
         const auto status =
             output_->draw(*renderer_, state, screenshotWanted_ || writeOut ? &shot : nullptr);
         apply(actions);
