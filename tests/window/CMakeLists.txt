@@ -18,6 +18,7 @@ add_executable(window_test window_test.cpp test_display.cpp)
 target_link_libraries(window_test PRIVATE crystals_options crystals_test_support
                                           crystals_test_process GTest::gtest)
 target_compile_definitions(window_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+                                               CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens"
                                                X11_CLOSE_BIN="$<TARGET_FILE:x11_close>"
                                                X11_GRAB_BIN="$<TARGET_FILE:x11_grab>")
 add_dependencies(window_test crystals x11_close x11_grab)

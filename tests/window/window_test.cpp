@@ -396,6 +396,19 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
     expectMatch(grab, opaque, "x11_grab");
 }
 
+// The overlay: shown by --overlay, hidden and shown again by Tab. Hidden, the frame is today's
+// golden picture; shown, the same frame differs and is drawn again the same.
+TEST_P(Window, OverlayTabHidesAndShowsIt) {
+    const auto r = run("overlay_tab", {"--size", "320x180", "--overlay", "--script",
+                                       "P@1,Tab@2,P@3,Tab@4,P@5,Escape@6"});
+    expectClean(r);
+    ASSERT_EQ(r.shots.size(), 3u) << r.log;
+    const t::Image golden = t::loadPng(fs::path(CRYSTALS_GOLDEN_DIR) / "first_frame.png");
+    expectDiffer(r.shots[0], golden, "overlay shown");
+    expectMatch(r.shots[1], golden, "overlay_hidden");
+    expectMatch(r.shots[2], r.shots[0], "overlay_shown_again");
+}
+
 TEST_P(Window, CloseButtonExitsWithinASecond) {
     const fs::path dir = this->dir("close");
     const pid_t pid = t::spawn(program({"--size", kSize}), {.cwd = dir, .log = dir / "log.txt"});
@@ -411,6 +424,74 @@ TEST_P(Window, CloseButtonExitsWithinASecond) {
     ASSERT_TRUE(status.has_value()) << "closing did not end the program: " << log;
     EXPECT_EQ(*status, 0) << log;
     EXPECT_LT(seconds, 1.0) << log;
+}
+
+// The overlay through X itself (xdotool): Tab shows it, a drag over the panel leaves the
+// camera alone while one beside it turns it, and a click on its F button starts the emerald.
+TEST_F(WindowTest, OverlayTakesTheMouseOverItsPanel) {
+    const fs::path dir = workDir("overlay_x11");
+    const pid_t pid =
+        t::spawn({CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe", "--size", "640x360"},
+                 {.cwd = dir, .log = dir / "log.txt"});
+    const std::string id = windowOf(pid);
+    if (id.empty()) {
+        t::kill(pid);
+        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
+    }
+    auto xdotool = [&](std::vector<std::string> args) {
+        args.insert(args.begin(), "xdotool");
+        EXPECT_EQ(t::run(args, {}), 0) << args[1];
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a few frames
+    };
+    auto waitForLog = [&](const std::string& text, size_t count) {
+        for (int i = 0; i < 400; ++i) {
+            const std::string log = t::readFile(dir / "log.txt");
+            size_t n = 0;
+            for (size_t at = log.find(text); at != std::string::npos; at = log.find(text, at + 1))
+                ++n;
+            if (n >= count) return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        return false;
+    };
+    auto drag = [&](const char* x0, const char* y0, const char* x1, const char* y1) {
+        xdotool({"mousemove", "--window", id, x0, y0});
+        xdotool({"mousedown", "1"});
+        xdotool({"mousemove", "--window", id, x1, y1});
+        xdotool({"mouseup", "1"});
+    };
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    xdotool({"key", "--window", id, "Tab"});
+    EXPECT_TRUE(waitForLog("overlay shown", 1)) << t::readFile(dir / "log.txt");
+    xdotool({"key", "--window", id, "p"});
+    EXPECT_TRUE(waitForLog("screenshot: wrote", 1));
+    drag("150", "250", "290", "200");  // on the panel (the left 320 pixels)
+    xdotool({"key", "--window", id, "p"});
+    EXPECT_TRUE(waitForLog("screenshot: wrote", 2));
+    drag("420", "250", "560", "200");  // beside it
+    xdotool({"key", "--window", id, "p"});
+    EXPECT_TRUE(waitForLog("screenshot: wrote", 3));
+    // The F button, first on the panel's first row (ImGui's default style: a 19-pixel title
+    // bar, 8 pixels of padding, "F emerald" 71 pixels wide).
+    xdotool({"mousemove", "--window", id, "40", "36"});
+    xdotool({"click", "1"});
+    EXPECT_TRUE(waitForLog("emerald started from the overlay", 1)) << t::readFile(dir / "log.txt");
+    xdotool({"key", "--window", id, "Escape"});
+    const auto [status, seconds] = exitAfter(pid);
+    const std::string log = t::readFile(dir / "log.txt");
+    ASSERT_TRUE(status.has_value()) << "Escape did not end the program: " << log;
+    EXPECT_EQ(*status, 0) << log;
+    EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
+    EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
+
+    const auto paths = screenshotsIn(dir, log);
+    ASSERT_EQ(paths.size(), 3u) << log;
+    const t::Image before = t::loadPng(paths[0]), onPanel = t::loadPng(paths[1]),
+                   beside = t::loadPng(paths[2]);
+    // The scene below the frame panel (right, lower half): still after the drag on the panel,
+    // moved after the one beside it.
+    EXPECT_LT(changedShare(before, onPanel, 0.55, 0.55, 1, 1), 0.001);
+    EXPECT_GT(changedShare(onPanel, beside, 0.55, 0.55, 1, 1), 0.2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Present, Window, testing::Values("swapchain", "x11"),
