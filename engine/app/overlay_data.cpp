@@ -8,17 +8,17 @@ namespace crystals {
 namespace {
 
 struct TransformText {
-    std::string_view transformation, parameter;
+    std::string_view transformation, parameter, unit, verb;
 };
 
 TransformText describe(AnimationKind kind) {
     switch (kind) {
         case AnimationKind::Translate:
-            return {"translation along +Y", "height"};
+            return {"translation along +Y", "height", "", "translate"};
         case AnimationKind::Scale:
-            return {"uniform scaling", "scale factor"};
+            return {"uniform scaling", "scale factor", "", "scale"};
         case AnimationKind::Rotate:
-            return {"rotation about +Y", "angle (degrees)"};
+            return {"rotation about +Y", "angle", " deg", "rotate"};
     }
     return {};
 }
@@ -64,6 +64,8 @@ void describeScene(OverlayData& data, const SceneState& scene, const FrameState&
         c.key = desc.key;
         c.transformation = text.transformation;
         c.parameter = text.parameter;
+        c.unit = text.unit;
+        c.verb = text.verb;
         c.value =
             parameterOf(desc.animation, poseAt(desc.animation, scene.animations[i], frame.time));
         c.animating = isRunning(scene.animations[i], desc.animation, frame.time);

@@ -23,6 +23,8 @@ struct CrystalPanel {
     char key = 0;                     // what starts it (F, G, H)
     std::string_view transformation;  // "translation along +Y", ...
     std::string_view parameter;       // "height", "scale factor", "angle"
+    std::string_view unit;            // after the value: "" or " deg"
+    std::string_view verb;            // the button's word: "translate", "scale", "rotate"
     float value = 0.0f;               // the parameter now (the angle in degrees)
     bool animating = false;
     glm::mat4 model{1.0f};

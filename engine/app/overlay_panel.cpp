@@ -12,33 +12,33 @@ namespace {
 
 const ImVec4 kChanging{1.0f, 0.85f, 0.25f, 1.0f};  // the entries the transformation moves
 
-// A column-major glm matrix as rows of a table, `changes` ([column][row]) highlighted.
+// A column-major glm matrix in rows, `changes` ([column][row]) highlighted. Plain text in
+// the window's clip rectangle (no table, whose columns clip apart): one draw for the lot.
 template <int N>
-void matrixTable(const char* id, const glm::mat<N, N, float>& m,
-                 const std::array<std::array<bool, 4>, 4>* changes = nullptr) {
-    if (!ImGui::BeginTable(id, N, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit))
-        return;
+void matrixRows(const glm::mat<N, N, float>& m,
+                const std::array<std::array<bool, 4>, 4>* changes = nullptr) {
     for (int row = 0; row < N; ++row)
         for (int column = 0; column < N; ++column) {
-            ImGui::TableNextColumn();
+            if (column) ImGui::SameLine();
             float v = m[column][row];
             if (std::abs(v) < 5e-4f) v = 0.0f;  // no "-0.000" for cos(90 degrees)
             if (changes && (*changes)[size_t(column)][size_t(row)])
-                ImGui::TextColored(kChanging, "%7.3f", v);
+                ImGui::TextColored(kChanging, "%6.3f", v);
             else
-                ImGui::Text("%7.3f", v);
+                ImGui::Text("%6.3f", v);
         }
-    ImGui::EndTable();
+    ImGui::Spacing();
 }
 
 void crystalSection(const CrystalPanel& c, bool& showNormal) {
     ImGui::Text("%.*s: %.*s", int(c.name.size()), c.name.data(), int(c.transformation.size()),
                 c.transformation.data());
-    ImGui::Text("%.*s = %.3f", int(c.parameter.size()), c.parameter.data(), c.value);
+    ImGui::Text("%.*s = %.3f%.*s", int(c.parameter.size()), c.parameter.data(), c.value,
+                int(c.unit.size()), c.unit.data());
     ImGui::SameLine();
-    ImGui::Checkbox("normal matrix", &showNormal);
-    matrixTable<4>("model", c.model, &c.changes);
-    if (showNormal) matrixTable<3>("normal", c.normalMatrix);
+    ImGui::Checkbox("normal", &showNormal);
+    matrixRows<4>(c.model, &c.changes);
+    if (showNormal) matrixRows<3>(c.normalMatrix);
 }
 
 void cameraSection(const CameraPanel& camera, OverlayActions& actions) {
@@ -47,9 +47,10 @@ void cameraSection(const CameraPanel& camera, OverlayActions& actions) {
     ImGui::Text("direction %6.3f %6.3f %6.3f", camera.direction.x, camera.direction.y,
                 camera.direction.z);
     ImGui::TextUnformatted("view, then projection");
-    matrixTable<4>("view", camera.view);
-    matrixTable<4>("projection", camera.projection);
+    matrixRows<4>(camera.view);
+    matrixRows<4>(camera.projection);
     float fov = camera.fovDegrees;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
     if (ImGui::SliderFloat("field of view", &fov, 10.0f, 120.0f, "%.1f deg"))
         actions.fovDegrees = fov;
 }
@@ -58,7 +59,7 @@ void frameSection(const FramePanel& frame) {
     ImGui::TextWrapped("%s", frame.device.c_str());
     ImGui::Text("frame %.2f ms, %.1f frames/s%s", frame.frameMs, frame.framesPerSecond,
                 frame.fixedClock ? "," : "");
-    if (frame.fixedClock) ImGui::TextUnformatted("on the fixed clock: frame k at k/60 s");
+    if (frame.fixedClock) ImGui::TextUnformatted("fixed clock: frame k at k/60 s");
     const float top =
         std::max(34.0f, frame.history.empty()
                             ? 0.0f
@@ -129,6 +130,19 @@ void OverlayPanel::noteWindow() {
 const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInput& input,
                                       OverlayActions& actions) {
     ImGui::SetCurrentContext(context_);
+    // ImGui sizes a window that fits its contents on its first frame without drawing it: that
+    // frame is laid out twice, so that every frame shows the whole panel.
+    if (!built_) {
+        OverlayActions none;
+        layOut(data, input, none);
+        built_ = true;
+    }
+    layOut(data, input, actions);
+    return ImGui::GetDrawData();
+}
+
+void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
+                          OverlayActions& actions) {
     applyScale(input.contentScale > 0.0f ? input.contentScale : 1.0f);
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = {input.displaySize.x, input.displaySize.y};
@@ -141,7 +155,7 @@ const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInpu
     constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                         ImGuiWindowFlags_NoCollapse |
                                         ImGuiWindowFlags_NoSavedSettings;
-    const float width = std::min(330.0f * scale_, 0.5f * input.displaySize.x);
+    const float width = std::min(250.0f * scale_, 0.5f * input.displaySize.x);
     ImGui::SetNextWindowPos({0.0f, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowSize({width, input.displaySize.y}, ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.7f);
@@ -152,7 +166,7 @@ const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInpu
     for (size_t i = 0; i < data.crystals.size(); ++i) {
         if (i) ImGui::SameLine();
         const CrystalPanel& c = data.crystals[i];
-        const std::string label = std::string(1, c.key) + " " + std::string(c.name);
+        const std::string label = std::string(1, c.key) + " " + std::string(c.verb);
         if (ImGui::Button(label.c_str())) actions.trigger = i;
     }
     if (ImGui::CollapsingHeader("Crystals", ImGuiTreeNodeFlags_DefaultOpen))
@@ -165,7 +179,7 @@ const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInpu
         cameraSection(data.camera, actions);
     ImGui::End();
 
-    const float frameWidth = std::min(290.0f * scale_, input.displaySize.x - width);
+    const float frameWidth = std::min(250.0f * scale_, input.displaySize.x - width);
     ImGui::SetNextWindowPos({input.displaySize.x - frameWidth, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowSize({frameWidth, 0.0f}, ImGuiCond_Always);  // 0: the contents' height
     ImGui::SetNextWindowBgAlpha(0.7f);
@@ -175,7 +189,6 @@ const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInpu
     effectsSection(data, actions);
     ImGui::End();
     ImGui::Render();
-    return ImGui::GetDrawData();
 }
 
 }  // namespace crystals

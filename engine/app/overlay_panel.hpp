@@ -50,10 +50,12 @@ class OverlayPanel {
 
   private:
     void applyScale(float scale);
+    void layOut(const OverlayData& data, const OverlayInput& input, OverlayActions& actions);
     void noteWindow();  // inside Begin/End: remembers that window's rectangle
 
     ImGuiContext* context_;
     float scale_ = 0.0f;
+    bool built_ = false;
     std::array<bool, kCrystals.size()> showNormal_{};
     std::vector<std::array<glm::vec2, 2>> windows_;  // the last build's windows: min, max
 };

@@ -472,7 +472,7 @@ TEST_F(WindowTest, OverlayTakesTheMouseOverItsPanel) {
     xdotool({"key", "--window", id, "p"});
     EXPECT_TRUE(waitForLog("screenshot: wrote", 3));
     // The F button, first on the panel's first row (ImGui's default style: a 19-pixel title
-    // bar, 8 pixels of padding, "F emerald" 71 pixels wide).
+    // bar, 8 pixels of padding, "F translate" 85 pixels wide).
     xdotool({"mousemove", "--window", id, "40", "36"});
     xdotool({"click", "1"});
     EXPECT_TRUE(waitForLog("emerald started from the overlay", 1)) << t::readFile(dir / "log.txt");

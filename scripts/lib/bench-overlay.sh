@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Benchmark of the overlay (not a test): what --overlay costs per frame at 1280x720 on
+# lavapipe, headless (--benchmark) and in a window under Xvfb (vsync off), as the median
+# frame time with it minus without it. Runs with and without alternate, ROUNDS times, so
+# that the machine's drift and load fall on both alike; each round's difference is printed,
+# then their median. Target: at most 1 ms a frame.
+# Usage: bash scripts/lib/bench-overlay.sh BUILD_DIR [ROUNDS] [FRAMES]
+set -euo pipefail
+
+build_dir=${1:?usage: bench-overlay.sh BUILD_DIR [ROUNDS] [FRAMES]}
+rounds=${2:-${OVERLAY_BENCH_ROUNDS:-5}}
+frames=${3:-${OVERLAY_BENCH_FRAMES:-300}}
+bin="$build_dir/engine/crystals"
+[ -x "$bin" ] || { echo "bench-overlay: $bin not found: build the crystals target" >&2; exit 2; }
+
+xvfb_pid=
+cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
+trap cleanup EXIT
+if [ -z "${DISPLAY:-}" ]; then
+    for n in $(seq 200 240); do
+        [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ] && continue
+        Xvfb ":$n" -screen 0 1920x1080x24 -nolisten tcp >/dev/null 2>&1 &
+        xvfb_pid=$!
+        export DISPLAY=":$n"
+        for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$n" ] && break; sleep 0.1; done
+        break
+    done
+fi
+
+# The median frame time (ms) of one run.
+headless_ms() {
+    "$bin" --benchmark --gpu llvmpipe --frames "$frames" --size 1280x720 "$@" |
+        sed -n 's/.*"median_ms": \([0-9.]*\).*/\1/p'
+}
+window_ms() {
+    "$bin" --gpu llvmpipe --size 1280x720 --vsync off --script "Escape@$frames" "$@" 2>&1 |
+        sed -n 's/.*window: .*(median \([0-9.]*\) ms.*/\1/p'
+}
+
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+echo "== overlay: $rounds rounds of $frames frames, 1280x720, lavapipe; median frame times (ms)"
+headless_deltas=() window_deltas=()
+for r in $(seq "$rounds"); do
+    h0=$(headless_ms) h1=$(headless_ms --overlay)
+    w0=$(window_ms) w1=$(window_ms --overlay)
+    [ -n "$h0" ] && [ -n "$h1" ] && [ -n "$w0" ] && [ -n "$w1" ] || {
+        echo "bench-overlay: a run failed (round $r)" >&2
+        exit 1
+    }
+    headless_deltas+=("$(awk -v a="$h1" -v b="$h0" 'BEGIN { printf "%.3f", a - b }')")
+    window_deltas+=("$(awk -v a="$w1" -v b="$w0" 'BEGIN { printf "%.3f", a - b }')")
+    printf 'round %d: headless %s -> %s, window %s -> %s\n' "$r" "$h0" "$h1" "$w0" "$w1"
+done
+hd=$(printf '%s\n' "${headless_deltas[@]}" | median)
+wd=$(printf '%s\n' "${window_deltas[@]}" | median)
+awk -v h="$hd" -v w="$wd" 'BEGIN {
+    printf "overlay cost, median of the rounds: headless %.2f ms, window %.2f ms a frame (target <= 1 ms: %s)\n",
+           h, w, (h <= 1 && w <= 1) ? "met" : "MISSED" }'
