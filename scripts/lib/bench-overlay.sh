@@ -27,10 +27,16 @@ if [ -z "${DISPLAY:-}" ]; then
     done
 fi
 
-# The median frame time (ms) of one run.
+# One headless run: its median frame time (ms), then the CPU time (ms, user + system, all
+# threads: lavapipe's rendering included) per frame, which the machine's load sways less.
 headless_ms() {
-    "$bin" --benchmark --gpu llvmpipe --frames "$frames" --size 1280x720 "$@" |
-        sed -n 's/.*"median_ms": \([0-9.]*\).*/\1/p'
+    local out
+    out=$(/usr/bin/time -f "cpu %U %S" "$bin" --benchmark --gpu llvmpipe -l 3 --frames "$frames" \
+        --size 1280x720 "$@" 2>&1)
+    local median cpu
+    median=$(sed -n 's/.*"median_ms": \([0-9.]*\).*/\1/p' <<<"$out")
+    cpu=$(awk -v n="$frames" '/^cpu / { printf "%.3f", 1000 * ($2 + $3) / n }' <<<"$out")
+    echo "$median $cpu"
 }
 window_ms() {
     "$bin" --gpu llvmpipe --size 1280x720 --vsync off --script "Escape@$frames" "$@" 2>&1 |
@@ -40,20 +46,24 @@ window_ms() {
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 echo "== overlay: $rounds rounds of $frames frames, 1280x720, lavapipe; median frame times (ms)"
-headless_deltas=() window_deltas=()
+headless_deltas=() cpu_deltas=() window_deltas=()
 for r in $(seq "$rounds"); do
-    h0=$(headless_ms) h1=$(headless_ms --overlay)
+    read -r h0 c0 <<<"$(headless_ms)"
+    read -r h1 c1 <<<"$(headless_ms --overlay)"
     w0=$(window_ms) w1=$(window_ms --overlay)
-    [ -n "$h0" ] && [ -n "$h1" ] && [ -n "$w0" ] && [ -n "$w1" ] || {
+    [ -n "$h0" ] && [ -n "$h1" ] && [ -n "$c0" ] && [ -n "$c1" ] && [ -n "$w0" ] && [ -n "$w1" ] || {
         echo "bench-overlay: a run failed (round $r)" >&2
         exit 1
     }
     headless_deltas+=("$(awk -v a="$h1" -v b="$h0" 'BEGIN { printf "%.3f", a - b }')")
+    cpu_deltas+=("$(awk -v a="$c1" -v b="$c0" 'BEGIN { printf "%.3f", a - b }')")
     window_deltas+=("$(awk -v a="$w1" -v b="$w0" 'BEGIN { printf "%.3f", a - b }')")
-    printf 'round %d: headless %s -> %s, window %s -> %s\n' "$r" "$h0" "$h1" "$w0" "$w1"
+    printf 'round %d: headless %s -> %s (CPU %s -> %s), window %s -> %s\n' "$r" "$h0" "$h1" \
+        "$c0" "$c1" "$w0" "$w1"
 done
 hd=$(printf '%s\n' "${headless_deltas[@]}" | median)
+cd_=$(printf '%s\n' "${cpu_deltas[@]}" | median)
 wd=$(printf '%s\n' "${window_deltas[@]}" | median)
-awk -v h="$hd" -v w="$wd" 'BEGIN {
-    printf "overlay cost, median of the rounds: headless %.2f ms, window %.2f ms a frame (target <= 1 ms: %s)\n",
-           h, w, (h <= 1 && w <= 1) ? "met" : "MISSED" }'
+awk -v h="$hd" -v c="$cd_" -v w="$wd" 'BEGIN {
+    printf "overlay cost, median of the rounds: headless %.2f ms (CPU %.2f ms), window %.2f ms a frame (target <= 1 ms: %s)\n",
+           h, c, w, (h <= 1 && w <= 1) ? "met" : "MISSED" }'
