@@ -13,19 +13,7 @@ frames=${3:-${OVERLAY_BENCH_FRAMES:-300}}
 bin="$build_dir/engine/crystals"
 [ -x "$bin" ] || { echo "bench-overlay: $bin not found: build the crystals target" >&2; exit 2; }
 
-xvfb_pid=
-cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
-trap cleanup EXIT
-if [ -z "${DISPLAY:-}" ]; then
-    for n in $(seq 200 240); do
-        [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ] && continue
-        Xvfb ":$n" -screen 0 1920x1080x24 -nolisten tcp >/dev/null 2>&1 &
-        xvfb_pid=$!
-        export DISPLAY=":$n"
-        for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$n" ] && break; sleep 0.1; done
-        break
-    done
-fi
+source "$(dirname "$0")/xvfb.sh"
 
 # One headless run: its median frame time (ms), then the CPU time (ms, user + system, all
 # threads: lavapipe's rendering included) per frame, which the machine's load sways less.

@@ -350,6 +350,12 @@ TEST(Options, NegativeNumberIsAValue) {
     EXPECT_TRUE(parse({"--camera", "-1,-2,-3:-1,0,0"}).camera);
 }
 
+TEST(Options, OverlayIsOffUnlessAsked) {
+    EXPECT_FALSE(parse({"--headless"}).overlay);
+    EXPECT_TRUE(parse({"--headless", "--overlay"}).overlay);
+    EXPECT_TRUE(parse({"--overlay"}).overlay);
+}
+
 TEST(Options, UsageListsEveryOption) {
     const std::string usage = usageText();
     for (const char* part : {"--headless",
@@ -360,6 +366,7 @@ TEST(Options, UsageListsEveryOption) {
                              "--effects LIST",
                              "--camera X,Y,Z:DX,DY,DZ",
                              "--fov DEG",
+                             "--overlay",
                              "-a, --msaa N",
                              "--gpu INDEX|NAME",
                              "--list-gpus",

@@ -22,6 +22,7 @@ TEST(Input, KeysMapToTheirCommands) {
     EXPECT_EQ(crystals::commandForKey(GLFW_KEY_F12).kind, Kind::Screenshot);
     EXPECT_EQ(crystals::commandForKey(GLFW_KEY_F11).kind, Kind::ToggleFullscreen);
     EXPECT_EQ(crystals::commandForKey(GLFW_KEY_ESCAPE).kind, Kind::Quit);
+    EXPECT_EQ(crystals::commandForKey(GLFW_KEY_TAB).kind, Kind::ToggleOverlay);
     const KeyCommand one = crystals::commandForKey(GLFW_KEY_1);
     EXPECT_EQ(one.kind, Kind::ToggleEffect);
     EXPECT_EQ(one.effect, 0);
@@ -37,6 +38,7 @@ TEST(Input, EveryScriptKeyNameHasAGlfwKey) {
     EXPECT_EQ(crystals::glfwKeyForName("Escape"), GLFW_KEY_ESCAPE);
     EXPECT_EQ(crystals::glfwKeyForName("F"), GLFW_KEY_F);
     EXPECT_EQ(crystals::glfwKeyForName("1"), GLFW_KEY_1);
+    EXPECT_EQ(crystals::glfwKeyForName("Tab"), GLFW_KEY_TAB);
     EXPECT_FALSE(crystals::glfwKeyForName("f").has_value());
     EXPECT_FALSE(crystals::glfwKeyForName("Home").has_value());
 }

@@ -93,6 +93,18 @@ std::string windowOf(pid_t pid) {
     return id.substr(0, id.find('\n'));
 }
 
+// Waits up to 20 s for `text` to appear `count` times in the log file `log`.
+bool logShows(const fs::path& log, const std::string& text, size_t count) {
+    for (int i = 0; i < 400; ++i) {
+        const std::string now = t::readFile(log);
+        size_t n = 0;
+        for (size_t at = now.find(text); at != std::string::npos; at = now.find(text, at + 1)) ++n;
+        if (n >= count) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+}
+
 struct TimedExit {
     std::optional<int> status;  // nullopt: still running after 10 s (then killed)
     double seconds;             // from the call to the exit
@@ -345,15 +357,7 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
         EXPECT_EQ(t::run(args, {}), 0) << args[1];
     };
     auto waitForLog = [&](const std::string& text, size_t count) {
-        for (int i = 0; i < 400; ++i) {
-            const std::string log = t::readFile(dir / "log.txt");
-            size_t n = 0;
-            for (size_t at = log.find(text); at != std::string::npos; at = log.find(text, at + 1))
-                ++n;
-            if (n >= count) return true;
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        }
-        return false;
+        return logShows(dir / "log.txt", text, count);
     };
     // The title shows frames/s and the effects (refreshed twice a second, once frames run).
     const std::regex titled(R"(^Demo Math - [0-9.]+ frames/s - effects: blur)");
@@ -444,15 +448,7 @@ TEST_F(WindowTest, OverlayTakesTheMouseOverItsPanel) {
         std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a few frames
     };
     auto waitForLog = [&](const std::string& text, size_t count) {
-        for (int i = 0; i < 400; ++i) {
-            const std::string log = t::readFile(dir / "log.txt");
-            size_t n = 0;
-            for (size_t at = log.find(text); at != std::string::npos; at = log.find(text, at + 1))
-                ++n;
-            if (n >= count) return true;
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        }
-        return false;
+        return logShows(dir / "log.txt", text, count);
     };
     auto drag = [&](const char* x0, const char* y0, const char* x1, const char* y1) {
         xdotool({"mousemove", "--window", id, x0, y0});
