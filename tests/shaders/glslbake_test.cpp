@@ -109,7 +109,7 @@ TEST(BakedPrograms, AreValid) {
         files.push_back(list.substr(start, comma - start));
         start = comma + 1;
     }
-    EXPECT_EQ(files.size(), 15u);  // 5 programs x (vert, frag, reflect)
+    EXPECT_EQ(files.size(), 18u);  // 6 programs x (vert, frag, reflect)
     const std::filesystem::path archive = CRYSTALS_ARCHIVE_DIR;
     size_t modules = 0, reflections = 0;
     for (const std::string& f : files) {
@@ -125,8 +125,8 @@ TEST(BakedPrograms, AreValid) {
             ++reflections;
         }
     }
-    EXPECT_EQ(modules, 10u);
-    EXPECT_EQ(reflections, 5u);
+    EXPECT_EQ(modules, 12u);
+    EXPECT_EQ(reflections, 6u);
 
     const glsl::Program crystal =
         glsl::compileProgram(shader_test::builtinSource("scene/crystal.vert"),
