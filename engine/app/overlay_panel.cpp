@@ -157,7 +157,8 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
                                         ImGuiWindowFlags_NoSavedSettings;
     const float width = std::min(250.0f * scale_, 0.5f * input.displaySize.x);
     ImGui::SetNextWindowPos({0.0f, 0.0f}, ImGuiCond_Always);
-    ImGui::SetNextWindowSize({width, input.displaySize.y}, ImGuiCond_Always);
+    // Only as tall as its contents (at most the frame): every pixel of it is blended.
+    ImGui::SetNextWindowSize({width, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.7f);
     windows_.clear();
     ImGui::Begin("The math on screen", nullptr, kFixed);

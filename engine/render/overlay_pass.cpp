@@ -131,8 +131,10 @@ OverlayPass::OverlayPass(const vk::Device& device, ProgramBinary program, const 
       renderPass_(createOverlayPass(device)),
       program_(device, std::move(program)),
       atlas_(uploadAtlas(device, uploads, atlas)),
-      sampler_(
-          vk::createClampedSampler(device, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, 0.0f)),
+      // Nearest: the glyphs sit on whole pixels at scale 1, and on lavapipe the overlay's
+      // shader runs for every blended pixel: a bilinear fetch there cost a quarter more.
+      sampler_(vk::createClampedSampler(device, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                        0.0f)),
       set_(pool.allocate(program_.setLayout())),
       uniforms_(program_.reflection(), program_.name()),
       geometry_(framesInFlight) {
