@@ -12,6 +12,7 @@ crystals_add_layer(render
     scene_draws.cpp
     post_chain.cpp
     overlay_pass.cpp
+    color_pass.cpp
     background_compile.cpp
     effect_loader.cpp
     renderer.cpp

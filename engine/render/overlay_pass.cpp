@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "core/error.hpp"
+#include "render/color_pass.hpp"
 #include "render/gl_conventions.hpp"
 #include "vk/check.hpp"
 #include "vk/pipeline.hpp"
@@ -18,49 +19,19 @@ namespace {
 static_assert(sizeof(ImDrawIdx) == 2, "the overlay binds 16-bit indices");
 
 vk::UniqueRenderPass createOverlayPass(const vk::Device& device) {
-    // Drawn over the finished frame: its contents are loaded and it stays sampleable.
-    VkAttachmentDescription attachment{0,
-                                       kColorFormat,
-                                       VK_SAMPLE_COUNT_1_BIT,
-                                       VK_ATTACHMENT_LOAD_OP_LOAD,
-                                       VK_ATTACHMENT_STORE_OP_STORE,
-                                       VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                                       VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkAttachmentReference color{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkSubpassDescription subpass{};
-    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    subpass.colorAttachmentCount = 1;
-    subpass.pColorAttachments = &color;
-    VkSubpassDependency dependencies[2]{};
-    // The pass that wrote the image (and earlier reads of it: effects, readback, blit) before
-    // our blending reads and writes it; afterwards, the output stage's sampling or copy.
-    dependencies[0] = {VK_SUBPASS_EXTERNAL,
-                       0,
-                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                           VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                       VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-                       VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-                       0};
-    dependencies[1] = {0,
-                       VK_SUBPASS_EXTERNAL,
-                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT,
-                       0};
-    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    info.attachmentCount = 1;
-    info.pAttachments = &attachment;
-    info.subpassCount = 1;
-    info.pSubpasses = &subpass;
-    info.dependencyCount = 2;
-    info.pDependencies = dependencies;
-    VkRenderPass pass;
-    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-    return vk::UniqueRenderPass(device, pass);
+    // Drawn over the finished frame: its contents are loaded. The pass that wrote the image
+    // (and earlier reads of it: effects, readback, blit) before our blending reads and writes it.
+    const VkSubpassDependency entry{
+        VK_SUBPASS_EXTERNAL,
+        0,
+        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+            VK_PIPELINE_STAGE_TRANSFER_BIT,
+        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+        VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+        0};
+    return createColorPass(device, VK_ATTACHMENT_LOAD_OP_LOAD,
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, entry);
 }
 
 // ImDrawVert's fields by the overlay program's input names.

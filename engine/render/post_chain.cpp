@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "render/color_pass.hpp"
 #include "render/gl_conventions.hpp"
 #include "vk/check.hpp"
 #include "vk/pipeline.hpp"
@@ -11,25 +12,10 @@ namespace crystals {
 namespace {
 
 vk::UniqueRenderPass createPostPass(const vk::Device& device) {
-    // The full-screen triangle covers every pixel: the old contents are never loaded.
-    VkAttachmentDescription attachment{0,
-                                       kColorFormat,
-                                       VK_SAMPLE_COUNT_1_BIT,
-                                       VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                                       VK_ATTACHMENT_STORE_OP_STORE,
-                                       VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                                       VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                                       VK_IMAGE_LAYOUT_UNDEFINED,
-                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkAttachmentReference color{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkSubpassDescription subpass{};
-    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    subpass.colorAttachmentCount = 1;
-    subpass.pColorAttachments = &color;
-    VkSubpassDependency dependencies[2]{};
-    // Earlier reads (the previous effect or frame, the readback) and writes of this image end
-    // before it is written; the input written by the pass before is visible to our sampling.
-    dependencies[0] = {
+    // The full-screen triangle covers every pixel: the old contents are never loaded. Earlier
+    // reads (the previous effect or frame, the readback) and writes of this image end before it
+    // is written; the input written by the pass before is visible to our sampling.
+    const VkSubpassDependency entry{
         VK_SUBPASS_EXTERNAL,
         0,
         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
@@ -38,23 +24,8 @@ vk::UniqueRenderPass createPostPass(const vk::Device& device) {
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT,
         0};
-    dependencies[1] = {0,
-                       VK_SUBPASS_EXTERNAL,
-                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT,
-                       0};
-    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    info.attachmentCount = 1;
-    info.pAttachments = &attachment;
-    info.subpassCount = 1;
-    info.pSubpasses = &subpass;
-    info.dependencyCount = 2;
-    info.pDependencies = dependencies;
-    VkRenderPass pass;
-    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-    return vk::UniqueRenderPass(device, pass);
+    return createColorPass(device, VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_IMAGE_LAYOUT_UNDEFINED,
+                           entry);
 }
 
 }  // namespace
