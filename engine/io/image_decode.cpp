@@ -56,7 +56,6 @@ Context openPng(std::span<const std::byte> bytes, const std::string& label, spng
     check(spng_set_image_limits(ctx.get(), kMaxSide, kMaxSide), label);
     check(spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()), label);
     check(spng_get_ihdr(ctx.get(), &ihdr), label);
-    checkPlausibleSize(ihdr, bytes.size(), label);
     return ctx;
 }
 
@@ -71,6 +70,7 @@ ImageSize readImageSize(std::span<const std::byte> bytes, const std::string& lab
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label) {
     spng_ihdr ihdr{};
     const Context ctx = openPng(bytes, label, ihdr);
+    checkPlausibleSize(ihdr, bytes.size(), label);
     size_t size = 0;
     check(spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size), label);
     DecodedImage image;
