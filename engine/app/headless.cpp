@@ -136,6 +136,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     SceneState scene = startScene(o);
     // A range starting later: the keys of earlier frames pressed at their own times.
     events.pressBefore(o.firstFrame, scene, fixedFrameTime);
+    if (overlay) overlay->recordEarlierFrames(o.firstFrame, float(1000.0 / kFixedFrameRate));
     Progress progress(o.frames);
     const auto start = Clock::now();
     // ms since start; the intervals only for --benchmark's exact percentiles.

@@ -2,6 +2,8 @@
 
 #include "app/window_stats.hpp"
 
+#include <algorithm>
+
 namespace crystals {
 
 Overlay::Overlay(const Options& o, std::string device, bool window)
@@ -10,6 +12,10 @@ Overlay::Overlay(const Options& o, std::string device, bool window)
     data_.frame.fixedClock = !window || !o.script.empty();
     data_.vsync = o.vsync;
     data_.window = window;
+}
+
+void Overlay::recordEarlierFrames(uint32_t count, float frameMs) {
+    for (uint32_t i = 0; i < std::min<uint32_t>(count, kFrameHistory); ++i) history_.add(frameMs);
 }
 
 const ImDrawData* Overlay::build(const SceneState& scene, const FrameState& frame, float fovDegrees,

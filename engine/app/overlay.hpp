@@ -3,6 +3,7 @@
 // and its ImGui panel.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "app/options.hpp"
@@ -26,6 +27,9 @@ class Overlay {
     const ImDrawData* build(const SceneState& scene, const FrameState& frame, float fovDegrees,
                             const Renderer& renderer, float frameMs, const OverlayInput& input,
                             OverlayActions& actions);
+    // A range that starts at frame `count` (--first-frame): the frames before it enter the
+    // history as if drawn, so that a piece's panel equals the same frame's in one whole run.
+    void recordEarlierFrames(uint32_t count, float frameMs);
     // The data the last shown panel was built from.
     const OverlayData& data() const { return data_; }
     // `point` (frame pixels from the top left) is on the shown panel: clicks and drags there

@@ -208,6 +208,26 @@ TEST_F(Sequence, PiecesRunByParallelMatchOneRun) {
     }
 }
 
+// With --overlay too: its frame-time plot counts the frames before a piece as drawn, so a
+// piece's frames are the same bytes as one run's (640x360: the plot is on screen).
+TEST_F(Sequence, OverlayPieceMatchesOneRun) {
+    fs::create_directories(work() / "one");
+    fs::create_directories(work() / "piece");
+    Result r = run(
+        command({"--overlay", "--frames", "6", "--out", (work() / "one" / "f-%04d.png").string()},
+                "640x360"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    r = run(command({"--overlay", "--first-frame", "4", "--frames", "2", "--out",
+                     (work() / "piece" / "f-%04d.png").string()},
+                    "640x360"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (int k = 4; k < 6; ++k) {
+        const std::string one = readFile(work() / "one" / pngName(k));
+        ASSERT_FALSE(one.empty()) << pngName(k);
+        EXPECT_TRUE(one == readFile(work() / "piece" / pngName(k))) << "frame " << k << " differs";
+    }
+}
+
 TEST_F(Sequence, Mp4HoldsEveryFrameAt60PerSecond) {
     const Result r = headless({"--frames", "30", "--out", "anim.mp4"});
     ASSERT_EQ(r.status, 0) << r.output;
