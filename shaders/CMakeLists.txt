@@ -5,6 +5,7 @@ add_library(
   glsl_compiler STATIC
   compiler/src/compile.cpp
   compiler/src/compile_log.cpp
+  compiler/src/gl_compile_check.cpp
   compiler/src/glslang_process.cpp
   compiler/src/interface_check.cpp
   compiler/src/linked_program.cpp
@@ -22,7 +23,8 @@ target_link_libraries(
 if(CRYSTALS_SANITIZE OR CRYSTALS_FUZZ)
   # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
   set_source_files_properties(
-    compiler/src/compile.cpp compiler/src/linked_program.cpp compiler/src/reflection.cpp
+    compiler/src/compile.cpp compiler/src/gl_compile_check.cpp compiler/src/linked_program.cpp
+    compiler/src/reflection.cpp
     compiler/src/spirv_generation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 

@@ -10,7 +10,8 @@ target_compile_definitions(effects_user_test PRIVATE
   CRYSTALS_BIN="$<TARGET_FILE:crystals>"
   RESGEN_BIN="$<TARGET_FILE:resgen>"
   CRYSTALS_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
-  EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+  EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+  FUZZ_REGRESSIONS_DIR="${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/effect")
 add_dependencies(effects_user_test crystals resgen)
 add_test(NAME effects_user_test COMMAND effects_user_test --gtest_brief=1)
 set_tests_properties(effects_user_test PROPERTIES LABELS render TIMEOUT 600 WORKING_DIRECTORY

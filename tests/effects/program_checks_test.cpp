@@ -1,5 +1,6 @@
 // Programs that would draw a wrong picture are refused before any pipeline is built: an effect
-// with no fragment output, and a baked program (resgen bake, then --assets) whose .reflect
+// that GL would not compile (a uniform redeclared; once a glslang crash), an effect with no
+// fragment output, and a baked program (resgen bake, then --assets) whose .reflect
 // disagrees with its SPIR-V (taken from another program, or edited).
 #include <gtest/gtest.h>
 
@@ -80,6 +81,16 @@ TEST_F(ProgramChecks, EffectWithoutOutputIsRefused) {
     EXPECT_EQ(run.status, 1) << run.log;
     EXPECT_CONTAINS(run.log, effect("no_output.frag") + ": effect ");
     EXPECT_CONTAINS(run.log, "declares no fragment output");
+}
+
+// fuzz_effect's finding: under the relaxed Vulkan rules glslang dereferenced null on this file
+// (SIGSEGV); GL's compile reports the redefinition.
+TEST_F(ProgramChecks, RedeclaredUniformIsRefused) {
+    const std::string file = std::string(FUZZ_REGRESSIONS_DIR) + "/uniform_redeclared_in_list.frag";
+    const RunResult run = runCrystals("redeclared", {"--effect", file});
+    EXPECT_EQ(run.status, 1) << run.log;
+    EXPECT_CONTAINS(run.log, file + ":6: 'time' : redefinition");
+    EXPECT_FALSE(fs::exists(workDir() / "redeclared.png"));
 }
 
 TEST_F(ProgramChecks, BakedEffectWithoutOutputIsRefused) {

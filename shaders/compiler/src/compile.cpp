@@ -1,6 +1,7 @@
 // compileProgram: glslang's front end, then SPIR-V whose interfaces are checked, and the
 // reflection completed from it.
 #include "compile_log.hpp"
+#include "gl_compile_check.hpp"
 #include "glsl/program.hpp"
 #include "glslang_process.hpp"
 #include "interface_check.hpp"
@@ -28,6 +29,8 @@ detail::ModuleInterface interfaceOf(const std::vector<uint32_t>& spirv, const St
 Program compileProgram(const Source& vertex, const Source& fragment) {
     const detail::GlslangLock glslang;
     const StagePaths paths{vertex.path, fragment.path};
+    detail::checkCompilesForGl(vertex, EShLangVertex);
+    detail::checkCompilesForGl(fragment, EShLangFragment);
     detail::Messages messages;
     const detail::LinkedProgram linked(vertex, fragment, paths, messages);
 

@@ -1,0 +1,16 @@
+// One stage parsed as an OpenGL driver would (GLSL 330 core, no SPIR-V rules), before the relaxed
+// Vulkan compile: GL's own errors for source that GL refuses. Under the relaxed Vulkan rules
+// glslang crashes on some of it (a loose uniform redeclared in a list, glslang 11.13).
+#pragma once
+
+#include <glslang/Public/ShaderLang.h>
+
+#include "glsl/program.hpp"
+
+namespace glsl::detail {
+
+// Throws CompileError with glslang's errors ("PATH:LINE: ...") when the stage does not compile
+// for OpenGL. Warnings are left to the Vulkan compile, which reports them too.
+void checkCompilesForGl(const Source& source, EShLanguage stage);
+
+}  // namespace glsl::detail
