@@ -29,8 +29,7 @@ detail::ModuleInterface interfaceOf(const std::vector<uint32_t>& spirv, const St
 Program compileProgram(const Source& vertex, const Source& fragment) {
     const detail::GlslangLock glslang;
     const StagePaths paths{vertex.path, fragment.path};
-    detail::checkCompilesForGl(vertex, EShLangVertex);
-    detail::checkCompilesForGl(fragment, EShLangFragment);
+    detail::checkCompilesForGl(vertex, fragment);
     detail::Messages messages;
     const detail::LinkedProgram linked(vertex, fragment, paths, messages);
 

@@ -1,12 +1,15 @@
 #include "gl_compile_check.hpp"
 
 #include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
 
 #include "compile_log.hpp"
 
 namespace glsl::detail {
+namespace {
 
-void checkCompilesForGl(const Source& source, EShLanguage stage) {
+// Adds the stage's errors to `messages`; false if it does not compile.
+bool compilesForGl(const Source& source, EShLanguage stage, Messages& messages) {
     const char* text = source.text.c_str();
     glslang::TShader shader(stage);
     shader.setStrings(&text, 1);
@@ -15,10 +18,17 @@ void checkCompilesForGl(const Source& source, EShLanguage stage) {
     shader.setEnvTarget(glslang::EShTargetNone, glslang::EShTargetSpv_1_0);
     const bool ok =
         shader.parse(GetDefaultResources(), 330, ECoreProfile, false, false, EShMsgDefault);
-    if (ok) return;
+    if (!ok) collectLog(shader.getInfoLog(), source.path, messages);
+    return ok;
+}
+
+}  // namespace
+
+void checkCompilesForGl(const Source& vertex, const Source& fragment) {
     Messages messages;
-    collectLog(shader.getInfoLog(), source.path, messages);
-    throwUnless(false, messages, source.path + ": compile failed");
+    const bool vsOk = compilesForGl(vertex, EShLangVertex, messages);
+    const bool fsOk = compilesForGl(fragment, EShLangFragment, messages);
+    throwUnless(vsOk && fsOk, messages, (vsOk ? fragment.path : vertex.path) + ": compile failed");
 }
 
 }  // namespace glsl::detail

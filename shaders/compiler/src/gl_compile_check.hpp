@@ -3,14 +3,12 @@
 // glslang crashes on some of it (a loose uniform redeclared in a list, glslang 11.13).
 #pragma once
 
-#include <glslang/Public/ShaderLang.h>
-
 #include "glsl/program.hpp"
 
 namespace glsl::detail {
 
-// Throws CompileError with glslang's errors ("PATH:LINE: ...") when the stage does not compile
-// for OpenGL. Warnings are left to the Vulkan compile, which reports them too.
-void checkCompilesForGl(const Source& source, EShLanguage stage);
+// Throws CompileError with glslang's errors of both stages ("PATH:LINE: ...") when either does
+// not compile for OpenGL. Warnings are left to the Vulkan compile, which reports them too.
+void checkCompilesForGl(const Source& vertex, const Source& fragment);
 
 }  // namespace glsl::detail

@@ -1,8 +1,9 @@
 // GLSL (OpenGL 3.3 core dialect) to Vulkan SPIR-V, with a GL-like reflection.
 //
 // A program is a vertex and a fragment shader written as for OpenGL 3.3: loose `uniform`s,
-// loose samplers, no set/binding qualifiers, varyings matched by name. compileProgram links both
-// stages as one program (glslang's relaxed Vulkan rules) and returns SPIR-V for Vulkan 1.1 with
+// loose samplers, no set/binding qualifiers, varyings matched by name. compileProgram parses each
+// stage as OpenGL would first (GL's errors for source GL refuses), then links both stages as one
+// program (glslang's relaxed Vulkan rules) and returns SPIR-V for Vulkan 1.1 with
 // this resource layout, the same in both stages:
 //   - descriptor set 0, binding 0: one uniform buffer holding every loose non-opaque uniform of
 //     both stages (the block is named `CrystalsUniforms`, std140 layout); absent when the program
