@@ -1,7 +1,8 @@
 // Programs that would draw a wrong picture are refused before any pipeline is built: an effect
-// with no fragment output, and a baked program (resgen bake, then --assets) whose .reflect
-// disagrees with its SPIR-V (taken from another program, or edited), or whose SPIR-V is not
-// valid (an id bound past the limit, a module cut short: SIGSEGV in the driver before).
+// that GL would not compile (a uniform redeclared; once a glslang crash), an effect with no
+// fragment output, and a baked program (resgen bake, then --assets) whose .reflect disagrees
+// with its SPIR-V (taken from another program, or edited), or whose SPIR-V is not valid (an id
+// bound past the limit, a module cut short: SIGSEGV in the driver before).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -81,6 +82,16 @@ TEST_F(ProgramChecks, EffectWithoutOutputIsRefused) {
     EXPECT_EQ(run.status, 1) << run.log;
     EXPECT_CONTAINS(run.log, effect("no_output.frag") + ": effect ");
     EXPECT_CONTAINS(run.log, "declares no fragment output");
+}
+
+// fuzz_effect's finding: under the relaxed Vulkan rules glslang dereferenced null on this file
+// (SIGSEGV); GL's compile reports the redefinition.
+TEST_F(ProgramChecks, RedeclaredUniformIsRefused) {
+    const std::string file = std::string(FUZZ_REGRESSIONS_DIR) + "/uniform_redeclared_in_list.frag";
+    const RunResult run = runCrystals("redeclared", {"--effect", file});
+    EXPECT_EQ(run.status, 1) << run.log;
+    EXPECT_CONTAINS(run.log, file + ":6: 'time' : redefinition");
+    EXPECT_FALSE(fs::exists(workDir() / "redeclared.png"));
 }
 
 TEST_F(ProgramChecks, BakedEffectWithoutOutputIsRefused) {

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "compile_log.hpp"
+#include "gl_compile_check.hpp"
 #include "glsl/program.hpp"
 #include "glslang_process.hpp"
 #include "interface_check.hpp"
@@ -30,6 +31,7 @@ detail::ModuleInterface interfaceOf(const std::vector<uint32_t>& spirv, const St
 Program compileProgram(const Source& vertex, const Source& fragment) {
     const detail::GlslangLock glslang;
     const StagePaths paths{vertex.path, fragment.path};
+    detail::checkCompilesForGl(vertex, fragment);
     detail::Messages messages;
     const detail::LinkedProgram linked(vertex, fragment, paths, messages);
 
