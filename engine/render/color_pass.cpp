@@ -40,4 +40,18 @@ vk::UniqueRenderPass createColorPass(const vk::Device& device, VkAttachmentLoadO
     return vk::UniqueRenderPass(device, pass);
 }
 
+vk::UniqueFramebuffer createColorFramebuffer(const vk::Device& device, VkRenderPass pass,
+                                             VkImageView view, VkExtent2D extent) {
+    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    info.renderPass = pass;
+    info.attachmentCount = 1;
+    info.pAttachments = &view;
+    info.width = extent.width;
+    info.height = extent.height;
+    info.layers = 1;
+    VkFramebuffer framebuffer;
+    VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
+    return vk::UniqueFramebuffer(device, framebuffer);
+}
+
 }  // namespace crystals

@@ -13,4 +13,8 @@ namespace crystals {
 vk::UniqueRenderPass createColorPass(const vk::Device& device, VkAttachmentLoadOp load,
                                      VkImageLayout initial, const VkSubpassDependency& entry);
 
+// A framebuffer of `pass` over the one image `view` of size `extent`.
+vk::UniqueFramebuffer createColorFramebuffer(const vk::Device& device, VkRenderPass pass,
+                                             VkImageView view, VkExtent2D extent);
+
 }  // namespace crystals

@@ -125,17 +125,8 @@ OverlayPass::OverlayPass(const vk::Device& device, ProgramBinary program, const 
 void OverlayPass::bindTargets(const RenderTargets& targets) {
     const vk::Image* images[] = {&targets.scene, &targets.post[0], &targets.post[1]};
     for (size_t i = 0; i < targets_.size(); ++i) {
-        VkImageView view = images[i]->view;
-        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-        info.renderPass = renderPass_;
-        info.attachmentCount = 1;
-        info.pAttachments = &view;
-        info.width = targets.extent.width;
-        info.height = targets.extent.height;
-        info.layers = 1;
-        VkFramebuffer framebuffer;
-        VK_CHECK(vkCreateFramebuffer(*device_, &info, nullptr, &framebuffer));
-        targets_[i] = {images[i]->image, vk::UniqueFramebuffer(*device_, framebuffer)};
+        targets_[i] = {images[i]->image, createColorFramebuffer(*device_, renderPass_,
+                                                                images[i]->view, targets.extent)};
     }
 }
 

@@ -103,17 +103,8 @@ const vk::Image& PostChain::blackTexture(glsl::SamplerKind kind) {
 
 void PostChain::bindTargets(const RenderTargets& targets, const UniformRing& ring) {
     for (size_t i = 0; i < 2; ++i) {
-        VkImageView view = targets.post[i].view;
-        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-        info.renderPass = renderPass_;
-        info.attachmentCount = 1;
-        info.pAttachments = &view;
-        info.width = targets.extent.width;
-        info.height = targets.extent.height;
-        info.layers = 1;
-        VkFramebuffer framebuffer;
-        VK_CHECK(vkCreateFramebuffer(*device_, &info, nullptr, &framebuffer));
-        framebuffers_[i] = vk::UniqueFramebuffer(*device_, framebuffer);
+        framebuffers_[i] =
+            createColorFramebuffer(*device_, renderPass_, targets.post[i].view, targets.extent);
     }
     // The k-th enabled effect reads the scene (k = 0) or the ping-pong image the one before wrote.
     size_t k = 0;
