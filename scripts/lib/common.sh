@@ -34,7 +34,8 @@ CRYSTALS_PACKAGES=(
     parallel                                 # tests/app/sequence_test and scripts/bench anim:
                                              # --first-frame pieces run side by side (GNU parallel)
     clang libfuzzer-14-dev                   # tests/fuzz (preset fuzz, scripts/fuzz): libFuzzer
-                                             # targets of the parsers, ASan + UBSan
+    libclang-rt-14-dev                       # targets of the parsers, ASan + UBSan (clang's
+                                             # sanitizer runtimes: not pulled in without Recommends)
 )
 
 # Installs whatever of CRYSTALS_PACKAGES is missing; installs nothing when all are present.
