@@ -1,6 +1,7 @@
 crystals_add_layer(render
   SOURCES
     builtin_effects.cpp
+    chain_edit.cpp
     program.cpp
     program_limits.cpp
     uniforms.cpp
