@@ -65,6 +65,13 @@ void PostChain::replaceProgram(size_t index, ProgramBinary program) {
     old = std::move(effect);  // the old set goes back to the pool
 }
 
+void PostChain::edit(const ChainEdit& edit, std::optional<ProgramBinary> appended) {
+    if (edit.kind == ChainEdit::Kind::Append)
+        effects_.push_back(makeEffect(std::move(*appended)));
+    else
+        applyChainEdit(effects_, edit);  // a removed effect's set goes back to the pool
+}
+
 bool PostChain::needsDepth() const {
     return std::any_of(effects_.begin(), effects_.end(), [](const Effect& e) {
         return e.program->reflection().findSampler("depthTexture") != nullptr;

@@ -5,9 +5,11 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "render/chain_edit.hpp"
 #include "render/descriptors.hpp"
 #include "render/frame_state.hpp"
 #include "render/program.hpp"
@@ -39,6 +41,10 @@ class PostChain {
     // Hot reload: replaces effect `index`'s program and pipeline (the device must be idle);
     // bindTargets must run again before recording.
     void replaceProgram(size_t index, ProgramBinary program);
+    // An overlay edit that chainEditRefusal accepts: a move or removal here, `appended` (the
+    // built-in's program) added last for an Append. The device must be idle; bindTargets must
+    // run again before recording.
+    void edit(const ChainEdit& edit, std::optional<ProgramBinary> appended);
     // True when some effect samples depthTexture: the scene depth must then be kept, sampled.
     bool needsDepth() const;
 

@@ -36,20 +36,33 @@ std::vector<LoadedProgram> loadChain(ProgramLoader& loader, const RendererConfig
     return loaded;
 }
 
+std::vector<std::string> labelsOf(const RendererConfig& config, size_t count) {
+    std::vector<std::string> labels;
+    for (size_t i = 0; i < count; ++i)
+        labels.push_back(i < config.effects.size() ? config.effects[i]
+                                                   : "effect " + std::to_string(i + 1));
+    return labels;
+}
+
+// Under MSAA the depth is resolved by the scene pass (VK_KHR_depth_stencil_resolve).
+void checkDepthResolve(const std::string& user, VkSampleCountFlagBits samples,
+                       const vk::Device& device) {
+    if (samples != VK_SAMPLE_COUNT_1_BIT && !device.depthResolve())
+        throw Error(user + ": depthTexture with " + std::to_string(int(samples)) +
+                    " samples per pixel" +
+                    " needs a depth resolve (Vulkan 1.2 or "
+                    "VK_KHR_depth_stencil_resolve), which " +
+                    device.properties().deviceName +
+                    " does not offer; depthTexture needs single-sampled rendering there");
+}
+
 bool declaresDepth(const std::vector<LoadedProgram>& chain, VkSampleCountFlagBits samples,
                    const vk::Device& device) {
     const auto user = std::find_if(chain.begin(), chain.end(), [](const LoadedProgram& p) {
         return p.binary.reflection.findSampler("depthTexture") != nullptr;
     });
     if (user == chain.end()) return false;
-    // Under MSAA the depth is resolved by the scene pass (VK_KHR_depth_stencil_resolve).
-    if (samples != VK_SAMPLE_COUNT_1_BIT && !device.depthResolve())
-        throw Error("effect " + user->binary.name + ": depthTexture with " +
-                    std::to_string(int(samples)) + " samples per pixel" +
-                    " needs a depth resolve (Vulkan 1.2 or "
-                    "VK_KHR_depth_stencil_resolve), which " +
-                    device.properties().deviceName +
-                    " does not offer; depthTexture needs single-sampled rendering there");
+    checkDepthResolve("effect " + user->binary.name, samples, device);
     return true;
 }
 
@@ -79,11 +92,18 @@ VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t reque
     return static_cast<VkSampleCountFlagBits>(chosen);
 }
 
-std::string supportedSampleCounts(const vk::Device& device) {
+std::vector<uint32_t> supportedSampleCountList(const vk::Device& device) {
     const VkSampleCountFlags supported = device.framebufferSampleCounts();
-    std::string counts;
+    std::vector<uint32_t> counts;
     for (uint32_t n = 1; n <= 64; n *= 2)
-        if (supported & n) counts += (counts.empty() ? "" : ", ") + std::to_string(n);
+        if (supported & n) counts.push_back(n);
+    return counts;
+}
+
+std::string supportedSampleCounts(const vk::Device& device) {
+    std::string counts;
+    for (uint32_t n : supportedSampleCountList(device))
+        counts += (counts.empty() ? "" : ", ") + std::to_string(n);
     return counts;
 }
 
@@ -104,6 +124,7 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       loader_(assets, config.shaderDir, *log_),
       chain_(loadChain(loader_, config)),
       postSlots_(slotsOf(chain_)),
+      labels_(labelsOf(config, chain_.size())),
       keepDepth_(declaresDepth(chain_, config.samples, device)),
       scene_{loader_.loadBuiltin("crystal"), loader_.loadBuiltin("skybox")},
       sceneSlots_(slotsOf(scene_)),
@@ -137,6 +158,39 @@ void Renderer::resize(VkExtent2D extent) {
 void Renderer::setEffectEnabled(size_t index, bool enabled) {
     post_.setEnabled(index, enabled);
     post_.bindTargets(targets_, ring_);
+}
+
+void Renderer::editChain(const ChainEdit& edit) {
+    const std::string refusal = chainEditRefusal(edit, post_.size());
+    if (!refusal.empty()) throw Error(refusal);
+    if (edit.kind != ChainEdit::Kind::Append) {
+        post_.edit(edit, std::nullopt);
+        applyChainEdit(postSlots_, edit);
+        applyChainEdit(labels_, edit);
+    } else {
+        LoadedProgram added = loader_.loadEffect({EffectEntry::Kind::Named, edit.builtin});
+        if (added.binary.reflection.findSampler("depthTexture") && !targets_.depthSampled)
+            throw Error("effect " + edit.builtin +
+                        ": depthTexture was not declared at start-up, so the scene depth is not "
+                        "kept; restart with it in the chain");
+        post_.edit(edit, std::move(added.binary));
+        postSlots_.push_back(added.slot);
+        labels_.push_back(edit.builtin);
+    }
+    post_.bindTargets(targets_, ring_);
+}
+
+std::vector<uint32_t> Renderer::sampleChoices() const {
+    if (keepDepth_ && !device_->depthResolve()) return {1};
+    return supportedSampleCountList(*device_);
+}
+
+void Renderer::setSamples(VkSampleCountFlagBits samples) {
+    if (samples == scenePass_.samples()) return;
+    if (keepDepth_) checkDepthResolve("the post chain", samples, *device_);
+    scenePass_ = ScenePass(*device_, chooseDepthFormat(*device_, keepDepth_), samples, keepDepth_);
+    sceneDraws_.setScenePass(scenePass_.renderPass(), samples);
+    resize(targets_.extent);
 }
 
 void Renderer::reloadChangedShaders() {

@@ -39,7 +39,8 @@ struct RendererConfig {
 // The sample count to use for `requested` (a power of two; 1 = off): the largest supported
 // one not above it.
 VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested);
-// The sample counts `device` renders with, as "1, 2, 4".
+// The sample counts `device` renders with, ascending, and as "1, 2, 4".
+std::vector<uint32_t> supportedSampleCountList(const vk::Device& device);
 std::string supportedSampleCounts(const vk::Device& device);
 
 // Throws crystals::Error ("WxH: DEVICE renders from 1x1 up to MxN") when the device cannot
@@ -58,11 +59,25 @@ class Renderer {
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }
     uint32_t samples() const { return uint32_t(scenePass_.samples()); }
+    // The sample counts setSamples accepts: the device's, only 1 where the chain's
+    // depthTexture needs a depth resolve the device lacks.
+    std::vector<uint32_t> sampleChoices() const;
     // The post chain's effects (the --effects list), each on or off; a disabled one is skipped.
     // Changing one rebinds the chain's inputs: the device must be idle.
     size_t effectCount() const { return post_.size(); }
     bool effectEnabled(size_t index) const { return post_.enabled(index); }
     void setEffectEnabled(size_t index, bool enabled);
+    // Entry `index`'s label: its --effects name or --effect path (RendererConfig::effects), the
+    // name of a built-in appended on the overlay, else "effect N".
+    const std::string& effectLabel(size_t index) const { return labels_.at(index); }
+    // An overlay edit of the chain (render/chain_edit): moves and removals reorder what is
+    // loaded; an appended built-in is loaded and its pipeline made. The device must be idle.
+    // Throws crystals::Error, the chain unchanged, when the edit cannot apply.
+    void editChain(const ChainEdit& edit);
+    // MSAA changed on the overlay: the scene pass, its pipelines and the targets are made
+    // again for `samples` (one the device supports); the device must be idle. Throws
+    // crystals::Error, nothing changed, when an effect's depthTexture rules it out.
+    void setSamples(VkSampleCountFlagBits samples);
     // Hot reload: recompiles the programs whose files changed (--effect files, --shader-dir)
     // and swaps their pipelines once the device is idle; a failed compile is logged and the
     // last good pipeline kept. record() calls it first; cheap when nothing changed.
@@ -75,6 +90,7 @@ class Renderer {
     ProgramLoader loader_;
     std::vector<LoadedProgram> chain_;  // loaded before the passes; binaries moved to post_
     std::vector<int> postSlots_;        // the loader's slot of each effect (-1: not watched)
+    std::vector<std::string> labels_;   // each effect's label (effectLabel)
     bool keepDepth_;                    // some effect samples depthTexture
     std::vector<LoadedProgram> scene_;  // crystal, skybox; binaries moved to sceneDraws_
     std::vector<int> sceneSlots_;

@@ -31,17 +31,15 @@ std::vector<vk::VertexAttribute> vertexAttributes(const GpuProgram& program) {
 
 }  // namespace
 
-SceneDraws::Draw SceneDraws::makeDraw(ProgramBinary binary, bool isSkybox) {
-    const vk::Device& device = *device_;
-    auto program = std::make_unique<GpuProgram>(device, std::move(binary));
+vk::UniquePipeline SceneDraws::makePipeline(const GpuProgram& program, bool isSkybox) const {
     vk::PipelineDesc desc;
-    desc.vertex = program->vertex();
-    desc.fragment = program->fragment();
-    desc.layout = program->layout();
+    desc.vertex = program.vertex();
+    desc.fragment = program.fragment();
+    desc.layout = program.layout();
     desc.renderPass = pass_;
     desc.samples = samples_;
     desc.vertexStride = sizeof(Vertex);
-    desc.attributes = vertexAttributes(*program);
+    desc.attributes = vertexAttributes(program);
     desc.depthTest = true;
     desc.depthWrite = !isSkybox;
     desc.depthCompare = isSkybox ? VK_COMPARE_OP_LESS_OR_EQUAL : VK_COMPARE_OP_LESS;
@@ -50,7 +48,13 @@ SceneDraws::Draw SceneDraws::makeDraw(ProgramBinary binary, bool isSkybox) {
     // first would double the work where the tube of the torus knot overlaps itself. The
     // skybox is seen from inside.
     desc.cullMode = isSkybox ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
-    vk::UniquePipeline pipeline = vk::createGraphicsPipeline(device, desc);
+    return vk::createGraphicsPipeline(*device_, desc);
+}
+
+SceneDraws::Draw SceneDraws::makeDraw(ProgramBinary binary, bool isSkybox) {
+    const vk::Device& device = *device_;
+    auto program = std::make_unique<GpuProgram>(device, std::move(binary));
+    vk::UniquePipeline pipeline = makePipeline(*program, isSkybox);
     DescriptorSet set = pool_->allocate(program->setLayout());
     const SamplerBinding samplers[] = {{"skybox", cubemap_->image.view, cubemap_->sampler}};
     writeProgramSet(device, set, *program, ring_->buffer(), samplers);
@@ -74,6 +78,13 @@ void SceneDraws::replaceProgram(ProgramBinary program) {
     const bool isSkybox = program.name == "skybox";
     Draw& old = isSkybox ? skybox_ : crystal_;
     old = makeDraw(std::move(program), isSkybox);  // the old set goes back to the pool
+}
+
+void SceneDraws::setScenePass(VkRenderPass scenePass, VkSampleCountFlagBits samples) {
+    pass_ = scenePass;
+    samples_ = samples;
+    crystal_.pipeline = makePipeline(*crystal_.program, false);
+    skybox_.pipeline = makePipeline(*skybox_.program, true);
 }
 
 void SceneDraws::bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring) {

@@ -27,6 +27,9 @@ class SceneDraws {
                DescriptorPool& pool, const UniformRing& ring);
     // Hot reload of the program named "crystal" or "skybox" (the device must be idle).
     void replaceProgram(ProgramBinary program);
+    // A scene pass of another sample count (MSAA changed): the pipelines are made again for
+    // it; the device must be idle.
+    void setScenePass(VkRenderPass scenePass, VkSampleCountFlagBits samples);
     // Records inside the scene pass.
     void record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
                 const FrameState& state);
@@ -38,6 +41,7 @@ class SceneDraws {
         DescriptorSet set;
         UniformBlock uniforms;
     };
+    vk::UniquePipeline makePipeline(const GpuProgram& program, bool isSkybox) const;
     Draw makeDraw(ProgramBinary binary, bool isSkybox);
     void bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring);
 
