@@ -1,17 +1,17 @@
 #include "app/overlay.hpp"
 
-#include "app/window_stats.hpp"
+#include "render/builtin_effects.hpp"
 
 #include <algorithm>
 
 namespace crystals {
 
-Overlay::Overlay(const Options& o, std::string device, bool window)
-    : effectLabels_(o.effects), shown_(o.overlay) {
+Overlay::Overlay(const Options& o, std::string device, bool window) : shown_(o.overlay) {
     data_.frame.device = std::move(device);
     data_.frame.fixedClock = !window || !o.script.empty();
     data_.vsync = o.vsync;
-    data_.window = window;
+    if (!window) data_.vsyncLocked = "headless: vsync is the window's (--vsync)";
+    for (const char* name : builtinEffectNames()) data_.builtins.emplace_back(name);
 }
 
 void Overlay::recordEarlierFrames(uint32_t count, float frameMs) {
@@ -27,8 +27,9 @@ const ImDrawData* Overlay::build(const SceneState& scene, const FrameState& fram
     history_.describe(data_.frame);
     data_.effects.resize(renderer.effectCount());
     for (size_t i = 0; i < data_.effects.size(); ++i)
-        data_.effects[i] = {effectLabel(effectLabels_, i), renderer.effectEnabled(i)};
+        data_.effects[i] = {renderer.effectLabel(i), renderer.effectEnabled(i)};
     data_.samples = renderer.samples();
+    data_.sampleCounts = renderer.sampleChoices();
     return panel_.build(data_, input, actions);
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "app/options.hpp"
 #include "app/overlay_data.hpp"
@@ -20,6 +21,11 @@ class Overlay {
 
     OverlayAtlas atlas() const { return panel_.atlas(); }
     bool shown() const { return shown_; }
+    // What the vsync box shows: on or off, and why it cannot be switched (empty: it can).
+    void setVsync(bool on, std::string locked) {
+        data_.vsync = on;
+        data_.vsyncLocked = std::move(locked);
+    }
     void toggle() { shown_ = !shown_; }
 
     // Records the frame's interval and, when shown, builds the panel for `frame` (which must
@@ -40,7 +46,6 @@ class Overlay {
     OverlayPanel panel_;
     OverlayData data_;
     FrameHistory history_;
-    std::vector<std::string> effectLabels_;
     bool shown_;
 };
 

@@ -57,9 +57,11 @@ struct OverlayData {
     CameraPanel camera;
     FramePanel frame;
     std::vector<EffectPanel> effects;
-    uint32_t samples = 1;  // MSAA samples per pixel
+    std::vector<std::string> builtins;   // the built-in effects the chain can have appended
+    uint32_t samples = 1;                // MSAA samples per pixel
+    std::vector<uint32_t> sampleCounts;  // the choices: what the device renders with
     bool vsync = true;
-    bool window = false;  // the window's controls (vsync) apply
+    std::string vsyncLocked;  // why vsync cannot be switched here; empty when it can
 };
 
 // The crystals' and the camera's part, from the scene and the frame about to be recorded.

@@ -70,18 +70,60 @@ void frameSection(const FramePanel& frame) {
         ImVec2(ImGui::GetContentRegionAvail().x, 40.0f * ImGui::GetIO().FontGlobalScale));
 }
 
-void effectsSection(const OverlayData& data, OverlayActions& actions) {
-    if (data.effects.empty()) ImGui::TextUnformatted("chain: none (--effects)");
-    for (size_t i = 0; i < data.effects.size(); ++i) {
-        bool on = data.effects[i].enabled;
+// One row per effect: up, down, remove, and its checkbox.
+void effectRows(const OverlayData& data, OverlayActions& actions) {
+    if (data.effects.empty()) ImGui::TextUnformatted("chain: none");
+    const size_t count = data.effects.size();
+    for (size_t i = 0; i < count; ++i) {
         ImGui::PushID(int(i));
+        auto edit = [&](bool pressed, ChainEdit::Kind kind) {
+            if (pressed) actions.chainEdit = ChainEdit{kind, i, {}};
+        };
+        ImGui::BeginDisabled(i == 0);
+        edit(ImGui::ArrowButton("up", ImGuiDir_Up), ChainEdit::Kind::MoveUp);
+        ImGui::EndDisabled();
+        ImGui::SameLine();
+        ImGui::BeginDisabled(i + 1 == count);
+        edit(ImGui::ArrowButton("down", ImGuiDir_Down), ChainEdit::Kind::MoveDown);
+        ImGui::EndDisabled();
+        ImGui::SameLine();
+        edit(ImGui::Button("x"), ChainEdit::Kind::Remove);
+        ImGui::SameLine();
+        bool on = data.effects[i].enabled;
         const std::string label = std::to_string(i + 1) + ": " + data.effects[i].label;
         if (ImGui::Checkbox(label.c_str(), &on)) actions.toggleEffect = i;
         ImGui::PopID();
     }
-    ImGui::Text("MSAA %ux (--msaa)", data.samples);
-    ImGui::Text("vsync %s (--vsync%s)", data.vsync ? "on" : "off",
-                data.window ? "" : ", window only");
+    ImGui::BeginDisabled(count >= kMaxChainEffects);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+    if (ImGui::BeginCombo("##add", "add a built-in effect")) {
+        for (const std::string& name : data.builtins)
+            if (ImGui::Selectable(name.c_str()))
+                actions.chainEdit = ChainEdit{ChainEdit::Kind::Append, 0, name};
+        ImGui::EndCombo();
+    }
+    ImGui::EndDisabled();
+}
+
+void effectsSection(const OverlayData& data, OverlayActions& actions) {
+    effectRows(data, actions);
+    ImGui::TextUnformatted("MSAA");
+    for (uint32_t n : data.sampleCounts) {
+        ImGui::SameLine();
+        const std::string label = std::to_string(n) + "x";
+        if (ImGui::RadioButton(label.c_str(), n == data.samples) && n != data.samples)
+            actions.samples = n;
+    }
+    bool vsync = data.vsync;
+    ImGui::BeginDisabled(!data.vsyncLocked.empty());
+    if (ImGui::Checkbox("vsync", &vsync)) actions.toggleVsync = true;
+    ImGui::EndDisabled();
+    if (!data.vsyncLocked.empty()) {
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) &&
+            ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+            actions.vsyncLockedClicked = true;
+        ImGui::TextWrapped("%s", data.vsyncLocked.c_str());
+    }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "app/overlay_data.hpp"
+#include "render/chain_edit.hpp"
 #include "render/overlay_pass.hpp"
 
 struct ImGuiContext;
@@ -31,6 +32,10 @@ struct OverlayActions {
     std::optional<size_t> trigger;       // a crystal's button (index in kCrystals)
     std::optional<size_t> toggleEffect;  // an effect's checkbox (index in the chain)
     std::optional<float> fovDegrees;     // the field-of-view slider moved
+    std::optional<ChainEdit> chainEdit;  // an effect moved or removed, a built-in appended
+    std::optional<uint32_t> samples;     // an MSAA choice (samples per pixel)
+    bool toggleVsync = false;
+    bool vsyncLockedClicked = false;  // the disabled vsync box: the app says why
 };
 
 class OverlayPanel {

@@ -4,6 +4,8 @@
 // window is minimised.
 #include "app/window_app.hpp"
 
+#include <chrono>
+#include <cstdio>
 #include <optional>
 
 #define GLFW_INCLUDE_NONE
@@ -23,6 +25,7 @@
 #include "app/window_output.hpp"
 #include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
+#include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/check.hpp"
 #include "vk/instance.hpp"
@@ -48,13 +51,14 @@ class WindowApp final : public InputHandler {
           events_(o.events),
           script_(o.script, window_.handle(), *this, input_),
           motion_(o.sensitivity),
-          title_(window_, o.effects) {
+          title_(window_) {
         log.info(std::string("device: ") + gpu_.properties.deviceName);
         if (o.outGiven) {
             out_.emplace(o.out, o.framesGiven ? std::optional(o.frames) : std::nullopt, log);
             out_->checkWritable();  // before any frame, as headless
         }
         output_.emplace(o, gpu_, device_, surface_, window_, log);
+        overlay_.setVsync(output_->vsync(), output_->vsyncLocked());
         RendererConfig config = rendererConfig(o, output_->extent(), device_, log);
         config.overlayAtlas = overlay_.atlas();
         wordedAs<UnknownEffect>("--effects: ",
@@ -69,6 +73,9 @@ class WindowApp final : public InputHandler {
     void onMouseButton(int button, int action) override;
     void onCursor(glm::dvec2 position) override;
     void toggleEffect(size_t i);
+    void editChain(const ChainEdit& edit);
+    void setSamples(uint32_t samples);
+    void setVsync(bool on);
     void toggleOverlay();
     FrameState frameState(uint32_t frame) const;
     OverlayInput overlayInput(float seconds);
@@ -176,6 +183,58 @@ void WindowApp::apply(const OverlayActions& actions) {
         log_.info(std::string(kCrystals[*actions.trigger].name) + " started from the overlay");
     if (actions.fovDegrees) fov_ = *actions.fovDegrees;
     if (actions.toggleEffect) toggleEffect(*actions.toggleEffect);
+    if (actions.chainEdit) editChain(*actions.chainEdit);
+    if (actions.samples) setSamples(*actions.samples);
+    if (actions.toggleVsync) setVsync(!output_->vsync());
+    if (actions.vsyncLockedClicked) log_.info(output_->vsyncLocked());
+}
+
+// " (remade in 12.3 ms)": what a change on the panel stalled the frames for, wait included.
+std::string remadeIn(std::chrono::steady_clock::time_point start) {
+    char text[48];
+    std::snprintf(
+        text, sizeof text, " (remade in %.1f ms)",
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
+    return text;
+}
+
+void WindowApp::editChain(const ChainEdit& edit) {
+    const auto start = std::chrono::steady_clock::now();
+    const bool entry =
+        edit.kind != ChainEdit::Kind::Append && edit.index < renderer_->effectCount();
+    const std::string label = entry ? renderer_->effectLabel(edit.index) : "";
+    VK_CHECK(vkDeviceWaitIdle(device_));  // the frames in flight use the chain's pipelines
+    try {
+        renderer_->editChain(edit);
+    } catch (const Error& e) {
+        log_.error(std::string("overlay: the chain is unchanged: ") + e.what());
+        return;
+    }
+    log_.info(describeChainEdit(edit, label) + "; chain: " + describeChain(*renderer_) +
+              remadeIn(start));
+    title_.refresh(wallClock(), *renderer_);
+}
+
+void WindowApp::setSamples(uint32_t samples) {
+    const auto start = std::chrono::steady_clock::now();
+    VK_CHECK(vkDeviceWaitIdle(device_));  // the frames in flight use the scene's targets
+    try {
+        renderer_->setSamples(static_cast<VkSampleCountFlagBits>(samples));
+    } catch (const Error& e) {
+        log_.error(std::string("overlay: MSAA is unchanged: ") + e.what());
+        return;
+    }
+    log_.info("MSAA: " + std::to_string(renderer_->samples()) + " sample(s) per pixel" +
+              remadeIn(start));
+}
+
+void WindowApp::setVsync(bool on) {
+    const auto start = std::chrono::steady_clock::now();
+    output_->setVsync(on);
+    overlay_.setVsync(output_->vsync(), output_->vsyncLocked());
+    log_.info(std::string("vsync ") + (output_->vsync() ? "on" : "off") + ": " +
+              output_->describe() + remadeIn(start));
 }
 
 void WindowApp::onCursor(glm::dvec2 position) {
@@ -192,7 +251,7 @@ void WindowApp::toggleEffect(size_t i) {
     }
     VK_CHECK(vkDeviceWaitIdle(device_));  // the chain's bindings change
     renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
-    log_.info("effect " + effectLabel(o_.effects, i) +
+    log_.info("effect " + renderer_->effectLabel(i) +
               (renderer_->effectEnabled(i) ? " enabled" : " disabled"));
     title_.refresh(wallClock(), *renderer_);
 }

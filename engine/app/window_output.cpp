@@ -13,7 +13,7 @@ namespace crystals {
 
 WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::Device& device,
                            const Surface& surface, const Window& window, const Log& log)
-    : device_(&device), window_(&window), log_(&log) {
+    : device_(&device), window_(&window), log_(&log), surface_(&surface) {
     const bool x11 = presentsX11Images(o.present, gpu, window.handle());
     if (x11) {
         try {
@@ -21,11 +21,14 @@ WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::D
         } catch (const Error& e) {  // the window layer states the fact; this is the option's
             throw Error("--present x11: " + std::string(e.what()) + " (use --present swapchain)");
         }
+        vsyncLocked_ = "vsync: off, X11 images do not wait for it (--present swapchain)";
     } else {
-        swapchain_.emplace(device, surface, o.vsync, kColorFormat);
+        makeSwapchain(o.vsync);
         if (!swapchain_->presentModeFallback().empty())
             log.warning("--vsync off: " + swapchain_->presentModeFallback());
-        log.info("swapchain: " + swapchain_->describe());
+        const vk::Swapchain unsynced(device, surface, false, kColorFormat);  // creates nothing
+        if (!unsynced.presentModeFallback().empty())
+            vsyncLocked_ = "vsync: on, " + unsynced.presentModeFallback();
     }
     log.info(presentationText(o.present, x11));
     VkExtent2D extent = window.framebufferExtent();
@@ -39,6 +42,26 @@ WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::D
         x11Extent_ = extent;
         images_.emplace(device, *x11_, extent);
     }
+}
+
+void WindowOutput::makeSwapchain(bool vsync) {
+    swapchain_.emplace(*device_, *surface_, vsync, kColorFormat);
+    log_->info("swapchain: " + swapchain_->describe());
+}
+
+void WindowOutput::setVsync(bool on) {
+    if (!vsyncLocked_.empty() || on == vsync()) return;
+    // One swapchain per surface: the frames and the old swapchain go before the new one.
+    frames_.reset();  // waits for the device to be idle
+    swapchain_.reset();
+    makeSwapchain(on);
+    while (!swapchain_->recreate(window_->framebufferExtent()))
+        glfwWaitEvents();  // minimised since the click
+    frames_.emplace(*device_, *swapchain_);
+}
+
+bool WindowOutput::vsync() const {
+    return swapchain_ && swapchain_->presentMode() == VK_PRESENT_MODE_FIFO_KHR;
 }
 
 VkExtent2D WindowOutput::extent() const {

@@ -32,13 +32,24 @@ class WindowOutput {
     PresentFrames::Status draw(Renderer& renderer, const FrameState& state, Screenshot* shot);
     // "present mode FIFO" or "X11 images".
     std::string describe() const;
+    // Whether frames wait for the vertical blank: FIFO; never with X11 images.
+    bool vsync() const;
+    // Why vsync cannot be switched (X11 images, or a surface that offers only FIFO); empty
+    // when it can.
+    const std::string& vsyncLocked() const { return vsyncLocked_; }
+    // The overlay's vsync box: the swapchain made again with the other present mode (waits
+    // for the device to be idle). Only when vsyncLocked() is empty.
+    void setVsync(bool on);
 
   private:
     const vk::Device* device_;
     const Window* window_;
     const Log* log_;
+    const Surface* surface_;
+    std::string vsyncLocked_;
     std::optional<vk::Swapchain> swapchain_;  // or, presenting X11 images:
     std::optional<X11ImagePresenter> x11_;
+    void makeSwapchain(bool vsync);
     VkExtent2D x11Extent_{};
     // After what they present to: destroyed first (they wait for the device to be idle).
     std::optional<PresentFrames> frames_;  // swapchain

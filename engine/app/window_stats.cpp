@@ -4,8 +4,12 @@
 
 namespace crystals {
 
-std::string effectLabel(std::span<const std::string> labels, size_t i) {
-    return i < labels.size() ? labels[i] : "effect " + std::to_string(i + 1);
+std::string describeChain(const Renderer& renderer) {
+    std::string effects;
+    for (size_t i = 0; i < renderer.effectCount(); ++i)
+        effects += (effects.empty() ? "" : ", ") + renderer.effectLabel(i) +
+                   (renderer.effectEnabled(i) ? "" : " (off)");
+    return effects.empty() ? "none" : effects;
 }
 
 void WindowTitle::refresh(double now, const Renderer& renderer) {
@@ -13,12 +17,7 @@ void WindowTitle::refresh(double now, const Renderer& renderer) {
     char fps[64] = "";
     if (elapsed > 0 && frames_ > 0)
         std::snprintf(fps, sizeof fps, " - %.1f frames/s", frames_ / elapsed);
-    std::string effects;
-    for (size_t i = 0; i < renderer.effectCount(); ++i)
-        effects += (effects.empty() ? "" : ", ") + effectLabel(labels_, i) +
-                   (renderer.effectEnabled(i) ? "" : " (off)");
-    window_->setTitle(kWindowTitle + std::string(fps) +
-                      " - effects: " + (effects.empty() ? "none" : effects));
+    window_->setTitle(kWindowTitle + std::string(fps) + " - effects: " + describeChain(renderer));
     frames_ = 0;
     since_ = now;
 }

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <string>
 
 #include "app/frame_stats.hpp"
@@ -14,14 +13,13 @@ namespace crystals {
 
 inline constexpr const char* kWindowTitle = "Demo Math";
 
-// Chain entry `i`'s label: its --effects name or --effect path (`labels`), else "effect N".
-std::string effectLabel(std::span<const std::string> labels, size_t i);
+// The chain for the title and the log: "copy, invert (off)", or "none".
+std::string describeChain(const Renderer& renderer);
 
 class WindowTitle {
   public:
-    // `window` and `labels` must outlive the title.
-    WindowTitle(Window& window, std::span<const std::string> labels)
-        : window_(&window), labels_(labels) {}
+    // `window` must outlive the title.
+    explicit WindowTitle(Window& window) : window_(&window) {}
 
     // Sets the title now: the frames/s since the last refresh, and each effect, on or off.
     void refresh(double now, const Renderer& renderer);
@@ -30,7 +28,6 @@ class WindowTitle {
 
   private:
     Window* window_;
-    std::span<const std::string> labels_;
     uint32_t frames_ = 0;  // since `since_`
     double since_ = 0.0;
 };
