@@ -105,6 +105,13 @@ bool logShows(const fs::path& log, const std::string& text, size_t count) {
     return false;
 }
 
+// Runs xdotool with `args`, then leaves the program a few frames.
+void xdotool(std::vector<std::string> args) {
+    args.insert(args.begin(), "xdotool");
+    EXPECT_EQ(t::run(args, {}), 0) << args[1];
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+}
+
 struct TimedExit {
     std::optional<int> status;  // nullopt: still running after 10 s (then killed)
     double seconds;             // from the call to the exit
@@ -117,6 +124,19 @@ TimedExit exitAfter(pid_t pid) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
     if (!status) t::kill(pid);
     return {status, seconds};
+}
+
+// Escape through X: the program `pid` ends cleanly, status 0 and no warning or error in its
+// log file `log`, whose text is returned.
+std::string escapeAndExpectClean(const std::string& id, pid_t pid, const fs::path& log) {
+    xdotool({"key", "--window", id, "Escape"});
+    const auto [status, seconds] = exitAfter(pid);
+    const std::string text = t::readFile(log);
+    EXPECT_TRUE(status.has_value()) << "Escape did not end the program: " << text;
+    EXPECT_EQ(status.value_or(-1), 0) << text;
+    EXPECT_EQ(text.find("[warning]"), std::string::npos) << text;
+    EXPECT_EQ(text.find("[error]"), std::string::npos) << text;
+    return text;
 }
 
 // Every test runs in a temporary folder of its own (kept when it fails, with the failure
@@ -413,6 +433,67 @@ TEST_P(Window, OverlayTabHidesAndShowsIt) {
     expectMatch(r.shots[2], r.shots[0], "overlay_shown_again");
 }
 
+// The overlay's controls through X (xdotool), under --validate: an MSAA choice remakes the
+// scene pass, the vsync box remakes the swapchain with the other present mode and back (with
+// X11 images it is disabled and says why), an effect's down arrow reorders the chain and the
+// add combo appends a built-in. The frame panel's rows, at the right of a 640x480 window in
+// ImGui's default style, are 22 pixels apart.
+TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
+    // Window pixels of the controls: the first effect's row (up, down, remove, its box), the
+    // add combo and its third item, the MSAA radio buttons (1x, 4x: lavapipe's counts) and
+    // the vsync box below them, a row lower once the chain has three effects.
+    const std::string kDownX = "433", kFirstEffectY = "115";
+    const std::string kComboX = "500", kComboY = "160", kBlurItemY = "218";
+    const std::string kMsaa1X = "443", kMsaa4X = "490", kMsaaY = "184";
+    const std::string kVsyncX = "407", kVsyncY = "206", kMsaaAfterBlurY = "206";
+    const fs::path dir = this->dir("overlay_controls");
+    const pid_t pid =
+        t::spawn(program({"--size", "640x480", "--overlay", "--effects", "copy,invert"}),
+                 {.cwd = dir, .log = dir / "log.txt"});
+    const std::string id = windowOf(pid);
+    if (id.empty()) {
+        t::kill(pid);
+        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
+    }
+    auto click = [&](const std::string& x, const std::string& y) {
+        xdotool({"mousemove", "--window", id, x, y});
+        xdotool({"click", "1"});
+    };
+    auto logged = [&](const std::string& text, size_t count = 1) {
+        const bool shown = logShows(dir / "log.txt", text, count);
+        EXPECT_TRUE(shown) << text << ": " << t::readFile(dir / "log.txt");
+        return shown;
+    };
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    xdotool({"key", "--window", id, "p"});
+    logged("screenshot: wrote");
+    click(kMsaa4X, kMsaaY);
+    logged("MSAA: 4 sample(s) per pixel");
+    xdotool({"key", "--window", id, "p"});
+    logged("screenshot: wrote", 2);
+    click(kVsyncX, kVsyncY);
+    if (present() == "swapchain") {
+        logged("vsync off: present mode ");
+        click(kVsyncX, kVsyncY);
+        logged("vsync on: present mode FIFO");
+    } else {
+        logged("vsync: off, X11 images do not wait for it (--present swapchain)");
+    }
+    click(kDownX, kFirstEffectY);
+    logged("effect 1 (copy) moved down; chain: invert, copy");
+    click(kComboX, kComboY);
+    click(kComboX, kBlurItemY);
+    logged("blur appended; chain: invert, copy, blur");
+    click(kMsaa1X, kMsaaAfterBlurY);
+    logged("MSAA: 1 sample(s) per pixel");
+
+    const std::string log = escapeAndExpectClean(id, pid, dir / "log.txt");
+    // The still scene below the frame panel, before and after 4x MSAA: its edges changed.
+    const auto paths = screenshotsIn(dir, log);
+    ASSERT_EQ(paths.size(), 2u) << log;
+    EXPECT_GT(changedShare(t::loadPng(paths[0]), t::loadPng(paths[1]), 0.55, 0.55, 1, 1), 0.002);
+}
+
 TEST_P(Window, CloseButtonExitsWithinASecond) {
     const fs::path dir = this->dir("close");
     const pid_t pid = t::spawn(program({"--size", kSize}), {.cwd = dir, .log = dir / "log.txt"});
@@ -442,11 +523,6 @@ TEST_F(WindowTest, OverlayTakesTheMouseOverItsPanel) {
         t::kill(pid);
         FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
     }
-    auto xdotool = [&](std::vector<std::string> args) {
-        args.insert(args.begin(), "xdotool");
-        EXPECT_EQ(t::run(args, {}), 0) << args[1];
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a few frames
-    };
     auto waitForLog = [&](const std::string& text, size_t count) {
         return logShows(dir / "log.txt", text, count);
     };
@@ -472,13 +548,7 @@ TEST_F(WindowTest, OverlayTakesTheMouseOverItsPanel) {
     xdotool({"mousemove", "--window", id, "40", "36"});
     xdotool({"click", "1"});
     EXPECT_TRUE(waitForLog("emerald started from the overlay", 1)) << t::readFile(dir / "log.txt");
-    xdotool({"key", "--window", id, "Escape"});
-    const auto [status, seconds] = exitAfter(pid);
-    const std::string log = t::readFile(dir / "log.txt");
-    ASSERT_TRUE(status.has_value()) << "Escape did not end the program: " << log;
-    EXPECT_EQ(*status, 0) << log;
-    EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
-    EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
+    const std::string log = escapeAndExpectClean(id, pid, dir / "log.txt");
 
     const auto paths = screenshotsIn(dir, log);
     ASSERT_EQ(paths.size(), 3u) << log;
