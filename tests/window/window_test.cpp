@@ -435,14 +435,15 @@ TEST_P(Window, OverlayTabHidesAndShowsIt) {
 
 // The overlay's controls through X (xdotool), under --validate: an MSAA choice remakes the
 // scene pass, the vsync box remakes the swapchain with the other present mode and back (with
-// X11 images it is disabled and says why), an effect's down arrow reorders the chain and the
-// add combo appends a built-in. The frame panel's rows, at the right of a 640x480 window in
-// ImGui's default style, are 22 pixels apart.
+// X11 images it is disabled and says why), an effect's down arrow reorders the chain, the
+// add combo appends a built-in and an effect's remove button takes it out. The frame panel's rows,
+// at the right of a 640x480 window in ImGui's default style, are 22 pixels apart.
 TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
-    // Window pixels of the controls: the first effect's row (up, down, remove, its box), the
-    // add combo and its third item, the MSAA radio buttons (1x, 4x: lavapipe's counts) and
-    // the vsync box below them, a row lower once the chain has three effects.
-    const std::string kDownX = "433", kFirstEffectY = "115";
+    // Window pixels of the controls: the first and third effects' rows (up, down, remove, its box),
+    // the add combo and its third item, the MSAA radio buttons (1x, 4x: lavapipe's counts) and the
+    // vsync box below them, a row lower once the chain has three effects.
+    const std::string kDownX = "433", kRemoveX = "459", kFirstEffectY = "115",
+                      kThirdEffectY = "159";
     const std::string kComboX = "500", kComboY = "160", kBlurItemY = "218";
     const std::string kMsaa1X = "443", kMsaa4X = "490", kMsaaY = "184";
     const std::string kVsyncX = "407", kVsyncY = "206", kMsaaAfterBlurY = "206";
@@ -486,6 +487,8 @@ TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
     logged("blur appended; chain: invert, copy, blur");
     click(kMsaa1X, kMsaaAfterBlurY);
     logged("MSAA: 1 sample(s) per pixel");
+    click(kRemoveX, kThirdEffectY);
+    logged("effect 3 (blur) removed; chain: invert, copy");
 
     const std::string log = escapeAndExpectClean(id, pid, dir / "log.txt");
     // The still scene below the frame panel, before and after 4x MSAA: its edges changed.
