@@ -1,7 +1,7 @@
 // PNG encoding into memory, chosen by measurement for frame sequences (1280x720 frames of the
-// scene, one core; figures in docs/rendering.md): every row with the Sub filter, deflated by
-// libdeflate at level 1, and RGB when every pixel is opaque. Several times faster than
-// stb_image_write's five-filter search with zlib level 1, and smaller.
+// scene, one core; figures in docs/rendering.md): every row with the Sub filter, deflated as
+// Huffman-coded literals (io/zlib_literals), and RGB when every pixel is opaque. Twice as fast
+// as libdeflate's level 1 for 13% more bytes, ten times as fast as stb_image_write.
 #pragma once
 
 #include <cstdint>

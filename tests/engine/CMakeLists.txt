@@ -1,6 +1,6 @@
 # Unit tests of the engine's GPU-free modules: one executable per module, each linking the
 # layer it tests; all run again under ASan.
-foreach(module_layer options:app overlay_data:app animation:scene matrices:scene camera:scene png:io log:core)
+foreach(module_layer options:app overlay_data:app animation:scene matrices:scene camera:scene png:io deflate:io log:core)
   string(REPLACE ":" ";" pair ${module_layer})
   list(GET pair 0 module)
   list(GET pair 1 layer)
@@ -11,3 +11,4 @@ crystals_add_gtest(engine_image_compare_test SOURCES test_image_compare.cpp
                    LIBS crystals_test_support ASAN)
 target_compile_definitions(engine_image_compare_test PRIVATE
                            CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens")
+target_link_libraries(engine_deflate_test PRIVATE ZLIB::ZLIB)  # zlib inflates what we deflate

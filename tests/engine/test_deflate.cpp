@@ -1,0 +1,101 @@
+// The PNG encoder's own deflate: Huffman codes (limits, completeness, canonical order) and its
+// zlib streams, read back by zlib itself, an independent inflater.
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <numeric>
+#include <random>
+
+#include "io/huffman_code.hpp"
+#include "io/zlib_literals.hpp"
+
+namespace crystals::deflate {
+namespace {
+
+// Kraft's sum in units of 2^-maxBits: exactly 2^maxBits for a complete prefix code.
+uint64_t kraftSum(const std::vector<uint8_t>& lengths, unsigned maxBits) {
+    uint64_t sum = 0;
+    for (uint8_t len : lengths)
+        if (len > 0) sum += uint64_t{1} << (maxBits - len);
+    return sum;
+}
+
+std::vector<uint8_t> inflated(const std::vector<uint8_t>& stream, size_t expectedSize) {
+    std::vector<uint8_t> out(expectedSize + 1);
+    uLongf size = out.size();
+    EXPECT_EQ(uncompress(out.data(), &size, stream.data(), stream.size()), Z_OK);
+    out.resize(size);
+    return out;
+}
+
+TEST(HuffmanLengths, FrequentSymbolsGetShorterCodes) {
+    const std::vector<uint32_t> counts = {100, 1, 50, 0, 25};
+    const std::vector<uint8_t> lengths = huffmanLengths(counts, 15);
+    EXPECT_EQ(lengths[3], 0);
+    EXPECT_LE(lengths[0], lengths[2]);
+    EXPECT_LE(lengths[2], lengths[4]);
+    EXPECT_LE(lengths[4], lengths[1]);
+    EXPECT_EQ(kraftSum(lengths, 15), uint64_t{1} << 15);
+}
+
+TEST(HuffmanLengths, FibonacciCountsAreLimitedAndStayComplete) {
+    // Fibonacci counts make the deepest unlimited Huffman tree: 29 symbols, depth 28.
+    std::vector<uint32_t> counts = {1, 1};
+    while (counts.size() < 29)
+        counts.push_back(counts[counts.size() - 1] + counts[counts.size() - 2]);
+    for (unsigned maxBits : {7u, 15u}) {
+        const std::vector<uint8_t> lengths = huffmanLengths(counts, maxBits);
+        for (uint8_t len : lengths) {
+            EXPECT_GE(len, 1);
+            EXPECT_LE(len, maxBits);
+        }
+        EXPECT_EQ(kraftSum(lengths, maxBits), uint64_t{1} << maxBits) << maxBits;
+    }
+}
+
+TEST(HuffmanLengths, OneOrNoSymbolStillMakesACompleteCode) {
+    EXPECT_EQ(huffmanLengths(std::vector<uint32_t>{0, 0, 7, 0}, 15),
+              (std::vector<uint8_t>{1, 0, 1, 0}));
+    EXPECT_EQ(huffmanLengths(std::vector<uint32_t>{0, 0, 0}, 15), (std::vector<uint8_t>{1, 1, 0}));
+}
+
+TEST(CanonicalCodes, FollowTheExampleOfRfc1951) {
+    // RFC 1951 3.2.2: lengths (3, 3, 3, 3, 3, 2, 4, 4) give 010 011 100 101 110 00 1110 1111,
+    // here bit-reversed.
+    const std::vector<uint8_t> lengths = {3, 3, 3, 3, 3, 2, 4, 4};
+    const std::vector<uint16_t> expected = {0b010, 0b110, 0b001,  0b101,
+                                            0b011, 0b00,  0b0111, 0b1111};
+    EXPECT_EQ(canonicalCodes(lengths), expected);
+}
+
+TEST(ZlibLiterals, ZlibReadsBackEveryKindOfInput) {
+    std::mt19937 random(7);
+    std::vector<std::vector<uint8_t>> inputs = {{}, {42}, std::vector<uint8_t>(100000, 0)};
+    std::vector<uint8_t> noise(300000);
+    for (uint8_t& b : noise) b = uint8_t(random());
+    inputs.push_back(noise);
+    std::vector<uint8_t> skewed(300000);  // a geometric distribution: codes up to the limit
+    std::geometric_distribution<int> geometric(0.5);
+    for (uint8_t& b : skewed) b = uint8_t(std::min(geometric(random), 255));
+    inputs.push_back(skewed);
+    for (const auto& input : inputs)
+        for (size_t block : {size_t{1}, size_t{1000}, size_t{128 * 1024}}) {
+            if (block == 1 && input.size() > 1000) continue;
+            EXPECT_EQ(inflated(zlibLiterals(input, block), input.size()), input)
+                << input.size() << " bytes in blocks of " << block;
+        }
+}
+
+TEST(ZlibLiterals, CompressesSkewedBytesAndBarelyGrowsNoise) {
+    std::mt19937 random(11);
+    std::vector<uint8_t> skewed(200000), noise(200000);
+    std::geometric_distribution<int> geometric(0.5);
+    for (uint8_t& b : skewed) b = uint8_t(std::min(geometric(random), 255));
+    for (uint8_t& b : noise) b = uint8_t(random());
+    // Entropy of that distribution: 2 bits a byte; a Huffman code gets within a bit of it.
+    EXPECT_LT(zlibLiterals(skewed).size(), skewed.size() * 3 / 8);
+    EXPECT_LT(zlibLiterals(noise).size(), noise.size() * 101 / 100);
+}
+
+}  // namespace
+}  // namespace crystals::deflate
