@@ -1,12 +1,29 @@
 #include "app/encoder_queue.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 
 namespace crystals {
+namespace {
 
-EncoderQueue::EncoderQueue(unsigned threads, size_t capacity, Encode encode)
+// Nice 10 for the calling thread only (on Linux a thread's nice value is its own): a tenth of
+// the CPU of a nice 0 thread when they compete. Elsewhere, or when refused, the thread keeps
+// its priority, which only costs speed.
+void runInBackground() {
+#ifdef __linux__
+    const pid_t thread = ::gettid();
+    ::setpriority(PRIO_PROCESS, id_t(thread), ::getpriority(PRIO_PROCESS, id_t(thread)) + 10);
+#endif
+}
+
+}  // namespace
+
+EncoderQueue::EncoderQueue(unsigned threads, size_t capacity, Encode encode, Priority priority)
     : encode_(std::move(encode)), capacity_(std::max<size_t>(capacity, 1)) {
-    for (unsigned i = 0; i < std::max(threads, 1u); ++i) threads_.emplace_back([this] { work(); });
+    for (unsigned i = 0; i < std::max(threads, 1u); ++i)
+        threads_.emplace_back([this, priority] { work(priority); });
 }
 
 EncoderQueue::~EncoderQueue() {
@@ -50,7 +67,8 @@ size_t EncoderQueue::pending() const {
     return waiting_.size() + inHand_;
 }
 
-void EncoderQueue::work() {
+void EncoderQueue::work(Priority priority) {
+    if (priority == Priority::Background) runInBackground();
     std::unique_lock lock(mutex_);
     for (;;) {
         wake_.wait(lock, [&] { return stop_ || !waiting_.empty(); });

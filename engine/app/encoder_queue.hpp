@@ -24,8 +24,12 @@ struct QueuedFrame {
 class EncoderQueue {
   public:
     using Encode = std::function<void(const QueuedFrame&)>;
+    enum class Priority { Normal, Background };
     // `capacity` frames waiting at most (>= 1); `encode` runs on `threads` threads (>= 1).
-    EncoderQueue(unsigned threads, size_t capacity, Encode encode);
+    // Background threads run below the render loop's priority (Linux): they take the time the
+    // renderer leaves idle first, and the bounded queue still makes them keep up.
+    EncoderQueue(unsigned threads, size_t capacity, Encode encode,
+                 Priority priority = Priority::Normal);
     // Discards the frames still waiting, lets the threads finish the one in hand, joins them.
     ~EncoderQueue();
     EncoderQueue(const EncoderQueue&) = delete;
@@ -39,7 +43,7 @@ class EncoderQueue {
     size_t pending() const;
 
   private:
-    void work();
+    void work(Priority priority);
     void rethrowFailure();  // with mutex_ held
 
     Encode encode_;

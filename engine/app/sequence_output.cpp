@@ -23,9 +23,12 @@ SequenceOutput::SequenceOutput(const Options& o, const Log& log)
     files_.checkWritable();
     if (isFramePattern(o.out)) {
         const unsigned threads = encoderThreads();
-        queue_.emplace(threads, queueCapacity(frameBytes, threads), [this](const QueuedFrame& f) {
-            files_.write(f.frame, width_, height_, f.rgba, gl::kImagesBottomUp);
-        });
+        queue_.emplace(
+            threads, queueCapacity(frameBytes, threads),
+            [this](const QueuedFrame& f) {
+                files_.write(f.frame, width_, height_, f.rgba, gl::kImagesBottomUp);
+            },
+            EncoderQueue::Priority::Background);
     }
 }
 

@@ -2,6 +2,8 @@
 
 #include <libdeflate.h>
 
+#include <bit>
+#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
@@ -25,10 +27,18 @@ void putChunk(std::vector<uint8_t>& out, const char (&type)[5], const uint8_t* d
     putU32(out, libdeflate_crc32(0, out.data() + typeAt, 4 + size));
 }
 
+// Every alpha byte 255: the AND of all pixels, as words, keeps its top byte at 255 (a loop the
+// compiler vectorises, unlike one that stops at the first translucent pixel).
 bool opaque(std::span<const uint8_t> rgba) {
-    for (size_t i = 3; i < rgba.size(); i += 4)
-        if (rgba[i] != 255) return false;
-    return true;
+    uint32_t all = ~0u;
+    for (size_t i = 0; i + 4 <= rgba.size(); i += 4) {
+        uint32_t pixel;
+        std::memcpy(&pixel, rgba.data() + i, 4);
+        all &= pixel;
+    }
+    // RGBA in memory: alpha is the word's top byte on a little-endian machine.
+    const uint32_t alpha = std::endian::native == std::endian::little ? all >> 24 : all & 0xff;
+    return alpha == 0xff;
 }
 
 // Each row as PNG stores it: a filter byte, then every byte minus the same channel of the

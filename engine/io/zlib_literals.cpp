@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstring>
 #include <memory>
 
@@ -20,6 +21,9 @@ constexpr unsigned kMaxLengthCodeBits = 7;
 constexpr std::array<uint8_t, 19> kLengthCodeOrder = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
                                                       11, 4,  12, 3, 13, 2, 14, 1, 15};
 
+static_assert(std::endian::native == std::endian::little,
+              "BitWriter stores 32-bit words as deflate's little-endian bytes");
+
 // Bits into bytes, lowest bit first, as deflate packs them, into a buffer sized beforehand.
 class BitWriter {
   public:
@@ -28,9 +32,20 @@ class BitWriter {
     void put(uint32_t value, unsigned bits) {
         acc_ |= uint64_t{value} << count_;
         count_ += bits;
+        drain();
+    }
+    // Two codes of at most 15 bits, one check for a full word.
+    void put2(uint32_t v0, unsigned b0, uint32_t v1, unsigned b1) {
+        acc_ |= uint64_t{v0} << count_;
+        count_ += b0;
+        acc_ |= uint64_t{v1} << count_;
+        count_ += b1;
+        drain();
+    }
+    void drain() {
         if (count_ >= 32) {
             const uint32_t word = uint32_t(acc_);
-            std::memcpy(out_, &word, 4);  // deflate's byte order is little-endian, as x86's
+            std::memcpy(out_, &word, 4);
             out_ += 4;
             acc_ >>= 32;
             count_ -= 32;
@@ -87,7 +102,12 @@ void putBlock(BitWriter& bits, std::span<const uint8_t> data, bool last) {
     for (unsigned k = 0; k < sent; ++k) bits.put(lengthLengths[kLengthCodeOrder[k]], 3);
     for (uint8_t len : allLengths) bits.put(lengthCodes[len], lengthLengths[len]);
 
-    for (uint8_t byte : data) bits.put(codes[byte], lengths[byte]);
+    size_t k = 0;
+    for (; k + 2 <= data.size(); k += 2) {
+        const uint8_t a = data[k], b = data[k + 1];
+        bits.put2(codes[a], lengths[a], codes[b], lengths[b]);
+    }
+    for (; k < data.size(); ++k) bits.put(codes[data[k]], lengths[data[k]]);
     bits.put(codes[kEndOfBlock], lengths[kEndOfBlock]);
 }
 
