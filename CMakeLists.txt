@@ -43,7 +43,7 @@ find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # engine/io/image_decode.cpp (libspng-dev)
-# engine/io/png_encode.cpp (libdeflate-dev): PNG frames deflated twice as fast as zlib
+# engine/io (libdeflate-dev): SIMD CRC-32 and Adler-32 for the PNG frames (png_encode, zlib_literals)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # Dear ImGui (libimgui-dev): the overlay (render/overlay_pass, app/overlay_panel). Its headers
 # are third-party: SYSTEM, so that our warnings do not apply to them.

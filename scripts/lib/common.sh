@@ -19,7 +19,7 @@ CRYSTALS_PACKAGES=(
     libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
     libstb-dev                               # tests: stb_image, a second PNG decoder
     zlib1g-dev                               # tests/app/cli_test: zlib streams of its PNGs
-    libdeflate-dev                           # engine/io/png_encode.cpp: the PNG frames' deflate
+    libdeflate-dev                           # engine/io/png_encode.cpp: the PNG frames' checksums
     libspng-dev                              # engine/io/image_decode.cpp: PNG decoding that
                                              # checks chunk CRCs and the zlib Adler-32
     libimgui-dev                             # render/overlay_pass, app/overlay_panel: the
