@@ -16,7 +16,9 @@ crystals_add_layer(app
     options.cpp
     overlay.cpp
     overlay_data.cpp
+    overlay_font.cpp
     overlay_panel.cpp
+    overlay_plot.cpp
     presentation_choice.cpp
     render_setup.cpp
     screenshot.cpp

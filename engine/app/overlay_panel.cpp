@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <imgui.h>
+
+#include "app/overlay_font.hpp"
+#include "app/overlay_plot.hpp"
 
 namespace crystals {
 namespace {
@@ -20,12 +24,18 @@ void matrixRows(const glm::mat<N, N, float>& m,
     for (int row = 0; row < N; ++row)
         for (int column = 0; column < N; ++column) {
             if (column) ImGui::SameLine();
-            float v = m[column][row];
-            if (std::abs(v) < 5e-4f) v = 0.0f;  // no "-0.000" for cos(90 degrees)
-            if (changes && (*changes)[size_t(column)][size_t(row)])
-                ImGui::TextColored(kChanging, "%6.3f", v);
+            // Zero as "0" (no "-0.000" for cos(90 degrees)): the structure reads at a glance,
+            // and every glyph costs lavapipe a quad.
+            const float v = m[column][row];
+            char text[16];
+            if (std::abs(v) < 5e-4f)
+                std::snprintf(text, sizeof text, "%6s", "0");
             else
-                ImGui::Text("%6.3f", v);
+                std::snprintf(text, sizeof text, "%6.3f", v);
+            if (changes && (*changes)[size_t(column)][size_t(row)])
+                ImGui::TextColored(kChanging, "%s", text);
+            else
+                ImGui::TextUnformatted(text);
         }
     ImGui::Spacing();
 }
@@ -64,10 +74,9 @@ void frameSection(const FramePanel& frame) {
         std::max(34.0f, frame.history.empty()
                             ? 0.0f
                             : 1.2f * *std::max_element(frame.history.begin(), frame.history.end()));
-    ImGui::PlotLines(
-        "##frame times", frame.history.data(), int(frame.history.size()), 0, "last 240 frames (ms)",
-        0.0f, top,
-        ImVec2(ImGui::GetContentRegionAvail().x, 40.0f * ImGui::GetIO().FontGlobalScale));
+    framePlot(frame.history, top,
+              ImVec2(ImGui::GetContentRegionAvail().x, 40.0f * ImGui::GetIO().FontGlobalScale),
+              "last 240 frames (ms)");
 }
 
 void effectsSection(const OverlayData& data, OverlayActions& actions) {
@@ -90,20 +99,11 @@ OverlayPanel::OverlayPanel() : context_(ImGui::CreateContext()) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // nothing written next to the program
     io.LogFilename = nullptr;
+    atlas_ = buildOutlinedFont(*io.Fonts);
 }
 
 OverlayPanel::~OverlayPanel() {
     ImGui::DestroyContext(context_);
-}
-
-OverlayAtlas OverlayPanel::atlas() const {
-    ImGui::SetCurrentContext(context_);
-    unsigned char* pixels = nullptr;
-    int width = 0, height = 0;
-    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
-    OverlayAtlas atlas{uint32_t(width), uint32_t(height), {}};
-    atlas.rgba.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
-    return atlas;
 }
 
 void OverlayPanel::applyScale(float scale) {
@@ -111,6 +111,10 @@ void OverlayPanel::applyScale(float scale) {
     scale_ = scale;
     ImGuiStyle style;
     ImGui::StyleColorsDark(&style);
+    // No window backgrounds: the shadowed text reads without them, and lavapipe blends every
+    // pixel a background covers (they were half the overlay's cost). Tighter rows.
+    style.Colors[ImGuiCol_WindowBg].w = 0.0f;
+    style.ItemSpacing.y = 2.0f;
     style.ScaleAllSizes(scale);
     ImGui::GetStyle() = style;
     ImGui::GetIO().FontGlobalScale = scale;
@@ -157,9 +161,9 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
                                         ImGuiWindowFlags_NoSavedSettings;
     const float width = std::min(250.0f * scale_, 0.5f * input.displaySize.x);
     ImGui::SetNextWindowPos({0.0f, 0.0f}, ImGuiCond_Always);
-    // Only as tall as its contents (at most the frame): every pixel of it is blended.
+    // Only as tall as its contents, at most the frame (a scroll bar when they need more).
     ImGui::SetNextWindowSize({width, 0.0f}, ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.7f);
+    ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f}, {width, input.displaySize.y});
     windows_.clear();
     ImGui::Begin("The math on screen", nullptr, kFixed);
     noteWindow();
@@ -183,7 +187,7 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
     const float frameWidth = std::min(250.0f * scale_, input.displaySize.x - width);
     ImGui::SetNextWindowPos({input.displaySize.x - frameWidth, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowSize({frameWidth, 0.0f}, ImGuiCond_Always);  // 0: the contents' height
-    ImGui::SetNextWindowBgAlpha(0.7f);
+    ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f}, {frameWidth, input.displaySize.y});
     ImGui::Begin("Frame", nullptr, kFixed);
     noteWindow();
     frameSection(data.frame);

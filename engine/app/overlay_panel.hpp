@@ -41,7 +41,7 @@ class OverlayPanel {
     OverlayPanel& operator=(const OverlayPanel&) = delete;
 
     // The font atlas for the renderer (RendererConfig::overlayAtlas).
-    OverlayAtlas atlas() const;
+    const OverlayAtlas& atlas() const { return atlas_; }
     // Builds this frame's panel; the draw data stays valid until the next build.
     const ImDrawData* build(const OverlayData& data, const OverlayInput& input,
                             OverlayActions& actions);
@@ -54,6 +54,7 @@ class OverlayPanel {
     void noteWindow();  // inside Begin/End: remembers that window's rectangle
 
     ImGuiContext* context_;
+    OverlayAtlas atlas_;
     float scale_ = 0.0f;
     bool built_ = false;
     std::array<bool, kCrystals.size()> showNormal_{};
