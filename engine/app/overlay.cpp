@@ -3,6 +3,8 @@
 #include "app/window_stats.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace crystals {
 
@@ -30,6 +32,25 @@ const ImDrawData* Overlay::build(const SceneState& scene, const FrameState& fram
         data_.effects[i] = {effectLabel(effectLabels_, i), renderer.effectEnabled(i)};
     data_.samples = renderer.samples();
     return panel_.build(data_, input, actions);
+}
+
+std::optional<std::string> Overlay::layoutChange() {
+    if (!shown_) return std::nullopt;
+    const std::pair<float, glm::vec2> now{panel_.scale(), panel_.displaySize()};
+    if (reported_ == now) return std::nullopt;
+    reported_ = now;
+    char head[64];
+    std::snprintf(head, sizeof head, "overlay: scale %.2f in %.0fx%.0f:", now.first, now.second.x,
+                  now.second.y);
+    std::string line = head;
+    for (const auto& w : panel_.windows()) {
+        char rect[64];
+        std::snprintf(rect, sizeof rect, " %.0f,%.0f %.0fx%.0f;", w[0].x, w[0].y, w[1].x - w[0].x,
+                      w[1].y - w[0].y);
+        line += rect;
+    }
+    line.pop_back();
+    return line;
 }
 
 }  // namespace crystals

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "app/options.hpp"
@@ -35,6 +36,10 @@ class Overlay {
     // `point` (frame pixels from the top left) is on the shown panel: clicks and drags there
     // are the panel's, not the camera's.
     bool covers(glm::vec2 point) const { return shown_ && panel_.covers(point); }
+    // After a shown build whose scale or frame size differs from the last one reported: a
+    // line for the log with the panel's scale and windows, e.g. "overlay: scale 2.00 in
+    // 1280x720: 0,0 500x720; 780,0 500x354" (the window tests read it); else nullopt.
+    std::optional<std::string> layoutChange();
 
   private:
     OverlayPanel panel_;
@@ -42,6 +47,7 @@ class Overlay {
     FrameHistory history_;
     std::vector<std::string> effectLabels_;
     bool shown_;
+    std::optional<std::pair<float, glm::vec2>> reported_;  // the last layoutChange's
 };
 
 }  // namespace crystals

@@ -150,6 +150,7 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
     applyScale(input.contentScale > 0.0f ? input.contentScale : 1.0f);
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = {input.displaySize.x, input.displaySize.y};
+    displaySize_ = input.displaySize;
     io.DeltaTime = std::max(input.deltaSeconds, 1e-4f);
     io.MousePos = input.mouse ? ImVec2(input.mouse->x, input.mouse->y) : ImVec2(-FLT_MAX, -FLT_MAX);
     io.MouseDown[0] = input.mouseDown;

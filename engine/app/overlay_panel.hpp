@@ -47,6 +47,11 @@ class OverlayPanel {
                             OverlayActions& actions);
     // After a build: `point` (frame pixels from the top left) is on one of its windows.
     bool covers(glm::vec2 point) const;
+    // The last build's layout: its scale (the content scale), the frame's size and its
+    // windows' rectangles (min, max in frame pixels).
+    float scale() const { return scale_; }
+    glm::vec2 displaySize() const { return displaySize_; }
+    const std::vector<std::array<glm::vec2, 2>>& windows() const { return windows_; }
 
   private:
     void applyScale(float scale);
@@ -56,6 +61,7 @@ class OverlayPanel {
     ImGuiContext* context_;
     OverlayAtlas atlas_;
     float scale_ = 0.0f;
+    glm::vec2 displaySize_{0.0f};
     bool built_ = false;
     std::array<bool, kCrystals.size()> showNormal_{};
     std::vector<std::array<glm::vec2, 2>> windows_;  // the last build's windows: min, max

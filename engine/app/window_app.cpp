@@ -254,6 +254,7 @@ int WindowApp::run() {
             scripted ? 1000.0 / kFixedFrameRate : 1000.0 * (wallClock() - lastFrame);
         state.overlay = overlay_.build(scene_, state, fov_, *renderer_, float(frameMs),
                                        overlayInput(float(frameMs / 1000.0)), actions);
+        if (const auto layout = overlay_.layoutChange()) log_.info(*layout);
         const auto status =
             output_->draw(*renderer_, state, screenshotWanted_ || writeOut ? &shot : nullptr);
         apply(actions);

@@ -13,6 +13,9 @@ add_executable(x11_close x11_close.cpp)
 target_link_libraries(x11_close PRIVATE crystals_options X11::X11)
 add_executable(x11_grab x11_grab.cpp)
 target_link_libraries(x11_grab PRIVATE crystals_options X11::X11)
+# What `xrdb -merge` does, without x11-xserver-utils: X resources (Xft.dpi) for a display.
+add_executable(x11_resources x11_resources.cpp)
+target_link_libraries(x11_resources PRIVATE crystals_options X11::X11)
 
 add_executable(window_test window_test.cpp test_display.cpp)
 target_link_libraries(window_test PRIVATE crystals_options crystals_test_support
@@ -34,4 +37,16 @@ target_compile_definitions(window_minimise_test PRIVATE CRYSTALS_BIN="$<TARGET_F
 add_dependencies(window_minimise_test crystals)
 add_test(NAME window_minimise_test COMMAND window_minimise_test --gtest_brief=1)
 set_tests_properties(window_minimise_test PROPERTIES LABELS "window;render" TIMEOUT 300
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+
+# The overlay's panel at a content scale of 2 (Xft.dpi on a private Xvfb) and after a resize.
+add_executable(window_overlay_scale_test overlay_scale_test.cpp test_display.cpp)
+target_link_libraries(window_overlay_scale_test PRIVATE crystals_options crystals_test_support
+                                                        crystals_test_process GTest::gtest_main)
+target_compile_definitions(window_overlay_scale_test PRIVATE
+                           CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+                           X11_RESOURCES_BIN="$<TARGET_FILE:x11_resources>")
+add_dependencies(window_overlay_scale_test crystals x11_resources)
+add_test(NAME window_overlay_scale_test COMMAND window_overlay_scale_test --gtest_brief=1)
+set_tests_properties(window_overlay_scale_test PROPERTIES LABELS "window;render" TIMEOUT 300
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
