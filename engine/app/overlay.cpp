@@ -3,6 +3,8 @@
 #include "render/builtin_effects.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace crystals {
 
@@ -31,6 +33,25 @@ const ImDrawData* Overlay::build(const SceneState& scene, const FrameState& fram
     data_.samples = renderer.samples();
     data_.sampleCounts = renderer.sampleChoices();
     return panel_.build(data_, input, actions);
+}
+
+std::optional<std::string> Overlay::layoutChange() {
+    if (!shown_) return std::nullopt;
+    const std::pair<float, glm::vec2> now{panel_.scale(), panel_.displaySize()};
+    if (reported_ == now) return std::nullopt;
+    reported_ = now;
+    char head[64];
+    std::snprintf(head, sizeof head, "overlay: scale %.2f in %.0fx%.0f:", now.first, now.second.x,
+                  now.second.y);
+    std::string line = head;
+    for (const auto& w : panel_.windows()) {
+        char rect[64];
+        std::snprintf(rect, sizeof rect, " %.0f,%.0f %.0fx%.0f;", w[0].x, w[0].y, w[1].x - w[0].x,
+                      w[1].y - w[0].y);
+        line += rect;
+    }
+    line.pop_back();
+    return line;
 }
 
 }  // namespace crystals

@@ -46,12 +46,17 @@ class OverlayPanel {
     OverlayPanel& operator=(const OverlayPanel&) = delete;
 
     // The font atlas for the renderer (RendererConfig::overlayAtlas).
-    OverlayAtlas atlas() const;
+    const OverlayAtlas& atlas() const { return atlas_; }
     // Builds this frame's panel; the draw data stays valid until the next build.
     const ImDrawData* build(const OverlayData& data, const OverlayInput& input,
                             OverlayActions& actions);
     // After a build: `point` (frame pixels from the top left) is on one of its windows.
     bool covers(glm::vec2 point) const;
+    // The last build's layout: its scale (the content scale), the frame's size and its
+    // windows' rectangles (min, max in frame pixels).
+    float scale() const { return scale_; }
+    glm::vec2 displaySize() const { return displaySize_; }
+    const std::vector<std::array<glm::vec2, 2>>& windows() const { return windows_; }
 
   private:
     void applyScale(float scale);
@@ -59,7 +64,9 @@ class OverlayPanel {
     void noteWindow();  // inside Begin/End: remembers that window's rectangle
 
     ImGuiContext* context_;
+    OverlayAtlas atlas_;
     float scale_ = 0.0f;
+    glm::vec2 displaySize_{0.0f};
     bool built_ = false;
     std::array<bool, kCrystals.size()> showNormal_{};
     std::vector<std::array<glm::vec2, 2>> windows_;  // the last build's windows: min, max
