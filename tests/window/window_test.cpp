@@ -437,16 +437,16 @@ TEST_P(Window, OverlayTabHidesAndShowsIt) {
 // scene pass, the vsync box remakes the swapchain with the other present mode and back (with
 // X11 images it is disabled and says why), an effect's down arrow reorders the chain, the
 // add combo appends a built-in and an effect's remove button takes it out. The frame panel's rows,
-// at the right of a 640x480 window in ImGui's default style, are 22 pixels apart.
+// at the right of a 640x480 window in ImGui's default style, are 21 pixels apart.
 TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
     // Window pixels of the controls: the first and third effects' rows (up, down, remove, its box),
     // the add combo and its third item, the MSAA radio buttons (1x, 4x: lavapipe's counts) and the
     // vsync box below them, a row lower once the chain has three effects.
-    const std::string kDownX = "433", kRemoveX = "459", kFirstEffectY = "115",
-                      kThirdEffectY = "159";
-    const std::string kComboX = "500", kComboY = "160", kBlurItemY = "218";
-    const std::string kMsaa1X = "443", kMsaa4X = "490", kMsaaY = "184";
-    const std::string kVsyncX = "407", kVsyncY = "206", kMsaaAfterBlurY = "206";
+    const std::string kDownX = "435", kRemoveX = "459", kFirstEffectY = "109",
+                      kThirdEffectY = "151";
+    const std::string kComboX = "500", kComboY = "151", kBlurItemY = "204";
+    const std::string kMsaa1X = "443", kMsaa4X = "490", kMsaaY = "172";
+    const std::string kVsyncX = "407", kVsyncY = "193", kMsaaAfterBlurY = "193";
     const fs::path dir = this->dir("overlay_controls");
     const pid_t pid =
         t::spawn(program({"--size", "640x480", "--overlay", "--effects", "copy,invert"}),
