@@ -322,4 +322,51 @@ TEST(ObjReader, CoordinatesMustBeFiniteAndBounded) {
     EXPECT_TRUE(objError("v 0 0 0\nv 1e6 0 0\nv 0 -1e6 0\nf 1 2 3\n").empty());
 }
 
+// The count limits, each reached exactly (accepted) and then by one more (refused at its line):
+// megabytes of text, what an archive could hand in.
+TEST(ObjReader, TrianglesBeyondTheLimitAreRefused) {
+    std::string text = kTriangle;  // 5 lines, then the faces: one distinct corner triple
+    text.reserve(text.size() + 8 * (crystals::kMaxObjTriangles + 1));
+    for (size_t i = 0; i < crystals::kMaxObjTriangles; ++i) text += "f 1 2 3\n";
+    const auto mesh = crystals::parseObj(text, "t");
+    EXPECT_EQ(mesh.indices.size(), 3 * crystals::kMaxObjTriangles);
+    text += "f 1 2 3\n";
+    EXPECT_EQ(objError(text), "test.res:meshes/bad.obj: line " +
+                                  std::to_string(5 + crystals::kMaxObjTriangles + 1) +
+                                  ": more than 2097152 triangles, the limit");
+}
+
+TEST(ObjReader, DistinctVerticesBeyondTheLimitAreRefused) {
+    // 1024 positions by 1024 uvs: each corner "p/t" a distinct vertex, three to a face.
+    constexpr size_t kSide = 1024;
+    static_assert(kSide * kSide == crystals::kMaxObjVertices);
+    std::string text;
+    for (size_t i = 0; i < kSide; ++i) text += "v " + std::to_string(i) + " 0 0\n";
+    for (size_t i = 0; i <= kSide; ++i) text += "vt 0 " + std::to_string(i) + "\n";
+    size_t corners = 0, lines = 2 * kSide + 1;
+    // Appended piecewise: GCC 12 warns falsely on chained + (-Wrestrict).
+    const auto corner = [&] {
+        const size_t k = corners++;
+        text.append(" ").append(std::to_string(k / kSide + 1));
+        text.append("/").append(std::to_string(k % kSide + 1));
+    };
+    while (corners + 3 <= crystals::kMaxObjVertices) {
+        text += "f";
+        for (int c = 0; c < 3; ++c) corner();
+        text += "\n";
+        ++lines;
+    }
+    // The last corner of the limit with two known ones, then a face with one beyond it.
+    ASSERT_EQ(crystals::kMaxObjVertices - corners, 1u);
+    text += "f";
+    corner();
+    text += " 1/1 1/1\n";
+    ++lines;
+    const auto mesh = crystals::parseObj(text, "t");
+    EXPECT_EQ(mesh.vertices.size(), crystals::kMaxObjVertices);
+    text += "f 1/1 1/2 1/1025\n";
+    EXPECT_EQ(objError(text), "test.res:meshes/bad.obj: line " + std::to_string(lines + 1) +
+                                  ": more than 1048576 distinct vertices, the limit");
+}
+
 }  // namespace
