@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "bytes.hpp"
 #include "res/crc32c.hpp"
@@ -44,6 +45,7 @@ Archive Archive::open(const std::filesystem::path& path, Check check) {
     Archive a;
     a.mapping_ = std::make_unique<MappedFile>(path);
     a.bytes_ = a.mapping_->bytes();
+    a.fileSize_ = a.bytes_.size();
     a.label_ = path.string();
     a.parse(check);
     return a;
@@ -53,7 +55,70 @@ Archive Archive::read(const std::filesystem::path& path, std::uint64_t maxBytes,
     Archive a;
     a.copy_ = readRegularFile(path, maxBytes);
     a.bytes_ = a.copy_;
+    a.fileSize_ = a.bytes_.size();
     a.label_ = path.string();
+    a.parse(check);
+    return a;
+}
+
+namespace {
+
+// Reads `count` bytes of `fd` from byte `from` into `out`.
+void readAt(int fd, const std::string& label, std::byte* out, std::uint64_t from,
+            std::uint64_t count, std::uint64_t fileSize) {
+    for (std::uint64_t done = 0; done < count;) {
+        const ssize_t n = ::pread(fd, out + done, count - done, static_cast<off_t>(from + done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0)
+            throw Error(label + ": read failed at byte " + std::to_string(from + done) + ": " +
+                        detail::errnoText(errno));
+        if (n == 0)
+            throw Error(label + ": file ended at byte " + std::to_string(from + done) + " of " +
+                        std::to_string(fileSize) + " (did it change while read?)");
+        done += static_cast<std::uint64_t>(n);
+    }
+}
+
+// The header and the entry table of a `size`-byte archive: read in growing pieces until every
+// entry's fields are in, or up to the end of the file (parse() then names what is missing).
+std::vector<std::byte> readTable(int fd, const std::string& label, std::uint64_t size,
+                                 std::uint64_t limit) {
+    std::vector<std::byte> table;
+    const auto need = [&](std::uint64_t bytes) {
+        if (bytes <= table.size()) return;
+        if (bytes > limit)
+            throw Error(label + ": the entry table takes more than " + std::to_string(limit) +
+                        " bytes, beyond the limit");
+        const std::uint64_t old = table.size();
+        table.resize(std::min({std::max<std::uint64_t>(bytes, 2 * old), size, limit}));
+        readAt(fd, label, table.data() + old, old, table.size() - old, size);
+    };
+    need(std::min<std::uint64_t>(size, 64 * 1024));
+    if (table.size() < format::headerSize) return table;
+    const std::uint32_t count = detail::load32be(table.data() + 4);
+    std::uint64_t pos = format::headerSize;
+    for (std::uint32_t i = 0; i < count && pos + 4 <= size; ++i) {
+        need(pos + 4);
+        const std::uint64_t next = pos + 4 + detail::load32be(table.data() + pos) + 8;
+        if (next > size) break;
+        need(next);
+        pos = next;
+    }
+    return table;
+}
+
+}  // namespace
+
+Archive Archive::openTable(const std::filesystem::path& path, std::uint64_t tableLimit,
+                           Check check) {
+    Archive a;
+    std::uint64_t size = 0;
+    a.file_ = std::make_unique<FileDescriptor>(
+        openRegularFile(path, std::numeric_limits<std::uint64_t>::max(), size));
+    a.label_ = path.string();
+    a.fileSize_ = size;
+    a.copy_ = readTable(a.file_->get(), a.label_, size, tableLimit);
+    a.bytes_ = a.copy_;
     a.parse(check);
     return a;
 }
@@ -61,14 +126,18 @@ Archive Archive::read(const std::filesystem::path& path, std::uint64_t maxBytes,
 Archive Archive::view(std::span<const std::byte> bytes, std::string label, Check check) {
     Archive a;
     a.bytes_ = bytes;
+    a.fileSize_ = bytes.size();
     a.label_ = std::move(label);
     a.parse(check);
     return a;
 }
 
 void Archive::parse(Check check) {
+    // openTable(): bytes_ holds the table whenever the file does (readTable); the bounds below
+    // are the file's.
     const std::byte* b = bytes_.data();
-    const std::uint64_t size = bytes_.size();
+    const std::uint64_t size = fileSize_;
+    const bool tableOnly = file_ != nullptr;
     auto headerError = [&](std::uint64_t at, const std::string& what) {
         return Error(label_ + ": header, byte " + std::to_string(at) + ": " + what);
     };
@@ -173,7 +242,8 @@ void Archive::parse(Check check) {
     std::vector<std::uint32_t> userIndex(count, 0);
     for (std::uint32_t i = 0; i < count; ++i) {
         const RawEntry& e = raw[i];
-        const EntryView view{e.name, bytes_.subspan(e.offset, e.size)};
+        const EntryView view{
+            e.name, tableOnly ? std::span<const std::byte>() : bytes_.subspan(e.offset, e.size)};
         if (e.name == format::checksumEntryName) {
             checksumEntry_ = view;
             checksumTableIndex_ = i;
@@ -182,21 +252,30 @@ void Archive::parse(Check check) {
         userIndex[i] = static_cast<std::uint32_t>(entries_.size());
         entries_.push_back(view);
         tableIndex_.push_back(i);
+        offsets_.push_back(e.offset);
+        sizes_.push_back(e.size);
     }
     sorted_.reserve(entries_.size());
     for (std::uint32_t i : byName)
         if (!checksumEntry_ || i != checksumTableIndex_) sorted_.push_back(userIndex[i]);
 
     if (checksumEntry_) {
-        const std::span<const std::byte> d = checksumEntry_->data;
         const std::uint64_t at = raw[checksumTableIndex_].offset;
+        const std::uint64_t recordSize = raw[checksumTableIndex_].size;
+        if (tableOnly) {  // as much as a valid record for this table holds
+            const std::uint64_t most = format::checksumHeaderSize + 4ull * entries_.size();
+            checksumRecord_.resize(std::min(recordSize, most));
+            readAt(file_->get(), label_, checksumRecord_.data(), at, checksumRecord_.size(), size);
+        }
+        const std::span<const std::byte> d =
+            tableOnly ? std::span<const std::byte>(checksumRecord_) : checksumEntry_->data;
         auto recordError = [&](std::uint64_t rel, const std::string& what) {
             return entryError(checksumTableIndex_, at + rel,
                               std::string(format::checksumEntryName) + ": " + what);
         };
-        if (d.size() < format::checksumHeaderSize)
+        if (recordSize < format::checksumHeaderSize)
             throw recordError(0, "truncated checksum record: expected at least 12 bytes, got " +
-                                     std::to_string(d.size()));
+                                     std::to_string(recordSize));
         if (std::memcmp(d.data(), format::checksumMagic.data(), 3) != 0 ||
             std::uint8_t(d[3]) != format::checksumVersion)
             throw recordError(0, "bad checksum record magic: expected \"RCK\" 01");
@@ -206,8 +285,8 @@ void Archive::parse(Check check) {
                                      " entries, the archive has " +
                                      std::to_string(entries_.size()) +
                                      " (rewritten by a tool unaware of checksums?)");
-        if (d.size() != format::checksumHeaderSize + 4ull * n)
-            throw recordError(0, "checksum record size " + std::to_string(d.size()) +
+        if (recordSize != format::checksumHeaderSize + 4ull * n)
+            throw recordError(0, "checksum record size " + std::to_string(recordSize) +
                                      ": expected " +
                                      std::to_string(format::checksumHeaderSize + 4ull * n));
         const std::uint32_t recorded = detail::load32be(d.data() + 8);
@@ -230,10 +309,6 @@ const EntryView* Archive::find(std::string_view name) const {
     return &entries_[*it];
 }
 
-std::uint32_t Archive::byteOffset(std::size_t i) const {
-    return static_cast<std::uint32_t>(entries_[i].data.data() - bytes_.data());
-}
-
 std::optional<std::uint32_t> Archive::recordedCrc(std::size_t i) const {
     if (crcs_.empty() || i >= crcs_.size()) return std::nullopt;
     return crcs_[i];
@@ -241,19 +316,21 @@ std::optional<std::uint32_t> Archive::recordedCrc(std::size_t i) const {
 
 void Archive::verify() const {
     if (!checksumEntry_) return;
-    std::vector<std::byte> buffer(mapping_ ? verifyChunk : 0);
+    std::vector<std::byte> buffer(fd() >= 0 ? verifyChunk : 0);
     for (std::size_t i = 0; i < entries_.size(); ++i) {
         std::uint32_t crc = 0;
         if (!buffer.empty()) {
-            const std::uint64_t begin = byteOffset(i), size = entries_[i].data.size();
+            const std::uint64_t begin = byteOffset(i), size = dataSize(i);
             for (std::uint64_t done = 0; done < size;) {
-                const ssize_t n = ::pread(mapping_->fd(), buffer.data(),
+                const ssize_t n = ::pread(fd(), buffer.data(),
                                           std::min<std::uint64_t>(buffer.size(), size - done),
                                           static_cast<off_t>(begin + done));
                 if (n < 0 && errno == EINTR) continue;
                 if (n <= 0)
                     throw Error(label_ + ": entry " + std::to_string(tableIndex_[i]) + ", byte " +
-                                std::to_string(begin + done) + ": read failed");
+                                std::to_string(begin + done) +
+                                (n == 0 ? ": file ended (did it change while read?)"
+                                        : ": read failed: " + detail::errnoText(errno)));
                 crc = crc32c({buffer.data(), static_cast<std::size_t>(n)}, crc);
                 done += static_cast<std::uint64_t>(n);
             }
@@ -269,7 +346,7 @@ void Archive::verify() const {
 }
 
 int Archive::fd() const {
-    return mapping_ ? mapping_->fd() : -1;
+    return mapping_ ? mapping_->fd() : file_ ? file_->get() : -1;
 }
 
 }  // namespace res

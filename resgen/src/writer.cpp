@@ -129,15 +129,15 @@ void Writer::addFile(std::string name, const std::filesystem::path& file, std::s
 void Writer::addArchive(const std::filesystem::path& archive, std::string origin) {
     if (origin.empty()) origin = archive.string();
     // Only the table is read (and its checksum checked); the data is checked while copied.
-    const Archive a = Archive::open(archive, Archive::Check::structure);
+    const Archive a = Archive::openTable(archive, maxTableBytes, Archive::Check::structure);
     for (std::size_t i = 0; i < a.entries().size(); ++i) {
         const EntryView& e = a.entries()[i];
         Source s;
         s.origin = origin + " (entry " + std::to_string(a.tableIndex(i)) + ")";
         s.file = archive;
         s.offset = a.byteOffset(i);
-        s.size = e.data.size();
-        s.fileSize = a.bytes().size();
+        s.size = a.dataSize(i);
+        s.fileSize = a.fileSize();
         s.crc = a.recordedCrc(i);
         add(std::string(e.name), std::move(s));
     }

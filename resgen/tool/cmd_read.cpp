@@ -33,8 +33,8 @@ int extract(Args args, bool allowOutput) {
     std::optional<std::filesystem::path> out;
     const auto pos = positional(args, allowOutput ? &out : nullptr);
     if (pos.size() != 2) throw UsageError("expected ARCHIVE NAME");
-    const res::Archive a =
-        res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
+    const res::Archive a = res::Archive::openTable(
+        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
     const res::EntryView* e = a.find(pos[1]);
     if (!e) throw res::Error(a.label() + ": no entry named \"" + std::string(pos[1]) + "\"");
     const auto index = static_cast<std::size_t>(e - a.entries().data());
@@ -47,12 +47,12 @@ int extract(Args args, bool allowOutput) {
 int runList(Args args) {
     const auto pos = positional(args, nullptr);
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
-    const res::Archive a =
-        res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
+    const res::Archive a = res::Archive::openTable(
+        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
     for (std::size_t i = 0; i < a.entries().size(); ++i) {
         const res::EntryView& e = a.entries()[i];
         std::fwrite(e.name.data(), 1, e.name.size(), stdout);
-        std::printf("\t%zu\t%" PRIu32 "\n", e.data.size(), a.byteOffset(i));
+        std::printf("\t%" PRIu32 "\t%" PRIu32 "\n", a.dataSize(i), a.byteOffset(i));
     }
     if (std::fflush(stdout) != 0) throw res::Error("standard output: write failed");
     return 0;
@@ -68,8 +68,8 @@ int runResread(Args args) {
 int runVerify(Args args) {
     const auto pos = positional(args, nullptr);
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
-    const res::Archive a =
-        res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
+    const res::Archive a = res::Archive::openTable(
+        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
     a.verify();
     std::printf("%s: %zu entries, %s\n", a.label().c_str(), a.entries().size(),
                 a.hasChecksums() ? "structure and CRC-32C checksums OK"

@@ -57,8 +57,8 @@ int runUnpack(Args args) {
         }
     }
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
-    const res::Archive a =
-        res::Archive::open(std::filesystem::path(pos[0]), res::Archive::Check::structure);
+    const res::Archive a = res::Archive::openTable(
+        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
     const auto refuse = [&](std::size_t i, const std::string& why) {
         const std::string_view name = a.entries()[i].name;
         return res::Error(

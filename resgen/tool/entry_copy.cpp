@@ -13,9 +13,10 @@ void copyEntry(const res::Archive& archive, std::size_t index, int fd, const std
     res::OutputSink out(fd, label);
     std::uint32_t crc = 0;
     if (archive.fd() >= 0) {
-        // A mapped file: copied through its descriptor (in the kernel where possible), so the
-        // mapping is never faulted in and memory stays flat.
-        crc = out.copyFrom(archive.fd(), archive.label(), archive.byteOffset(index), e.data.size());
+        // A file: copied through its descriptor (in the kernel where possible), so memory stays
+        // flat and a file truncated underneath is a read error.
+        crc = out.copyFrom(archive.fd(), archive.label(), archive.byteOffset(index),
+                           archive.dataSize(index));
     } else {
         constexpr std::size_t chunk = 4 * 1024 * 1024;
         for (std::span<const std::byte> rest = e.data; !rest.empty();) {

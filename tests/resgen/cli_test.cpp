@@ -295,4 +295,35 @@ TEST_F(Fixture, InputsThatAreNotRegularFilesAreRefused) {
     EXPECT_FALSE(std::filesystem::exists(dir / "x.res"));
 }
 
+// list, extract, unpack and verify read the table into memory and the data through the
+// descriptor (no mapping to fault): what is not a regular file, and a table beyond the limit,
+// are refused with a message naming the file.
+TEST_F(Fixture, ReadingCommandsRefuseWhatIsNotAnArchiveFile) {
+    ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+    // One entry whose name takes 17 MiB: its table is beyond the 16 MiB limit.
+    std::string huge = std::string("RES\x01", 4) + std::string("\0\0\0\x01", 4);
+    const std::uint32_t nameLength = 17u << 20;
+    for (int shift = 24; shift >= 0; shift -= 8) huge += char((nameLength >> shift) & 0xff);
+    huge += std::string(nameLength, 'n') + std::string(8, '\0');
+    writeFile(dir / "huge.res", huge);
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {(dir / "fifo").string(), ": not a regular file (a FIFO)"},
+        {(dir / "in").string(), ": not a regular file (a directory)"},
+        {"/dev/zero", ": not a regular file (a character device)"},
+        {(dir / "huge.res").string(),
+         ": the entry table takes more than 16777216 bytes, beyond the limit"}};
+    for (const auto& [file, why] : cases) {
+        for (const std::vector<std::string>& args :
+             {std::vector<std::string>{resgen, "list", file},
+              {resgen, "verify", file},
+              {resgen, "extract", file, "a"},
+              {resgen, "unpack", file, "-C", (dir / "o").string()}}) {
+            const auto r = run(args, dir.path());
+            EXPECT_EQ(r.exitCode, 1) << args[1] << " " << file;
+            EXPECT_TRUE(contains(r.err, file + why)) << args[1] << ": " << r.err;
+        }
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+}
+
 }  // namespace

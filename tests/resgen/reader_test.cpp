@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -158,6 +159,23 @@ TEST(Reader, ReadArchiveSurvivesItsFileTruncated) {
     EXPECT_EQ(copied.label(), (dir / "old.res").string());
     // Dies by SIGBUS (ASan reports it and exits non-zero instead).
     EXPECT_DEATH(static_cast<void>(text(mapped.find("z")->data)), "");
+}
+
+// openTable() keeps the table in memory and reads the data through the descriptor: its file
+// truncated underneath, the names stay and the data is a read error (where a mapping faults).
+TEST(Reader, TableOpenedArchiveSurvivesItsFileTruncated) {
+    restest::TempDir dir;
+    restest::writeFile(dir / "old.res", golden2014());
+    const res::Archive a = res::Archive::openTable(dir / "old.res");
+    ASSERT_EQ(a.entries().size(), 3u);
+    EXPECT_EQ(a.dataSize(2), 3u);
+    EXPECT_EQ(a.byteOffset(2), 66u);
+    EXPECT_EQ(a.fileSize(), golden2014().size());
+    EXPECT_TRUE(a.find("z")->data.empty());  // not in memory
+    std::filesystem::resize_file(dir / "old.res", 10);
+    EXPECT_EQ(a.find("z")->name, "z");
+    std::string got(3, '\0');
+    EXPECT_EQ(::pread(a.fd(), got.data(), 3, a.byteOffset(2)), 0);  // past the end: no data
 }
 
 TEST(Reader, MappedEmptyFile) {

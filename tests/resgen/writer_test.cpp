@@ -365,4 +365,45 @@ TEST(Checksums, VerifyOfAMappedFileReadsThroughTheDescriptor) {
     EXPECT_EQ(res::Archive::view(bytes, "v", res::Archive::Check::structure).fd(), -1);
 }
 
+// openTable(): the table in memory, the data checked through the descriptor; a corrupt entry is
+// a checksum mismatch, a file truncated underneath a read error.
+TEST(Checksums, TableOpenedArchiveVerifiesThroughTheDescriptor) {
+    TempDir dir;
+    const auto big = restest::randomBytes(5 * 1024 * 1024, 12), small = bytesOf("small");
+    res::Writer w;
+    w.addBytes("small", small, "small");
+    w.addBytes("big", big, "big");
+    auto bytes = writeToFile(w, dir / "x.res");
+    EXPECT_NO_THROW(res::Archive::openTable(dir / "x.res"));  // Check::full
+    const auto a =
+        res::Archive::openTable(dir / "x.res", res::maxTableBytes, res::Archive::Check::structure);
+    ASSERT_EQ(a.entries().size(), 2u);
+    const std::size_t bigIndex = a.find("big") - a.entries().data();
+    EXPECT_EQ(a.dataSize(bigIndex), big.size());
+    bytes[a.byteOffset(bigIndex) + 7] ^= std::byte{0x01};
+    restest::writeFile(dir / "bad.res", bytes);
+    try {
+        res::Archive::openTable(dir / "bad.res");
+        FAIL() << "a corrupt entry passed";
+    } catch (const res::Error& e) {
+        EXPECT_NE(
+            std::string(e.what()).find("\"big\", byte " + std::to_string(a.byteOffset(bigIndex)) +
+                                       ": checksum mismatch"),
+            std::string::npos)
+            << e.what();
+    }
+    std::filesystem::resize_file(dir / "x.res", a.byteOffset(bigIndex) + 100);
+    try {
+        a.verify();
+        FAIL() << "verify() read past the end of a truncated file";
+    } catch (const res::Error& e) {
+        EXPECT_NE(
+            std::string(e.what()).find("x.res: entry " + std::to_string(a.tableIndex(bigIndex)) +
+                                       ", byte " + std::to_string(a.byteOffset(bigIndex) + 100) +
+                                       ": file ended (did it change while read?)"),
+            std::string::npos)
+            << e.what();
+    }
+}
+
 }  // namespace

@@ -1,5 +1,5 @@
-// Reader for RES version 1 archives: a mapped file or caller memory, checked field by field,
-// handing out views into those bytes. Nothing is copied to be looked up.
+// Reader for RES version 1 archives: a mapped file, a file read into memory (whole, or its table
+// only) or caller memory, checked field by field, handing out views into those bytes.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +27,10 @@ struct EntryView {
 };
 
 class MappedFile;
+class FileDescriptor;
+
+// The largest entry table (with the header) openTable() reads into memory.
+inline constexpr std::uint64_t maxTableBytes = 16ull << 20;
 
 class Archive {  // move-only; read-only views into a mapping or into caller memory
   public:
@@ -43,6 +47,13 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     // Files that are not regular or larger than `maxBytes` are refused (res::Error).
     static Archive read(const std::filesystem::path& path, std::uint64_t maxBytes,
                         Check check = Check::full);
+    // Only the header, the entry table (at most `tableLimit` bytes) and the checksum record are
+    // read into memory (pread); the entries' data stays in the file and is read through fd()
+    // (copies, verify()), so a file truncated underneath gives a read error, never SIGBUS, and
+    // memory stays flat however large the archive. entries()[i].data is empty for such an
+    // archive: dataSize(i) is the entry's size. Files that are not regular are refused.
+    static Archive openTable(const std::filesystem::path& path,
+                             std::uint64_t tableLimit = maxTableBytes, Check check = Check::full);
 
     Archive(Archive&&) noexcept;
     Archive& operator=(Archive&&) noexcept;
@@ -53,12 +64,14 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     std::span<const EntryView> entries() const { return entries_; }  // user entries, table order
     const EntryView* find(std::string_view name) const;              // nullptr if absent
     const std::string& label() const { return label_; }              // the path or the label
-    std::span<const std::byte> bytes() const { return bytes_; }      // the whole archive
+    std::span<const std::byte> bytes() const { return bytes_; }      // openTable(): the table only
+    std::uint64_t fileSize() const { return fileSize_; }             // the whole archive's size
 
     // Index in the archive's entry table of entries()[i] (differs once the reserved checksum
     // entry sorts before it); used in messages.
     std::uint32_t tableIndex(std::size_t i) const { return tableIndex_[i]; }
-    std::uint32_t byteOffset(std::size_t i) const;  // data offset of entries()[i]
+    std::uint32_t byteOffset(std::size_t i) const { return offsets_[i]; }  // of entries()[i]
+    std::uint32_t dataSize(std::size_t i) const { return sizes_[i]; }      // of entries()[i]
 
     bool hasChecksums() const { return checksumEntry_.has_value(); }
     // The CRC-32C recorded for entries()[i], when the archive carries checksums.
@@ -70,8 +83,8 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     // mapping: measured 4x faster than faulting the mapping in, and memory stays flat.
     void verify() const;
 
-    // The mapped file's descriptor, for streaming copies and reads of large entries that
-    // should not fault the mapping in; -1 for view() archives.
+    // The file's descriptor, for streaming copies and reads of large entries (that should not
+    // fault a mapping in, or that openTable() left in the file); -1 for view() and read().
     int fd() const;
 
   private:
@@ -79,8 +92,12 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     void parse(Check check);
 
     std::unique_ptr<MappedFile> mapping_;
-    std::vector<std::byte> copy_;  // read()'s bytes
-    std::span<const std::byte> bytes_;
+    std::unique_ptr<FileDescriptor> file_;   // openTable()'s
+    std::vector<std::byte> copy_;            // read()'s bytes, openTable()'s table
+    std::vector<std::byte> checksumRecord_;  // openTable()'s
+    std::span<const std::byte> bytes_;       // openTable(): the table only
+    std::uint64_t fileSize_ = 0;
+    std::vector<std::uint32_t> offsets_, sizes_;  // of each user entry's data
     std::string label_;
     std::vector<EntryView> entries_;
     std::vector<std::uint32_t> tableIndex_;
