@@ -5,6 +5,7 @@ add_library(
   glsl_compiler STATIC
   compiler/src/compile.cpp
   compiler/src/compile_log.cpp
+  compiler/src/expansion_bound.cpp
   compiler/src/gl_compile_check.cpp
   compiler/src/glslang_process.cpp
   compiler/src/interface_check.cpp

@@ -1,6 +1,7 @@
 // User effects and inputs that once ran away are refused with a message and exit status 1,
 // quickly: too many samplers for the device (lavapipe: 32 per stage; 100 took minutes, 5000
-// crashed), a source past the size limit, an array past the element limit, and --effect or
+// crashed), a source past the size limit, a macro bomb, an array past the element limit (arrays
+// inside structs and arrays of structs counted whole), and --effect or
 // --assets naming a FIFO (read forever before), /dev/zero or a folder. Each hostile input is
 // made in the test's own folder.
 #include <gtest/gtest.h>
@@ -69,6 +70,32 @@ TEST_F(EffectLimits, ArrayPastTheElementLimitIsRefused) {
     const std::string log = refused({"--effect", path.string()});
     EXPECT_CONTAINS(log,
                     path.string() + ": an array of 100000000 elements, beyond the limit of 65536");
+}
+
+TEST_F(EffectLimits, ArraysInsideStructsCountTowardTheElementLimit) {
+    // Each array is within the limit; an array of structs multiplies them, a struct sums them.
+    const fs::path ofStructs = write("array_of_structs.frag", "struct S { float a[300]; };\n",
+                                     "    S s[300];\n    s[int(TexCoords.x)].a[3] = 1.0;\n"
+                                     "    c = vec4(s[2].a[3]);\n");
+    EXPECT_CONTAINS(refused({"--effect", ofStructs.string()}),
+                    ofStructs.string() + ": an array of 90000 elements, beyond the limit of 65536");
+    const fs::path ofArrays =
+        write("struct_of_arrays.frag", "struct T { vec4 a[40000]; vec4 b[40000]; };\n",
+              "    T t;\n    t.a[int(TexCoords.x)] = vec4(1.0);\n    c = t.a[3] + t.b[3];\n");
+    EXPECT_CONTAINS(refused({"--effect", ofArrays.string()}),
+                    ofArrays.string() + ": a struct of 80000 elements, beyond the limit of 65536");
+}
+
+// 700 bytes of nested doubling #defines: 5.7 s and gigabytes in glslang before, now refused
+// before its preprocessor runs.
+TEST_F(EffectLimits, MacroBombIsRefused) {
+    std::string declarations = "uniform sampler2D screenTexture;\n#define A0 TexCoords.x\n";
+    for (int i = 1; i <= 26; ++i)
+        declarations += "#define A" + std::to_string(i) + " (A" + std::to_string(i - 1) + " + A" +
+                        std::to_string(i - 1) + ")\n";
+    const fs::path path = write("bomb.frag", declarations, "    c = vec4(A26);\n");
+    EXPECT_CONTAINS(refused({"--effect", path.string()}),
+                    path.string() + ": its macros may expand it beyond the limit of 65536 tokens");
 }
 
 TEST_F(EffectLimits, UniformBlockPastTheLimitIsRefused) {

@@ -176,6 +176,26 @@ TEST_F(HotReload, EffectFileRewrittenWhileRunning) {
         [&](int k) { expectSolid(framePath(workDir() / "reload", k), 0, 255, 0); });
 }
 
+// A rewrite into a macro bomb is refused as a compile error is: logged, the run goes on.
+TEST_F(HotReload, EffectRewrittenIntoAMacroBombIsRefused) {
+    const fs::path file = workDir() / "bomb.frag";
+    saveAtomically(file, solid("1.0, 0.0, 0.0"));
+    std::string bomb = "#version 330 core\nout vec4 FragColor;\n#define A0 1.0\n";
+    for (int i = 1; i <= 26; ++i)
+        bomb += "#define A" + std::to_string(i) + " (A" + std::to_string(i - 1) + " + A" +
+                std::to_string(i - 1) + ")\n";
+    bomb += "void main() {\n  FragColor = vec4(A26);\n}\n";
+    runReload(
+        "bomb", file, {"--effect", file.string()},
+        [&] { saveAtomically(file, solid("0.0, 1.0, 0.0")); }, [&] { saveAtomically(file, bomb); },
+        [&](int) { expectSolid(framePath(workDir() / "bomb", 0), 255, 0, 0); },
+        [&](int k) { expectSolid(framePath(workDir() / "bomb", k), 0, 255, 0); });
+    EXPECT_NE(readFile(workDir() / "bomb.log")
+                  .find(file.string() + ": its macros may expand it beyond the limit of 65536"),
+              std::string::npos)
+        << readFile(workDir() / "bomb.log");
+}
+
 // --shader-dir: a built-in effect's source edited while it runs.
 TEST_F(HotReload, ShaderDirBuiltinRewrittenWhileRunning) {
     const fs::path dir = workDir() / "shader-dir";
@@ -198,22 +218,24 @@ TEST_F(HotReload, ShaderDirBuiltinRewrittenWhileRunning) {
         [&](int k) { expectSolid(framePath(workDir() / "reload_builtin", k), 255, 255, 0); });
 }
 
-// A fragment shader glslang takes seconds to compile (20000 functions, none called: the SPIR-V,
-// and so the pipeline, stay small) that shows the screen as it is. The functions come from
-// nested macros, so that the source stays far below the size limit on effect sources (which
-// bounds what the driver compiles, not glslang's preprocessing: hence the reload's budget).
+// A fragment shader as slow to compile as an effect may be: 1,800 functions, none called (the
+// SPIR-V, and so the pipeline, stay small), within the bound on what macros expand to (65,536
+// tokens; the source itself is far below the size limit on effect sources), showing the screen
+// as it is.
 std::string slowToCompile() {
     std::string text =
         "#version 330 core\nin vec2 TexCoords;\nuniform sampler2D screenTexture;\nout vec4 "
         "FragColor;\n#define F1(n) vec3 f##n(vec3 v) { return v * 0.999 + sin(v.yzx) * 0.001; }\n";
-    for (int level = 2; level <= 5; ++level) {
+    for (int level = 2; level <= 4; ++level) {
         text += "#define F" + std::to_string(level) + "(n)";
         for (int d = 0; d < 10; ++d)
             text += " F" + std::to_string(level - 1) + "(n##" + std::to_string(d) + ")";
         text += "\n";
     }
+    text += "F4(a)";
+    for (int b = 0; b < 8; ++b) text += " F3(b" + std::to_string(b) + ")";
     return text +
-           "F5(a) F5(b)\nvoid main() {\n    FragColor = "
+           "\nvoid main() {\n    FragColor = "
            "vec4(texture(screenTexture, TexCoords).rgb, 1.0);\n}\n";
 }
 
@@ -249,17 +271,18 @@ TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
     const size_t at = text.find(" ms (compile ");
     ASSERT_NE(at, std::string::npos) << text;
     const double compileMs = std::stod(text.substr(at + 13));
-    ASSERT_GT(compileMs, 500.0) << "the generated shader compiled too quickly to show anything";
+    ASSERT_GT(compileMs, 150.0) << "the generated shader compiled too quickly to show anything";
     // The compile ended just before the reload was logged (the last sample), and began
-    // compileMs before that: the frames written in between, 100 ms spared at each end.
+    // compileMs before that: the frames written in between, 40 ms (two samples) spared at
+    // each end.
     const double end = seen.back().first, begin = end - compileMs;
     int first = before, during = before;
     for (const auto& [ms, k] : seen) {
-        if (ms <= begin + 100.0) first = std::max(first, k);
-        if (ms <= end - 100.0) during = std::max(during, k);
+        if (ms <= begin + 40.0) first = std::max(first, k);
+        if (ms <= end - 40.0) during = std::max(during, k);
     }
     std::printf("compile %.0f ms: frames %d to %d written meanwhile\n", compileMs, first, during);
-    EXPECT_GE(during - first, 10) << "frames stopped while the shader compiled: " << text;
+    EXPECT_GE(during - first, 3) << "frames stopped while the shader compiled: " << text;
     // The old program drew them.
     expectSolid(framePath(dir, during), 255, 0, 0);
     // Then the new one: the scene, not solid red.

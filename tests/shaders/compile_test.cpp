@@ -551,6 +551,35 @@ TEST(SpirvProblem, NamesTheValidatorsFirstError) {
     EXPECT_NE(glsl::spirvProblem(garbage).find("not valid SPIR-V"), std::string::npos);
 }
 
+// Nested #defines doubling at each level: 26 of them (700 bytes) would expand to 400 million
+// tokens in glslang's preprocessor; refused before it runs. Macros within the bound compile,
+// nested calls and a macro passed to a macro among them.
+TEST(MacroExpansion, BombIsRefusedBeforePreprocessing) {
+    const std::string vert = "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
+    std::string bomb = "#version 330 core\nout vec4 c;\n#define A0 c.x\n";
+    for (int i = 1; i <= 26; ++i)
+        bomb += "#define A" + std::to_string(i) + " (A" + std::to_string(i - 1) + " + A" +
+                std::to_string(i - 1) + ")\n";
+    EXPECT_EQ(compileErrorOf(vert, bomb + "void main() { c = vec4(A26); }\n"),
+              "test/a.frag: its macros may expand it beyond the limit of 65536 tokens (nested "
+              "#defines multiply); refused before compiling");
+    EXPECT_EQ(compileErrorOf(vert, bomb + "void main() { c = vec4(A10); }\n"), "");
+    const std::string calls =
+        "#version 330 core\nout vec4 c;\n#define D(x) (x + x)\n#define APPLY(f, x) f(x)\n"
+        "#define G D\n";
+    EXPECT_EQ(compileErrorOf(vert, calls + "void main() { c = vec4(APPLY(D, G(D(D(1.0))))); }\n"),
+              "");
+    const std::string deep = "D(D(D(D(D(D(D(D(D(D(D(D(D(D(D(D(1.0))))))))))))))))";
+    EXPECT_EQ(compileErrorOf(vert, calls + "void main() { c = vec4(" + deep + "); }\n"),
+              "test/a.frag: its macros may expand it beyond the limit of 65536 tokens (nested "
+              "#defines multiply); refused before compiling");
+    EXPECT_EQ(
+        compileErrorOf(calls + "void main() { gl_Position = vec4(APPLY(G, " + deep + ")); }\n",
+                       "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"),
+        "test/a.vert: its macros may expand it beyond the limit of 65536 tokens (nested "
+        "#defines multiply); refused before compiling");
+}
+
 TEST(SpirvProblem, BoundsModuleSizeAndArrays) {
     std::vector<uint32_t> huge = compileBuiltin("copy").fragmentSpirv;
     huge.resize(glsl::kMaxSpirvWords + 1);
@@ -564,6 +593,21 @@ TEST(SpirvProblem, BoundsModuleSizeAndArrays) {
     EXPECT_EQ(compileErrorOf(vert, withArray("vec4 a[65536];")), "");
     EXPECT_EQ(compileErrorOf(vert, withArray("vec4 a[100000];")),
               "test/a.frag: an array of 100000 elements, beyond the limit of 65536");
+    // S declared by `structs`, used as `local` declares it.
+    auto withStructs = [](const std::string& structs, const std::string& local) {
+        return "#version 330 core\nout vec4 c;\n" + structs + "void main() {\n    " + local +
+               "\n    s[0].a[0] = vec4(1.0);\n    c = s[0].a[0];\n}\n";
+    };
+    EXPECT_EQ(compileErrorOf(vert, withStructs("struct S { vec4 a[256]; };\n", "S s[256];")), "");
+    EXPECT_EQ(
+        compileErrorOf(vert, withStructs("struct S { vec4 a[256]; float b; };\n", "S s[256];")),
+        "test/a.frag: an array of 65792 elements, beyond the limit of 65536");
+    EXPECT_EQ(compileErrorOf(vert,
+                             "#version 330 core\nout vec4 c;\n"
+                             "struct S { vec4 a[40000]; vec4 b[40000]; float f; };\n"
+                             "void main() {\n    S s;\n    s.b[2] = vec4(1.0);\n"
+                             "    c = s.a[1] + s.b[2];\n}\n"),
+              "test/a.frag: a struct of 80001 elements, beyond the limit of 65536");
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 // compileProgram: glslang's front end, then SPIR-V whose interfaces are checked, and the
 // reflection completed from it.
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "compile_log.hpp"
+#include "expansion_bound.hpp"
 #include "gl_compile_check.hpp"
 #include "glsl/program.hpp"
 #include "glslang_process.hpp"
@@ -26,9 +29,25 @@ detail::ModuleInterface interfaceOf(const std::vector<uint32_t>& spirv, const St
     }
 }
 
+// Before glslang sees it: its preprocessor would expand a macro bomb whatever the size.
+void checkExpansion(const Source& source) {
+    const std::optional<uint64_t> bound =
+        detail::expandedTokenBound(source.text, detail::kMaxExpandedTokens);
+    if (!bound)
+        throw CompileError(source.path +
+                           ": its macros are nested too deep to bound what they expand to; "
+                           "refused before compiling");
+    if (*bound > detail::kMaxExpandedTokens)
+        throw CompileError(source.path + ": its macros may expand it beyond the limit of " +
+                           std::to_string(detail::kMaxExpandedTokens) +
+                           " tokens (nested #defines multiply); refused before compiling");
+}
+
 }  // namespace
 
 Program compileProgram(const Source& vertex, const Source& fragment) {
+    checkExpansion(vertex);
+    checkExpansion(fragment);
     const detail::GlslangLock glslang;
     const StagePaths paths{vertex.path, fragment.path};
     detail::checkCompilesForGl(vertex, fragment);

@@ -53,14 +53,23 @@ std::string literalString(const uint32_t* words, size_t count) {
 
 // The scalar, vector and matrix types of a module, named as GLSL names them.
 struct Types {
+    static constexpr uint64_t kCap = uint64_t{1} << 40;  // element counts saturate here
+
     std::map<uint32_t, std::string> names;       // type id -> "float", "ivec3", "mat4"...
     std::map<uint32_t, uint32_t> constants;      // constant id -> its first value word
     std::map<uint32_t, uint32_t> arrayElement;   // array type -> element type
     std::map<uint32_t, uint32_t> arrayLength;    // array type -> length constant id
     std::map<uint32_t, uint32_t> sampledImages;  // sampled image type -> image type
     std::map<uint32_t, uint32_t> imageDims;      // image type -> Dim
-    std::map<uint32_t, uint64_t> arrayElements;  // array type -> elements, nested multiplied
-    uint64_t largestArray = 0;
+    // Array and struct types -> their elements: an array's length times its element type's, a
+    // struct's members' summed (a scalar, vector or matrix member counts 1).
+    std::map<uint32_t, uint64_t> aggregateElements;
+    uint64_t largestArray = 0, largestStruct = 0;
+
+    uint64_t elementsOf(uint32_t type) const {
+        const auto found = aggregateElements.find(type);
+        return found == aggregateElements.end() ? 1 : found->second;
+    }
 
     void add(uint32_t opcode, const uint32_t* op, uint32_t wordCount) {
         if (opcode == kOpTypeBool && wordCount >= 2) names[op[1]] = "bool";
@@ -86,13 +95,17 @@ struct Types {
             arrayElement[op[1]] = op[2];
             arrayLength[op[1]] = op[3];
             const auto length = constants.find(op[3]);
-            const auto inner = arrayElements.find(op[2]);
             const uint64_t outer = length == constants.end() ? 0 : length->second;
-            const uint64_t each = inner == arrayElements.end() ? 1 : inner->second;
+            const uint64_t each = elementsOf(op[2]);
             // Saturated at 2^40 (the inner count is, the outer one is below 2^32): no overflow.
-            constexpr uint64_t kCap = uint64_t{1} << 40;
-            arrayElements[op[1]] = each != 0 && outer > kCap / each ? kCap : outer * each;
-            largestArray = std::max(largestArray, arrayElements[op[1]]);
+            aggregateElements[op[1]] = each != 0 && outer > kCap / each ? kCap : outer * each;
+            largestArray = std::max(largestArray, aggregateElements[op[1]]);
+        }
+        if (opcode == kOpTypeStruct && wordCount >= 2) {
+            uint64_t sum = 0;  // at most 2^16 members of at most 2^40: no overflow before the cap
+            for (uint32_t i = 2; i < wordCount; ++i) sum = std::min(kCap, sum + elementsOf(op[i]));
+            aggregateElements[op[1]] = sum;
+            largestStruct = std::max(largestStruct, sum);
         }
         if (opcode == kOpConstant && wordCount >= 4) constants[op[2]] = op[3];
         if (opcode == kOpTypeSampledImage && wordCount >= 3) sampledImages[op[1]] = op[2];
@@ -177,6 +190,7 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
 
     ModuleInterface result;
     result.largestArray = types.largestArray;
+    result.largestStruct = types.largestStruct;
     for (const Variable& v : variables) {
         if (v.storage != kStorageUniform) continue;
         const auto type = pointee.find(v.pointerType);

@@ -41,7 +41,9 @@ struct ModuleInterface {
     std::vector<InterfaceVariable> inputs, outputs;  // built-ins excluded
     std::vector<UniformBlock> uniformBlocks;
     std::vector<SamplerVariable> samplers;
-    uint64_t largestArray = 0;  // elements of the largest array type, nested arrays multiplied
+    // Elements of the largest array and struct types: nested arrays multiplied, a struct's members
+    // summed (an array of structs holding arrays counts every element of every member).
+    uint64_t largestArray = 0, largestStruct = 0;
 };
 
 // Throws std::runtime_error on a malformed module.

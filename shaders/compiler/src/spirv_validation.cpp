@@ -20,10 +20,12 @@ std::string spirvProblem(const std::vector<uint32_t>& spirv) {
     });
     if (!tools.Validate(spirv.data(), spirv.size(), spvtools::ValidatorOptions()))
         return first.empty() ? std::string("not valid SPIR-V") : first;
-    const uint64_t largest = detail::readInterface(spirv).largestArray;
-    if (largest > kMaxArrayElements)
-        return "an array of " + std::to_string(largest) + " elements, beyond the limit of " +
-               std::to_string(kMaxArrayElements);
+    const detail::ModuleInterface interface = detail::readInterface(spirv);
+    for (const auto& [largest, kind] : {std::pair{interface.largestArray, "an array"},
+                                        std::pair{interface.largestStruct, "a struct"}})
+        if (largest > kMaxArrayElements)
+            return std::string(kind) + " of " + std::to_string(largest) +
+                   " elements, beyond the limit of " + std::to_string(kMaxArrayElements);
     return {};
 }
 

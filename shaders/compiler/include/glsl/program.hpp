@@ -134,7 +134,9 @@ std::vector<std::string> reflectionMismatches(const Reflection& r,
 // memory: lavapipe took minutes and gigabytes over a 1 MB shader (7 MB of SPIR-V) or a local
 // array of 10^8 floats.
 inline constexpr size_t kMaxSpirvWords = 256 * 1024;  // 1 MiB
-inline constexpr uint64_t kMaxArrayElements = 65536;  // of one array type, nested ones multiplied
+// Of one array or struct type: nested arrays multiplied, a struct's members summed (an array of
+// structs holding arrays counts every element).
+inline constexpr uint64_t kMaxArrayElements = 65536;
 // The largest shader source file the engine and resgen bake read: lavapipe's compile grows with
 // the source (a 1 MB effect took minutes and gigabytes; dense straight-line code took 29 s at
 // 64 KiB, 47 s at 125 KiB).
