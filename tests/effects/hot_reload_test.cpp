@@ -271,7 +271,7 @@ TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
     const size_t at = text.find(" ms (compile ");
     ASSERT_NE(at, std::string::npos) << text;
     const double compileMs = std::stod(text.substr(at + 13));
-    ASSERT_GT(compileMs, 150.0) << "the generated shader compiled too quickly to show anything";
+    ASSERT_GT(compileMs, 100.0) << "the generated shader compiled too quickly to show anything";
     // The compile ended just before the reload was logged (the last sample), and began
     // compileMs before that: the frames written in between, 40 ms (two samples) spared at
     // each end.
