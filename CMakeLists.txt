@@ -7,8 +7,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(CRYSTALS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(CRYSTALS_BUILD_TESTS "Build the test suite" ON)
-# The libFuzzer targets (tests/fuzz, preset `fuzz`): needs clang; its build preset builds only
-# the target fuzz_targets, that is the parsers' own libraries, not the renderer.
+# The libFuzzer targets (tests/fuzz): needs clang and implies the sanitizers. The preset
+# `sanitize` turns both on, so one clang tree holds the sanitized renderer, its tests and the
+# fuzz targets.
 option(CRYSTALS_FUZZ "Build the libFuzzer targets (clang, with ASan and UBSan)" OFF)
 
 # Every first-party target links this: warnings are errors, sanitizers when asked.
@@ -23,11 +24,10 @@ if(CRYSTALS_SANITIZE OR CRYSTALS_FUZZ)
 endif()
 if(CRYSTALS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "CRYSTALS_FUZZ needs clang (libFuzzer): configure with the preset `fuzz`")
+    message(FATAL_ERROR "CRYSTALS_FUZZ needs clang (libFuzzer): configure with the preset `sanitize`")
   endif()
-  # Coverage for libFuzzer in every first-party library; the fuzzer's main is linked into the
-  # fuzz_* programs only (tests/fuzz).
-  target_compile_options(crystals_options INTERFACE -fsanitize=fuzzer-no-link)
+  # tests/fuzz adds libFuzzer's coverage to the parsers' libraries only, and its main to the
+  # fuzz_* programs.
   add_custom_target(fuzz_targets)
 endif()
 
@@ -71,7 +71,8 @@ include(cmake/ResgenArchive.cmake)
 include(cmake/Testing.cmake)
 enable_testing()
 
-# scripts/test builds this under the asan preset: the GPU-free unit tests only.
+# scripts/test builds this under the preset `sanitize`: every test labelled asan (the unit
+# tests, the golden and window tests with the program they run).
 add_custom_target(asan_tests)
 
 add_subdirectory(resgen)

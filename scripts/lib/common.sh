@@ -33,8 +33,8 @@ CRYSTALS_PACKAGES=(
                                              # program, run at that moment); ffprobe in tests/app
     parallel                                 # tests/app/sequence_test and scripts/bench anim:
                                              # --first-frame pieces run side by side (GNU parallel)
-    clang libfuzzer-14-dev                   # tests/fuzz (preset fuzz, scripts/fuzz): libFuzzer
-    libclang-rt-14-dev                       # targets of the parsers, ASan + UBSan (clang's
+    clang libfuzzer-14-dev                   # preset sanitize: the ASan + UBSan tree and the
+    libclang-rt-14-dev                       # libFuzzer targets (tests/fuzz, scripts/fuzz; clang's
                                              # sanitizer runtimes: not pulled in without Recommends)
 )
 

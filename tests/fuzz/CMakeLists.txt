@@ -2,7 +2,7 @@
 # LLVMFuzzerTestOneInput is built twice:
 # - always, as fuzz_replay_TARGET with replay_main.cpp: a ctest test (also under ASan) running
 #   it once over corpus/TARGET (the seeds) and regressions/TARGET (inputs that once crashed it);
-# - with CRYSTALS_FUZZ (preset `fuzz`, clang), as the libFuzzer program fuzz_TARGET, plus a
+# - with CRYSTALS_FUZZ (preset `sanitize`, clang), as the libFuzzer program fuzz_TARGET, plus a
 #   ctest test labelled `fuzz` running it for a few seconds. scripts/fuzz runs them longer.
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -32,6 +32,16 @@ set(fuzz_libs_image crystals_io)
 set(fuzz_libs_effect glsl_compiler)
 set(fuzz_libs_options crystals_fuzz_options)
 
+# libFuzzer's coverage (-fsanitize=fuzzer-no-link) only in the libraries the targets fuzz: the
+# rest of the sanitized tree (the renderer, its tests) links them too but needs no edge
+# counters, and compiles faster without them. ASan's runtime has the coverage callbacks'
+# defaults for the programs that are not fuzzers.
+if(CRYSTALS_FUZZ)
+  foreach(lib res glsl_compiler crystals_scene crystals_io crystals_fuzz_options)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
+
 # The seconds each target runs in the test suite: enough to exercise the build and the seeds.
 set(CRYSTALS_FUZZ_TEST_SECONDS 3 CACHE STRING "Seconds each fuzz target runs in ctest (label fuzz)")
 
@@ -56,8 +66,7 @@ foreach(target IN LISTS fuzz_targets)
   # Always: every seed and regression input once.
   target_sources(fuzz_replay_${target} PRIVATE replay_main.cpp)
   add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${inputs})
-  set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS asan)
-  add_dependencies(asan_tests fuzz_replay_${target})
+  crystals_run_under_sanitizers(fuzz_replay_${target} TESTS fuzz_replay_${target})
   if(CRYSTALS_FUZZ)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     add_dependencies(fuzz_targets fuzz_${target})
