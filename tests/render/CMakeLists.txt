@@ -11,7 +11,8 @@ target_compile_definitions(render_golden_test PRIVATE
   CRYSTALS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens")
 add_dependencies(render_golden_test crystals)
 gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST
-                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS render)
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+crystals_run_under_sanitizers(render_golden_test DISCOVERED render)
 
 crystals_add_gtest(render_projection_test SOURCES projection_test.cpp
                    LIBS crystals_render ASAN)
@@ -24,6 +25,7 @@ add_dependencies(render_effects_test crystals)
 add_test(NAME render_effects_test COMMAND render_effects_test --gtest_brief=1)
 set_tests_properties(render_effects_test PROPERTIES LABELS render WORKING_DIRECTORY
                                                     ${CMAKE_CURRENT_BINARY_DIR})
+crystals_run_under_sanitizers(render_effects_test TESTS render_effects_test)
 
 # A long headless run's resident memory, sampled from /proc while it runs.
 add_executable(render_memory_test constant_memory_test.cpp)
