@@ -50,3 +50,12 @@ add_dependencies(window_overlay_scale_test crystals x11_resources)
 add_test(NAME window_overlay_scale_test COMMAND window_overlay_scale_test --gtest_brief=1)
 set_tests_properties(window_overlay_scale_test PROPERTIES LABELS "window;render" TIMEOUT 300
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+
+# Under the sanitizers too (preset sanitize, label asan): every window test, with the allowance
+# of tests/support/sanitizer_allowance.hpp for exits and a paused window's CPU.
+foreach(test window_test window_minimise_test window_overlay_scale_test)
+  if(CRYSTALS_SANITIZE)
+    target_compile_definitions(${test} PRIVATE CRYSTALS_SANITIZED=1)
+  endif()
+  crystals_run_under_sanitizers(${test} TESTS ${test})
+endforeach()

@@ -12,6 +12,7 @@
 
 #include "managed_display.hpp"
 #include "support/process.hpp"
+#include "support/sanitizer_allowance.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -128,7 +129,8 @@ TEST_P(Minimised, TheLoopSleepsWhileIconified) {
     ASSERT_TRUE(status.has_value()) << "Escape did not end the program: " << log;
     EXPECT_EQ(*status, 0) << log;
     EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
-    EXPECT_LT(minimised, 0.05) << "CPU seconds in one second while iconified; " << log;
+    EXPECT_LT(minimised, 0.05 * t::kSanitizerAllowance)
+        << "CPU seconds in one second while iconified; " << log;
     EXPECT_GT(restored, 0.3) << "CPU seconds in one second once restored; " << log;
 }
 

@@ -14,6 +14,7 @@
 
 #include "support/image_compare.hpp"
 #include "support/process.hpp"
+#include "support/sanitizer_allowance.hpp"
 #include "support/temp_dir.hpp"
 #include "test_display.hpp"
 
@@ -402,7 +403,7 @@ TEST_P(Window, RealX11KeysResizeAndEscape) {
     const std::string log = t::readFile(dir / "log.txt");
     ASSERT_TRUE(status.has_value()) << "Escape did not end the program: " << log;
     EXPECT_EQ(*status, 0) << log;
-    EXPECT_LT(seconds, 1.0) << log;
+    EXPECT_LT(seconds, 1.0 * t::kSanitizerAllowance) << log;
     EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
     EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
 
@@ -511,7 +512,7 @@ TEST_P(Window, CloseButtonExitsWithinASecond) {
     const std::string log = t::readFile(dir / "log.txt");
     ASSERT_TRUE(status.has_value()) << "closing did not end the program: " << log;
     EXPECT_EQ(*status, 0) << log;
-    EXPECT_LT(seconds, 1.0) << log;
+    EXPECT_LT(seconds, 1.0 * t::kSanitizerAllowance) << log;
 }
 
 // The overlay through X itself (xdotool): Tab shows it, a drag over the panel leaves the
