@@ -35,10 +35,12 @@ set(fuzz_libs_options crystals_fuzz_options)
 # libFuzzer's coverage (-fsanitize=fuzzer-no-link) only in the libraries the targets fuzz: the
 # rest of the sanitized tree (the renderer, its tests) links them too but needs no edge
 # counters, and compiles faster without them. ASan's runtime has the coverage callbacks'
-# defaults for the programs that are not fuzzers.
+# defaults for the programs that are not fuzzers. Those libraries are built at -O1 (the last -O
+# wins), for the fuzzers' speed; the rest of the tree at the preset's -O0, which compiles in half
+# the time (the suite's budget).
 if(CRYSTALS_FUZZ)
   foreach(lib res glsl_compiler crystals_scene crystals_io crystals_fuzz_options)
-    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link -O1)
   endforeach()
 endif()
 

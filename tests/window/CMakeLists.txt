@@ -25,7 +25,11 @@ target_compile_definitions(window_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:cryst
                                                X11_CLOSE_BIN="$<TARGET_FILE:x11_close>"
                                                X11_GRAB_BIN="$<TARGET_FILE:x11_grab>")
 add_dependencies(window_test crystals x11_close x11_grab)
-add_test(NAME window_test COMMAND window_test --gtest_brief=1)
+# Under the sanitizers, the cases of the swapchain presentation only (the suite's 15 minutes):
+# the X11 presenter (window/x11_image_present) is sanitized by window_x11_present_test, but the
+# frames in flight of that path (window/x11_frames) only in release.
+set(window_test_filter $<$<BOOL:${CRYSTALS_SANITIZE}>:--gtest_filter=-*/x11>)
+add_test(NAME window_test COMMAND window_test --gtest_brief=1 ${window_test_filter})
 set_tests_properties(window_test PROPERTIES LABELS "window;render" TIMEOUT 900
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
 
