@@ -137,11 +137,8 @@ Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const Asset
         VkImage image = out.image.image;
         pool.submitAndWait([&](VkCommandBuffer cmd) {
             if (i == 0)
-                vk::transitionImage(
-                    cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
-                     VK_ACCESS_TRANSFER_WRITE_BIT});
+                vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                                    vk::kUndefinedToTransferDst);
             std::vector<VkBufferImageCopy> copies(levels);
             for (uint32_t l = 0; l < levels; ++l) {
                 const uint32_t s = std::max(1u, size >> l);
@@ -154,11 +151,8 @@ Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const Asset
             vkCmdCopyBufferToImage(cmd, staging.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                    levels, copies.data());
             if (i == 5)
-                vk::transitionImage(
-                    cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                    {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-                     VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT});
+                vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                                    vk::kTransferDstToShaderRead);
         });
     }
 

@@ -67,19 +67,14 @@ vk::Image uploadAtlas(const vk::Device& device, vk::CommandPool& uploads,
     std::memcpy(staging.mapped, atlas.rgba.data(), atlas.rgba.size());
     uploads.submitAndWait([&](VkCommandBuffer cmd) {
         vk::transitionImage(cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                             VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
-                             VK_ACCESS_TRANSFER_WRITE_BIT});
+                            vk::kUndefinedToTransferDst);
         VkBufferImageCopy copy{};
         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         copy.imageExtent = {atlas.width, atlas.height, 1};
         vkCmdCopyBufferToImage(cmd, staging.buffer, image.image,
                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-        vk::transitionImage(
-            cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-            {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-             VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT});
+        vk::transitionImage(cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                            vk::kTransferDstToShaderRead);
     });
     return image;
 }

@@ -91,19 +91,14 @@ const vk::Image& PostChain::blackTexture(glsl::SamplerKind kind) {
                                        cube});
     uploads_->submitAndWait([&](VkCommandBuffer cmd) {
         vk::transitionImage(cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-                            {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                             VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
-                             VK_ACCESS_TRANSFER_WRITE_BIT});
+                            vk::kUndefinedToTransferDst);
         const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
         const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0,
                                             VK_REMAINING_ARRAY_LAYERS};
         vkCmdClearColorImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1,
                              &range);
-        vk::transitionImage(
-            cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-            {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-             VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT});
+        vk::transitionImage(cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                            vk::kTransferDstToShaderRead);
     });
     return image;
 }

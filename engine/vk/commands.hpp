@@ -28,6 +28,19 @@ struct ImageTransition {
     VkAccessFlags srcAccess, dstAccess;
 };
 
+// The two transitions around every upload: whatever was there, for a transfer to write; then
+// written, for fragment shaders to sample.
+inline constexpr ImageTransition kUndefinedToTransferDst{VK_IMAGE_LAYOUT_UNDEFINED,
+                                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                                         VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                                                         VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                                         0,
+                                                         VK_ACCESS_TRANSFER_WRITE_BIT};
+inline constexpr ImageTransition kTransferDstToShaderRead{
+    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+    VK_PIPELINE_STAGE_TRANSFER_BIT,       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+    VK_ACCESS_TRANSFER_WRITE_BIT,         VK_ACCESS_SHADER_READ_BIT};
+
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                      const ImageTransition& t, uint32_t baseMip = 0,
                      uint32_t mipCount = VK_REMAINING_MIP_LEVELS,
