@@ -24,12 +24,13 @@ void matrixRows(const glm::mat<N, N, float>& m,
     for (int row = 0; row < N; ++row)
         for (int column = 0; column < N; ++column) {
             if (column) ImGui::SameLine();
-            // Zero as "0" (no "-0.000" for cos(90 degrees)): the structure reads at a glance,
-            // and every glyph costs lavapipe a quad.
+            // Whole numbers as "0", "1", "-1" (no "-0.000" for cos(90 degrees)): the structure
+            // reads at a glance, and every glyph costs lavapipe a quad.
             const float v = m[column][row];
+            const float whole = std::round(v);
             char text[16];
-            if (std::abs(v) < 5e-4f)
-                std::snprintf(text, sizeof text, "%6s", "0");
+            if (std::abs(v - whole) < 5e-4f)
+                std::snprintf(text, sizeof text, "%6.0f", whole == 0.0f ? 0.0f : whole);
             else
                 std::snprintf(text, sizeof text, "%6.3f", v);
             if (changes && (*changes)[size_t(column)][size_t(row)])
@@ -156,6 +157,9 @@ void OverlayPanel::applyScale(float scale) {
     // No window backgrounds: the shadowed text reads without them, and lavapipe blends every
     // pixel a background covers (they were half the overlay's cost). Tighter rows.
     style.Colors[ImGuiCol_WindowBg].w = 0.0f;
+    // Nor title bar fills: the titles are shadowed text like the rest.
+    for (ImGuiCol c : {ImGuiCol_TitleBg, ImGuiCol_TitleBgActive, ImGuiCol_TitleBgCollapsed})
+        style.Colors[c].w = 0.0f;
     style.ItemSpacing.y = 2.0f;
     style.ScaleAllSizes(scale);
     ImGui::GetStyle() = style;

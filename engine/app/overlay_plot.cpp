@@ -10,7 +10,8 @@ void framePlot(const std::vector<float>& ms, float top, ImVec2 size, const char*
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 end(origin.x + size.x, origin.y + size.y);
     ImGui::Dummy(size);
-    draw.AddRectFilled(origin, end, ImGui::GetColorU32(ImGuiCol_FrameBg));
+    // An outline, not a fill: lavapipe would blend every pixel of the plot's area.
+    draw.AddRect(origin, end, ImGui::GetColorU32(ImGuiCol_FrameBg));
 
     std::vector<ImVec2> points;
     points.reserve(ms.size());
