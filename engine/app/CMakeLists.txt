@@ -19,6 +19,7 @@ crystals_add_layer(app
     overlay_font.cpp
     overlay_panel.cpp
     overlay_plot.cpp
+    overlay_text_runs.cpp
     presentation_choice.cpp
     render_setup.cpp
     screenshot.cpp

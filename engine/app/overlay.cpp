@@ -20,9 +20,9 @@ void Overlay::recordEarlierFrames(uint32_t count, float frameMs) {
     for (uint32_t i = 0; i < std::min<uint32_t>(count, kFrameHistory); ++i) history_.add(frameMs);
 }
 
-const ImDrawData* Overlay::build(const SceneState& scene, const FrameState& frame, float fovDegrees,
-                                 const Renderer& renderer, float frameMs, const OverlayInput& input,
-                                 OverlayActions& actions) {
+const OverlayFrame* Overlay::build(const SceneState& scene, const FrameState& frame,
+                                   float fovDegrees, const Renderer& renderer, float frameMs,
+                                   const OverlayInput& input, OverlayActions& actions) {
     history_.add(frameMs);
     if (!shown_) return nullptr;
     describeScene(data_, scene, frame, fovDegrees);

@@ -30,10 +30,11 @@ class Overlay {
     void toggle() { shown_ = !shown_; }
 
     // Records the frame's interval and, when shown, builds the panel for `frame` (which must
-    // be the state that frame is recorded with); returns its draw lists, null when hidden.
-    const ImDrawData* build(const SceneState& scene, const FrameState& frame, float fovDegrees,
-                            const Renderer& renderer, float frameMs, const OverlayInput& input,
-                            OverlayActions& actions);
+    // be the state that frame is recorded with); returns its draw lists and atlas updates,
+    // null when hidden.
+    const OverlayFrame* build(const SceneState& scene, const FrameState& frame, float fovDegrees,
+                              const Renderer& renderer, float frameMs, const OverlayInput& input,
+                              OverlayActions& actions);
     // A range that starts at frame `count` (--first-frame): the frames before it enter the
     // history as if drawn, so that a piece's panel equals the same frame's in one whole run.
     void recordEarlierFrames(uint32_t count, float frameMs);

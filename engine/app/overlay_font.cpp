@@ -1,7 +1,10 @@
 #include "app/overlay_font.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include <imgui.h>
 
@@ -42,15 +45,23 @@ void shadowGlyph(const unsigned char* alpha, int width, TexelRect r, OverlayAtla
 
 }  // namespace
 
-OverlayAtlas buildOutlinedFont(ImFontAtlas& fonts) {
+OutlinedFont buildOutlinedFont(ImFontAtlas& fonts, uint32_t runsWidth, uint32_t runsHeight) {
     // Room for the shadow between glyphs, and a texel more.
     fonts.TexGlyphPadding = kShadow + 1;
+    // Wide enough for the runs' region beside its padding; no taller than the glyphs and it.
+    fonts.TexDesiredWidth = int(std::bit_ceil(runsWidth + 2 * uint32_t(fonts.TexGlyphPadding)));
+    fonts.Flags |= ImFontAtlasFlags_NoPowerOfTwoHeight;
     ImFont* font = fonts.AddFontDefault();
+    const int runs = fonts.AddCustomRectRegular(int(runsWidth), int(runsHeight));
     unsigned char* alpha = nullptr;
     int width = 0, height = 0;
     fonts.GetTexDataAsAlpha8(&alpha, &width, &height);
     if (!font || !alpha || width <= 0 || height <= 0)
         throw Error("overlay font: ImGui built no font atlas");
+    const ImFontAtlasCustomRect* region = fonts.GetCustomRectByIndex(runs);
+    if (!region || !region->IsPacked())
+        throw Error("overlay font: ImGui found no room for the " + std::to_string(runsWidth) + "x" +
+                    std::to_string(runsHeight) + " text runs in its atlas");
 
     OverlayAtlas atlas{uint32_t(width), uint32_t(height), {}};
     atlas.rgba.resize(size_t(width) * size_t(height) * 4);
@@ -72,7 +83,7 @@ OverlayAtlas buildOutlinedFont(ImFontAtlas& fonts) {
         g.X1 += kShadow, g.Y1 += kShadow;
         g.U1 += du, g.V1 += dv;
     }
-    return atlas;
+    return {std::move(atlas), {region->X, region->Y, runsWidth, runsHeight}};
 }
 
 }  // namespace crystals

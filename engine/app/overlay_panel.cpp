@@ -8,11 +8,13 @@
 
 #include <imgui.h>
 
-#include "app/overlay_font.hpp"
 #include "app/overlay_plot.hpp"
 
 namespace crystals {
 namespace {
+
+// The atlas region for text runs: about 40 lines of 1,000 texels, a frame's text twice over.
+constexpr uint32_t kRunsWidth = 1016, kRunsHeight = 640;
 
 const ImVec4 kChanging{1.0f, 0.85f, 0.25f, 1.0f};  // the entries the transformation moves
 
@@ -142,7 +144,8 @@ OverlayPanel::OverlayPanel() : context_(ImGui::CreateContext()) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // nothing written next to the program
     io.LogFilename = nullptr;
-    atlas_ = buildOutlinedFont(*io.Fonts);
+    font_ = buildOutlinedFont(*io.Fonts, kRunsWidth, kRunsHeight);
+    runs_.emplace(*io.Fonts->Fonts[0], font_.atlas, font_.runs);
 }
 
 OverlayPanel::~OverlayPanel() {
@@ -177,8 +180,8 @@ void OverlayPanel::noteWindow() {
     windows_.push_back({glm::vec2(pos.x, pos.y), glm::vec2(pos.x + size.x, pos.y + size.y)});
 }
 
-const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInput& input,
-                                      OverlayActions& actions) {
+const OverlayFrame* OverlayPanel::build(const OverlayData& data, const OverlayInput& input,
+                                        OverlayActions& actions) {
     ImGui::SetCurrentContext(context_);
     // ImGui sizes a window that fits its contents on its first frame without drawing it: that
     // frame is laid out twice, so that every frame shows the whole panel.
@@ -188,7 +191,10 @@ const ImDrawData* OverlayPanel::build(const OverlayData& data, const OverlayInpu
         built_ = true;
     }
     layOut(data, input, actions);
-    return ImGui::GetDrawData();
+    frame_.lists = ImGui::GetDrawData();
+    frame_.atlasUpdates.clear();
+    runs_->merge(*ImGui::GetDrawData(), frame_.atlasUpdates);
+    return &frame_;
 }
 
 void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,

@@ -11,8 +11,10 @@
 #include <glm/glm.hpp>
 
 #include "app/overlay_data.hpp"
+#include "app/overlay_font.hpp"
+#include "app/overlay_text_runs.hpp"
 #include "render/chain_edit.hpp"
-#include "render/overlay_pass.hpp"
+#include "render/overlay_frame.hpp"
 
 struct ImGuiContext;
 struct ImDrawData;
@@ -46,10 +48,10 @@ class OverlayPanel {
     OverlayPanel& operator=(const OverlayPanel&) = delete;
 
     // The font atlas for the renderer (RendererConfig::overlayAtlas).
-    const OverlayAtlas& atlas() const { return atlas_; }
-    // Builds this frame's panel; the draw data stays valid until the next build.
-    const ImDrawData* build(const OverlayData& data, const OverlayInput& input,
-                            OverlayActions& actions);
+    const OverlayAtlas& atlas() const { return font_.atlas; }
+    // Builds this frame's panel, its text in runs; it stays valid until the next build.
+    const OverlayFrame* build(const OverlayData& data, const OverlayInput& input,
+                              OverlayActions& actions);
     // After a build: `point` (frame pixels from the top left) is on one of its windows.
     bool covers(glm::vec2 point) const;
     // The last build's layout: its scale (the content scale), the frame's size and its
@@ -64,7 +66,9 @@ class OverlayPanel {
     void noteWindow();  // inside Begin/End: remembers that window's rectangle
 
     ImGuiContext* context_;
-    OverlayAtlas atlas_;
+    OutlinedFont font_;
+    std::optional<OverlayTextRuns> runs_;
+    OverlayFrame frame_;
     float scale_ = 0.0f;
     glm::vec2 displaySize_{0.0f};
     bool built_ = false;

@@ -97,6 +97,7 @@ OverlayPass::OverlayPass(const vk::Device& device, ProgramBinary program, const 
       renderPass_(createOverlayPass(device)),
       program_(device, std::move(program)),
       atlas_(uploadAtlas(device, uploads, atlas)),
+      atlasExtent_{atlas.width, atlas.height},
       // Nearest: the glyphs sit on whole pixels at scale 1, and on lavapipe the overlay's
       // shader runs for every blended pixel: a bilinear fetch there cost a quarter more.
       sampler_(vk::createClampedSampler(device, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
@@ -141,13 +142,54 @@ void OverlayPass::upload(Geometry& g, const ImDrawData& data) {
     }
 }
 
+// The texels of the text runs new this frame, copied into the atlas. Frames still in flight
+// may sample it: the barrier waits for their fragment shaders (earlier in submission order).
+void OverlayPass::updateAtlas(VkCommandBuffer cmd, Geometry& g,
+                              const std::vector<OverlayAtlasUpdate>& updates) {
+    if (updates.empty()) return;
+    VkDeviceSize bytes = 0;
+    for (const OverlayAtlasUpdate& u : updates) {
+        if (u.width == 0 || u.height == 0 || u.x + u.width > atlasExtent_.width ||
+            u.y + u.height > atlasExtent_.height || u.rgba.size() != size_t(u.width) * u.height * 4)
+            throw Error("overlay: an atlas update of " + std::to_string(u.width) + "x" +
+                        std::to_string(u.height) + " texels at " + std::to_string(u.x) + "," +
+                        std::to_string(u.y) + " (" + std::to_string(u.rgba.size()) +
+                        " bytes) does not fit the " + std::to_string(atlasExtent_.width) + "x" +
+                        std::to_string(atlasExtent_.height) + " atlas");
+        bytes += u.rgba.size();
+    }
+    ensureCapacity(*device_, g.atlasTexels, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    std::vector<VkBufferImageCopy> copies;
+    copies.reserve(updates.size());
+    VkDeviceSize offset = 0;
+    for (const OverlayAtlasUpdate& u : updates) {
+        std::memcpy(static_cast<uint8_t*>(g.atlasTexels.mapped) + offset, u.rgba.data(),
+                    u.rgba.size());
+        VkBufferImageCopy copy{};
+        copy.bufferOffset = offset;
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        copy.imageOffset = {int32_t(u.x), int32_t(u.y), 0};
+        copy.imageExtent = {u.width, u.height, 1};
+        copies.push_back(copy);
+        offset += u.rgba.size();
+    }
+    vk::transitionImage(cmd, atlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, vk::kShaderReadToTransferDst);
+    vkCmdCopyBufferToImage(cmd, g.atlasTexels.buffer, atlas_.image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
+                           copies.data());
+    vk::transitionImage(cmd, atlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, vk::kTransferDstToShaderRead);
+}
+
 void OverlayPass::record(VkCommandBuffer cmd, uint32_t slot, UniformRing& ring,
-                         const vk::Image& image, VkExtent2D extent, const ImDrawData& data) {
-    if (data.TotalVtxCount == 0) return;
+                         const vk::Image& image, VkExtent2D extent, const OverlayFrame& frame) {
+    if (!frame.lists) return;
+    const ImDrawData& data = *frame.lists;
     const auto target = std::find_if(targets_.begin(), targets_.end(),
                                      [&](const Target& t) { return t.image == image.image; });
     if (target == targets_.end()) throw Error("overlay: the frame's image is not a render target");
     Geometry& g = geometry_.at(slot);
+    updateAtlas(cmd, g, frame.atlasUpdates);
+    if (data.TotalVtxCount == 0) return;
     upload(g, data);
 
     VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};

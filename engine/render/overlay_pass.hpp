@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/descriptors.hpp"
+#include "render/overlay_frame.hpp"
 #include "render/program.hpp"
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
@@ -20,12 +21,6 @@ struct ImDrawData;
 
 namespace crystals {
 
-// The font atlas as ImGui rasterised it (GetTexDataAsRGBA32).
-struct OverlayAtlas {
-    uint32_t width = 0, height = 0;
-    std::vector<uint8_t> rgba;
-};
-
 class OverlayPass {
   public:
     OverlayPass(const vk::Device& device, ProgramBinary program, const OverlayAtlas& atlas,
@@ -34,22 +29,26 @@ class OverlayPass {
 
     // (Re)creates the framebuffers of the images the post chain may end in; device idle.
     void bindTargets(const RenderTargets& targets);
-    // Draws `data` over `image` (one of the targets, in SHADER_READ_ONLY_OPTIMAL layout, left
-    // so), with slot `slot`'s buffers: the GPU must be done with that slot's previous frame.
+    // Copies `frame`'s atlas updates, then draws its lists over `image` (one of the targets,
+    // in SHADER_READ_ONLY_OPTIMAL layout, left so), with slot `slot`'s buffers: the GPU must be
+    // done with that slot's previous frame.
     void record(VkCommandBuffer cmd, uint32_t slot, UniformRing& ring, const vk::Image& image,
-                VkExtent2D extent, const ImDrawData& data);
+                VkExtent2D extent, const OverlayFrame& frame);
 
   private:
     struct Geometry {
-        vk::Buffer vertices, indices;
+        vk::Buffer vertices, indices, atlasTexels;
     };
     void upload(Geometry& g, const ImDrawData& data);
+    void updateAtlas(VkCommandBuffer cmd, Geometry& g,
+                     const std::vector<OverlayAtlasUpdate>& updates);
 
     const vk::Device* device_;
     vk::UniqueRenderPass renderPass_;
     GpuProgram program_;
     vk::UniquePipeline pipeline_;
     vk::Image atlas_;
+    VkExtent2D atlasExtent_;
     vk::UniqueSampler sampler_;
     DescriptorSet set_;
     UniformBlock uniforms_;

@@ -36,6 +36,13 @@ inline constexpr ImageTransition kUndefinedToTransferDst{VK_IMAGE_LAYOUT_UNDEFIN
                                                          VK_PIPELINE_STAGE_TRANSFER_BIT,
                                                          0,
                                                          VK_ACCESS_TRANSFER_WRITE_BIT};
+// Sampled before, written again (its other texels kept): after earlier fragment shaders.
+inline constexpr ImageTransition kShaderReadToTransferDst{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                                          VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                                                          VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                                          VK_ACCESS_SHADER_READ_BIT,
+                                                          VK_ACCESS_TRANSFER_WRITE_BIT};
 inline constexpr ImageTransition kTransferDstToShaderRead{
     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
     VK_PIPELINE_STAGE_TRANSFER_BIT,       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
