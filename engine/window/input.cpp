@@ -106,29 +106,33 @@ glm::vec2 InputState::cursor(glm::dvec2 position, glm::uvec2 window) {
             -float(delta.y / window.y) * kDragTurnRadians};
 }
 
+void addGamepadState(const unsigned char (&buttons)[15], const float (&axes)[6],
+                     GamepadButtonsDown& down, GamepadSample& sample) {
+    // Stick y grows downwards: pushing up moves forward and looks up.
+    sample.move.forward += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_LEFT_Y]);
+    sample.move.right += applyDeadZone(axes[GLFW_GAMEPAD_AXIS_LEFT_X]);
+    sample.turn.x += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_RIGHT_X]);
+    sample.turn.y += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_RIGHT_Y]);
+    for (size_t i = 0; i < kCrystals.size(); ++i) {
+        const bool now = buttons[kCrystalButtons[i]] == GLFW_PRESS;
+        if (now && !down[i]) sample.buttons[i] = true;
+        down[i] = now;
+    }
+    const bool overlayNow = buttons[kOverlayButton] == GLFW_PRESS;
+    if (overlayNow && !down.back()) sample.toggleOverlay = true;
+    down.back() = overlayNow;
+}
+
 GamepadSample Gamepads::poll() {
     GamepadSample sample;
     for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST; ++jid) {
-        auto& last = down_[static_cast<size_t>(jid)];
+        auto& down = down_[static_cast<size_t>(jid)];
         GLFWgamepadstate state;
         if (!glfwJoystickIsGamepad(jid) || !glfwGetGamepadState(jid, &state)) {
-            last = {};
+            down = {};
             continue;
         }
-        const float* axes = state.axes;
-        // Stick y grows downwards: pushing up moves forward and looks up.
-        sample.move.forward += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_LEFT_Y]);
-        sample.move.right += applyDeadZone(axes[GLFW_GAMEPAD_AXIS_LEFT_X]);
-        sample.turn.x += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_RIGHT_X]);
-        sample.turn.y += -applyDeadZone(axes[GLFW_GAMEPAD_AXIS_RIGHT_Y]);
-        for (size_t i = 0; i < kCrystals.size(); ++i) {
-            const bool down = state.buttons[kCrystalButtons[i]] == GLFW_PRESS;
-            if (down && !last[i]) sample.buttons[i] = true;
-            last[i] = down;
-        }
-        const bool overlayDown = state.buttons[kOverlayButton] == GLFW_PRESS;
-        if (overlayDown && !last.back()) sample.toggleOverlay = true;
-        last.back() = overlayDown;
+        addGamepadState(state.buttons, state.axes, down, sample);
     }
     sample.move.forward = std::clamp(sample.move.forward, -1.0f, 1.0f);
     sample.move.right = std::clamp(sample.move.right, -1.0f, 1.0f);

@@ -77,6 +77,14 @@ struct GamepadSample {
     bool toggleOverlay = false;  // Y: shows or hides the overlay, as Tab
 };
 
+// Which of a pad's buttons were down at its last sample: A, X, B, then Y.
+using GamepadButtonsDown = std::array<bool, kCrystals.size() + 1>;
+
+// Adds one pad's state (GLFW's mapping: GLFWgamepadstate's buttons and axes) to `sample`:
+// sticks through the dead zone, buttons as presses against `down`, which it updates.
+void addGamepadState(const unsigned char (&buttons)[15], const float (&axes)[6],
+                     GamepadButtonsDown& down, GamepadSample& sample);
+
 // Polls every connected gamepad (plugged in before or after start). Buttons report presses:
 // true on the frame a button goes down on any pad.
 class Gamepads {
@@ -84,8 +92,7 @@ class Gamepads {
     GamepadSample poll();
 
   private:
-    // Per joystick id: A, X, B, then Y.
-    std::array<std::array<bool, kCrystals.size() + 1>, 16> down_{};
+    std::array<GamepadButtonsDown, 16> down_{};  // per joystick id
 };
 
 }  // namespace crystals

@@ -1,5 +1,6 @@
 // The input mapping, without a window: what each key does, the --script key names, the dead
-// zone, held keys and the drag turn (a full window width or height is 45 degrees).
+// zone, held keys, the drag turn (a full window width or height is 45 degrees) and a gamepad's
+// state as GLFW's gamepad API gives it (no pad can be plugged into Xvfb: the state is made here).
 #include <gtest/gtest.h>
 
 #define GLFW_INCLUDE_NONE
@@ -81,6 +82,59 @@ TEST(Input, DragAcrossTheWindowTurns45Degrees) {
     EXPECT_NEAR(up.y, glm::radians(45.0f) * 0.25f, 1e-6f);
     input.mouseButton(false);
     EXPECT_EQ(input.cursor({0, 0}, window), glm::vec2(0.0f));
+}
+
+// A released pad, with GLFW's gamepad layout.
+GLFWgamepadstate releasedPad() {
+    GLFWgamepadstate pad{};
+    for (unsigned char& b : pad.buttons) b = GLFW_RELEASE;
+    return pad;
+}
+
+TEST(Gamepad, YTogglesTheOverlayOncePerPress) {
+    crystals::GamepadButtonsDown down{};
+    GLFWgamepadstate pad = releasedPad();
+    pad.buttons[GLFW_GAMEPAD_BUTTON_Y] = GLFW_PRESS;
+    crystals::GamepadSample first, held, released, again;
+    crystals::addGamepadState(pad.buttons, pad.axes, down, first);
+    EXPECT_TRUE(first.toggleOverlay);
+    crystals::addGamepadState(pad.buttons, pad.axes, down, held);
+    EXPECT_FALSE(held.toggleOverlay) << "a held Y toggled the overlay again";
+    pad.buttons[GLFW_GAMEPAD_BUTTON_Y] = GLFW_RELEASE;
+    crystals::addGamepadState(pad.buttons, pad.axes, down, released);
+    EXPECT_FALSE(released.toggleOverlay);
+    pad.buttons[GLFW_GAMEPAD_BUTTON_Y] = GLFW_PRESS;
+    crystals::addGamepadState(pad.buttons, pad.axes, down, again);
+    EXPECT_TRUE(again.toggleOverlay);
+    for (bool b : first.buttons) EXPECT_FALSE(b) << "Y also animated a crystal";
+}
+
+TEST(Gamepad, AXBAnimateTheEmeraldThePolyhedronAndTheTorusKnot) {
+    const int buttons[] = {GLFW_GAMEPAD_BUTTON_A, GLFW_GAMEPAD_BUTTON_X, GLFW_GAMEPAD_BUTTON_B};
+    for (size_t i = 0; i < 3; ++i) {
+        crystals::GamepadButtonsDown down{};
+        GLFWgamepadstate pad = releasedPad();
+        pad.buttons[buttons[i]] = GLFW_PRESS;
+        crystals::GamepadSample sample;
+        crystals::addGamepadState(pad.buttons, pad.axes, down, sample);
+        for (size_t k = 0; k < 3; ++k) EXPECT_EQ(sample.buttons[k], k == i) << i << ", " << k;
+        EXPECT_FALSE(sample.toggleOverlay);
+    }
+}
+
+TEST(Gamepad, SticksMoveAndTurnPastTheDeadZone) {
+    crystals::GamepadButtonsDown down{};
+    GLFWgamepadstate pad = releasedPad();
+    pad.axes[GLFW_GAMEPAD_AXIS_LEFT_Y] = -1.0f;    // pushed up: forward
+    pad.axes[GLFW_GAMEPAD_AXIS_LEFT_X] = 0.2f;     // inside the dead zone
+    pad.axes[GLFW_GAMEPAD_AXIS_RIGHT_X] = 0.625f;  // half way past the zone, to the right
+    pad.axes[GLFW_GAMEPAD_AXIS_RIGHT_Y] = 1.0f;    // pulled down: looks down
+    crystals::GamepadSample sample;
+    crystals::addGamepadState(pad.buttons, pad.axes, down, sample);
+    EXPECT_FLOAT_EQ(sample.move.forward, 1.0f);
+    EXPECT_FLOAT_EQ(sample.move.right, 0.0f);
+    EXPECT_FLOAT_EQ(sample.turn.x, -0.5f);  // right turns right: negative yaw
+    EXPECT_FLOAT_EQ(sample.turn.y, -1.0f);
 }
 
 }  // namespace
