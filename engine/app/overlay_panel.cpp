@@ -119,12 +119,17 @@ void effectRows(const OverlayData& data, OverlayActions& actions) {
 
 void effectsSection(const OverlayData& data, OverlayActions& actions) {
     effectRows(data, actions);
+    // Buttons, the chosen count lit: a radio button's two anti-aliased circles are ~70
+    // triangles, a third of what the panel gave lavapipe.
     ImGui::TextUnformatted("MSAA");
     for (uint32_t n : data.sampleCounts) {
         ImGui::SameLine();
         const std::string label = std::to_string(n) + "x";
-        if (ImGui::RadioButton(label.c_str(), n == data.samples) && n != data.samples)
-            actions.samples = n;
+        const bool chosen = n == data.samples;
+        if (chosen)
+            ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (ImGui::Button(label.c_str()) && !chosen) actions.samples = n;
+        if (chosen) ImGui::PopStyleColor();
     }
     bool vsync = data.vsync;
     ImGui::BeginDisabled(!data.vsyncLocked.empty());

@@ -441,12 +441,12 @@ TEST_P(Window, OverlayTabHidesAndShowsIt) {
 // at the right of a 640x480 window in ImGui's default style, are 21 pixels apart.
 TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
     // Window pixels of the controls: the first and third effects' rows (up, down, remove, its box),
-    // the add combo and its third item, the MSAA radio buttons (1x, 4x: lavapipe's counts) and the
+    // the add combo and its third item, the MSAA buttons (1x, 4x: lavapipe's counts) and the
     // vsync box below them, a row lower once the chain has three effects.
     const std::string kDownX = "435", kRemoveX = "459", kFirstEffectY = "109",
                       kThirdEffectY = "151";
     const std::string kComboX = "500", kComboY = "151", kBlurItemY = "204";
-    const std::string kMsaa1X = "443", kMsaa4X = "490", kMsaaY = "172";
+    const std::string kMsaa1X = "445", kMsaa4X = "475", kMsaaY = "172";
     const std::string kVsyncX = "407", kVsyncY = "193", kMsaaAfterBlurY = "193";
     const fs::path dir = this->dir("overlay_controls");
     const pid_t pid =
