@@ -17,6 +17,11 @@ target_link_libraries(crystals-assetgen PRIVATE crystals_options glm::glm stb Th
 # The same bytes on every machine: no contraction into fused multiply-adds (which some targets
 # do by default and which rounds differently).
 target_compile_options(crystals-assetgen PRIVATE -ffp-contract=off)
+# It runs on every clean build: at the sanitize preset's -O0 the sky alone took 32 s of the
+# suite. At -O2 (the last -O wins), still sanitized, it writes the same bytes.
+if(CRYSTALS_SANITIZE OR CRYSTALS_FUZZ)
+  target_compile_options(crystals-assetgen PRIVATE -O2)
+endif()
 
 set(asset_files
   meshes/emerald.obj
