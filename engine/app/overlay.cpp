@@ -54,4 +54,19 @@ std::optional<std::string> Overlay::layoutChange() {
     return line;
 }
 
+std::optional<std::string> Overlay::controlsChange() {
+    if (!shown_) return std::nullopt;
+    std::string line = "overlay: controls:";
+    for (const PanelControl& c : panel_.controls()) {
+        char rect[64];
+        std::snprintf(rect, sizeof rect, " at %.0f,%.0f %.0fx%.0f;", c.min.x, c.min.y,
+                      c.max.x - c.min.x, c.max.y - c.min.y);
+        line += " " + c.name + rect;
+    }
+    line.pop_back();
+    if (line == reportedControls_) return std::nullopt;
+    reportedControls_ = line;
+    return line;
+}
+
 }  // namespace crystals

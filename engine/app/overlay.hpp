@@ -47,6 +47,10 @@ class Overlay {
     // line for the log with the panel's scale and windows, e.g. "overlay: scale 2.00 in
     // 1280x720: 0,0 500x720; 780,0 500x354" (the window tests read it); else nullopt.
     std::optional<std::string> layoutChange();
+    // After a shown build whose controls moved since the last line: a line for the log with
+    // each control's rectangle, e.g. "overlay: controls: F at 8,27 36x19; ...; vsync at
+    // 1038,171 81x19" (the window tests click there); else nullopt.
+    std::optional<std::string> controlsChange();
 
   private:
     OverlayPanel panel_;
@@ -54,6 +58,7 @@ class Overlay {
     FrameHistory history_;
     bool shown_;
     std::optional<std::pair<float, glm::vec2>> reported_;  // the last layoutChange's
+    std::string reportedControls_;                         // the last controlsChange's
 };
 
 }  // namespace crystals

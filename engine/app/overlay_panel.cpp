@@ -43,18 +43,26 @@ void matrixRows(const glm::mat<N, N, float>& m,
     ImGui::Spacing();
 }
 
-void crystalSection(const CrystalPanel& c, bool& showNormal) {
+// The last item's rectangle, as control `name` (OverlayPanel::controls).
+void noteControl(std::vector<PanelControl>& controls, std::string name) {
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    controls.push_back({std::move(name), {min.x, min.y}, {max.x, max.y}});
+}
+
+void crystalSection(const CrystalPanel& c, bool& showNormal, std::vector<PanelControl>& controls) {
     ImGui::Text("%.*s: %.*s", int(c.name.size()), c.name.data(), int(c.transformation.size()),
                 c.transformation.data());
     ImGui::Text("%.*s = %.3f%.*s", int(c.parameter.size()), c.parameter.data(), c.value,
                 int(c.unit.size()), c.unit.data());
     ImGui::SameLine();
     ImGui::Checkbox("normal", &showNormal);
+    noteControl(controls, "normal " + std::string(c.name));
     matrixRows<4>(c.model, &c.changes);
     if (showNormal) matrixRows<3>(c.normalMatrix);
 }
 
-void cameraSection(const CameraPanel& camera, OverlayActions& actions) {
+void cameraSection(const CameraPanel& camera, OverlayActions& actions,
+                   std::vector<PanelControl>& controls) {
     ImGui::Text("position  %6.3f %6.3f %6.3f", camera.position.x, camera.position.y,
                 camera.position.z);
     ImGui::Text("direction %6.3f %6.3f %6.3f", camera.direction.x, camera.direction.y,
@@ -66,6 +74,7 @@ void cameraSection(const CameraPanel& camera, OverlayActions& actions) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
     if (ImGui::SliderFloat("field of view", &fov, 10.0f, 120.0f, "%.1f deg"))
         actions.fovDegrees = fov;
+    noteControl(controls, "field of view");
 }
 
 void frameSection(const FramePanel& frame) {
@@ -83,42 +92,51 @@ void frameSection(const FramePanel& frame) {
 }
 
 // One row per effect: up, down, remove, and its checkbox.
-void effectRows(const OverlayData& data, OverlayActions& actions) {
+void effectRows(const OverlayData& data, OverlayActions& actions,
+                std::vector<PanelControl>& controls) {
     if (data.effects.empty()) ImGui::TextUnformatted("chain: none");
     const size_t count = data.effects.size();
     for (size_t i = 0; i < count; ++i) {
         ImGui::PushID(int(i));
-        auto edit = [&](bool pressed, ChainEdit::Kind kind) {
+        const std::string row = "effect " + std::to_string(i + 1);
+        auto edit = [&](bool pressed, ChainEdit::Kind kind, const char* name) {
             if (pressed) actions.chainEdit = ChainEdit{kind, i, {}};
+            noteControl(controls, row + " " + name);
         };
         ImGui::BeginDisabled(i == 0);
-        edit(ImGui::ArrowButton("up", ImGuiDir_Up), ChainEdit::Kind::MoveUp);
+        edit(ImGui::ArrowButton("up", ImGuiDir_Up), ChainEdit::Kind::MoveUp, "up");
         ImGui::EndDisabled();
         ImGui::SameLine();
         ImGui::BeginDisabled(i + 1 == count);
-        edit(ImGui::ArrowButton("down", ImGuiDir_Down), ChainEdit::Kind::MoveDown);
+        edit(ImGui::ArrowButton("down", ImGuiDir_Down), ChainEdit::Kind::MoveDown, "down");
         ImGui::EndDisabled();
         ImGui::SameLine();
-        edit(ImGui::Button("x"), ChainEdit::Kind::Remove);
+        edit(ImGui::Button("x"), ChainEdit::Kind::Remove, "remove");
         ImGui::SameLine();
         bool on = data.effects[i].enabled;
         const std::string label = std::to_string(i + 1) + ": " + data.effects[i].label;
         if (ImGui::Checkbox(label.c_str(), &on)) actions.toggleEffect = i;
+        noteControl(controls, row + " box");
         ImGui::PopID();
     }
     ImGui::BeginDisabled(count >= kMaxChainEffects);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-    if (ImGui::BeginCombo("##add", "add a built-in effect")) {
-        for (const std::string& name : data.builtins)
+    const bool open = ImGui::BeginCombo("##add", "add a built-in effect");
+    noteControl(controls, "add");
+    if (open) {
+        for (const std::string& name : data.builtins) {
             if (ImGui::Selectable(name.c_str()))
                 actions.chainEdit = ChainEdit{ChainEdit::Kind::Append, 0, name};
+            noteControl(controls, "add " + name);
+        }
         ImGui::EndCombo();
     }
     ImGui::EndDisabled();
 }
 
-void effectsSection(const OverlayData& data, OverlayActions& actions) {
-    effectRows(data, actions);
+void effectsSection(const OverlayData& data, OverlayActions& actions,
+                    std::vector<PanelControl>& controls) {
+    effectRows(data, actions, controls);
     // Buttons, the chosen count lit: a radio button's two anti-aliased circles are ~70
     // triangles, a third of what the panel gave lavapipe.
     ImGui::TextUnformatted("MSAA");
@@ -129,11 +147,13 @@ void effectsSection(const OverlayData& data, OverlayActions& actions) {
         if (chosen)
             ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
         if (ImGui::Button(label.c_str()) && !chosen) actions.samples = n;
+        noteControl(controls, "MSAA " + label);
         if (chosen) ImGui::PopStyleColor();
     }
     bool vsync = data.vsync;
     ImGui::BeginDisabled(!data.vsyncLocked.empty());
     if (ImGui::Checkbox("vsync", &vsync)) actions.toggleVsync = true;
+    noteControl(controls, "vsync");
     ImGui::EndDisabled();
     if (!data.vsyncLocked.empty()) {
         if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) &&
@@ -223,6 +243,7 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
     ImGui::SetNextWindowSize({width, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f}, {width, input.displaySize.y});
     windows_.clear();
+    controls_.clear();
     ImGui::Begin("The math on screen", nullptr, kFixed);
     noteWindow();
     // The animation buttons first, where they are whatever the sections below show.
@@ -231,15 +252,16 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
         const CrystalPanel& c = data.crystals[i];
         const std::string label = std::string(1, c.key) + " " + std::string(c.verb);
         if (ImGui::Button(label.c_str())) actions.trigger = i;
+        noteControl(controls_, std::string(1, c.key));
     }
     if (ImGui::CollapsingHeader("Crystals", ImGuiTreeNodeFlags_DefaultOpen))
         for (size_t i = 0; i < data.crystals.size(); ++i) {
             ImGui::PushID(int(i));
-            crystalSection(data.crystals[i], showNormal_[i]);
+            crystalSection(data.crystals[i], showNormal_[i], controls_);
             ImGui::PopID();
         }
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))
-        cameraSection(data.camera, actions);
+        cameraSection(data.camera, actions, controls_);
     ImGui::End();
 
     const float frameWidth = std::min(250.0f * scale_, input.displaySize.x - width);
@@ -249,7 +271,7 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
     ImGui::Begin("Frame", nullptr, kFixed);
     noteWindow();
     frameSection(data.frame);
-    effectsSection(data, actions);
+    effectsSection(data, actions, controls_);
     ImGui::End();
     ImGui::Render();
 }

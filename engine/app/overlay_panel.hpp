@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -40,6 +41,14 @@ struct OverlayActions {
     bool vsyncLockedClicked = false;  // the disabled vsync box: the app says why
 };
 
+// A control of a build: its name ("F", "normal emerald", "field of view", "effect 2 down",
+// "effect 2 box", "add", "add blur" while the combo is open, "MSAA 4x", "vsync") and its
+// rectangle in frame pixels.
+struct PanelControl {
+    std::string name;
+    glm::vec2 min, max;
+};
+
 class OverlayPanel {
   public:
     OverlayPanel();
@@ -59,6 +68,7 @@ class OverlayPanel {
     float scale() const { return scale_; }
     glm::vec2 displaySize() const { return displaySize_; }
     const std::vector<std::array<glm::vec2, 2>>& windows() const { return windows_; }
+    const std::vector<PanelControl>& controls() const { return controls_; }
 
   private:
     void applyScale(float scale);
@@ -74,6 +84,7 @@ class OverlayPanel {
     bool built_ = false;
     std::array<bool, kCrystals.size()> showNormal_{};
     std::vector<std::array<glm::vec2, 2>> windows_;  // the last build's windows: min, max
+    std::vector<PanelControl> controls_;
 };
 
 }  // namespace crystals

@@ -314,6 +314,8 @@ int WindowApp::run() {
         state.overlay = overlay_.build(scene_, state, fov_, *renderer_, float(frameMs),
                                        overlayInput(float(frameMs / 1000.0)), actions);
         if (const auto layout = overlay_.layoutChange()) log_.info(*layout);
+        if (log_.enabled(LogLevel::Debug))
+            if (const auto controls = overlay_.controlsChange()) log_.debug(*controls);
         const auto status =
             output_->draw(*renderer_, state, screenshotWanted_ || writeOut ? &shot : nullptr);
         apply(actions);

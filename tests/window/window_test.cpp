@@ -7,7 +7,10 @@
 // x11_grab's read of the window's pixels).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
+#include <cstdio>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -104,6 +107,32 @@ bool logShows(const fs::path& log, const std::string& text, size_t count) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     return false;
+}
+
+// Where to click the overlay control `name`, as xdotool's X and Y: the centre of its rectangle
+// in the last "overlay: controls:" line of `log` (Overlay::controlsChange, at -l 0), once that
+// line has `name` and `also` (if given). Waits up to 20 s; nullopt if it never does.
+std::optional<std::array<std::string, 2>> controlCentre(const fs::path& log,
+                                                        const std::string& name,
+                                                        const std::string& also = {}) {
+    const std::string head = "overlay: controls:";
+    for (int i = 0; i < 400; ++i) {
+        const std::string text = t::readFile(log);
+        const size_t at = text.rfind(head);
+        const size_t end = at == std::string::npos ? at : text.find('\n', at);
+        if (end != std::string::npos) {  // a whole line
+            const std::string line = text.substr(at, end - at);
+            const size_t item = line.find(" " + name + " at ");
+            float x = 0, y = 0, w = 0, h = 0;
+            if (item != std::string::npos &&
+                (also.empty() || line.find(" " + also + " at ") != std::string::npos) &&
+                std::sscanf(line.c_str() + item + name.size() + 5, "%f,%f %fx%f", &x, &y, &w, &h) ==
+                    4)
+                return std::array{std::to_string(int(x + w / 2)), std::to_string(int(y + h / 2))};
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return std::nullopt;
 }
 
 // Runs xdotool with `args`, then leaves the program a few frames.
@@ -437,20 +466,12 @@ TEST_P(Window, OverlayTabHidesAndShowsIt) {
 // The overlay's controls through X (xdotool), under --validate: an MSAA choice remakes the
 // scene pass, the vsync box remakes the swapchain with the other present mode and back (with
 // X11 images it is disabled and says why), an effect's down arrow reorders the chain, the
-// add combo appends a built-in and an effect's remove button takes it out. The frame panel's rows,
-// at the right of a 640x480 window in ImGui's default style, are 21 pixels apart.
+// add combo appends a built-in and an effect's remove button takes it out. Each click goes where
+// the window logs that control to be (-l 0), so a change to the panel's layout moves them too.
 TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
-    // Window pixels of the controls: the first and third effects' rows (up, down, remove, its box),
-    // the add combo and its third item, the MSAA buttons (1x, 4x: lavapipe's counts) and the
-    // vsync box below them, a row lower once the chain has three effects.
-    const std::string kDownX = "435", kRemoveX = "459", kFirstEffectY = "109",
-                      kThirdEffectY = "151";
-    const std::string kComboX = "500", kComboY = "151", kBlurItemY = "204";
-    const std::string kMsaa1X = "445", kMsaa4X = "475", kMsaaY = "172";
-    const std::string kVsyncX = "407", kVsyncY = "193", kMsaaAfterBlurY = "193";
     const fs::path dir = this->dir("overlay_controls");
     const pid_t pid =
-        t::spawn(program({"--size", "640x480", "--overlay", "--effects", "copy,invert"}),
+        t::spawn(program({"--size", "640x480", "--overlay", "--effects", "copy,invert", "-l", "0"}),
                  {.cwd = dir, .log = dir / "log.txt"});
     const std::string id = windowOf(pid);
     if (id.empty()) {
@@ -461,6 +482,16 @@ TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
         xdotool({"mousemove", "--window", id, x, y});
         xdotool({"click", "1"});
     };
+    // `also`: wait for a layout that has that control too (the chain's third row).
+    auto clickOn = [&](const std::string& name, const std::string& also = {}) {
+        const auto at = controlCentre(dir / "log.txt", name, also);
+        if (!at) {
+            ADD_FAILURE() << name
+                          << " is not among the logged controls: " << t::readFile(dir / "log.txt");
+            return;
+        }
+        click((*at)[0], (*at)[1]);
+    };
     auto logged = [&](const std::string& text, size_t count = 1) {
         const bool shown = logShows(dir / "log.txt", text, count);
         EXPECT_TRUE(shown) << text << ": " << t::readFile(dir / "log.txt");
@@ -469,26 +500,26 @@ TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     xdotool({"key", "--window", id, "p"});
     logged("screenshot: wrote");
-    click(kMsaa4X, kMsaaY);
+    clickOn("MSAA 4x");
     logged("MSAA: 4 sample(s) per pixel");
     xdotool({"key", "--window", id, "p"});
     logged("screenshot: wrote", 2);
-    click(kVsyncX, kVsyncY);
+    clickOn("vsync");
     if (present() == "swapchain") {
         logged("vsync off: present mode ");
-        click(kVsyncX, kVsyncY);
+        clickOn("vsync");
         logged("vsync on: present mode FIFO");
     } else {
         logged("vsync: off, X11 images do not wait for it (--present swapchain)");
     }
-    click(kDownX, kFirstEffectY);
+    clickOn("effect 1 down");
     logged("effect 1 (copy) moved down; chain: invert, copy");
-    click(kComboX, kComboY);
-    click(kComboX, kBlurItemY);
+    clickOn("add");
+    clickOn("add blur");  // in the list the combo opened
     logged("blur appended; chain: invert, copy, blur");
-    click(kMsaa1X, kMsaaAfterBlurY);
+    clickOn("MSAA 1x", "effect 3 box");
     logged("MSAA: 1 sample(s) per pixel");
-    click(kRemoveX, kThirdEffectY);
+    clickOn("effect 3 remove");
     logged("effect 3 (blur) removed; chain: invert, copy");
 
     const std::string log = escapeAndExpectClean(id, pid, dir / "log.txt");
