@@ -1,19 +1,32 @@
+# The command line: the options, their values and rules, --script and --out patterns. The
+# options fuzzer (tests/fuzz) builds these same sources on their own, without the window and
+# the renderer, from the global property CRYSTALS_CLI_SOURCES.
+set(cli_sources
+  crystal_keys.cpp
+  frame_pattern.cpp
+  option_parser.cpp
+  option_rules.cpp
+  option_values.cpp
+  options.cpp
+  script_keys.cpp
+  script_language.cpp
+  text_values.cpp
+  usage_error.cpp
+)
+list(TRANSFORM cli_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE cli_paths)
+set_property(GLOBAL PROPERTY CRYSTALS_CLI_SOURCES ${cli_paths})
+
 crystals_add_layer(app
   SOURCES
+    ${cli_sources}
     camera_motion.cpp
-    crystal_keys.cpp
     event_playback.cpp
     encoder_queue.cpp
     frame_output.cpp
-    frame_pattern.cpp
     frame_stats.cpp
     glfw_callbacks.cpp
     headless.cpp
     interrupt.cpp
-    option_parser.cpp
-    option_rules.cpp
-    option_values.cpp
-    options.cpp
     overlay.cpp
     overlay_data.cpp
     overlay_font.cpp
@@ -23,13 +36,9 @@ crystals_add_layer(app
     presentation_choice.cpp
     render_setup.cpp
     screenshot.cpp
-    script_keys.cpp
-    script_language.cpp
     script_playback.cpp
     sequence_output.cpp
     simulation.cpp
-    text_values.cpp
-    usage_error.cpp
     video_output.cpp
     window_app.cpp
     window_output.cpp

@@ -6,19 +6,11 @@
 #   ctest test labelled `fuzz` running it for a few seconds. scripts/fuzz runs them longer.
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The command-line parser without the rest of the app layer (the window, the renderer).
-add_library(crystals_fuzz_options STATIC
-  ${PROJECT_SOURCE_DIR}/engine/app/options.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/option_parser.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/option_rules.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/option_values.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/text_values.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/usage_error.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/script_language.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/script_keys.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/crystal_keys.cpp
-  ${PROJECT_SOURCE_DIR}/engine/app/frame_pattern.cpp
-  ${PROJECT_SOURCE_DIR}/engine/render/builtin_effects.cpp)
+# The command-line parser without the rest of the app layer (the window, the renderer): the
+# sources engine/app/CMakeLists.txt names as the command line, and the built-in effects' names.
+get_property(cli_sources GLOBAL PROPERTY CRYSTALS_CLI_SOURCES)
+add_library(crystals_fuzz_options STATIC ${cli_sources}
+                                         ${PROJECT_SOURCE_DIR}/engine/render/builtin_effects.cpp)
 target_include_directories(crystals_fuzz_options PUBLIC ${CMAKE_BINARY_DIR}/layers/app
                            ${CMAKE_BINARY_DIR}/layers/render
                            PRIVATE ${CMAKE_BINARY_DIR}/engine/render/generated)
