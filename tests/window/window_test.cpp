@@ -135,6 +135,23 @@ std::optional<std::array<std::string, 2>> controlCentre(const fs::path& log,
     return std::nullopt;
 }
 
+// The program `argv` started in `dir` (its log in dir/log.txt), and the id of its window; the
+// id is empty, the program killed and the test failed if no window appeared. (Copied out of
+// it rather than bound: clang 14 cannot capture structured bindings in lambdas.)
+struct OpenWindow {
+    pid_t pid;
+    std::string id;
+};
+OpenWindow openWindow(const std::vector<std::string>& argv, const fs::path& dir) {
+    const pid_t pid = t::spawn(argv, {.cwd = dir, .log = dir / "log.txt"});
+    const std::string id = windowOf(pid);
+    if (id.empty()) {
+        t::kill(pid);
+        ADD_FAILURE() << "the window did not appear: " << t::readFile(dir / "log.txt");
+    }
+    return {pid, id};
+}
+
 // Runs xdotool with `args`, then leaves the program a few frames.
 void xdotool(std::vector<std::string> args) {
     args.insert(args.begin(), "xdotool");
@@ -395,13 +412,10 @@ TEST_P(Window, HeldArrowKeyMovesTheCamera) {
 // what the window shows, and Escape exits within a second.
 TEST_P(Window, RealX11KeysResizeAndEscape) {
     const fs::path dir = this->dir("x11");
-    const pid_t pid = t::spawn(program({"--size", kSize, "--effects", "blur"}),
-                               {.cwd = dir, .log = dir / "log.txt"});
-    const std::string id = windowOf(pid);
-    if (id.empty()) {
-        t::kill(pid);
-        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
-    }
+    const OpenWindow window = openWindow(program({"--size", kSize, "--effects", "blur"}), dir);
+    const pid_t pid = window.pid;
+    const std::string id = window.id;
+    if (id.empty()) return;
     auto xdotool = [&](std::vector<std::string> args) {
         args.insert(args.begin(), "xdotool");
         EXPECT_EQ(t::run(args, {}), 0) << args[1];
@@ -470,14 +484,11 @@ TEST_P(Window, OverlayTabHidesAndShowsIt) {
 // the window logs that control to be (-l 0), so a change to the panel's layout moves them too.
 TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
     const fs::path dir = this->dir("overlay_controls");
-    const pid_t pid =
-        t::spawn(program({"--size", "640x480", "--overlay", "--effects", "copy,invert", "-l", "0"}),
-                 {.cwd = dir, .log = dir / "log.txt"});
-    const std::string id = windowOf(pid);
-    if (id.empty()) {
-        t::kill(pid);
-        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
-    }
+    const OpenWindow window = openWindow(
+        program({"--size", "640x480", "--overlay", "--effects", "copy,invert", "-l", "0"}), dir);
+    const pid_t pid = window.pid;
+    const std::string id = window.id;
+    if (id.empty()) return;
     auto click = [&](const std::string& x, const std::string& y) {
         xdotool({"mousemove", "--window", id, x, y});
         xdotool({"click", "1"});
@@ -531,12 +542,10 @@ TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
 
 TEST_P(Window, CloseButtonExitsWithinASecond) {
     const fs::path dir = this->dir("close");
-    const pid_t pid = t::spawn(program({"--size", kSize}), {.cwd = dir, .log = dir / "log.txt"});
-    const std::string id = windowOf(pid);
-    if (id.empty()) {
-        t::kill(pid);
-        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
-    }
+    const OpenWindow window = openWindow(program({"--size", kSize}), dir);
+    const pid_t pid = window.pid;
+    const std::string id = window.id;
+    if (id.empty()) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_EQ(t::run({X11_CLOSE_BIN, id}, {}), 0);
     const auto [status, seconds] = exitAfter(pid);
@@ -550,14 +559,11 @@ TEST_P(Window, CloseButtonExitsWithinASecond) {
 // camera alone while one beside it turns it, and a click on its F button starts the emerald.
 TEST_F(WindowTest, OverlayTakesTheMouseOverItsPanel) {
     const fs::path dir = workDir("overlay_x11");
-    const pid_t pid =
-        t::spawn({CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe", "--size", "640x360"},
-                 {.cwd = dir, .log = dir / "log.txt"});
-    const std::string id = windowOf(pid);
-    if (id.empty()) {
-        t::kill(pid);
-        FAIL() << "the window did not appear: " << t::readFile(dir / "log.txt");
-    }
+    const OpenWindow window =
+        openWindow({CRYSTALS_BIN, "--validate", "--gpu", "llvmpipe", "--size", "640x360"}, dir);
+    const pid_t pid = window.pid;
+    const std::string id = window.id;
+    if (id.empty()) return;
     auto waitForLog = [&](const std::string& text, size_t count) {
         return logShows(dir / "log.txt", text, count);
     };
