@@ -65,7 +65,7 @@ OverlayTextRuns::OverlayTextRuns(const ImFont& font, const OverlayAtlas& atlas, 
                     std::to_string(region.height) + " at " + std::to_string(region.x) + "," +
                     std::to_string(region.y) + " is not inside the " + std::to_string(atlas.width) +
                     "x" + std::to_string(atlas.height) + " atlas");
-    int top = INT_MAX, bottom = INT_MIN;
+    int top = INT_MAX, bottom = INT_MIN;  // over every glyph
     for (const ImFontGlyph& g : font.Glyphs) {
         if (!g.Visible) continue;
         Glyph out{};
@@ -88,7 +88,6 @@ OverlayTextRuns::OverlayTextRuns(const ImFont& font, const OverlayAtlas& atlas, 
         bottom = std::max(bottom, y1);
     }
     if (const ImFontGlyph* space = font.FindGlyphNoFallback(' ')) spaceAdvance_ = space->AdvanceX;
-    lineTop_ = glyphs_.empty() ? 0 : top;
     lineHeight_ = glyphs_.empty() ? 0 : bottom - top;
 }
 
@@ -142,7 +141,7 @@ bool OverlayTextRuns::findGlyph(const ImDrawList& list, unsigned vtxOffset, unsi
 
 // `q` goes on at the end of `run`: the same colour, size and line, its pen where the last
 // glyph's advance (and at most one space) put it, a whole number of texels from the first.
-bool OverlayTextRuns::continues(const Run& run, const GlyphQuad& q) const {
+bool OverlayTextRuns::continues(const Run& run, const GlyphQuad& q, int& pen) const {
     const GlyphQuad& first = run.quads.front();
     const GlyphQuad& last = run.quads.back();
     if (q.color != first.color || !near(q.scale, first.scale, 1e-4f * first.scale) ||
@@ -150,7 +149,6 @@ bool OverlayTextRuns::continues(const Run& run, const GlyphQuad& q) const {
         return false;
     const float gap = q.penX - (last.penX + last.glyph->advance * last.scale);
     if (gap < -1e-3f || gap > (spaceAdvance_ + 1e-3f) * q.scale) return false;
-    int pen = 0;
     return whole((q.penX - first.penX) / first.scale, pen) &&
            uint32_t(pen + q.glyph->offsetX + q.glyph->width) <= region_.width;
 }
@@ -180,8 +178,7 @@ bool OverlayTextRuns::place(const Run& run, const RunExtent& extent, AtlasRect& 
     where = {region_.x + shelfX_, region_.y + shelfY_, width, height};
     shelfX_ += width + kGap;
 
-    OverlayAtlasUpdate update{where.x, where.y, width, height,
-                              std::vector<uint8_t>(size_t(width) * height * 4, 0)};
+    OverlayAtlasUpdate update{where, std::vector<uint8_t>(size_t(width) * height * 4, 0)};
     for (size_t i = 0; i < run.quads.size(); ++i) {
         const Glyph& g = *run.quads[i].glyph;
         const int dx = run.pens[i] + g.offsetX - extent.left, dy = g.offsetY - extent.top;
@@ -243,10 +240,11 @@ void OverlayTextRuns::mergeList(ImDrawList& list, std::vector<OverlayAtlasUpdate
         while (i < end) {
             GlyphQuad q;
             if (i + 6 <= end && findGlyph(list, cmd.VtxOffset, i, q)) {
-                if (!run.quads.empty() && !continues(run, q)) flush();
                 int pen = 0;
-                if (!run.quads.empty())
-                    whole((q.penX - run.quads.front().penX) / run.quads.front().scale, pen);
+                if (!run.quads.empty() && !continues(run, q, pen)) {
+                    flush();
+                    pen = 0;
+                }
                 run.quads.push_back(q);
                 run.pens.push_back(pen);
                 i += 6;

@@ -48,7 +48,8 @@ class OverlayTextRuns {
     };
     void mergeList(ImDrawList& list, std::vector<OverlayAtlasUpdate>& updates);
     bool findGlyph(const ImDrawList& list, unsigned vtxOffset, unsigned idx, GlyphQuad& out) const;
-    bool continues(const Run& run, const GlyphQuad& q) const;
+    // `q` goes on at the end of `run`; then `pen` is its pen from the first glyph's, texels.
+    bool continues(const Run& run, const GlyphQuad& q, int& pen) const;
     // The run's place in the region, composing it there when new; false when it is full.
     bool place(const Run& run, const RunExtent& extent, AtlasRect& where,
                std::vector<OverlayAtlasUpdate>& updates);
@@ -58,7 +59,7 @@ class OverlayTextRuns {
     AtlasRect region_;
     std::unordered_map<uint64_t, Glyph> glyphs_;  // by the bits of (u0, v0)
     float spaceAdvance_ = 0.0f;
-    int lineTop_ = 0, lineHeight_ = 0;  // the glyphs' extent below a line's top, at scale 1
+    int lineHeight_ = 0;  // the glyphs' extent from a line's top, at scale 1: a shelf's height
     std::unordered_map<std::string, AtlasRect> placed_;
     uint32_t shelfX_ = 0, shelfY_ = 0;  // where the next run goes
 };

@@ -19,9 +19,9 @@ struct AtlasRect {
     uint32_t x = 0, y = 0, width = 0, height = 0;
 };
 
-// A rectangle of atlas texels, and (in an update) its new RGBA texels, rows from the top.
+// New RGBA texels for a rectangle of the atlas, rows from the top.
 struct OverlayAtlasUpdate {
-    uint32_t x = 0, y = 0, width = 0, height = 0;
+    AtlasRect where;
     std::vector<uint8_t> rgba;
 };
 

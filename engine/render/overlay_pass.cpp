@@ -148,30 +148,31 @@ void OverlayPass::updateAtlas(VkCommandBuffer cmd, Geometry& g,
                               const std::vector<OverlayAtlasUpdate>& updates) {
     if (updates.empty()) return;
     VkDeviceSize bytes = 0;
-    for (const OverlayAtlasUpdate& u : updates) {
+    for (const OverlayAtlasUpdate& update : updates) {
+        const AtlasRect& u = update.where;
         if (u.width == 0 || u.height == 0 || u.x + u.width > atlasExtent_.width ||
-            u.y + u.height > atlasExtent_.height || u.rgba.size() != size_t(u.width) * u.height * 4)
+            u.y + u.height > atlasExtent_.height ||
+            update.rgba.size() != size_t(u.width) * u.height * 4)
             throw Error("overlay: an atlas update of " + std::to_string(u.width) + "x" +
                         std::to_string(u.height) + " texels at " + std::to_string(u.x) + "," +
-                        std::to_string(u.y) + " (" + std::to_string(u.rgba.size()) +
+                        std::to_string(u.y) + " (" + std::to_string(update.rgba.size()) +
                         " bytes) does not fit the " + std::to_string(atlasExtent_.width) + "x" +
                         std::to_string(atlasExtent_.height) + " atlas");
-        bytes += u.rgba.size();
+        bytes += update.rgba.size();
     }
     ensureCapacity(*device_, g.atlasTexels, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     std::vector<VkBufferImageCopy> copies;
     copies.reserve(updates.size());
     VkDeviceSize offset = 0;
-    for (const OverlayAtlasUpdate& u : updates) {
-        std::memcpy(static_cast<uint8_t*>(g.atlasTexels.mapped) + offset, u.rgba.data(),
-                    u.rgba.size());
+    for (const auto& [u, rgba] : updates) {
+        std::memcpy(static_cast<uint8_t*>(g.atlasTexels.mapped) + offset, rgba.data(), rgba.size());
         VkBufferImageCopy copy{};
         copy.bufferOffset = offset;
         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         copy.imageOffset = {int32_t(u.x), int32_t(u.y), 0};
         copy.imageExtent = {u.width, u.height, 1};
         copies.push_back(copy);
-        offset += u.rgba.size();
+        offset += rgba.size();
     }
     vk::transitionImage(cmd, atlas_.image, VK_IMAGE_ASPECT_COLOR_BIT, vk::kShaderReadToTransferDst);
     vkCmdCopyBufferToImage(cmd, g.atlasTexels.buffer, atlas_.image,

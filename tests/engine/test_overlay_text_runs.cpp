@@ -103,9 +103,9 @@ float largestDifference(const Canvas& a, const Canvas& b) {
 
 void applyUpdates(const std::vector<OverlayAtlasUpdate>& updates, OverlayAtlas& atlas) {
     for (const OverlayAtlasUpdate& u : updates)
-        for (uint32_t y = 0; y < u.height; ++y)
-            std::copy_n(&u.rgba[size_t(y) * u.width * 4], size_t(u.width) * 4,
-                        &atlas.rgba[(size_t(u.y + y) * atlas.width + u.x) * 4]);
+        for (uint32_t y = 0; y < u.where.height; ++y)
+            std::copy_n(&u.rgba[size_t(y) * u.where.width * 4], size_t(u.where.width) * 4,
+                        &atlas.rgba[(size_t(u.where.y + y) * atlas.width + u.where.x) * 4]);
 }
 
 class TextRuns : public ::testing::Test {
@@ -142,7 +142,8 @@ class TextRuns : public ::testing::Test {
         const Canvas expected = draw(glyphs, atlas_);
         std::vector<OverlayAtlasUpdate> updates;
         runs_->merge(data, updates);
-        for (const OverlayAtlasUpdate& u : updates) {
+        for (const OverlayAtlasUpdate& update : updates) {
+            const AtlasRect& u = update.where;
             EXPECT_GE(u.x, font_.runs.x);
             EXPECT_GE(u.y, font_.runs.y);
             EXPECT_LE(u.x + u.width, font_.runs.x + font_.runs.width);
