@@ -2,16 +2,16 @@
 # ${CMAKE_BINARY_DIR}/archive at build time (nothing binary is committed). The command reruns only
 # when the generator changes, since its output depends on nothing else.
 add_executable(crystals-assetgen
-  generator/main.cpp
-  generator/mesh.cpp
-  generator/gem_mesh.cpp
-  generator/stellated_dodecahedron.cpp
-  generator/torus_knot.cpp
-  generator/cube_mesh.cpp
-  generator/noise.cpp
-  generator/sky_cubemap.cpp
-  generator/obj_writer.cpp
-  generator/output.cpp
+  crystals-assetgen/main.cpp
+  crystals-assetgen/mesh.cpp
+  crystals-assetgen/gem_mesh.cpp
+  crystals-assetgen/stellated_dodecahedron.cpp
+  crystals-assetgen/torus_knot.cpp
+  crystals-assetgen/cube_mesh.cpp
+  crystals-assetgen/noise.cpp
+  crystals-assetgen/sky_cubemap.cpp
+  crystals-assetgen/obj_writer.cpp
+  crystals-assetgen/output.cpp
 )
 target_link_libraries(crystals-assetgen PRIVATE crystals_options glm::glm stb Threads::Threads)
 # The same bytes on every machine: no contraction into fused multiply-adds (which some targets

@@ -4,10 +4,13 @@
 include(${PROJECT_SOURCE_DIR}/cmake/EngineLayers.cmake)
 
 add_subdirectory(core)    # errors and the log
+add_subdirectory(res)     # the RES archive format, and the checked POSIX file I/O it uses
+add_subdirectory(glsl)    # GL 3.3 GLSL to SPIR-V (glslang), reflection
 add_subdirectory(vk)      # one Vulkan concern per file
 add_subdirectory(scene)   # the scene as data: crystals, animations, camera, OBJ meshes
 add_subdirectory(io)      # PNG files, image decoding, watched files
 add_subdirectory(assets)  # where resources come from: the embedded archive, --assets
 add_subdirectory(render)  # the frame: render passes, programs, the post chain, readback
 add_subdirectory(window)  # the desktop window: GLFW, input, presentation to X11
-add_subdirectory(app)     # the programs: options, headless, the window loop; `crystals`
+add_subdirectory(cli)     # the command line: options, values, rules, --script, --out
+add_subdirectory(app)     # the program `crystals`: headless, the window loop, the overlay

@@ -1,29 +1,19 @@
-# The RES archive library (shared by the engine, the tool and the tests) and the resgen tool.
-add_library(res STATIC
-  src/archive.cpp
-  src/crc32c.cpp
-  src/io.cpp
-  src/mapped_file.cpp
-  src/text.cpp
-  src/writer.cpp)
-target_include_directories(res PUBLIC include PRIVATE src)
-target_link_libraries(res PRIVATE crystals_options Threads::Threads)
-target_compile_features(res PUBLIC cxx_std_20)
-
+# The resgen tool: packs, lists, extracts, unpacks, verifies and bakes RES archives. The archive
+# format itself is the engine layer `res` (engine/res/), the GLSL compiler `glsl` (engine/glsl/).
 add_executable(resgen
-  tool/main.cpp
-  tool/cmd_pack.cpp
-  tool/cmd_read.cpp
-  tool/cmd_unpack.cpp
-  tool/unpack_tree.cpp
-  tool/entry_copy.cpp
-  tool/output.cpp)
-target_link_libraries(resgen PRIVATE res crystals_options)
+  main.cpp
+  cmd_pack.cpp
+  cmd_read.cpp
+  cmd_unpack.cpp
+  unpack_tree.cpp
+  entry_copy.cpp
+  output.cpp)
+target_link_libraries(resgen PRIVATE crystals_res crystals_options)
 
-# resgen bake compiles GL programs (the GLSL compiler from shaders/), with the engine's
+# resgen bake compiles GL programs (the GLSL compiler, engine/glsl/), with the engine's
 # full-screen vertex stage embedded as its default --vert.
-target_sources(resgen PRIVATE tool/cmd_bake.cpp)
-target_link_libraries(resgen PRIVATE glsl_compiler)
+target_sources(resgen PRIVATE cmd_bake.cpp)
+target_link_libraries(resgen PRIVATE crystals_glsl)
 set(fullscreen_vert ${CMAKE_SOURCE_DIR}/shaders/post/fullscreen.vert)
 file(READ ${fullscreen_vert} CRYSTALS_FULLSCREEN_VERT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fullscreen_vert})

@@ -1,38 +1,10 @@
-# GLSL programs: the glsl_compiler library, the glslbake tool, and the built-in programs baked
-# into ${CMAKE_BINARY_DIR}/archive/programs/ at build time.
+# The GL 3.3 programs (scene/, post/, overlay/), the glslbake tool (glslbake/) that compiles them
+# with the engine layer glsl, and the built-in programs baked into
+# ${CMAKE_BINARY_DIR}/archive/programs/ at build time.
 
-add_library(
-  glsl_compiler STATIC
-  compiler/src/compile.cpp
-  compiler/src/compile_log.cpp
-  compiler/src/expansion_bound.cpp
-  compiler/src/gl_compile_check.cpp
-  compiler/src/glslang_process.cpp
-  compiler/src/interface_check.cpp
-  compiler/src/linked_program.cpp
-  compiler/src/reflection.cpp
-  compiler/src/reflection_check.cpp
-  compiler/src/reflection_text.cpp
-  compiler/src/spirv_generation.cpp
-  compiler/src/spirv_interface.cpp
-  compiler/src/spirv_validation.cpp
-  compiler/src/std140_layout.cpp)
-target_include_directories(glsl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/compiler/include)
-target_link_libraries(
-  glsl_compiler
-  PRIVATE crystals_options glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-          SPIRV-Tools-static Threads::Threads)
-
-if(CRYSTALS_SANITIZE OR CRYSTALS_FUZZ)
-  # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
-  set_source_files_properties(
-    compiler/src/compile.cpp compiler/src/gl_compile_check.cpp compiler/src/linked_program.cpp
-    compiler/src/reflection.cpp
-    compiler/src/spirv_generation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
-endif()
-
-add_executable(glslbake compiler/glslbake_main.cpp)
-target_link_libraries(glslbake PRIVATE crystals_options glsl_compiler)
+# glslbake, the build's tool: one GL program to SPIR-V and its reflection (engine/glsl/).
+add_executable(glslbake glslbake/main.cpp)
+target_link_libraries(glslbake PRIVATE crystals_options crystals_glsl)
 
 # crystals_program(NAME VERT FRAG): one baked program; sources relative to this directory.
 # glslbake runs from the top source directory, so messages read "shaders/scene/crystal.frag:12: ...".

@@ -1,24 +1,5 @@
-# The command line: the options, their values and rules, --script and --out patterns. The
-# options fuzzer (tests/fuzz) builds these same sources on their own, without the window and
-# the renderer, from the global property CRYSTALS_CLI_SOURCES.
-set(cli_sources
-  crystal_keys.cpp
-  frame_pattern.cpp
-  option_parser.cpp
-  option_rules.cpp
-  option_values.cpp
-  options.cpp
-  script_keys.cpp
-  script_language.cpp
-  text_values.cpp
-  usage_error.cpp
-)
-list(TRANSFORM cli_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE cli_paths)
-set_property(GLOBAL PROPERTY CRYSTALS_CLI_SOURCES ${cli_paths})
-
 crystals_add_layer(app
   SOURCES
-    ${cli_sources}
     camera_motion.cpp
     event_playback.cpp
     encoder_queue.cpp
@@ -43,7 +24,7 @@ crystals_add_layer(app
     window_app.cpp
     window_output.cpp
     window_stats.cpp
-  LAYERS core vk scene io assets render window
+  LAYERS core vk scene io assets render window cli
   PRIVATE_LIBS glfw)
 
 add_executable(crystals main.cpp)

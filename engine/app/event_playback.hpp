@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <span>
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 #include "app/simulation.hpp"
 
 namespace crystals {

@@ -1,6 +1,6 @@
 #include "app/frame_output.hpp"
 
-#include "app/frame_pattern.hpp"
+#include "cli/frame_pattern.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
 

@@ -12,7 +12,7 @@
 #include "app/event_playback.hpp"
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
-#include "app/option_wording.hpp"
+#include "cli/option_wording.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/sequence_output.hpp"

@@ -2,7 +2,7 @@
 // written as PNG, or timed with --benchmark.
 #pragma once
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 
 namespace crystals {
 

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "app/headless.hpp"
-#include "app/options.hpp"
+#include "cli/options.hpp"
 #include "app/window_app.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"

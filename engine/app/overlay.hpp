@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 #include "app/overlay_data.hpp"
 #include "app/overlay_panel.hpp"
 #include "render/renderer.hpp"

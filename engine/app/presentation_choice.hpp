@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 
 struct GLFWwindow;
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "app/option_wording.hpp"
+#include "cli/option_wording.hpp"
 #include "core/log.hpp"
 
 namespace crystals {

@@ -2,7 +2,7 @@
 // scene, both from the options.
 #pragma once
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "render/renderer.hpp"

@@ -6,7 +6,7 @@
 #include <span>
 
 #include "app/glfw_callbacks.hpp"
-#include "app/script_language.hpp"
+#include "cli/script_language.hpp"
 #include "window/input.hpp"
 
 namespace crystals {

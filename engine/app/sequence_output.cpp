@@ -1,7 +1,7 @@
 #include "app/sequence_output.hpp"
 
-#include "app/frame_pattern.hpp"
-#include "app/options.hpp"
+#include "cli/frame_pattern.hpp"
+#include "cli/options.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"
 

@@ -13,7 +13,7 @@
 #include <cstring>
 #include <vector>
 
-#include "app/frame_pattern.hpp"
+#include "cli/frame_pattern.hpp"
 #include "core/error.hpp"
 #include "res/io.hpp"
 

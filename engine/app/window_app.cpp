@@ -16,7 +16,7 @@
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
 #include "app/glfw_callbacks.hpp"
-#include "app/option_wording.hpp"
+#include "cli/option_wording.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/screenshot.hpp"

@@ -2,7 +2,7 @@
 // keyboard, mouse and gamepad (window/input.hpp), or by a --script of input by frame.
 #pragma once
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 
 namespace crystals {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 #include "render/present.hpp"
 #include "vk/swapchain.hpp"
 #include "window/window.hpp"

@@ -20,8 +20,8 @@ crystals_add_layer(render
     renderer.cpp
     readback.cpp
     present.cpp
-  LAYERS core vk scene io assets
-  PUBLIC_LIBS glsl_compiler imgui)
+  LAYERS core glsl vk scene io assets
+  PUBLIC_LIBS imgui)
 
 # The built-in effects' names, from the one list that bakes them (shaders/CMakeLists.txt).
 list(TRANSFORM CRYSTALS_BUILTIN_EFFECTS REPLACE "(.+)" "\"\\1\"," OUTPUT_VARIABLE quoted)

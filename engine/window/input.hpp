@@ -37,7 +37,7 @@ struct KeyCommand {
 
 // What pressing `glfwKey` does (movement keys act while held, not here).
 KeyCommand commandForKey(int glfwKey);
-// The GLFW key of a --script key name (app/script_keys.hpp); nullopt if unknown.
+// The GLFW key of a --script key name (cli/script_keys.hpp); nullopt if unknown.
 std::optional<int> glfwKeyForName(std::string_view name);
 
 // A stick axis with the dead zone removed and the rest rescaled to 0..1, so motion starts

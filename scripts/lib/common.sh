@@ -12,7 +12,7 @@ CRYSTALS_PACKAGES=(
     mesa-vulkan-drivers                      # lavapipe: the device of headless runs and tests
     vulkan-validationlayers                  # --validate, on in every test
     libvulkan-volk-dev                       # engine/vk: volk.h and volk.c, the entry points
-    glslang-tools glslang-dev spirv-tools    # glsl_compiler (shaders/compiler), glslbake
+    glslang-tools glslang-dev spirv-tools    # engine/glsl (the GLSL compiler), shaders/glslbake
     libglm-dev                               # scene maths (engine/scene)
     libglfw3-dev                             # engine/window: GLFW/glfw3.h
     libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h

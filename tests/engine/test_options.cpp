@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/frame_pattern.hpp"
-#include "app/options.hpp"
+#include "cli/frame_pattern.hpp"
+#include "cli/options.hpp"
 #include "render/builtin_effects.hpp"
 
 namespace crystals {

@@ -6,23 +6,13 @@
 #   ctest test labelled `fuzz` running it for a few seconds. scripts/fuzz runs them longer.
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The command-line parser without the rest of the app layer (the window, the renderer): the
-# sources engine/app/CMakeLists.txt names as the command line, and the built-in effects' names.
-get_property(cli_sources GLOBAL PROPERTY CRYSTALS_CLI_SOURCES)
-add_library(crystals_fuzz_options STATIC ${cli_sources}
-                                         ${PROJECT_SOURCE_DIR}/engine/render/builtin_effects.cpp)
-target_include_directories(crystals_fuzz_options PUBLIC ${CMAKE_BINARY_DIR}/layers/app
-                           ${CMAKE_BINARY_DIR}/layers/render
-                           PRIVATE ${CMAKE_BINARY_DIR}/engine/render/generated)
-target_link_libraries(crystals_fuzz_options PUBLIC crystals_options crystals_scene)
-
 set(fuzz_targets res_archive reflect obj image effect options)
-set(fuzz_libs_res_archive res)
-set(fuzz_libs_reflect glsl_compiler)
+set(fuzz_libs_res_archive crystals_res)
+set(fuzz_libs_reflect crystals_glsl)
 set(fuzz_libs_obj crystals_scene)
 set(fuzz_libs_image crystals_io)
-set(fuzz_libs_effect glsl_compiler)
-set(fuzz_libs_options crystals_fuzz_options)
+set(fuzz_libs_effect crystals_glsl)
+set(fuzz_libs_options crystals_cli)
 
 # libFuzzer's coverage (-fsanitize=fuzzer-no-link) only in the libraries the targets fuzz: the
 # rest of the sanitized tree (the renderer, its tests) links them too but needs no edge
@@ -31,7 +21,7 @@ set(fuzz_libs_options crystals_fuzz_options)
 # wins), for the fuzzers' speed; the rest of the tree at the preset's -O0, which compiles in half
 # the time (the suite's budget).
 if(CRYSTALS_FUZZ)
-  foreach(lib res glsl_compiler crystals_scene crystals_io crystals_fuzz_options)
+  foreach(lib crystals_res crystals_glsl crystals_scene crystals_io crystals_cli)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link -O1)
   endforeach()
 endif()

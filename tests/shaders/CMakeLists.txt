@@ -7,15 +7,15 @@ set(shader_test_definitions
     CRYSTALS_SHADER_SOURCE_DIR="${CRYSTALS_SHADER_SOURCE_DIR}"
     SPIRV_VAL_EXECUTABLE="${SPIRV_VAL_EXECUTABLE}" SPIRV_DIS_EXECUTABLE="${SPIRV_DIS_EXECUTABLE}")
 
-crystals_add_gtest(shaders_compile_test SOURCES compile_test.cpp support.cpp LIBS glsl_compiler
+crystals_add_gtest(shaders_compile_test SOURCES compile_test.cpp support.cpp LIBS crystals_glsl
                    crystals_test_process ASAN)
 target_compile_definitions(shaders_compile_test PRIVATE ${shader_test_definitions})
 
 crystals_add_gtest(shaders_reflection_text_test SOURCES reflection_text_test.cpp support.cpp LIBS
-                   glsl_compiler crystals_test_process ASAN)
+                   crystals_glsl crystals_test_process ASAN)
 target_compile_definitions(shaders_reflection_text_test PRIVATE ${shader_test_definitions})
 
-crystals_add_gtest(shaders_glslbake_test SOURCES glslbake_test.cpp support.cpp LIBS glsl_compiler
+crystals_add_gtest(shaders_glslbake_test SOURCES glslbake_test.cpp support.cpp LIBS crystals_glsl
                    crystals_test_process)
 target_compile_definitions(shaders_glslbake_test PRIVATE ${shader_test_definitions}
                                                          GLSLBAKE_EXECUTABLE="$<TARGET_FILE:glslbake>")

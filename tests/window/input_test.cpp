@@ -6,7 +6,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/script_keys.hpp"
+#include "cli/script_keys.hpp"
 #include "window/input.hpp"
 
 namespace {

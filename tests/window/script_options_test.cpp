@@ -1,7 +1,7 @@
 // The --script option of the window tests: its grammar, its order and its usage errors.
 #include <gtest/gtest.h>
 
-#include "app/options.hpp"
+#include "cli/options.hpp"
 
 namespace {
 

@@ -1,0 +1,16 @@
+# The command line: the options table, its parser and help, each value's check, the rules
+# between options, --script and --out patterns. The app and the options fuzzer (tests/fuzz) link
+# it like any other layer.
+crystals_add_layer(cli
+  SOURCES
+    crystal_keys.cpp
+    frame_pattern.cpp
+    option_parser.cpp
+    option_rules.cpp
+    option_values.cpp
+    options.cpp
+    script_keys.cpp
+    script_language.cpp
+    text_values.cpp
+    usage_error.cpp
+  LAYERS core vk scene render)

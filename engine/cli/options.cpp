@@ -1,0 +1,122 @@
+// The options of `crystals`: one row each (cli/option_parser.hpp), and the text of --help.
+#include "cli/options.hpp"
+
+#include <array>
+#include <charconv>
+
+#include "cli/crystal_keys.hpp"
+#include "cli/option_parser.hpp"
+#include "cli/option_rules.hpp"
+#include "cli/option_values.hpp"
+
+namespace crystals {
+namespace {
+
+// The table: --help lists the options in this order.
+const OptionSpec kOptions[] = {
+    {"help", 'h', nullptr, "Print this help and exit.",
+     [](Options& o, std::string_view, const std::string&) { o.help = true; }},
+    {"version", 0, nullptr, "Print the version and exit.",
+     [](Options& o, std::string_view, const std::string&) { o.version = true; }},
+    {"list-gpus", 0, nullptr, "List the Vulkan devices and exit.",
+     [](Options& o, std::string_view, const std::string&) { o.listGpus = true; }},
+    {"gpu", 0, "INDEX|NAME", "Use this device (index from --list-gpus, or part of its name).",
+     parseGpu},
+    {"validate", 0, nullptr, "Enable the Vulkan validation layers.",
+     [](Options& o, std::string_view, const std::string&) { o.validate = true; }},
+    {"log-level", 'l', "N",
+     "Log level 0..5: 0 debug, 1 normal, 2 info, 3 warning, 4 error, "
+     "5 critical (default 1).",
+     parseLogLevel},
+    {"assets", 0, "ARCHIVE", "Read the assets from this RES archive instead of the built-in one.",
+     parseAssets},
+    {"headless", 0, nullptr, "Render off-screen, without a window, and write PNG files.",
+     [](Options& o, std::string_view, const std::string&) { o.headless = true; }},
+    {"size", 0, "WxH",
+     "Image or window size, each side 1..65536 and within the device's limits (default {size}).",
+     parseSize},
+    {"frames", 0, "N", "Frames to render, N >= 1 (headless: default 1; the window closes after N).",
+     parseFrames},
+    {"first-frame", 0, "K",
+     "Headless: start at frame K >= 0 (at time K/60 s; --events keep their frame numbers), so "
+     "that separate runs each draw a piece of one sequence (--out a pattern or a video).",
+     parseFirstFrame},
+    {"out", 0, "PATH",
+     "Output: one PNG (the last frame; - for standard output), a pattern such as "
+     "frame-%04d.png (every frame), or a video: .mp4 or .webm at 60 frames/s, .gif at 50, encoded "
+     "by the ffmpeg program; headless default crystals.png. In the window the last frame is "
+     "that of --frames.",
+     parseOut},
+    {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",
+     parseEvents},
+    {"benchmark", 0, nullptr, "Render as fast as possible and report frame times.",
+     [](Options& o, std::string_view, const std::string&) { o.benchmark = true; }},
+    {"effects", 0, "LIST",
+     "Append effects to the post-processing chain, in order: built in ({effects}) or programs "
+     "of the --assets archive; none empties the chain (the default).",
+     parseEffects},
+    {"effect", 0, "FILE",
+     "Append a GL 3.3 fragment shader (in vec2 TexCoords; uniform sampler2D screenTexture) to "
+     "the chain, compiled at run time and reloaded when the file changes. Repeatable.",
+     parseEffectFile},
+    {"shader-dir", 0, "DIR",
+     "Compile the engine's shaders from DIR (laid out like shaders/) instead of the built-in "
+     "programs, and reload them when they change.",
+     parseShaderDir},
+    {"camera", 0, "X,Y,Z:DX,DY,DZ",
+     "Start the camera at X,Y,Z (at most 9 from the origin) looking along DX,DY,DZ.", parseCamera},
+    {"fov", 0, "DEG", "Vertical field of view in degrees, 0 < DEG < 180 (default {fov}).",
+     parseFov},
+    {"overlay", 0, nullptr,
+     "Show the overlay from the start: the crystals' matrices, the camera, frame times (Tab or "
+     "gamepad Y toggles it in the window; headless it is drawn into every frame).",
+     [](Options& o, std::string_view, const std::string&) { o.overlay = true; }},
+    {"msaa", 'a', "N", "Multisampling: 0 or 1 off (the default), else a power of two up to 64.",
+     parseMsaa},
+    {"fullscreen", 'f', nullptr, "Full screen on the primary monitor.", parseFullscreen},
+    {"sensitivity", 's', "N", "Gamepad sensitivity 0..100 (default 100).", parseSensitivity},
+    {"vsync", 0, "on|off", "Wait for the display's refresh (default on).", parseVsync},
+    {"present", 0, "auto|swapchain|x11",
+     "How frames reach the window: the Vulkan swapchain, or x11: read back and put to the X "
+     "window in small requests, what a CPU device needs on an X server without DRI3, where "
+     "Mesa's swapchain sends each frame as one request the server is slow to take (default "
+     "auto: x11 there, else swapchain).",
+     parsePresent},
+    {"script", 0, "LIST",
+     "Window test hook: input by frame, e.g. \"F@10,size=640x360@20,P@40,Escape@41\"; frame "
+     "k then runs at k/60 s, as headless.",
+     parseScriptOption},
+};
+
+// The shortest text that reads back as `value` ("58.3").
+std::string shortest(float value) {
+    std::array<char, 32> text{};
+    const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+    return std::string(text.data(), result.ptr);
+}
+
+}  // namespace
+
+Options parseOptions(std::span<const char* const> args) {
+    Options options;
+    parseWithTable(kOptions, args, options);
+    checkOptionRules(options);
+    return options;
+}
+
+std::string usageText() {
+    const HelpPlaceholder placeholders[] = {
+        {"{effects}", builtinEffectList()},
+        {"{keys}", crystalKeyList()},
+        {"{size}", std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight)},
+        {"{fov}", shortest(kDefaultFovDegrees)},
+    };
+    return "Usage: crystals [OPTIONS]\n"
+           "The crystals scene: three animated crystals in a skybox (keys " +
+           crystalKeyList() +
+           " animate them).\n"
+           "Values go as --option VALUE or --option=VALUE.\n\nOptions:\n" +
+           optionHelp(kOptions, placeholders);
+}
+
+}  // namespace crystals

@@ -1,0 +1,86 @@
+// The command line of `crystals`: what each option sets, with its default. Every option, its
+// value syntax and its help line live in one table (options.cpp) that parsing and --help walk
+// (cli/option_parser.hpp).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "cli/script_language.hpp"
+#include "cli/usage_error.hpp"
+#include "render/effect_entry.hpp"
+#include "scene/camera.hpp"
+
+namespace crystals {
+
+// The default image (headless) and window size.
+inline constexpr uint32_t kDefaultWidth = 1280, kDefaultHeight = 720;
+// A sanity bound on --size and script sizes; the device's own limit (checked once it is
+// chosen) is usually lower.
+inline constexpr uint32_t kMaxImageSide = 65536;
+
+struct KeyEvent {
+    char key;  // upper case: a kCrystals key
+    uint32_t frame;
+};
+
+struct CameraPose {
+    glm::vec3 position;
+    glm::vec3 direction;  // non-zero
+};
+
+// How the window's frames reach the screen (--present).
+enum class Presentation {
+    Auto,       // X11 images for a CPU device on an X server without DRI3, else the swapchain
+    Swapchain,  // the Vulkan swapchain (VK_KHR_swapchain)
+    X11Images,  // read back and put to the X11 window in small requests (window/x11_image_present)
+};
+
+struct Options {
+    bool help = false;
+    bool version = false;
+    bool listGpus = false;
+    bool validate = false;
+    bool headless = false;
+    bool benchmark = false;
+    int logLevel = 1;                                         // -l N, 0..5
+    uint32_t width = kDefaultWidth, height = kDefaultHeight;  // --size WxH, each >= 1
+    uint32_t frames = 1;                                      // --frames N, >= 1
+    uint32_t firstFrame = 0;  // --first-frame K: the frames drawn are K .. K + frames - 1
+    bool firstFrameGiven = false;
+    std::string out = "crystals.png";  // --out PATH: one PNG, or a printf-style %d pattern
+    // Given on the command line: the window then stops after --frames and writes --out.
+    bool framesGiven = false, outGiven = false;
+    std::vector<KeyEvent> events;  // --events "F@0,G@12"
+    // The post-processing chain in command-line order: --effects names and --effect files.
+    // "--effects none" empties the chain built so far.
+    std::vector<EffectEntry> chain;
+    std::vector<std::string> effects;       // one label per chain entry: its name or file path
+    std::optional<std::string> shaderDir;   // --shader-dir DIR: engine shaders compiled from DIR
+    std::optional<CameraPose> camera;       // --camera X,Y,Z:DX,DY,DZ
+    float fovDegrees = kDefaultFovDegrees;  // --fov DEG, in (0, 180)
+    bool overlay = false;                   // --overlay: the overlay shown from the start
+    uint32_t msaa = 1;                      // --msaa N / -a N: power of two; 0 and 1 mean off
+    std::optional<std::string> gpu;         // --gpu INDEX|NAME
+    std::optional<std::string> assets;      // --assets ARCHIVE
+    // Window mode (desktop demo).
+    bool fullscreen = false;                    // -f
+    int sensitivity = 100;                      // -s N, 0..100
+    bool vsync = true;                          // --vsync on|off
+    Presentation present = Presentation::Auto;  // --present auto|swapchain|x11
+    std::vector<ScriptStep> script;             // --script "F@10,P@40,Escape@41", in frame order
+    // The window's own options given (-f, -s, --vsync, --present): headless says it ignores them.
+    std::vector<std::string> windowOnly;
+};
+
+// args excludes argv[0]. Throws UsageError, for a bad value or a combination
+// (cli/option_rules.hpp).
+Options parseOptions(std::span<const char* const> args);
+std::string usageText();
+
+}  // namespace crystals
