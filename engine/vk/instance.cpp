@@ -62,11 +62,7 @@ bool contains(const std::vector<VkExtensionProperties>& extensions, const char* 
     });
 }
 
-}  // namespace
-
-Instance::Instance(const InstanceConfig& config, const Log& log, ValidationReport& report)
-    : counter_(std::make_unique<Counter>(Counter{&log, &report})) {
-    loadLoader();
+void requireLoaderVersion() {
     uint32_t version = VK_API_VERSION_1_0;  // a 1.0 loader lacks vkEnumerateInstanceVersion
     if (vkEnumerateInstanceVersion) VK_CHECK(vkEnumerateInstanceVersion(&version));
     if (version < VK_API_VERSION_1_1) {
@@ -75,49 +71,72 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
                     std::to_string(VK_API_VERSION_MINOR(version)) +
                     "; crystals needs Vulkan 1.1 (update libvulkan1)");
     }
+}
 
-    const auto available = instanceExtensions();
-    auto offered = [&](const char* name) { return contains(available, name); };
+// What vkCreateInstance is asked for: the configuration's extensions, portability enumeration
+// where offered, and the validation layer with its extensions when asked.
+struct InstanceRequest {
     std::vector<const char*> extensions;
-    for (const auto& name : config.extensions) {
-        if (!offered(name.c_str()))
-            throw Error("the Vulkan loader lacks the instance extension " + name);
-        extensions.push_back(name.c_str());
-    }
-    VkInstanceCreateFlags flags = 0;
-    // Portability drivers (MoltenVK) are listed only when the application asks for them.
-    if (offered(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
-        extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
-        flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
-    }
     std::vector<const char*> layers;
-    if (config.validation) {
-        if (!hasLayer(kValidationLayer))
-            throw ValidationUnavailable(
-                "the Khronos validation layer is not installed (Debian package "
-                "vulkan-validationlayers)");
-        if (!offered(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
-            throw ValidationUnavailable("the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-        if (!contains(instanceExtensions(kValidationLayer),
-                      VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME))
-            throw ValidationUnavailable(
-                "the Khronos validation layer lacks " VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME
-                " (synchronization validation and best practices)");
-        layers.push_back(kValidationLayer);
-        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-        extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
-    }
+    VkInstanceCreateFlags flags = 0;
+};
 
-    VkDebugUtilsMessengerCreateInfoEXT messengerInfo{
+void requestValidation(const std::vector<VkExtensionProperties>& available,
+                       InstanceRequest& request) {
+    if (!hasLayer(kValidationLayer))
+        throw ValidationUnavailable(
+            "the Khronos validation layer is not installed (Debian package "
+            "vulkan-validationlayers)");
+    if (!contains(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
+        throw ValidationUnavailable("the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    if (!contains(instanceExtensions(kValidationLayer), VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME))
+        throw ValidationUnavailable(
+            "the Khronos validation layer lacks " VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME
+            " (synchronization validation and best practices)");
+    request.layers.push_back(kValidationLayer);
+    request.extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    request.extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+}
+
+InstanceRequest instanceRequest(const InstanceConfig& config) {
+    const auto available = instanceExtensions();
+    InstanceRequest request;
+    for (const auto& name : config.extensions) {
+        if (!contains(available, name.c_str()))
+            throw Error("the Vulkan loader lacks the instance extension " + name);
+        request.extensions.push_back(name.c_str());
+    }
+    // Portability drivers (MoltenVK) are listed only when the application asks for them.
+    if (contains(available, VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+        request.extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
+        request.flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
+    }
+    if (config.validation) requestValidation(available, request);
+    return request;
+}
+
+VkDebugUtilsMessengerCreateInfoEXT messengerCreateInfo(Instance::Counter* counter) {
+    VkDebugUtilsMessengerCreateInfoEXT info{
         VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-    messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_VERBOSE_BIT_EXT |
-                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-    messengerInfo.pfnUserCallback = onDebugMessage;
-    messengerInfo.pUserData = counter_.get();
+    info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_VERBOSE_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    info.pfnUserCallback = onDebugMessage;
+    info.pUserData = counter;
+    return info;
+}
+
+}  // namespace
+
+Instance::Instance(const InstanceConfig& config, const Log& log, ValidationReport& report)
+    : counter_(std::make_unique<Counter>(Counter{&log, &report})) {
+    loadLoader();
+    requireLoaderVersion();
+    const InstanceRequest request = instanceRequest(config);
+    const VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerCreateInfo(counter_.get());
 
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "crystals";
@@ -137,12 +156,12 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     // The messenger chained so that instance creation and destruction are validated too.
     info.pNext = config.validation ? &features : nullptr;
-    info.flags = flags;
+    info.flags = request.flags;
     info.pApplicationInfo = &app;
-    info.enabledLayerCount = static_cast<uint32_t>(layers.size());
-    info.ppEnabledLayerNames = layers.data();
-    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-    info.ppEnabledExtensionNames = extensions.data();
+    info.enabledLayerCount = static_cast<uint32_t>(request.layers.size());
+    info.ppEnabledLayerNames = request.layers.data();
+    info.enabledExtensionCount = static_cast<uint32_t>(request.extensions.size());
+    info.ppEnabledExtensionNames = request.extensions.data();
     VkInstance instance;
     VkResult result = vkCreateInstance(&info, nullptr, &instance);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
