@@ -8,6 +8,7 @@ set(glsl_sources
   glslang_process.cpp
   interface_check.cpp
   linked_program.cpp
+  preprocessor_tokens.cpp
   reflection.cpp
   reflection_check.cpp
   reflection_text.cpp
