@@ -14,8 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "res/bytes.hpp"
 #include "res/archive.hpp"
+#include "res/bytes.hpp"
 #include "res/crc32c.hpp"
 #include "res/format.hpp"
 #include "res/io.hpp"
@@ -197,15 +197,9 @@ std::uint64_t Writer::archiveSize() const {
     return l.total;
 }
 
-void Writer::write(int fd, const std::string& label) const {
-    archiveSize();  // refuses archives past 4 GiB before anything is written
-    std::map<std::string, std::uint64_t, std::less<>> sizes;
-    for (const auto& [name, s] : entries_) sizes.emplace(name, s.size);
-    const Layout l = plan(sizes, options_.checksums);
-    const std::uint32_t count =
-        static_cast<std::uint32_t>(entries_.size() + (options_.checksums ? 1 : 0));
-
-    // Header and table: small, built in memory. The reserved entry sits at its sorted place.
+// Header and table: small, built in memory. The reserved entry sits at its sorted place.
+static std::vector<std::byte> tableBytes(const auto& entries, const Layout& l, bool checksums) {
+    const std::uint32_t count = static_cast<std::uint32_t>(entries.size() + (checksums ? 1 : 0));
     std::vector<std::byte> table(l.tableEnd);
     std::memcpy(table.data(), format::magic.data(), 3);
     table[3] = std::byte(format::version);
@@ -219,9 +213,9 @@ void Writer::write(int fd, const std::string& label) const {
         detail::store32be(table.data() + p + 4, static_cast<std::uint32_t>(offset));
         p += 8;
     };
-    bool reservedPut = !options_.checksums;
+    bool reservedPut = !checksums;
     std::size_t k = 0;
-    for (const auto& [name, s] : entries_) {
+    for (const auto& [name, s] : entries) {
         if (!reservedPut && std::string_view(name) > format::checksumEntryName) {
             putEntry(format::checksumEntryName, l.checksumSize, l.checksumOffset);
             reservedPut = true;
@@ -229,6 +223,38 @@ void Writer::write(int fd, const std::string& label) const {
         putEntry(name, s.size, l.offsets[k++]);
     }
     if (!reservedPut) putEntry(format::checksumEntryName, l.checksumSize, l.checksumOffset);
+    return table;
+}
+
+// Every entry's bytes at its offset; returns the CRC-32C of the entries held in memory (those
+// of files come from the Checksummer, which reads them beside this copy).
+static std::vector<std::uint32_t> copyEntries(const auto& entries, const Layout& l,
+                                              OutputSink& out) {
+    std::vector<std::uint32_t> memoryCrcs;
+    std::size_t k = 0;
+    for (const auto& [name, s] : entries) {
+        out.zeros(static_cast<std::size_t>(l.offsets[k++] - out.written()));
+        if (s.file.empty()) {
+            memoryCrcs.push_back(crc32c(s.memory));
+            out.write(s.memory);
+            continue;
+        }
+        FileDescriptor in = openForReading(s.file);
+        ::posix_fadvise(in.get(), 0, 0, POSIX_FADV_SEQUENTIAL);  // a hint only
+        copyRange(in.get(), s.origin, s.offset, s.size, out, /*checksum=*/false);
+        struct stat st {};
+        if (::fstat(in.get(), &st) != 0 || static_cast<std::uint64_t>(st.st_size) != s.fileSize)
+            throw Error(s.origin + ": changed size while being packed");
+    }
+    return memoryCrcs;
+}
+
+void Writer::write(int fd, const std::string& label) const {
+    archiveSize();  // refuses archives past 4 GiB before anything is written
+    std::map<std::string, std::uint64_t, std::less<>> sizes;
+    for (const auto& [name, s] : entries_) sizes.emplace(name, s.size);
+    const Layout l = plan(sizes, options_.checksums);
+    const std::vector<std::byte> table = tableBytes(entries_, l, options_.checksums);
 
     OutputSink out(fd, label);
     out.write(table);
@@ -246,27 +272,10 @@ void Writer::write(int fd, const std::string& label) const {
         if (!s.file.empty() && (options_.checksums || s.crc))
             jobs.push_back({s.file, s.origin, s.offset, s.size});
     Checksummer checksummer(std::move(jobs));
-
-    std::vector<std::uint32_t> memoryCrcs;
-    k = 0;
-    for (const auto& [name, s] : entries_) {
-        out.zeros(static_cast<std::size_t>(l.offsets[k++] - out.written()));
-        if (s.file.empty()) {
-            memoryCrcs.push_back(crc32c(s.memory));
-            out.write(s.memory);
-            continue;
-        }
-        FileDescriptor in = openForReading(s.file);
-        ::posix_fadvise(in.get(), 0, 0, POSIX_FADV_SEQUENTIAL);  // a hint only
-        copyRange(in.get(), s.origin, s.offset, s.size, out, /*checksum=*/false);
-        struct stat st {};
-        if (::fstat(in.get(), &st) != 0 || static_cast<std::uint64_t>(st.st_size) != s.fileSize)
-            throw Error(s.origin + ": changed size while being packed");
-    }
+    const std::vector<std::uint32_t> memoryCrcs = copyEntries(entries_, l, out);
 
     const std::vector<std::uint32_t> fileCrcs = checksummer.results();
-    std::size_t nextFile = 0, nextMemory = 0;
-    k = 0;
+    std::size_t nextFile = 0, nextMemory = 0, k = 0;
     for (const auto& [name, s] : entries_) {
         std::uint32_t crc = 0;
         if (s.file.empty()) {
