@@ -80,37 +80,29 @@ glm::mat4 scaleMatrix(glm::vec3 s) {
     return m;
 }
 
-glm::mat4 rotationX(float radians) {
+namespace {
+
+// A rotation by `radians` in the plane of axes `from` and `to`, turning `from` towards `to`:
+// columns `from` and `to` of the identity become (c, s) and (-s, c) in those rows.
+glm::mat4 planeRotation(int from, int to, float radians) {
     const float c = std::cos(radians), s = std::sin(radians);
     glm::mat4 m(1.0f);
-    m[1][1] = c;
-    m[2][1] = -s;  // row 1, column 2
-    m[1][2] = s;   // row 2, column 1
-    m[2][2] = c;
+    m[from][from] = c;
+    m[from][to] = s;
+    m[to][from] = -s;
+    m[to][to] = c;
     return m;
 }
 
-glm::mat4 rotationY(float radians) {
-    const float c = std::cos(radians), s = std::sin(radians);
-    glm::mat4 m(1.0f);
-    m[0][0] = c;
-    m[2][0] = s;   // row 0, column 2
-    m[0][2] = -s;  // row 2, column 0
-    m[2][2] = c;
-    return m;
-}
+}  // namespace
+
+glm::mat4 rotationX(float radians) { return planeRotation(1, 2, radians); }
+
+glm::mat4 rotationY(float radians) { return planeRotation(2, 0, radians); }
 
 // The report prints its third factor with the X pattern again (cos/sin in rows 1-2), a typo:
 // a rotation about Z turns the X-Y plane, as here.
-glm::mat4 rotationZ(float radians) {
-    const float c = std::cos(radians), s = std::sin(radians);
-    glm::mat4 m(1.0f);
-    m[0][0] = c;
-    m[1][0] = -s;  // row 0, column 1
-    m[0][1] = s;   // row 1, column 0
-    m[1][1] = c;
-    return m;
-}
+glm::mat4 rotationZ(float radians) { return planeRotation(0, 1, radians); }
 
 glm::mat4 modelMatrix(glm::vec3 base, const Pose& pose) {
     return translationMatrix(base + pose.translation) * rotationX(pose.rotation.x) *

@@ -7,6 +7,38 @@
 
 namespace crystals::vk {
 
+namespace {
+
+// Device-local memory for HostAccess::None; host-visible coherent memory otherwise, cached when
+// the host reads it back and the device offers it (reading uncached memory is slow on discrete
+// GPUs).
+uint32_t hostMemoryType(const Device& device, uint32_t typeBits, HostAccess host) {
+    if (host == HostAccess::None)
+        return device.memoryType(typeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    const VkMemoryPropertyFlags visible =
+        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    if (host == HostAccess::Read) {
+        const VkMemoryPropertyFlags cached = visible | VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+        for (uint32_t i = 0; i < device.memory().memoryTypeCount; ++i) {
+            if ((typeBits & (1u << i)) &&
+                (device.memory().memoryTypes[i].propertyFlags & cached) == cached)
+                return i;
+        }
+    }
+    return device.memoryType(typeBits, visible);
+}
+
+UniqueMemory allocate(const Device& device, const VkMemoryRequirements& req, uint32_t type) {
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = type;
+    VkDeviceMemory memory;
+    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+    return UniqueMemory(device, memory);
+}
+
+}  // namespace
+
 Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
                     HostAccess host) {
     Buffer out;
@@ -21,32 +53,8 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
 
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(device, buffer, &req);
-    uint32_t type;
-    if (host == HostAccess::None) {
-        type = device.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    } else {
-        const VkMemoryPropertyFlags visible =
-            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-        type = device.memoryType(req.memoryTypeBits, visible);
-        if (host == HostAccess::Read) {
-            // Reading uncached memory is slow on discrete GPUs; take cached memory if offered.
-            for (uint32_t i = 0; i < device.memory().memoryTypeCount; ++i) {
-                auto flags = device.memory().memoryTypes[i].propertyFlags;
-                if ((req.memoryTypeBits & (1u << i)) &&
-                    (flags & (visible | VK_MEMORY_PROPERTY_HOST_CACHED_BIT)) ==
-                        (visible | VK_MEMORY_PROPERTY_HOST_CACHED_BIT)) {
-                    type = i;
-                    break;
-                }
-            }
-        }
-    }
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = type;
-    VkDeviceMemory memory;
-    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-    out.memory = UniqueMemory(device, memory);
+    out.memory = allocate(device, req, hostMemoryType(device, req.memoryTypeBits, host));
+    VkDeviceMemory memory = out.memory;
     VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
     if (host != HostAccess::None)
         VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &out.mapped));
@@ -75,13 +83,9 @@ Image createImage(const Device& device, const ImageDesc& desc) {
 
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, image, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex =
-        device.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkDeviceMemory memory;
-    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-    out.memory = UniqueMemory(device, memory);
+    out.memory = allocate(
+        device, req, device.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+    VkDeviceMemory memory = out.memory;
     VK_CHECK(vkBindImageMemory(device, image, memory, 0));
 
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
