@@ -82,3 +82,5 @@ add_subdirectory(engine)
 if(CRYSTALS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+include(cmake/Packaging.cmake)

@@ -33,6 +33,9 @@ CRYSTALS_PACKAGES=(
                                              # program, run at that moment); ffprobe in tests/app
     parallel                                 # tests/app/sequence_test and scripts/bench anim:
                                              # --first-frame pieces run side by side (GNU parallel)
+    help2man                                 # cmake/Packaging.cmake: man pages from --help
+    dpkg-dev file                            # scripts/package: CPack's dpkg-shlibdeps and its
+                                             # ELF detection (file) for the .deb's Depends
     clang libfuzzer-14-dev                   # preset sanitize: the ASan + UBSan tree and the
     libclang-rt-14-dev                       # libFuzzer targets (tests/fuzz, scripts/fuzz; clang's
                                              # sanitizer runtimes: not pulled in without Recommends)
