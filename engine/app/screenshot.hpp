@@ -1,7 +1,7 @@
 // Screenshots (P or F12 in the window): the presented frame as a PNG in the working folder.
 #pragma once
 
-#include "render/present.hpp"
+#include "render/screenshot_pixels.hpp"
 
 namespace crystals {
 

@@ -7,7 +7,6 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/targets.hpp"
-#include "vk/check.hpp"
 
 namespace crystals {
 
@@ -69,11 +68,9 @@ VkExtent2D WindowOutput::extent() const {
 }
 
 void WindowOutput::recreate(Renderer& renderer) {
-    VK_CHECK(vkDeviceWaitIdle(*device_));
     VkExtent2D extent = window_->framebufferExtent();
     if (swapchain_) {
-        if (!swapchain_->recreate(extent)) return;  // minimised
-        frames_->swapchainChanged();
+        if (!frames_->recreate(extent)) return;  // minimised
         extent = swapchain_->extent();
     }
     if (extent.width != renderer.extent().width || extent.height != renderer.extent().height) {

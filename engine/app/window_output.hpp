@@ -26,8 +26,9 @@ class WindowOutput {
 
     // The size frames are drawn at; the renderer is made for it.
     VkExtent2D extent() const;
-    // For the framebuffer's size now (waits for the device to be idle); `renderer` follows.
-    // Keeps the old output while the window is minimised.
+    // For the framebuffer's size now (the swapchain's frames, the renderer and the X11 frames
+    // each wait for the frames in flight); `renderer` follows. Keeps the old output while the
+    // window is minimised.
     void recreate(Renderer& renderer);
     PresentFrames::Status draw(Renderer& renderer, const FrameState& state, Screenshot* shot);
     // "present mode FIFO" or "X11 images".

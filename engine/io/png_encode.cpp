@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/image_rows.hpp"
 #include "io/zlib_literals.hpp"
 
 namespace crystals {
@@ -50,7 +51,7 @@ std::vector<uint8_t> subFiltered(uint32_t width, uint32_t height, std::span<cons
     const size_t srcRow = size_t{width} * 4, dstRow = size_t{width} * Channels;
     std::vector<uint8_t> rows((dstRow + 1) * height);
     for (uint32_t y = 0; y < height; ++y) {
-        const uint8_t* src = rgba.data() + size_t{bottomUp ? height - 1 - y : y} * srcRow;
+        const uint8_t* src = rowFromTop(rgba, srcRow, height, y, bottomUp).data();
         uint8_t* dst = rows.data() + size_t{y} * (dstRow + 1);
         *dst++ = kFilterSub;
         for (size_t c = 0; c < Channels; ++c) dst[c] = src[c];

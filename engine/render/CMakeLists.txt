@@ -18,6 +18,8 @@ crystals_add_layer(render
     background_compile.cpp
     effect_loader.cpp
     renderer.cpp
+    frame_slot.cpp
+    screenshot_pixels.cpp
     readback.cpp
     present.cpp
   LAYERS core vk scene io assets

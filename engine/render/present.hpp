@@ -1,29 +1,26 @@
-// The window's output stage: two frames in flight, each with its command buffer, fence and
-// acquire semaphore, and one render-finished semaphore per swapchain image (an image's
-// semaphore is free again once that image is acquired again). The renderer's final image is
-// blitted to the swapchain image with Y reversed (images hold rows bottom-up, as in GL; see
+// The window's output stage: two frames in flight (render/frame_slot.hpp), each with its acquire
+// semaphore, and one render-finished semaphore per swapchain image (an image's semaphore is
+// free again once that image is acquired again). The renderer's final image is blitted to the
+// swapchain image with Y reversed (images hold rows bottom-up, as in GL; see
 // gl_conventions.hpp) and the channel order converted, then presented. A screenshot reads back
 // the presented image itself.
 #pragma once
 
-#include <array>
 #include <vector>
 
+#include "render/frame_slot.hpp"
 #include "render/renderer.hpp"
-#include "vk/commands.hpp"
+#include "render/screenshot_pixels.hpp"
 #include "vk/memory.hpp"
 #include "vk/swapchain.hpp"
 
 namespace crystals {
 
-struct Screenshot {
-    uint32_t width = 0, height = 0;
-    std::vector<uint8_t> rgba;  // rows top to bottom
-};
-
 class PresentFrames {
   public:
-    PresentFrames(const vk::Device& device, const vk::Swapchain& swapchain);
+    // `swapchain` is made already (recreate() succeeded once).
+    PresentFrames(const vk::Device& device, vk::Swapchain& swapchain);
+    // Waits for the frames still in flight.
     ~PresentFrames();
     PresentFrames(const PresentFrames&) = delete;
     PresentFrames& operator=(const PresentFrames&) = delete;
@@ -36,22 +33,33 @@ class PresentFrames {
     // Waits for the slot's previous frame, records and submits this one, presents it. With
     // `shot`, waits for the frame and fills `shot` with the pixels presented.
     Status draw(Renderer& renderer, const FrameState& state, Screenshot* shot);
-    // After the swapchain was recreated (device idle): one semaphore per new image.
-    void swapchainChanged();
+    // Waits for the frames in flight, then recreates the swapchain for `framebuffer` (see
+    // vk::Swapchain::recreate) with one semaphore per new image. False, the old swapchain
+    // kept, while the window is minimised.
+    bool recreate(VkExtent2D framebuffer);
 
   private:
     struct Slot {
-        VkCommandBuffer cmd;
-        vk::UniqueFence done;
+        FrameSlot frame;
         vk::UniqueSemaphore acquired;
     };
-    void recordReadback(VkCommandBuffer cmd, VkImage source, VkImageLayout layout,
-                        VkExtent2D extent);
+    struct Acquired {
+        VkResult result;  // VK_SUCCESS, VK_SUBOPTIMAL_KHR or VK_ERROR_OUT_OF_DATE_KHR
+        uint32_t image = 0;
+    };
+    Acquired acquire(const Slot& slot) const;
+    void recordBlit(VkCommandBuffer cmd, VkImage image, VkImage target) const;
+    bool recordScreenshot(VkCommandBuffer cmd, VkImage image, VkImage target);
+    void recordReadback(VkCommandBuffer cmd, VkImage source, VkImageLayout layout);
+    void recordPresentable(VkCommandBuffer cmd, VkImage target, bool readBack) const;
+    VkResult present(VkSemaphore rendered, uint32_t image) const;
+    Screenshot screenshot(bool fromSwapchain) const;
+    void makeRenderedSemaphores();
 
     const vk::Device* device_;
-    const vk::Swapchain* swapchain_;
+    vk::Swapchain* swapchain_;
     vk::CommandPool pool_;
-    std::array<Slot, kFramesInFlight> slots_;
+    std::vector<Slot> slots_;                    // kFramesInFlight
     std::vector<vk::UniqueSemaphore> rendered_;  // per swapchain image
     vk::Buffer readback_;                        // grown on demand, for screenshots
     uint32_t next_ = 0;                          // the slot of the next frame

@@ -3,9 +3,10 @@
 // bottom-up (GL order; see gl_conventions.hpp).
 #pragma once
 
-#include <array>
 #include <span>
+#include <vector>
 
+#include "render/frame_slot.hpp"
 #include "render/frame_state.hpp"
 #include "render/renderer.hpp"
 #include "vk/commands.hpp"
@@ -16,7 +17,10 @@ namespace crystals {
 class OffscreenFrames {
   public:
     OffscreenFrames(const vk::Device& device, VkExtent2D extent);
+    // Waits for the frames still in flight.
     ~OffscreenFrames();
+    OffscreenFrames(const OffscreenFrames&) = delete;
+    OffscreenFrames& operator=(const OffscreenFrames&) = delete;
 
     // Waits for the slot's previous frame, then records and submits this one.
     void submit(uint32_t slot, Renderer& renderer, const FrameState& state, bool readback);
@@ -25,14 +29,12 @@ class OffscreenFrames {
 
   private:
     struct Slot {
-        VkCommandBuffer cmd;
-        vk::UniqueFence done;
+        FrameSlot frame;
         vk::Buffer pixels;
     };
-    const vk::Device* device_;
     VkExtent2D extent_;
     vk::CommandPool pool_;
-    std::array<Slot, kFramesInFlight> slots_;
+    std::vector<Slot> slots_;  // kFramesInFlight
 };
 
 }  // namespace crystals

@@ -2,5 +2,5 @@
 # Wayland-only GLFW still starts.
 crystals_add_layer(window
   SOURCES window.cpp input.cpp x11_image_present.cpp x11_frames.cpp
-  LAYERS core vk scene render
+  LAYERS core vk scene io render
   PRIVATE_LIBS glfw X11::X11)

@@ -1,7 +1,5 @@
 #include "window/x11_frames.hpp"
 
-#include <algorithm>
-
 namespace crystals {
 
 X11Frames::X11Frames(const vk::Device& device, X11ImagePresenter& presenter, VkExtent2D extent)
@@ -23,14 +21,7 @@ void X11Frames::draw(Renderer& renderer, const FrameState& state, Screenshot* sh
     pending_ = slot;
     if (!shot) return;
     presentPending();
-    const std::span<const uint8_t> pixels = frames_->wait(slot);
-    shot->width = extent_.width;
-    shot->height = extent_.height;
-    shot->rgba.resize(pixels.size());
-    const size_t rowBytes = size_t(extent_.width) * 4;
-    for (uint32_t y = 0; y < extent_.height; ++y)  // bottom-up rows to top-down
-        std::copy_n(pixels.data() + size_t(extent_.height - 1 - y) * rowBytes, rowBytes,
-                    shot->rgba.data() + size_t(y) * rowBytes);
+    *shot = screenshotOf(frames_->wait(slot), extent_, true, false);  // the renderer's RGBA
 }
 
 void X11Frames::resize(VkExtent2D extent) {

@@ -5,8 +5,8 @@
 
 #include <optional>
 
-#include "render/present.hpp"
 #include "render/readback.hpp"
+#include "render/screenshot_pixels.hpp"
 #include "window/x11_image_present.hpp"
 
 namespace crystals {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/image_rows.hpp"
 
 namespace crystals {
 namespace {
@@ -96,7 +97,7 @@ void X11ImagePresenter::present(std::span<const uint8_t> rgba, uint32_t width, u
     }
     // Rows reversed (bottom-up to top-down) and each pixel put in the visual's channel order.
     for (uint32_t y = 0; y < height; ++y) {
-        const uint8_t* src = rgba.data() + size_t(height - 1 - y) * width * 4;
+        const uint8_t* src = rowFromTop(rgba, size_t(width) * 4, height, y, true).data();
         uint32_t* dst = pixels_.data() + size_t(y) * width;
         for (uint32_t x = 0; x < width; ++x) {
             const uint32_t r = src[4 * x], g = src[4 * x + 1], b = src[4 * x + 2];
