@@ -27,7 +27,6 @@
 #include "assets/asset_source.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "vk/check.hpp"
 #include "vk/instance.hpp"
 #include "window/input.hpp"
 #include "window/window.hpp"
@@ -204,7 +203,6 @@ void WindowApp::editChain(const ChainEdit& edit) {
     const bool entry =
         edit.kind != ChainEdit::Kind::Append && edit.index < renderer_->effectCount();
     const std::string label = entry ? renderer_->effectLabel(edit.index) : "";
-    VK_CHECK(vkDeviceWaitIdle(device_));  // the frames in flight use the chain's pipelines
     try {
         renderer_->editChain(edit);
     } catch (const Error& e) {
@@ -218,7 +216,6 @@ void WindowApp::editChain(const ChainEdit& edit) {
 
 void WindowApp::setSamples(uint32_t samples) {
     const auto start = std::chrono::steady_clock::now();
-    VK_CHECK(vkDeviceWaitIdle(device_));  // the frames in flight use the scene's targets
     try {
         renderer_->setSamples(static_cast<VkSampleCountFlagBits>(samples));
     } catch (const Error& e) {
@@ -249,7 +246,6 @@ void WindowApp::toggleEffect(size_t i) {
                   std::to_string(renderer_->effectCount()) + " effect(s)");
         return;
     }
-    VK_CHECK(vkDeviceWaitIdle(device_));  // the chain's bindings change
     renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
     log_.info("effect " + renderer_->effectLabel(i) +
               (renderer_->effectEnabled(i) ? " enabled" : " disabled"));

@@ -1,6 +1,6 @@
 // An edit of the post chain asked for on the overlay: an entry moved one place up or down,
-// removed, or a built-in effect appended. Pure logic: the renderer applies the same edit to
-// each thing it keeps per entry (pipelines, labels, reload slots).
+// removed, or a built-in effect appended. Pure logic: the post chain applies it to its entries
+// (each entry's pipeline, label and reload key together).
 #pragma once
 
 #include <cstddef>

@@ -104,33 +104,34 @@ std::string ProgramLoader::readStage(const Stage& stage) const {
     }
 }
 
-ProgramBinary ProgramLoader::compile(const Slot& slot) const {
-    const std::string fragment = readStage(slot.fragment);
-    std::string vertex = readStage(slot.vertex);
-    if (slot.effect) vertex = glsl::fullscreenVertexFor(std::move(vertex), fragment);
+ProgramBinary ProgramLoader::compile(const WatchedProgram& watched) const {
+    const std::string fragment = readStage(watched.fragment);
+    std::string vertex = readStage(watched.vertex);
+    if (watched.effect) vertex = glsl::fullscreenVertexFor(std::move(vertex), fragment);
     glsl::Program program;
     try {
-        if (slot.effect) glsl::checkGlOnlyFeatures(fragment, slot.fragment.path);
-        program = glsl::compileProgram({slot.vertex.path, vertex}, {slot.fragment.path, fragment});
+        if (watched.effect) glsl::checkGlOnlyFeatures(fragment, watched.fragment.path);
+        program =
+            glsl::compileProgram({watched.vertex.path, vertex}, {watched.fragment.path, fragment});
     } catch (const glsl::CompileError& e) {
         throw Error(e.what());
     }
     for (const std::string& w : program.warnings) log_->warning(w);
-    ProgramBinary binary{slot.name, std::move(program.vertexSpirv),
+    ProgramBinary binary{watched.name, std::move(program.vertexSpirv),
                          std::move(program.fragmentSpirv), std::move(program.reflection),
-                         slot.fragment.path};
-    if (slot.effect) {
-        checkHasOutput(binary, slot.fragment.path);
+                         watched.fragment.path};
+    if (watched.effect) {
+        checkHasOutput(binary, watched.fragment.path);
         checkEffectInterface(binary, *log_);
     }
     return binary;
 }
 
-LoadedProgram ProgramLoader::compileSlot(Slot slot) {
-    LoadedProgram loaded{compile(slot), static_cast<int>(slots_.size())};
-    for (const Stage* stage : {&slot.vertex, &slot.fragment})
+LoadedProgram ProgramLoader::compileWatched(WatchedProgram watched) {
+    LoadedProgram loaded{compile(watched), static_cast<int>(watched_.size())};
+    for (const Stage* stage : {&watched.vertex, &watched.fragment})
         if (!stage->entry) watch_.add(stage->path);
-    slots_.push_back(std::move(slot));
+    watched_.push_back(std::move(watched));
     return loaded;
 }
 
@@ -143,23 +144,23 @@ LoadedProgram ProgramLoader::loadBuiltin(std::string_view name) {
     if (!shaderDir_) return {loadProgram(*assets_, name), -1};
     const std::string n(name);
     const std::string dir = *shaderDir_;
-    Slot slot;
-    slot.name = n;
-    slot.effect = isBuiltinEffect(name);
-    if (slot.effect) {
-        slot.vertex = effectVertexStage();
-        slot.fragment = {dir + "/post/" + n + ".frag", false};
+    WatchedProgram watched;
+    watched.name = n;
+    watched.effect = isBuiltinEffect(name);
+    if (watched.effect) {
+        watched.vertex = effectVertexStage();
+        watched.fragment = {dir + "/post/" + n + ".frag", false};
     } else {
-        slot.vertex = {dir + "/scene/" + n + ".vert", false};
-        slot.fragment = {dir + "/scene/" + n + ".frag", false};
+        watched.vertex = {dir + "/scene/" + n + ".vert", false};
+        watched.fragment = {dir + "/scene/" + n + ".frag", false};
     }
-    return compileSlot(std::move(slot));
+    return compileWatched(std::move(watched));
 }
 
 LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
     if (entry.kind == EffectEntry::Kind::File) {
-        Slot slot{entry.value, effectVertexStage(), {entry.value, false}, true};
-        return compileSlot(std::move(slot));
+        WatchedProgram watched{entry.value, effectVertexStage(), {entry.value, false}, true};
+        return compileWatched(std::move(watched));
     }
     const res::Archive* extra = assets_->overrideArchive();
     const std::vector<std::string> archived =
@@ -168,7 +169,7 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
         std::find(archived.begin(), archived.end(), entry.value) != archived.end();
     if (isBuiltinEffect(entry.value) && !(inArchive && !shaderDir_)) {
         LoadedProgram loaded = loadBuiltin(entry.value);
-        if (loaded.slot < 0) checkEffectInterface(loaded.binary, *log_);
+        if (loaded.reloadKey < 0) checkEffectInterface(loaded.binary, *log_);
         return loaded;
     }
     if (!inArchive) {
@@ -200,38 +201,38 @@ ProgramLoader::~ProgramLoader() {
 }
 
 void ProgramLoader::startReload(size_t i) {
-    const Slot& slot = slots_[i];
+    const WatchedProgram& watched = watched_[i];
     try {
-        const std::string fragment = readStage(slot.fragment);
-        std::string vertex = readStage(slot.vertex);
-        if (slot.effect) vertex = glsl::fullscreenVertexFor(std::move(vertex), fragment);
+        const std::string fragment = readStage(watched.fragment);
+        std::string vertex = readStage(watched.vertex);
+        if (watched.effect) vertex = glsl::fullscreenVertexFor(std::move(vertex), fragment);
         // A compile still running for this program is superseded: its result is dropped.
-        std::erase_if(pending_, [&](const Pending& p) { return p.slot == i; });
+        std::erase_if(pending_, [&](const Pending& p) { return p.watched == i; });
         pending_.push_back({i, std::make_unique<BackgroundCompile>(
-                                   glsl::Source{slot.vertex.path, std::move(vertex)},
-                                   glsl::Source{slot.fragment.path, fragment}, slot.effect)});
+                                   glsl::Source{watched.vertex.path, std::move(vertex)},
+                                   glsl::Source{watched.fragment.path, fragment}, watched.effect)});
     } catch (const std::exception& e) {
-        log_->error(std::string(e.what()) + "\n" + slot.name +
+        log_->error(std::string(e.what()) + "\n" + watched.name +
                     ": reload failed; the last good version keeps running");
     }
 }
 
 std::optional<ProgramLoader::Reload> ProgramLoader::finishReload(
     size_t i, BackgroundCompile::Result result) const {
-    const Slot& slot = slots_[i];
+    const WatchedProgram& watched = watched_[i];
     try {
         if (!result.program) throw Error(result.error);
         for (const std::string& w : result.program->warnings) log_->warning(w);
-        ProgramBinary binary{slot.name, std::move(result.program->vertexSpirv),
+        ProgramBinary binary{watched.name, std::move(result.program->vertexSpirv),
                              std::move(result.program->fragmentSpirv),
-                             std::move(result.program->reflection), slot.fragment.path};
-        if (slot.effect) {
-            checkHasOutput(binary, slot.fragment.path);
+                             std::move(result.program->reflection), watched.fragment.path};
+        if (watched.effect) {
+            checkHasOutput(binary, watched.fragment.path);
             checkEffectInterface(binary, *log_);
         }
         return Reload{static_cast<int>(i), std::move(binary), result.compileMs};
     } catch (const std::exception& e) {
-        log_->error(std::string(e.what()) + "\n" + slot.name +
+        log_->error(std::string(e.what()) + "\n" + watched.name +
                     ": reload failed; the last good version keeps running");
         return std::nullopt;
     }
@@ -241,23 +242,24 @@ std::vector<ProgramLoader::Reload> ProgramLoader::poll() {
     std::vector<Reload> reloads;
     if (watch_.empty()) return reloads;
     const std::vector<std::string> changed = watch_.poll();
-    for (size_t i = 0; i < slots_.size() && !changed.empty(); ++i) {
-        const Slot& slot = slots_[i];
+    for (size_t i = 0; i < watched_.size() && !changed.empty(); ++i) {
+        const WatchedProgram& watched = watched_[i];
         const bool touched = std::any_of(changed.begin(), changed.end(), [&](const std::string& p) {
-            return (!slot.vertex.entry && p == slot.vertex.path) || p == slot.fragment.path;
+            return (!watched.vertex.entry && p == watched.vertex.path) ||
+                   p == watched.fragment.path;
         });
         if (touched) startReload(i);
     }
     for (auto p = pending_.begin(); p != pending_.end();) {
         std::optional<BackgroundCompile::Result> result = p->job->take();
         if (result) {
-            if (std::optional<Reload> reload = finishReload(p->slot, std::move(*result)))
+            if (std::optional<Reload> reload = finishReload(p->watched, std::move(*result)))
                 reloads.push_back(std::move(*reload));
         } else if (p->job->secondsRunning() > kCompileBudgetSeconds) {
-            const Slot& slot = slots_[p->slot];
+            const WatchedProgram& watched = watched_[p->watched];
             char seconds[32];
             std::snprintf(seconds, sizeof seconds, "%.0f", kCompileBudgetSeconds);
-            log_->error(slot.fragment.path + ": the compile of " + slot.name +
+            log_->error(watched.fragment.path + ": the compile of " + watched.name +
                         " is still running after " + seconds +
                         " s: abandoned (its result will be dropped); the last good version "
                         "keeps running");

@@ -36,7 +36,7 @@ class UnknownEffect : public Error {
 
 struct LoadedProgram {
     ProgramBinary binary;
-    int slot = -1;  // >= 0 when compiled from (watched) files: the key of its reloads
+    int reloadKey = -1;  // >= 0 when compiled from (watched) files: the key of its reloads
 };
 
 // The vertex stage of every effect, as an entry of the embedded archive.
@@ -71,7 +71,7 @@ class ProgramLoader {
     bool watching() const { return !watch_.empty(); }
 
     struct Reload {
-        int slot;
+        int reloadKey;  // LoadedProgram::reloadKey
         ProgramBinary binary;
         double compileMs;
     };
@@ -87,26 +87,26 @@ class ProgramLoader {
         std::string path;  // a file, or an archive entry when `entry`
         bool entry = false;
     };
-    struct Slot {
+    struct WatchedProgram {
         std::string name;
         Stage vertex, fragment;
         bool effect;
     };
     struct Pending {
-        size_t slot;
+        size_t watched;
         std::unique_ptr<BackgroundCompile> job;
     };
-    LoadedProgram compileSlot(Slot slot);
-    void startReload(size_t slot);
-    std::optional<Reload> finishReload(size_t slot, BackgroundCompile::Result result) const;
-    ProgramBinary compile(const Slot& slot) const;
+    LoadedProgram compileWatched(WatchedProgram watched);
+    void startReload(size_t watched);
+    std::optional<Reload> finishReload(size_t watched, BackgroundCompile::Result result) const;
+    ProgramBinary compile(const WatchedProgram& watched) const;
     std::string readStage(const Stage& stage) const;
     Stage effectVertexStage() const;
 
     const AssetSource* assets_;
     std::optional<std::string> shaderDir_;
     const Log* log_;
-    std::vector<Slot> slots_;
+    std::vector<WatchedProgram> watched_;
     FileWatch watch_;
     std::vector<Pending> pending_;
 };

@@ -30,7 +30,7 @@ vk::UniqueRenderPass createPostPass(const vk::Device& device) {
 
 }  // namespace
 
-PostChain::PostChain(const vk::Device& device, std::vector<ProgramBinary> programs,
+PostChain::PostChain(const vk::Device& device, std::vector<ChainEffect> effects,
                      DescriptorPool& pool, vk::CommandPool& uploads)
     : device_(&device),
       pool_(&pool),
@@ -41,10 +41,11 @@ PostChain::PostChain(const vk::Device& device, std::vector<ProgramBinary> progra
       // Depth formats need not support linear filtering: read the nearest texel.
       depthSampler_(vk::createClampedSampler(device, VK_FILTER_NEAREST,
                                              VK_SAMPLER_MIPMAP_MODE_NEAREST, 0.0f)) {
-    for (ProgramBinary& program : programs) effects_.push_back(makeEffect(std::move(program)));
+    for (ChainEffect& e : effects)
+        effects_.push_back(makeEffect(std::move(e.program), std::move(e.label), e.reloadKey));
 }
 
-PostChain::Effect PostChain::makeEffect(ProgramBinary binary) {
+PostChain::Effect PostChain::makeEffect(ProgramBinary binary, std::string label, int reloadKey) {
     auto program = std::make_unique<GpuProgram>(*device_, std::move(binary));
     vk::PipelineDesc desc;
     desc.vertex = program->vertex();
@@ -55,27 +56,30 @@ PostChain::Effect PostChain::makeEffect(ProgramBinary binary) {
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(*device_, desc);
     DescriptorSet set = pool_->allocate(program->setLayout());
     UniformBlock uniforms(program->reflection(), program->name());
-    return {std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
+    return {std::move(program),  std::move(pipeline), std::move(set),
+            std::move(uniforms), std::move(label),    reloadKey};
+}
+
+std::optional<size_t> PostChain::withReloadKey(int reloadKey) const {
+    const auto at = std::find_if(effects_.begin(), effects_.end(),
+                                 [&](const Effect& e) { return e.reloadKey == reloadKey; });
+    if (reloadKey < 0 || at == effects_.end()) return std::nullopt;
+    return static_cast<size_t>(at - effects_.begin());
 }
 
 void PostChain::replaceProgram(size_t index, ProgramBinary program) {
     Effect& old = effects_.at(index);
-    Effect effect = makeEffect(std::move(program));
+    Effect effect = makeEffect(std::move(program), old.label, old.reloadKey);
     effect.enabled = old.enabled;
     old = std::move(effect);  // the old set goes back to the pool
 }
 
-void PostChain::edit(const ChainEdit& edit, std::optional<ProgramBinary> appended) {
+void PostChain::edit(const ChainEdit& edit, std::optional<ChainEffect> appended) {
     if (edit.kind == ChainEdit::Kind::Append)
-        effects_.push_back(makeEffect(std::move(*appended)));
+        effects_.push_back(makeEffect(std::move(appended->program), std::move(appended->label),
+                                      appended->reloadKey));
     else
         applyChainEdit(effects_, edit);  // a removed effect's set goes back to the pool
-}
-
-bool PostChain::needsDepth() const {
-    return std::any_of(effects_.begin(), effects_.end(), [](const Effect& e) {
-        return e.program->reflection().findSampler("depthTexture") != nullptr;
-    });
 }
 
 const vk::Image& PostChain::blackTexture(glsl::SamplerKind kind) {
@@ -114,7 +118,7 @@ void PostChain::bindTargets(const RenderTargets& targets, const UniformRing& rin
         if (!effect.enabled) continue;
         const vk::Image& input = k == 0 ? targets.scene : targets.post[(k - 1) % 2];
         std::vector<SamplerBinding> samplers = {{"screenTexture", input.view, sampler_}};
-        // The scene depth (sampled only when some effect declares it: see needsDepth).
+        // The scene depth, kept only when some effect declared it at start-up (the renderer).
         if (targets.depthSampled)
             samplers.push_back({"depthTexture", targets.depthView(), depthSampler_});
         // Samplers the engine does not know read black (checkEffectInterface warned once).

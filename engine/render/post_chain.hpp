@@ -20,12 +20,19 @@
 
 namespace crystals {
 
+// One entry of the chain as the renderer hands it over.
+struct ChainEffect {
+    ProgramBinary program;
+    std::string label;   // its --effects name or --effect path, or "effect N"
+    int reloadKey = -1;  // the key its hot reloads come with (ProgramLoader); -1: not watched
+};
+
 class PostChain {
   public:
-    // One effect per program, in chain order; where the programs come from (archives, run-time
+    // One effect per entry, in chain order; where the programs come from (archives, run-time
     // compiles) is decided by the caller (render/effect_loader). `uploads` clears the black
     // textures bound to samplers the engine does not know.
-    PostChain(const vk::Device& device, std::vector<ProgramBinary> programs, DescriptorPool& pool,
+    PostChain(const vk::Device& device, std::vector<ChainEffect> effects, DescriptorPool& pool,
               vk::CommandPool& uploads);
 
     // (Re)creates framebuffers and input bindings for new targets; the device must be idle.
@@ -38,26 +45,30 @@ class PostChain {
     // The input bindings change, so bindTargets must run again (device idle) before recording.
     void setEnabled(size_t index, bool enabled) { effects_.at(index).enabled = enabled; }
     bool enabled(size_t index) const { return effects_.at(index).enabled; }
-    // Hot reload: replaces effect `index`'s program and pipeline (the device must be idle);
-    // bindTargets must run again before recording.
+    const std::string& label(size_t index) const { return effects_.at(index).label; }
+    // The effect whose hot reloads come with `reloadKey` (>= 0), if any.
+    std::optional<size_t> withReloadKey(int reloadKey) const;
+    // Hot reload: replaces effect `index`'s program and pipeline, its label, key and state kept
+    // (the device must be idle); bindTargets must run again before recording.
     void replaceProgram(size_t index, ProgramBinary program);
     // An overlay edit that chainEditRefusal accepts: a move or removal here, `appended` (the
-    // built-in's program) added last for an Append. The device must be idle; bindTargets must
-    // run again before recording.
-    void edit(const ChainEdit& edit, std::optional<ProgramBinary> appended);
-    // True when some effect samples depthTexture: the scene depth must then be kept, sampled.
-    bool needsDepth() const;
+    // built-in) added last for an Append. The device must be idle; bindTargets must run again
+    // before recording.
+    void edit(const ChainEdit& edit, std::optional<ChainEffect> appended);
 
   private:
+    // Everything the chain keeps per entry, moved and removed as one.
     struct Effect {
         std::unique_ptr<GpuProgram> program;
         vk::UniquePipeline pipeline;
         DescriptorSet set;
         UniformBlock uniforms;
+        std::string label;
+        int reloadKey = -1;
         bool enabled = true;
     };
 
-    Effect makeEffect(ProgramBinary binary);
+    Effect makeEffect(ProgramBinary binary, std::string label, int reloadKey);
     const vk::Image& blackTexture(glsl::SamplerKind kind);
 
     const vk::Device* device_;

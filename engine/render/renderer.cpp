@@ -26,28 +26,46 @@ std::vector<MeshData> loadSceneMeshes(const AssetSource& assets) {
     return meshes;
 }
 
-std::vector<LoadedProgram> loadChain(ProgramLoader& loader, const RendererConfig& config) {
+// Each entry labelled by its --effects name or --effect path (RendererConfig::effects), else
+// "effect N".
+std::vector<ChainEffect> loadChain(ProgramLoader& loader, const RendererConfig& config) {
     std::vector<EffectEntry> chain = config.chain;
     if (chain.empty())
         for (const std::string& name : config.effects)
             chain.push_back({EffectEntry::Kind::Named, name});
-    std::vector<LoadedProgram> loaded;
-    for (const EffectEntry& entry : chain) loaded.push_back(loader.loadEffect(entry));
+    std::vector<ChainEffect> loaded;
+    for (size_t i = 0; i < chain.size(); ++i) {
+        LoadedProgram program = loader.loadEffect(chain[i]);
+        loaded.push_back(
+            {std::move(program.binary),
+             i < config.effects.size() ? config.effects[i] : "effect " + std::to_string(i + 1),
+             program.reloadKey});
+    }
     return loaded;
 }
 
-std::vector<std::string> labelsOf(const RendererConfig& config, size_t count) {
-    std::vector<std::string> labels;
-    for (size_t i = 0; i < count; ++i)
-        labels.push_back(i < config.effects.size() ? config.effects[i]
-                                                   : "effect " + std::to_string(i + 1));
-    return labels;
+// The one question of which programs need the scene depth kept.
+bool samplesDepth(const ProgramBinary& program) {
+    return program.reflection.findSampler("depthTexture") != nullptr;
+}
+
+// Why effect `name` cannot run (it samples the depth, which this chain does not keep), ended
+// by `remedy`; nullopt when it can.
+std::optional<std::string> depthNotKept(const std::string& name, const ProgramBinary& program,
+                                        const RenderTargets& targets, const std::string& remedy) {
+    if (!samplesDepth(program) || targets.depthSampled) return std::nullopt;
+    return "effect " + name +
+           ": depthTexture was not declared at start-up, so the scene depth is not kept; " + remedy;
 }
 
 // Under MSAA the depth is resolved by the scene pass (VK_KHR_depth_stencil_resolve).
+bool resolvesDepth(VkSampleCountFlagBits samples, const vk::Device& device) {
+    return samples == VK_SAMPLE_COUNT_1_BIT || device.depthResolve();
+}
+
 void checkDepthResolve(const std::string& user, VkSampleCountFlagBits samples,
                        const vk::Device& device) {
-    if (samples != VK_SAMPLE_COUNT_1_BIT && !device.depthResolve())
+    if (!resolvesDepth(samples, device))
         throw Error(user + ": depthTexture with " + std::to_string(int(samples)) +
                     " samples per pixel" +
                     " needs a depth resolve (Vulkan 1.2 or "
@@ -56,26 +74,19 @@ void checkDepthResolve(const std::string& user, VkSampleCountFlagBits samples,
                     " does not offer; depthTexture needs single-sampled rendering there");
 }
 
-bool declaresDepth(const std::vector<LoadedProgram>& chain, VkSampleCountFlagBits samples,
+bool declaresDepth(const std::vector<ChainEffect>& chain, VkSampleCountFlagBits samples,
                    const vk::Device& device) {
-    const auto user = std::find_if(chain.begin(), chain.end(), [](const LoadedProgram& p) {
-        return p.binary.reflection.findSampler("depthTexture") != nullptr;
-    });
+    const auto user = std::find_if(chain.begin(), chain.end(),
+                                   [](const ChainEffect& e) { return samplesDepth(e.program); });
     if (user == chain.end()) return false;
-    checkDepthResolve("effect " + user->binary.name, samples, device);
+    checkDepthResolve("effect " + user->program.name, samples, device);
     return true;
 }
 
-std::vector<ProgramBinary> takeBinaries(std::vector<LoadedProgram>& chain) {
-    std::vector<ProgramBinary> binaries;
-    for (LoadedProgram& p : chain) binaries.push_back(std::move(p.binary));
-    return binaries;
-}
-
-std::vector<int> slotsOf(const std::vector<LoadedProgram>& chain) {
-    std::vector<int> slots;
-    for (const LoadedProgram& p : chain) slots.push_back(p.slot);
-    return slots;
+std::vector<int> reloadKeysOf(const std::vector<LoadedProgram>& programs) {
+    std::vector<int> keys;
+    for (const LoadedProgram& p : programs) keys.push_back(p.reloadKey);
+    return keys;
 }
 
 double msSince(std::chrono::steady_clock::time_point t0) {
@@ -123,11 +134,9 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       log_(config.log ? config.log : &fallbackLog_),
       loader_(assets, config.shaderDir, *log_),
       chain_(loadChain(loader_, config)),
-      postSlots_(slotsOf(chain_)),
-      labels_(labelsOf(config, chain_.size())),
       keepDepth_(declaresDepth(chain_, config.samples, device)),
       scene_{loader_.loadBuiltin("crystal"), loader_.loadBuiltin("skybox")},
-      sceneSlots_(slotsOf(scene_)),
+      sceneReloadKeys_(reloadKeysOf(scene_)),
       uploadPool_(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT),
       ring_(device, kUniformBytesPerFrame, kFramesInFlight),
       descriptors_(device, 64),
@@ -136,7 +145,7 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       scenePass_(device, chooseDepthFormat(device, keepDepth_), config.samples, keepDepth_),
       sceneDraws_(device, std::move(scene_[0].binary), std::move(scene_[1].binary),
                   scenePass_.renderPass(), config.samples, cubemap_, descriptors_, ring_),
-      post_(device, takeBinaries(chain_), descriptors_, uploadPool_) {
+      post_(device, std::move(chain_), descriptors_, uploadPool_) {
     chain_.clear();
     scene_.clear();
     // Always the archive's program: --shader-dir covers the scene and the effects.
@@ -146,8 +155,13 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
     resize(config.extent);
 }
 
+void Renderer::waitForFramesInFlight() const {
+    VK_CHECK(vkDeviceWaitIdle(*device_));
+}
+
 void Renderer::resize(VkExtent2D extent) {
     checkExtent(*device_, extent);
+    waitForFramesInFlight();  // they use the targets
     targets_ = createTargets(*device_, extent, scenePass_.samples(),
                              chooseDepthFormat(*device_, keepDepth_), keepDepth_);
     scenePass_.bindTargets(targets_);
@@ -156,6 +170,7 @@ void Renderer::resize(VkExtent2D extent) {
 }
 
 void Renderer::setEffectEnabled(size_t index, bool enabled) {
+    waitForFramesInFlight();  // the chain's bindings change
     post_.setEnabled(index, enabled);
     post_.bindTargets(targets_, ring_);
 }
@@ -163,31 +178,32 @@ void Renderer::setEffectEnabled(size_t index, bool enabled) {
 void Renderer::editChain(const ChainEdit& edit) {
     const std::string refusal = chainEditRefusal(edit, post_.size());
     if (!refusal.empty()) throw Error(refusal);
+    waitForFramesInFlight();  // they use the chain's pipelines
     if (edit.kind != ChainEdit::Kind::Append) {
         post_.edit(edit, std::nullopt);
-        applyChainEdit(postSlots_, edit);
-        applyChainEdit(labels_, edit);
     } else {
         LoadedProgram added = loader_.loadEffect({EffectEntry::Kind::Named, edit.builtin});
-        if (added.binary.reflection.findSampler("depthTexture") && !targets_.depthSampled)
-            throw Error("effect " + edit.builtin +
-                        ": depthTexture was not declared at start-up, so the scene depth is not "
-                        "kept; restart with it in the chain");
-        post_.edit(edit, std::move(added.binary));
-        postSlots_.push_back(added.slot);
-        labels_.push_back(edit.builtin);
+        if (const auto why =
+                depthNotKept(edit.builtin, added.binary, targets_, "restart with it in the chain"))
+            throw Error(*why);
+        post_.edit(edit, ChainEffect{std::move(added.binary), edit.builtin, added.reloadKey});
     }
     post_.bindTargets(targets_, ring_);
 }
 
 std::vector<uint32_t> Renderer::sampleChoices() const {
-    if (keepDepth_ && !device_->depthResolve()) return {1};
-    return supportedSampleCountList(*device_);
+    std::vector<uint32_t> choices = supportedSampleCountList(*device_);
+    if (keepDepth_)
+        std::erase_if(choices, [&](uint32_t n) {
+            return !resolvesDepth(static_cast<VkSampleCountFlagBits>(n), *device_);
+        });
+    return choices;
 }
 
 void Renderer::setSamples(VkSampleCountFlagBits samples) {
     if (samples == scenePass_.samples()) return;
     if (keepDepth_) checkDepthResolve("the post chain", samples, *device_);
+    waitForFramesInFlight();  // they use the scene pass and its targets
     scenePass_ = ScenePass(*device_, chooseDepthFormat(*device_, keepDepth_), samples, keepDepth_);
     sceneDraws_.setScenePass(scenePass_.renderPass(), samples);
     resize(targets_.extent);
@@ -198,7 +214,7 @@ void Renderer::reloadChangedShaders() {
     if (reloads.empty()) return;
     // The frames in flight still use the old pipelines and descriptor sets.
     const auto waitStart = std::chrono::steady_clock::now();
-    VK_CHECK(vkDeviceWaitIdle(*device_));
+    waitForFramesInFlight();
     const double waitMs = msSince(waitStart);
     auto figures = [&](double compileMs, double pipelineMs) {
         char text[160];
@@ -210,9 +226,10 @@ void Renderer::reloadChangedShaders() {
     bool rebind = false;
     for (ProgramLoader::Reload& r : reloads) {
         const std::string name = r.binary.name;
-        const auto at = std::find(postSlots_.begin(), postSlots_.end(), r.slot);
-        if (at == postSlots_.end()) {
-            if (std::find(sceneSlots_.begin(), sceneSlots_.end(), r.slot) == sceneSlots_.end())
+        const std::optional<size_t> effect = post_.withReloadKey(r.reloadKey);
+        if (!effect) {
+            if (std::find(sceneReloadKeys_.begin(), sceneReloadKeys_.end(), r.reloadKey) ==
+                sceneReloadKeys_.end())
                 continue;
             const auto t0 = std::chrono::steady_clock::now();
             try {
@@ -225,15 +242,15 @@ void Renderer::reloadChangedShaders() {
             log_->info("reloaded " + name + figures(r.compileMs, msSince(t0)));
             continue;
         }
-        if (r.binary.reflection.findSampler("depthTexture") && !targets_.depthSampled) {
-            log_->error("effect " + name +
-                        ": depthTexture was not declared at start-up, so the scene depth is not "
-                        "kept; restart to use it. The last good version keeps running");
+        if (const auto why =
+                depthNotKept(name, r.binary, targets_,
+                             "restart to use it. The last good version keeps running")) {
+            log_->error(*why);
             continue;
         }
         const auto t0 = std::chrono::steady_clock::now();
         try {
-            post_.replaceProgram(static_cast<size_t>(at - postSlots_.begin()), std::move(r.binary));
+            post_.replaceProgram(*effect, std::move(r.binary));
         } catch (const std::exception& e) {
             log_->error("effect " + name + ": " + e.what() +
                         "; the last good version keeps running");

@@ -55,7 +55,7 @@ class Renderer {
     // waits until the GPU is done with that slot's previous frame). Returns the final image,
     // left in SHADER_READ_ONLY_OPTIMAL layout.
     const vk::Image& record(VkCommandBuffer cmd, uint32_t slot, const FrameState& state);
-    // New target size; the device must be idle.
+    // New target size (waits for the frames in flight).
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }
     uint32_t samples() const { return uint32_t(scenePass_.samples()); }
@@ -63,19 +63,19 @@ class Renderer {
     // depthTexture needs a depth resolve the device lacks.
     std::vector<uint32_t> sampleChoices() const;
     // The post chain's effects (the --effects list), each on or off; a disabled one is skipped.
-    // Changing one rebinds the chain's inputs: the device must be idle.
+    // Changing one rebinds the chain's inputs (waits for the frames in flight).
     size_t effectCount() const { return post_.size(); }
     bool effectEnabled(size_t index) const { return post_.enabled(index); }
     void setEffectEnabled(size_t index, bool enabled);
     // Entry `index`'s label: its --effects name or --effect path (RendererConfig::effects), the
     // name of a built-in appended on the overlay, else "effect N".
-    const std::string& effectLabel(size_t index) const { return labels_.at(index); }
+    const std::string& effectLabel(size_t index) const { return post_.label(index); }
     // An overlay edit of the chain (render/chain_edit): moves and removals reorder what is
-    // loaded; an appended built-in is loaded and its pipeline made. The device must be idle.
-    // Throws crystals::Error, the chain unchanged, when the edit cannot apply.
+    // loaded; an appended built-in is loaded and its pipeline made (waits for the frames in
+    // flight). Throws crystals::Error, the chain unchanged, when the edit cannot apply.
     void editChain(const ChainEdit& edit);
     // MSAA changed on the overlay: the scene pass, its pipelines and the targets are made
-    // again for `samples` (one the device supports); the device must be idle. Throws
+    // again for `samples` (one the device supports; waits for the frames in flight). Throws
     // crystals::Error, nothing changed, when an effect's depthTexture rules it out.
     void setSamples(VkSampleCountFlagBits samples);
     // Hot reload: recompiles the programs whose files changed (--effect files, --shader-dir)
@@ -84,16 +84,17 @@ class Renderer {
     void reloadChangedShaders();
 
   private:
+    // The renderer's one wait: for the frames in flight, before what they use changes.
+    void waitForFramesInFlight() const;
+
     const vk::Device* device_;
     Log fallbackLog_;
     const Log* log_;
     ProgramLoader loader_;
-    std::vector<LoadedProgram> chain_;  // loaded before the passes; binaries moved to post_
-    std::vector<int> postSlots_;        // the loader's slot of each effect (-1: not watched)
-    std::vector<std::string> labels_;   // each effect's label (effectLabel)
+    std::vector<ChainEffect> chain_;    // loaded before the passes; moved to post_
     bool keepDepth_;                    // some effect samples depthTexture
     std::vector<LoadedProgram> scene_;  // crystal, skybox; binaries moved to sceneDraws_
-    std::vector<int> sceneSlots_;
+    std::vector<int> sceneReloadKeys_;  // their reload keys (-1: not watched)
     vk::CommandPool uploadPool_;
     UniformRing ring_;
     DescriptorPool descriptors_;  // before the draws and the chain: their sets go back first

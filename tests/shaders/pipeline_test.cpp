@@ -87,7 +87,12 @@ struct Engine {
     }
     // One pipeline per effect, in the engine's post-processing pass.
     void makePostChain(std::vector<ProgramBinary> effects) {
-        const PostChain chain(device, std::move(effects), pool, uploads);
+        std::vector<ChainEffect> entries;
+        for (ProgramBinary& e : effects) {
+            const std::string label = e.name;
+            entries.push_back({std::move(e), label});
+        }
+        const PostChain chain(device, std::move(entries), pool, uploads);
     }
 
     const Log* log;
