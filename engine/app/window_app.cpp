@@ -4,8 +4,6 @@
 // window is minimised.
 #include "app/window_app.hpp"
 
-#include <chrono>
-#include <cstdio>
 #include <optional>
 
 #define GLFW_INCLUDE_NONE
@@ -22,6 +20,7 @@
 #include "app/screenshot.hpp"
 #include "app/script_playback.hpp"
 #include "app/simulation.hpp"
+#include "app/window_controls.hpp"
 #include "app/window_output.hpp"
 #include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
@@ -72,9 +71,6 @@ class WindowApp final : public InputHandler {
     void onMouseButton(int button, int action) override;
     void onCursor(glm::dvec2 position) override;
     void toggleEffect(size_t i);
-    void editChain(const ChainEdit& edit);
-    void setSamples(uint32_t samples);
-    void setVsync(bool on);
     void toggleOverlay();
     FrameState frameState(uint32_t frame) const;
     OverlayInput overlayInput(float seconds);
@@ -182,56 +178,11 @@ void WindowApp::apply(const OverlayActions& actions) {
         log_.info(std::string(kCrystals[*actions.trigger].name) + " started from the overlay");
     if (actions.fovDegrees) fov_ = *actions.fovDegrees;
     if (actions.toggleEffect) toggleEffect(*actions.toggleEffect);
-    if (actions.chainEdit) editChain(*actions.chainEdit);
-    if (actions.samples) setSamples(*actions.samples);
-    if (actions.toggleVsync) setVsync(!output_->vsync());
+    if (actions.chainEdit && editChainAndLog(*renderer_, *actions.chainEdit, log_))
+        title_.refresh(wallClock(), *renderer_);
+    if (actions.samples) setSamplesAndLog(*renderer_, *actions.samples, log_);
+    if (actions.toggleVsync) setVsyncAndLog(*output_, overlay_, !output_->vsync(), log_);
     if (actions.vsyncLockedClicked) log_.info(output_->vsyncLocked());
-}
-
-// " (remade in 12.3 ms)": what a change on the panel stalled the frames for, wait included.
-std::string remadeIn(std::chrono::steady_clock::time_point start) {
-    char text[48];
-    std::snprintf(
-        text, sizeof text, " (remade in %.1f ms)",
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
-    return text;
-}
-
-void WindowApp::editChain(const ChainEdit& edit) {
-    const auto start = std::chrono::steady_clock::now();
-    const bool entry =
-        edit.kind != ChainEdit::Kind::Append && edit.index < renderer_->effectCount();
-    const std::string label = entry ? renderer_->effectLabel(edit.index) : "";
-    try {
-        renderer_->editChain(edit);
-    } catch (const Error& e) {
-        log_.error(std::string("overlay: the chain is unchanged: ") + e.what());
-        return;
-    }
-    log_.info(describeChainEdit(edit, label) + "; chain: " + describeChain(*renderer_) +
-              remadeIn(start));
-    title_.refresh(wallClock(), *renderer_);
-}
-
-void WindowApp::setSamples(uint32_t samples) {
-    const auto start = std::chrono::steady_clock::now();
-    try {
-        renderer_->setSamples(static_cast<VkSampleCountFlagBits>(samples));
-    } catch (const Error& e) {
-        log_.error(std::string("overlay: MSAA is unchanged: ") + e.what());
-        return;
-    }
-    log_.info("MSAA: " + std::to_string(renderer_->samples()) + " sample(s) per pixel" +
-              remadeIn(start));
-}
-
-void WindowApp::setVsync(bool on) {
-    const auto start = std::chrono::steady_clock::now();
-    output_->setVsync(on);
-    overlay_.setVsync(output_->vsync(), output_->vsyncLocked());
-    log_.info(std::string("vsync ") + (output_->vsync() ? "on" : "off") + ": " +
-              output_->describe() + remadeIn(start));
 }
 
 void WindowApp::onCursor(glm::dvec2 position) {
@@ -241,15 +192,7 @@ void WindowApp::onCursor(glm::dvec2 position) {
 }
 
 void WindowApp::toggleEffect(size_t i) {
-    if (i >= renderer_->effectCount()) {
-        log_.info("key " + std::to_string(i + 1) + ": the chain has " +
-                  std::to_string(renderer_->effectCount()) + " effect(s)");
-        return;
-    }
-    renderer_->setEffectEnabled(i, !renderer_->effectEnabled(i));
-    log_.info("effect " + renderer_->effectLabel(i) +
-              (renderer_->effectEnabled(i) ? " enabled" : " disabled"));
-    title_.refresh(wallClock(), *renderer_);
+    if (toggleEffectAndLog(*renderer_, i, log_)) title_.refresh(wallClock(), *renderer_);
 }
 
 FrameState WindowApp::frameState(uint32_t frame) const {
