@@ -41,12 +41,11 @@ PostChain::PostChain(const vk::Device& device, std::vector<ChainEffect> effects,
       // Depth formats need not support linear filtering: read the nearest texel.
       depthSampler_(vk::createClampedSampler(device, VK_FILTER_NEAREST,
                                              VK_SAMPLER_MIPMAP_MODE_NEAREST, 0.0f)) {
-    for (ChainEffect& e : effects)
-        effects_.push_back(makeEffect(std::move(e.program), std::move(e.label), e.reloadKey));
+    for (ChainEffect& effect : effects) effects_.push_back(makeEffect(std::move(effect)));
 }
 
-PostChain::Effect PostChain::makeEffect(ProgramBinary binary, std::string label, int reloadKey) {
-    auto program = std::make_unique<GpuProgram>(*device_, std::move(binary));
+PostChain::Effect PostChain::makeEffect(ChainEffect entry) {
+    auto program = std::make_unique<GpuProgram>(*device_, std::move(entry.program));
     vk::PipelineDesc desc;
     desc.vertex = program->vertex();
     desc.fragment = program->fragment();
@@ -56,28 +55,30 @@ PostChain::Effect PostChain::makeEffect(ProgramBinary binary, std::string label,
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(*device_, desc);
     DescriptorSet set = pool_->allocate(program->setLayout());
     UniformBlock uniforms(program->reflection(), program->name());
-    return {std::move(program),  std::move(pipeline), std::move(set),
-            std::move(uniforms), std::move(label),    reloadKey};
+    Effect effect{std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
+    effect.label = std::move(entry.label);
+    effect.reloadKey = entry.reloadKey;
+    return effect;
 }
 
 std::optional<size_t> PostChain::withReloadKey(int reloadKey) const {
+    if (reloadKey < 0) return std::nullopt;
     const auto at = std::find_if(effects_.begin(), effects_.end(),
                                  [&](const Effect& e) { return e.reloadKey == reloadKey; });
-    if (reloadKey < 0 || at == effects_.end()) return std::nullopt;
+    if (at == effects_.end()) return std::nullopt;
     return static_cast<size_t>(at - effects_.begin());
 }
 
 void PostChain::replaceProgram(size_t index, ProgramBinary program) {
     Effect& old = effects_.at(index);
-    Effect effect = makeEffect(std::move(program), old.label, old.reloadKey);
+    Effect effect = makeEffect({std::move(program), old.label, old.reloadKey});
     effect.enabled = old.enabled;
     old = std::move(effect);  // the old set goes back to the pool
 }
 
 void PostChain::edit(const ChainEdit& edit, std::optional<ChainEffect> appended) {
     if (edit.kind == ChainEdit::Kind::Append)
-        effects_.push_back(makeEffect(std::move(appended->program), std::move(appended->label),
-                                      appended->reloadKey));
+        effects_.push_back(makeEffect(std::move(*appended)));
     else
         applyChainEdit(effects_, edit);  // a removed effect's set goes back to the pool
 }

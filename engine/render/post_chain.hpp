@@ -68,7 +68,7 @@ class PostChain {
         bool enabled = true;
     };
 
-    Effect makeEffect(ProgramBinary binary, std::string label, int reloadKey);
+    Effect makeEffect(ChainEffect entry);
     const vk::Image& blackTexture(glsl::SamplerKind kind);
 
     const vk::Device* device_;
