@@ -101,11 +101,10 @@ VkRenderPass createDepthResolvingPass(const vk::Device& device,
     return pass;
 }
 
-}  // namespace
-
-ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCountFlagBits samples,
-                     bool keepDepth)
-    : device_(&device), samples_(samples) {
+// The scene pass's attachments, in the order bindTargets gives their views.
+std::vector<VkAttachmentDescription> sceneAttachments(VkFormat depthFormat,
+                                                      VkSampleCountFlagBits samples,
+                                                      bool keepDepth) {
     const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
     std::vector<VkAttachmentDescription> attachments;
     // 0: colour, rendered to (multisampled, then discarded after the resolve, under MSAA).
@@ -130,6 +129,35 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
                                VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE,
                                VK_IMAGE_LAYOUT_UNDEFINED,
                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+    return attachments;
+}
+
+constexpr VkSubpassDependency kSceneDependencies[2] = {
+    // The previous frame's reads of these images (post chain, readback) finish before we
+    // write them again.
+    {VK_SUBPASS_EXTERNAL, 0,
+     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT,
+     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+     0},
+    // The scene colour (and the kept depth) is then sampled by the post chain or copied out.
+    {0, VK_SUBPASS_EXTERNAL,
+     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0}};
+
+}  // namespace
+
+ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCountFlagBits samples,
+                     bool keepDepth)
+    : device_(&device), samples_(samples) {
+    const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
+    const std::vector<VkAttachmentDescription> attachments =
+        sceneAttachments(depthFormat, samples, keepDepth);
     VkAttachmentReference color{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     VkAttachmentReference depth{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
     VkAttachmentReference resolve{2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
@@ -140,30 +168,6 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
     subpass.pResolveAttachments = msaa ? &resolve : nullptr;
     subpass.pDepthStencilAttachment = &depth;
 
-    VkSubpassDependency dependencies[2]{};
-    // The previous frame's reads of these images (post chain, readback) finish before we
-    // write them again.
-    dependencies[0] = {
-        VK_SUBPASS_EXTERNAL,
-        0,
-        VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
-            VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-            VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
-        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT,
-        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-        0};
-    // The scene colour (and the kept depth) is then sampled by the post chain or copied out.
-    dependencies[1] = {
-        0,
-        VK_SUBPASS_EXTERNAL,
-        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
-        VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-        VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT,
-        0};
-
     if (msaa && keepDepth) {
         if (!device.depthResolve())
             throw Error(std::string(device.properties().deviceName) +
@@ -171,7 +175,7 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
                         "used with MSAA");
         resolveDepth_ = true;
         renderPass_ = vk::UniqueRenderPass(
-            device, createDepthResolvingPass(device, attachments, dependencies));
+            device, createDepthResolvingPass(device, attachments, kSceneDependencies));
         return;
     }
 
@@ -181,7 +185,7 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
     info.subpassCount = 1;
     info.pSubpasses = &subpass;
     info.dependencyCount = 2;
-    info.pDependencies = dependencies;
+    info.pDependencies = kSceneDependencies;
     VkRenderPass pass;
     VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
     renderPass_ = vk::UniqueRenderPass(device, pass);
