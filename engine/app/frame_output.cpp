@@ -9,8 +9,8 @@ namespace crystals {
 FrameOutput::FrameOutput(std::string out, std::optional<uint32_t> frames, const Log& log)
     : out_(std::move(out)), pattern_(isFramePattern(out_)), frames_(frames), log_(&log) {}
 
-void FrameOutput::checkWritable() const {
-    crystals::checkWritable(framePath(out_, 0));
+void FrameOutput::checkWritable(uint32_t firstFrame) const {
+    crystals::checkWritable(framePath(out_, firstFrame));
 }
 
 bool FrameOutput::wants(uint32_t frame) const {

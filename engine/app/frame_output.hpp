@@ -17,9 +17,9 @@ class FrameOutput {
     // written when unknown).
     FrameOutput(std::string out, std::optional<uint32_t> frames, const Log& log);
 
-    // Fails (crystals::Error naming the path) when the first file cannot be created, so that
-    // a run fails before it renders.
-    void checkWritable() const;
+    // Fails (crystals::Error naming the path) when the first file, that of `firstFrame` for a
+    // pattern, cannot be created, so that a run fails before it renders.
+    void checkWritable(uint32_t firstFrame = 0) const;
     // Whether frame `frame` is written.
     bool wants(uint32_t frame) const;
     void write(uint32_t frame, uint32_t width, uint32_t height, std::span<const uint8_t> rgba,

@@ -20,7 +20,7 @@ SequenceOutput::SequenceOutput(const Options& o, const Log& log)
                        [this](const QueuedFrame& f) { video_->write(f.rgba); });
         return;
     }
-    files_.checkWritable();
+    files_.checkWritable(o.firstFrame);
     if (isFramePattern(o.out)) {
         const unsigned threads = encoderThreads();
         queue_.emplace(

@@ -147,6 +147,16 @@ std::string pngName(int frame) {
     return name;
 }
 
+// A piece that cannot write names the file of its own first frame, not frame 0's.
+TEST_F(Sequence, AMissingFolderIsNamedWithThePiecesFirstFrame) {
+    const Result r =
+        headless({"--first-frame", "45", "--frames", "2", "--out", "frames/f-%04d.png"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_CONTAINS(r.output, "cannot write \"frames/f-0045.png\": folder \"frames\" does not");
+    EXPECT_EQ(r.output.find("f-0000.png"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(work() / "frames"));
+}
+
 TEST_F(Sequence, FirstFrameAndVideoUsageErrors) {
     for (const std::string value : {"-1", "twelve", "1.5", ""}) {
         const Result r = headless({"--first-frame", value, "--out", "f-%04d.png"});
