@@ -1,0 +1,80 @@
+#include "doc_tables.hpp"
+
+namespace crystals::docs {
+namespace {
+
+// Window runs close after 2 frames (`--frames N` closes the window, README.md); every run is
+// small. A headless size is given after --headless, a window's before the options.
+constexpr std::string_view kWindowRun = "crystals --frames 2 --size 64x36 --";
+constexpr std::string_view kHeadlessRun = "crystals --headless --size 64x36";
+
+constexpr Substitution kSubstitutions[] = {
+    {"docs/effects.md", "crystals --", kWindowRun, "a window closed after 2 frames, 64x36"},
+    {"docs/rendering.md", "crystals --headless", kHeadlessRun, "64x36 instead of 1280x720"},
+    {"docs/rendering.md", "--frames 150", "--frames 2", "2 frames a piece instead of 150"},
+};
+
+// A sepia effect for the `my/sepia.frag` that docs/effects.md runs and bakes.
+constexpr std::string_view kSepia = R"(#version 330 core
+in vec2 TexCoords;
+uniform sampler2D screenTexture;
+out vec4 FragColor;
+
+void main() {
+    vec3 c = texture(screenTexture, TexCoords).rgb;
+    FragColor = vec4(dot(c, vec3(0.393, 0.769, 0.189)), dot(c, vec3(0.349, 0.686, 0.168)),
+                     dot(c, vec3(0.272, 0.534, 0.131)), 1.0);
+}
+)";
+
+using Source = Fixture::Source;
+constexpr Fixture kFixtures[] = {
+    {"docs/effects.md", "my/sepia.frag", Source::text, kSepia},
+    // The effect of "Writing an effect", so that it is compiled and run as well.
+    {"docs/effects.md", "a.frag", Source::documentBlock, "glsl"},
+    {"docs/effects.md", "b.frag", Source::documentBlock, "glsl"},
+    // `--shader-dir shaders` as from the repository's root, on a copy.
+    {"docs/effects.md", "shaders", Source::sourceFolder, "shaders"},
+};
+
+constexpr NeverRun kNeverRun[] = {
+    {"scripts/run", "installs packages, builds the project and runs the demo"},
+    {"scripts/test", "installs packages, builds and runs the whole suite, this test included"},
+    {"scripts/bench", "a benchmark: minutes of every core"},
+    {"scripts/fuzz", "builds the sanitize preset and fuzzes for minutes"},
+    {"scripts/regen-goldens", "rewrites the golden images in the source tree"},
+    {"scripts/readme-animation", "rewrites docs/animation.gif in the source tree"},
+    {"fresh-machine", "builds a whole Debian root and runs scripts/test in it"},
+    {"sbatch", "needs a Slurm cluster"},
+    {"kubectl", "needs a Kubernetes cluster"},
+};
+
+constexpr ExpectedCount kExpectedCounts[] = {
+    {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 5, 0},
+    {"docs/fuzzing.md", 0, 0},    {"docs/rendering.md", 2, 3},    {"docs/res-format.md", 0, 0},
+    {"docs/sanitizers.md", 0, 0}, {"docs/validation.md", 0, 0},
+};
+
+constexpr KnownFailure kKnownFailures[] = {
+    {"", "", ""},  // placeholder: an empty entry matches nothing
+};
+
+}  // namespace
+
+std::span<const Substitution> substitutions() {
+    return kSubstitutions;
+}
+std::span<const Fixture> fixtures() {
+    return kFixtures;
+}
+std::span<const NeverRun> neverRun() {
+    return kNeverRun;
+}
+std::span<const ExpectedCount> expectedCounts() {
+    return kExpectedCounts;
+}
+std::span<const KnownFailure> knownFailures() {
+    return kKnownFailures;
+}
+
+}  // namespace crystals::docs
