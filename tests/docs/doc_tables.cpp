@@ -55,10 +55,6 @@ constexpr ExpectedCount kExpectedCounts[] = {
     {"docs/sanitizers.md", 0, 0}, {"docs/validation.md", 0, 0},
 };
 
-constexpr KnownFailure kKnownFailures[] = {
-    {"", "", ""},  // placeholder: an empty entry matches nothing
-};
-
 }  // namespace
 
 std::span<const Substitution> substitutions() {
@@ -73,8 +69,10 @@ std::span<const NeverRun> neverRun() {
 std::span<const ExpectedCount> expectedCounts() {
     return kExpectedCounts;
 }
+// None today. An entry names the document, the start of the command as written and what fails,
+// e.g. {"docs/effects.md", "crystals --assets sepia.res", "issue 20: --assets entry names"}.
 std::span<const KnownFailure> knownFailures() {
-    return kKnownFailures;
+    return {};
 }
 
 }  // namespace crystals::docs

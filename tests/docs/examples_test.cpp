@@ -80,8 +80,7 @@ const NeverRun* neverRunFor(const std::string& program) {
 
 const KnownFailure* knownFailureFor(const std::string& doc, const std::string& command) {
     for (const KnownFailure& k : knownFailures())
-        if (!k.commandStart.empty() && k.document == doc && command.starts_with(k.commandStart))
-            return &k;
+        if (k.document == doc && command.starts_with(k.commandStart)) return &k;
     return nullptr;
 }
 
@@ -206,8 +205,8 @@ void DocExamples::runCommand(const Block& block, const Command& command, const f
     report += ending + lastLines(output, 40);
     const KnownFailure* known = knownFailureFor(doc_, command.text);
     if (known && failed)
-        std::printf("KNOWN FAILURE (%s), not counted:\n%s\n", std::string(known->why).c_str(),
-                    report.c_str());
+        std::printf("KNOWN FAILURE (%s), does not fail the test:\n%s\n",
+                    std::string(known->why).c_str(), report.c_str());
     else if (known)
         ADD_FAILURE() << where << ": runs now, though listed as a known failure (" << known->why
                       << "): remove its entry from tests/docs/doc_tables.cpp\n"
@@ -278,8 +277,7 @@ TEST(DocTables, EveryEntryNamesADocument) {
     for (const ExpectedCount& e : expectedCounts()) EXPECT_TRUE(exists(e.document)) << e.document;
     for (const Substitution& s : substitutions()) EXPECT_TRUE(exists(s.document)) << s.document;
     for (const Fixture& f : fixtures()) EXPECT_TRUE(exists(f.document)) << f.document;
-    for (const KnownFailure& k : knownFailures())
-        EXPECT_TRUE(k.document.empty() || exists(k.document)) << k.document;
+    for (const KnownFailure& k : knownFailures()) EXPECT_TRUE(exists(k.document)) << k.document;
 }
 
 }  // namespace
