@@ -29,7 +29,10 @@ using namespace crystals::docs;
 namespace {
 
 const fs::path kSource = CRYSTALS_SOURCE_DIR;
-constexpr double kCommandSeconds = 120.0;
+// Each command's limit. coreutils' timeout signals its whole process group, so that the
+// programs a command starts (parallel's crystals) end with it; exit status 124 then.
+constexpr int kCommandSeconds = 120;
+constexpr int kTimedOut = 124;
 
 void writeFile(const fs::path& path, std::string_view text) {
     fs::create_directories(path.parent_path());
@@ -186,11 +189,12 @@ void DocExamples::runCommand(const Block& block, const Command& command, const f
     const fs::path log = root / "output.log";
     const auto start = std::chrono::steady_clock::now();
     const int status =
-        t::run({block.language == "sh" ? "sh" : "bash", "-c", text},
+        t::run({"timeout", "-k", "5", std::to_string(kCommandSeconds),
+                block.language == "sh" ? "sh" : "bash", "-c", text},
                {.cwd = root / "work",
                 .log = log,
                 .env = {{"PATH", tools->path()}, {"HOME", (root / "home").string()}}},
-               kCommandSeconds);
+               kCommandSeconds + 30.0);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++run_;
@@ -201,7 +205,9 @@ void DocExamples::runCommand(const Block& block, const Command& command, const f
     for (const std::string& why : applied) report += "  (substituted: " + why + ")\n";
     char ending[96];
     std::snprintf(ending, sizeof ending, "  exit status %d after %.1f s%s\n", status, seconds,
-                  hasValidationMessage(output) ? ", with a validation message" : "");
+                  status == kTimedOut            ? ", killed at the time limit"
+                  : hasValidationMessage(output) ? ", with a validation message"
+                                                 : "");
     report += ending + lastLines(output, 40);
     const KnownFailure* known = knownFailureFor(doc_, command.text);
     if (known && failed)
