@@ -131,6 +131,7 @@ class DocExamples : public testing::TestWithParam<std::string> {
     std::string doc_;
     Document parsed_;
     std::vector<bool> used_;  // per substitution
+    std::string ranText_;     // every command run, as written, for the fixtures' check
     int run_ = 0, skipped_ = 0;
 };
 
@@ -198,6 +199,7 @@ void DocExamples::runCommand(const Block& block, const Command& command, const f
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++run_;
+    ranText_ += command.text + "\n";
     const std::string output = t::readFile(log);
     const bool failed = status != 0 || hasValidationMessage(output);
     std::string report = where + ": $ " + text + "\n";
@@ -245,6 +247,10 @@ void DocExamples::checkCounts() {
         if (substitutions()[i].document == doc_ && !used_[i])
             ADD_FAILURE() << doc_ << ": the substitution of \"" << substitutions()[i].from
                           << "\" matches no command it runs: remove it from doc_tables.cpp";
+    for (const Fixture& f : fixtures())
+        if (f.document == doc_ && ranText_.find(f.path) == std::string::npos)
+            ADD_FAILURE() << doc_ << ": the fixture " << f.path << " is named by no command it "
+                          << "runs: remove it from doc_tables.cpp";
     for (const ExpectedCount& e : expectedCounts()) {
         if (e.document != doc_) continue;
         EXPECT_TRUE(run_ == e.run && skipped_ == e.skipped)
