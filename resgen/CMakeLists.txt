@@ -9,6 +9,7 @@ add_executable(resgen
   entry_copy.cpp
   output.cpp)
 target_link_libraries(resgen PRIVATE crystals_res crystals_options)
+target_compile_definitions(resgen PRIVATE CRYSTALS_VERSION="${PROJECT_VERSION}")
 
 # resgen bake compiles GL programs (the GLSL compiler, engine/glsl/), with the engine's
 # full-screen vertex stage embedded as its default --vert.

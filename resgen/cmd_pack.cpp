@@ -1,10 +1,25 @@
 // resgen [options] FILE...: packs files (merging RES inputs) into one archive.
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "cli.hpp"
 #include "res/writer.hpp"
 
 namespace resgen {
+namespace {
+
+// The entry a FILE argument names: without leading "./" (what `find .` prints), so that
+// `resgen -C DIR $(cd DIR && find . -type f)` names the entries as the engine looks them up.
+std::string entryName(std::string_view file) {
+    while (file.starts_with("./")) {
+        file.remove_prefix(2);
+        while (file.starts_with('/')) file.remove_prefix(1);
+    }
+    return std::string(file);
+}
+
+}  // namespace
 
 int runPack(Args args) {
     res::WriteOptions options;
@@ -39,8 +54,10 @@ int runPack(Args args) {
         } else if (!optionsDone && a.size() > 1 && a[0] == '-') {
             throw UsageError("unknown option " + std::string(a));
         } else {
-            Input in{std::string(a), std::filesystem::path(a), std::string(a)};
-            if (in.name.empty()) throw UsageError("empty FILE argument");
+            Input in{entryName(a), std::filesystem::path(a), std::string(a)};
+            if (in.name.empty())
+                throw UsageError(a.empty() ? std::string("empty FILE argument")
+                                           : std::string(a) + ": a FILE names no entry");
             if (dir) {
                 if (in.path.is_absolute())
                     throw UsageError(in.name + ": an absolute FILE after -C " + dir->string() +

@@ -10,6 +10,10 @@
 #include "cli.hpp"
 #include "res/archive.hpp"
 
+#ifndef CRYSTALS_VERSION
+#define CRYSTALS_VERSION "unknown"
+#endif
+
 namespace resgen {
 namespace {
 
@@ -26,8 +30,8 @@ constexpr Command packCommand{
     "--replace keeps the last. Entries are sorted by name; each one's data starts on a\n"
     "16-byte boundary; a reserved .res-checksums entry holds CRC-32C checksums unless\n"
     "--no-checksums. The same inputs always give the same bytes. Without any FILE nothing\n"
-    "is written (exit status 2) unless --allow-empty asks for an empty archive.\n"
-    "Other commands: list, extract, unpack, verify (resgen COMMAND --help).",
+    "is written (exit status 2) unless --allow-empty asks for an empty archive. A leading\n"
+    "./ of a FILE is not part of its name (what $(find . -type f) gives packs as named).",
     runPack};
 
 constexpr Command table[] = {
@@ -49,6 +53,10 @@ constexpr Command table[] = {
      "entry that fails (a checksum mismatch) leaves the old file untouched. On failure the\n"
      "message says which entries were already unpacked.",
      runUnpack},
+    {"verify", "resgen verify ARCHIVE",
+     "Checks the archive's structure and, when it has them, every checksum.\n"
+     "Exit status 0 when valid, 1 otherwise.",
+     runVerify},
     {"bake", "resgen bake --name NAME --frag FILE [--vert FILE] [-o OUT]",
      "Compiles a GL 3.3 program (the vertex stage defaults to the engine's full-screen\n"
      "post/fullscreen.vert, embedded in resgen) to Vulkan SPIR-V and packs it as the engine's\n"
@@ -56,16 +64,28 @@ constexpr Command table[] = {
      "crystals --assets OUT --effects NAME then runs it without compiling. Compile errors\n"
      "print as FILE:LINE: message; exit status 1.",
      runBake},
-    {"verify", "resgen verify ARCHIVE",
-     "Checks the archive's structure and, when it has them, every checksum.\n"
-     "Exit status 0 when valid, 1 otherwise.",
-     runVerify},
 };
 
 constexpr Command resreadCommand{"resread", "resread ARCHIVE NAME",
                                  "Writes the entry NAME's bytes to standard output (the 2014 "
                                  "tool's extract mode).",
                                  runResread};
+
+// "list, extract, unpack, verify, bake": the commands, for messages.
+std::string commandNames() {
+    std::string names;
+    for (const Command& c : commands()) names += (names.empty() ? "" : ", ") + std::string(c.name);
+    return names;
+}
+
+// A first argument that reads as a mistyped command (`resgen lst x.res`): a plain word, no
+// file of that name. Anything with a '/' or a '.' is a FILE, and packing names it if missing.
+bool looksLikeACommand(std::string_view first) {
+    if (first.empty() || first[0] == '-') return false;
+    if (first.find_first_of("/.") != std::string_view::npos) return false;
+    std::error_code error;
+    return !std::filesystem::exists(std::filesystem::path(first), error);
+}
 
 int dispatch(const Command& c, Args args) {
     if (wantsHelp(args)) {
@@ -88,6 +108,11 @@ std::span<const Command> commands() {
 
 void printHelp(const Command& c) {
     std::printf("usage: %s\n\n%s\n", std::string(c.synopsis).c_str(), std::string(c.help).c_str());
+    if (!c.name.empty()) return;
+    std::printf("\nCommands (resgen COMMAND --help explains one):\n");
+    for (const Command& other : commands())
+        std::printf("  %s\n", std::string(other.synopsis).c_str());
+    std::printf("  resgen --version\n");
 }
 
 bool wantsHelp(Args args) {
@@ -109,9 +134,21 @@ int main(int argc, char** argv) {
     const std::string self = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "";
     try {
         if (self == "resread") return dispatch(resreadCommand, args);
-        if (!args.empty())
+        if (!args.empty()) {
             for (const Command& c : commands())
                 if (args[0] == c.name) return dispatch(c, args.subspan(1));
+            if (args[0] == "--version") {
+                std::printf("resgen " CRYSTALS_VERSION "\n");
+                return 0;
+            }
+            if (looksLikeACommand(args[0]) && !wantsHelp(args)) {
+                std::fprintf(stderr,
+                             "resgen: unknown command '%s' (commands: %s; or files to pack)\n"
+                             "Try 'resgen --help'.\n",
+                             std::string(args[0]).c_str(), commandNames().c_str());
+                return exitUsage;
+            }
+        }
         return dispatch(packCommand, args);
     } catch (const std::exception& e) {  // res::Error, filesystem errors: data errors
         std::fprintf(stderr, "resgen: %s\n", e.what());

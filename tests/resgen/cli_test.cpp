@@ -235,11 +235,56 @@ TEST_F(Fixture, HelpForEachCommand) {
                                                  {resgen, "extract", "-h"},
                                                  {resgen, "unpack", "--help"},
                                                  {resgen, "verify", "--help"},
+                                                 {resgen, "bake", "--help"},
                                                  {resread, "--help"}}) {
         const auto r = run(args);
         EXPECT_EQ(r.exitCode, 0) << args[1];
         EXPECT_TRUE(contains(r.out, "usage: re")) << r.out;
     }
+}
+
+TEST_F(Fixture, HelpListsEveryCommandAndVersionPrintsIt) {
+    const auto help = run({resgen, "--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    for (const char* command : {"resgen list", "resgen extract", "resgen unpack", "resgen verify",
+                                "resgen bake", "resgen --version"})
+        EXPECT_TRUE(contains(help.out, command)) << command << " missing from:\n" << help.out;
+    const auto version = run({resgen, "--version"});
+    EXPECT_EQ(version.exitCode, 0) << version.err;
+    EXPECT_TRUE(version.out.starts_with("resgen ")) << version.out;
+    EXPECT_EQ(version.out.find("usage"), std::string::npos) << version.out;
+    EXPECT_EQ(version.out.back(), '\n');
+}
+
+TEST_F(Fixture, AMistypedCommandIsNamed) {
+    writeFile(dir / "x.res", "old contents");
+    const auto r = run({resgen, "lst", "x.res"}, dir.path());
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.err,
+                         "resgen: unknown command 'lst' (commands: list, extract, unpack, "
+                         "verify, bake; or files to pack)"))
+        << r.err;
+    // A file of that name is packed as before; a missing path is a missing input.
+    writeFile(dir / "lst", "a file named lst\n");
+    EXPECT_EQ(pack({"-o", "lst.res", "lst"}).exitCode, 0);
+    EXPECT_NE(res::Archive::open(dir / "lst.res").find("lst"), nullptr);
+    const auto missing = pack({"-o", "m.res", "in/nothere.txt"});
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_TRUE(contains(missing.err, "in/nothere.txt")) << missing.err;
+}
+
+TEST_F(Fixture, LeadingDotSlashIsNotPartOfTheName) {
+    // What `resgen -C in $(cd in && find . -type f)` passes.
+    const auto r = pack({"-o", "dot.res", "-C", "in", "./a.txt", "./sub/b.bin", ".//empty"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto a = res::Archive::open(dir / "dot.res");
+    ASSERT_EQ(a.entries().size(), 3u);
+    EXPECT_EQ(a.entries()[0].name, "a.txt");
+    EXPECT_EQ(a.entries()[1].name, "empty");
+    EXPECT_EQ(a.entries()[2].name, "sub/b.bin");
+    ASSERT_EQ(pack({"-o", "plain.res", "-C", "in", "a.txt", "sub/b.bin", "empty"}).exitCode, 0);
+    EXPECT_EQ(readFile(dir / "dot.res"), readFile(dir / "plain.res"));
+    EXPECT_EQ(pack({"-o", "none.res", "./"}).exitCode, 2);
 }
 
 TEST_F(Fixture, MissingInputLeavesOldOutputUntouched) {
