@@ -1,5 +1,6 @@
 #include "assets/asset_source.hpp"
 
+#include "assets/asset_names.hpp"
 #include "core/error.hpp"
 #include "res/embedded/crystals_assets.hpp"
 
@@ -14,6 +15,7 @@ AssetSource::AssetSource(const std::optional<std::string>& overridePath)
         } catch (const res::Error& e) {
             throw Error(e.what());
         }
+        checkAssetNames(*override_, embedded_);
     }
 }
 

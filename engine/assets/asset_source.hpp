@@ -21,7 +21,7 @@ class AssetSource {
     // The --assets archive is read into memory, not mapped: a file truncated or replaced while
     // the program runs cannot fault its reads (SIGBUS). Throws crystals::Error naming the
     // archive when --assets cannot be read (not a regular file, beyond kMaxOverrideBytes) or
-    // verified.
+    // verified, or holds an entry the program does not read (assets/asset_names.hpp).
     explicit AssetSource(const std::optional<std::string>& overridePath);
 
     // The entry's bytes, in place (no copy). Throws crystals::Error naming the entry and the

@@ -17,12 +17,14 @@ constexpr VkDeviceSize kUniformBytesPerFrame = 64 * 1024;
 
 std::vector<MeshData> loadSceneMeshes(const AssetSource& assets) {
     std::vector<MeshData> meshes;
-    auto load = [&](std::string_view entry) {
+    auto load = [&](std::string_view entry, ObjNormals normals) {
         std::string name(entry);
-        meshes.push_back(parseObj(asText(assets.get(name)), assets.origin(name) + ":" + name));
+        meshes.push_back(
+            parseObj(asText(assets.get(name)), assets.origin(name) + ":" + name, normals));
     };
-    for (const auto& crystal : kCrystals) load(crystal.mesh);
-    load(kSkyboxMesh);  // kSkyboxMeshIndex
+    // The crystals are lit: without normals they would be drawn dark.
+    for (const auto& crystal : kCrystals) load(crystal.mesh, ObjNormals::Required);
+    load(kSkyboxMesh, ObjNormals::Optional);  // kSkyboxMeshIndex
     return meshes;
 }
 
@@ -86,9 +88,14 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested) {
     const VkSampleCountFlags supported = device.framebufferSampleCounts();
+    // The smallest supported count at or above the request (a user asking for 2 on a device
+    // of 1 and 4 wants anti-aliasing), else the largest supported one.
     uint32_t chosen = 1;
-    for (uint32_t n = 1; n <= requested && n <= 64; n *= 2)
-        if (supported & n) chosen = n;
+    for (uint32_t n = 1; n <= 64; n *= 2) {
+        if (!(supported & n)) continue;
+        chosen = n;
+        if (n >= requested) break;
+    }
     return static_cast<VkSampleCountFlagBits>(chosen);
 }
 

@@ -36,8 +36,8 @@ struct RendererConfig {
     std::optional<OverlayAtlas> overlayAtlas;
 };
 
-// The sample count to use for `requested` (a power of two; 1 = off): the largest supported
-// one not above it.
+// The sample count to use for `requested` (a power of two; 1 = off): the smallest supported
+// one not below it, or the largest supported one when the request is above them all.
 VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested);
 // The sample counts `device` renders with, ascending, and as "1, 2, 4".
 std::vector<uint32_t> supportedSampleCountList(const vk::Device& device);

@@ -111,7 +111,34 @@ std::tuple<int, int, int> corner(std::string_view text, const Lists& lists, cons
 
 }  // namespace
 
-MeshData parseObj(std::string_view text, const std::string& label) {
+// The faces' normals so far: every face has them or none does, and Required asks for them.
+class NormalsRule {
+  public:
+    explicit NormalsRule(ObjNormals rule) : rule_(rule) {}
+    void face(bool withNormals, size_t line, const LineError& fail) {
+        if (!withNormals && rule_ == ObjNormals::Required)
+            fail(
+                "a face without normals; this mesh needs them: vn statements and faces as "
+                "v//vn or v/vt/vn");
+        if (!firstLine_) {
+            firstLine_ = line;
+            withNormals_ = withNormals;
+        } else if (withNormals != withNormals_) {
+            fail(std::string("a face ") + (withNormals ? "with" : "without") +
+                 " normals, but the face at line " + std::to_string(firstLine_) + " is " +
+                 (withNormals_ ? "with" : "without") +
+                 " them: every corner of every face needs a normal (v//vn or v/vt/vn), or none");
+        }
+    }
+
+  private:
+    ObjNormals rule_;
+    size_t firstLine_ = 0;
+    bool withNormals_ = false;
+};
+
+MeshData parseObj(std::string_view text, const std::string& label, ObjNormals normals) {
+    NormalsRule normalsRule(normals);
     Lists lists;
     MeshData mesh;
     std::map<std::tuple<int, int, int>, uint32_t> corners;
@@ -139,8 +166,16 @@ MeshData parseObj(std::string_view text, const std::string& label) {
                      " corners; expected triangles");
             if (mesh.indices.size() / 3 == kMaxObjTriangles)
                 fail("more than " + std::to_string(kMaxObjTriangles) + " triangles, the limit");
-            for (size_t c = 1; c <= 3; ++c) {
-                const auto key = corner(w[c], lists, fail);
+            std::tuple<int, int, int> keys[3];
+            for (size_t c = 0; c < 3; ++c) keys[c] = corner(w[c + 1], lists, fail);
+            const bool withNormals = std::get<2>(keys[0]) >= 0;
+            for (const auto& key : keys)
+                if ((std::get<2>(key) >= 0) != withNormals)
+                    fail(
+                        "a face with a normal at some corners only: every corner needs one "
+                        "(v//vn or v/vt/vn), or none");
+            normalsRule.face(withNormals, lineNumber, fail);
+            for (const auto& key : keys) {
                 auto [it, inserted] =
                     corners.try_emplace(key, static_cast<uint32_t>(mesh.vertices.size()));
                 if (inserted && mesh.vertices.size() == kMaxObjVertices)

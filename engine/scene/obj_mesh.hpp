@@ -35,6 +35,10 @@ inline constexpr size_t kMaxObjTriangles = 1u << 21;
 // count back from the end of the list so far), a coordinate that is not finite or beyond
 // kMaxObjCoordinate, non-triangular faces, an empty mesh or one beyond kMaxObjVertices or
 // kMaxObjTriangles.
-MeshData parseObj(std::string_view text, const std::string& label);
+// Faces must all have normals or all lack them (a mix is refused at the first face that
+// differs); with ObjNormals::Required (the lit crystals) they must all have them.
+enum class ObjNormals { Optional, Required };
+MeshData parseObj(std::string_view text, const std::string& label,
+                  ObjNormals normals = ObjNormals::Optional);
 
 }  // namespace crystals

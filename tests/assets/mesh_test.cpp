@@ -312,6 +312,32 @@ TEST(ObjReader, IndicesOutOfRangeNameTheLine) {
     EXPECT_OBJ_ERROR(kTriangle + "f 1 2 x\n", "6", "\"x\"");
 }
 
+// The crystals are lit: a mesh of theirs without normals would be drawn dark, so it is refused.
+TEST(ObjReader, RequiredNormalsAreRequired) {
+    const std::string plain = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    std::string e;
+    try {
+        crystals::parseObj(plain, "mod.res:meshes/emerald.obj", crystals::ObjNormals::Required);
+    } catch (const crystals::Error& error) {
+        e = error.what();
+    }
+    EXPECT_NE(e.find("mod.res:meshes/emerald.obj: line 4: "), std::string::npos) << e;
+    EXPECT_NE(e.find("vn"), std::string::npos) << e;
+    EXPECT_NE(e.find("v//vn or v/vt/vn"), std::string::npos) << e;
+    for (const char* face : {"f 1//1 2//1 3//1\n", "f 1/1/1 2/1/1 3/1/1\n"})
+        EXPECT_NO_THROW(crystals::parseObj(kTriangle + face, "t", crystals::ObjNormals::Required))
+            << face;
+    EXPECT_NO_THROW(crystals::parseObj(plain, "t", crystals::ObjNormals::Optional));
+}
+
+TEST(ObjReader, FacesMixingNormalsAndNoneAreRefused) {
+    EXPECT_OBJ_ERROR(kTriangle + "f 1//1 2//1 3//1\nf 1 2 3\n", "7",
+                     "without normals, but the face at line 6 is with them");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1/1 2/1 3/1\nf 1/1/1 2/1/1 3/1/1\n", "7",
+                     "with normals, but the face at line 6 is without them");
+    EXPECT_OBJ_ERROR(kTriangle + "f 1//1 2 3//1\n", "6", "a normal at some corners only");
+}
+
 TEST(ObjReader, CoordinatesMustBeFiniteAndBounded) {
     for (const char* bad : {"nan", "inf", "-inf", "1e7", "-1000001", "1e39", "0x"}) {
         SCOPED_TRACE(bad);
