@@ -1,5 +1,6 @@
 crystals_add_layer(app
   SOURCES
+    benchmark_report.cpp
     camera_motion.cpp
     event_playback.cpp
     encoder_queue.cpp
@@ -26,6 +27,10 @@ crystals_add_layer(app
     window_stats.cpp
   LAYERS core vk scene io assets render window cli
   PRIVATE_LIBS glfw)
+
+# The version for --version and --benchmark's report.
+set_source_files_properties(benchmark_report.cpp PROPERTIES
+  COMPILE_DEFINITIONS CRYSTALS_VERSION="${PROJECT_VERSION}")
 
 add_executable(crystals main.cpp)
 target_link_libraries(crystals PRIVATE crystals_app)

@@ -8,16 +8,18 @@
 #include <cstring>
 #include <iostream>
 #include <optional>
+#include <thread>
 
+#include "app/benchmark_report.hpp"
 #include "app/event_playback.hpp"
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
-#include "cli/option_wording.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
+#include "cli/option_wording.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"
 #include "render/readback.hpp"
@@ -31,37 +33,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0, Clock::time_point t1) {
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
-}
-
-std::string effectsText(const std::vector<std::string>& effects) {
-    std::string s;
-    for (const auto& e : effects) s += (s.empty() ? "" : ",") + e;
-    return s.empty() ? "none" : s;
-}
-
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) continue;
-        out += c;
-    }
-    return out + "\"";
-}
-
-void printBenchmark(const FrameTimes& times, const Options& o, const std::string& device) {
-    const FrameTimeStats stats = frameTimeStats(times.intervals());
-    const double totalMs = times.last();
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "{\"frames\": %u, \"mean_ms\": %.3f, \"median_ms\": %.3f, \"p95_ms\": %.3f, "
-                  "\"p99_ms\": %.3f, \"fps\": %.2f, \"first_frame_ms\": %.3f, \"width\": %u, "
-                  "\"height\": %u, ",
-                  o.frames, stats.mean, stats.median, stats.p95, stats.p99,
-                  totalMs > 0 ? 1000.0 * o.frames / totalMs : 0.0, times.first(), o.width,
-                  o.height);
-    std::cout << buf << "\"effects\": " << jsonString(effectsText(o.effects))
-              << ", \"device\": " << jsonString(device) << "}" << std::endl;
 }
 
 // On a terminal: frames drawn of the range, frames/s, time left, and the frames the encoders
@@ -85,9 +56,14 @@ class Progress {
         width_ = n;
         std::fprintf(stderr, "\r%-*s", width, line);
     }
-    // Once the encoders are done: the line without a queue, and a new line.
-    void end(uint32_t done) {
+    // After the last frame: the encoders' count down to none, then the line ended, so that
+    // the output's closing "wrote ..." line starts a line of its own and nothing follows it.
+    void end(uint32_t done, const SequenceOutput* output) {
         if (!enabled_) return;
+        while (output && output->pending() > 0) {
+            update(done, output->pending());
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
         update(done, 0);
         std::fputc('\n', stderr);
     }
@@ -137,7 +113,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     // A range starting later: the keys of earlier frames pressed at their own times.
     events.pressBefore(o.firstFrame, scene, fixedFrameTime);
     if (overlay) overlay->recordEarlierFrames(o.firstFrame, float(1000.0 / kFixedFrameRate));
-    Progress progress(o.frames);
+    // --benchmark: a warm-up frame (first_frame_ms), then --frames timed ones.
+    const uint32_t count = o.benchmark ? o.frames + 1 : o.frames;
+    Progress progress(count);
     const auto start = Clock::now();
     // ms since start; the intervals only for --benchmark's exact percentiles.
     FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
@@ -152,7 +130,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     };
 
     // Frames first .. end - 1; a signal stops the loop after the frame in hand.
-    const uint32_t first = o.firstFrame, end = o.firstFrame + o.frames;
+    const uint32_t first = o.firstFrame, end = o.firstFrame + count;
     uint32_t k = first;
     for (; k < end && interrupts.received() == 0; ++k) {
         const double t = fixedFrameTime(k);
@@ -169,15 +147,17 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     }
     if (k > first) finish(k - 1);
     if (const int signal = interrupts.received()) {
+        progress.end(k - first, nullptr);  // no waiting for a video that is discarded
         if (output) output->interrupt();
-        progress.end(k - first);
         log.warning(std::string(::strsignal(signal)) + ": stopped after " +
                     std::to_string(k - first) + " frame(s); only complete files are left");
         return 128 + signal;
     }
+    progress.end(count, output ? &*output : nullptr);
     if (output) output->finish(o.frames);
-    progress.end(o.frames);
-    if (o.benchmark) printBenchmark(times, o, gpu.properties.deviceName);
+    if (o.benchmark)
+        std::cout << benchmarkJson(times, o, {gpu.properties.deviceName, renderer.samples()})
+                  << std::endl;
     return 0;
 }
 

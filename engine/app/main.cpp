@@ -3,10 +3,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "app/headless.hpp"
-#include "cli/options.hpp"
 #include "app/window_app.hpp"
+#include "assets/asset_export.hpp"
+#include "cli/option_wording.hpp"
+#include "cli/options.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/instance.hpp"
@@ -42,7 +45,12 @@ int main(int argc, char** argv) {
     vk::ValidationReport report;
     int status = 1;
     try {
-        if (options.listGpus) {
+        if (options.exportAssets) {
+            const size_t count = wordedAs(
+                "--export-assets: ", [&] { return exportEmbeddedAssets(*options.exportAssets); });
+            log.normal("exported " + std::to_string(count) + " assets to " + *options.exportAssets);
+            status = 0;
+        } else if (options.listGpus) {
             status = listDevices(options, log, report);
         } else if (options.headless || options.benchmark) {
             status = runHeadless(options, log, report);

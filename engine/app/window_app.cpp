@@ -16,7 +16,6 @@
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
 #include "app/glfw_callbacks.hpp"
-#include "cli/option_wording.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/screenshot.hpp"
@@ -25,6 +24,7 @@
 #include "app/window_output.hpp"
 #include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
+#include "cli/option_wording.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/check.hpp"
@@ -271,6 +271,9 @@ int WindowApp::run() {
     const bool scripted = !o_.script.empty();
     FrameTimes times(0.0, true);  // wall clock; the closing line's median needs every interval
     double lastFrame = 0.0;       // wall clock of the last frame drawn
+    // The interval between the last two frames presented, as the title counts frames: the
+    // overlay's frame time (not the moments between a draw and the next frame's start).
+    double lastIntervalMs = 0.0;
     bool stale = false;
     uint32_t frame = 0;
     start_ = glfwGetTime();
@@ -309,8 +312,7 @@ int WindowApp::run() {
         Screenshot shot;
         FrameState state = frameState(frame);
         OverlayActions actions;
-        const double frameMs =
-            scripted ? 1000.0 / kFixedFrameRate : 1000.0 * (wallClock() - lastFrame);
+        const double frameMs = scripted ? 1000.0 / kFixedFrameRate : lastIntervalMs;
         state.overlay = overlay_.build(scene_, state, fov_, *renderer_, float(frameMs),
                                        overlayInput(float(frameMs / 1000.0)), actions);
         if (const auto layout = overlay_.layoutChange()) log_.info(*layout);
@@ -330,6 +332,7 @@ int WindowApp::run() {
         }
         if (writeOut) out_->write(frame, shot.width, shot.height, shot.rgba, false);
         const double wall = wallClock();
+        lastIntervalMs = 1000.0 * (wall - lastFrame);
         lastFrame = wall;
         times.frameDone(wall);
         ++frame;
@@ -341,6 +344,13 @@ int WindowApp::run() {
     if (out_) out_->finish(frame);
     const std::string summary = windowSummary(frame, times, output_->extent(), output_->describe());
     if (!summary.empty()) log_.normal(summary);
+    if (overlay_.shown() && log_.enabled(LogLevel::Debug)) {
+        const FramePanel& shown = overlay_.data().frame;
+        char line[96];
+        std::snprintf(line, sizeof line, "overlay: last shown %.1f frames/s, frame time %.2f ms",
+                      shown.framesPerSecond, shown.frameMs);
+        log_.debug(line);
+    }
     return 0;
 }
 

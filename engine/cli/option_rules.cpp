@@ -12,6 +12,18 @@
 namespace crystals {
 
 void checkOptionRules(const Options& o) {
+    if (o.exportAssets) {
+        const char* other = o.headless    ? "--headless"
+                            : o.benchmark ? "--benchmark"
+                            : o.listGpus  ? "--list-gpus"
+                            : o.outGiven  ? "--out"
+                            : o.assets    ? "--assets"
+                                          : nullptr;
+        if (other)
+            throw UsageError(std::string("--export-assets writes the built-in assets and exits; "
+                                         "it does not combine with ") +
+                             other);
+    }
     const bool window = !o.headless && !o.benchmark && !o.listGpus;
     if (!window && !o.listGpus && !o.script.empty())
         throw UsageError("--script drives the window; off screen, --events presses " +

@@ -200,6 +200,11 @@ void parseAssets(Options& o, std::string_view value, const std::string& name) {
     o.assets = std::string(value);
 }
 
+void parseExportAssets(Options& o, std::string_view value, const std::string& name) {
+    if (value.empty()) failExpected(name, "a folder to write the assets into", value);
+    o.exportAssets = std::string(value);
+}
+
 void parseLogLevel(Options& o, std::string_view value, const std::string& name) {
     o.logLevel = static_cast<int>(parseInteger(value, name, 0, 5));
 }

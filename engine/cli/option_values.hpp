@@ -22,6 +22,7 @@ void parseFov(Options& o, std::string_view value, const std::string& name);
 void parseMsaa(Options& o, std::string_view value, const std::string& name);
 void parseGpu(Options& o, std::string_view value, const std::string& name);
 void parseAssets(Options& o, std::string_view value, const std::string& name);
+void parseExportAssets(Options& o, std::string_view value, const std::string& name);
 void parseLogLevel(Options& o, std::string_view value, const std::string& name);
 // The window's own options, which headless runs name as ignored.
 void parseFullscreen(Options& o, std::string_view value, const std::string& name);

@@ -25,11 +25,16 @@ const OptionSpec kOptions[] = {
     {"validate", 0, nullptr, "Enable the Vulkan validation layers.",
      [](Options& o, std::string_view, const std::string&) { o.validate = true; }},
     {"log-level", 'l', "N",
-     "Log level 0..5: 0 debug, 1 normal, 2 info, 3 warning, 4 error, "
-     "5 critical (default 1).",
+     "Log level 0..5, the least severe shown (lower shows more): 0 debug, 1 info (the "
+     "default: the device, reloads), 2 normal (results: files written), 3 warning, 4 error, "
+     "5 critical.",
      parseLogLevel},
     {"assets", 0, "ARCHIVE", "Read the assets from this RES archive instead of the built-in one.",
      parseAssets},
+    {"export-assets", 0, "DIR",
+     "Write the built-in assets as files under DIR (new or empty) and exit: a starting point "
+     "for an --assets archive (resgen -o mod.res -C DIR $(cd DIR && find . -type f)).",
+     parseExportAssets},
     {"headless", 0, nullptr, "Render off-screen, without a window, and write PNG files.",
      [](Options& o, std::string_view, const std::string&) { o.headless = true; }},
     {"size", 0, "WxH",
@@ -49,7 +54,9 @@ const OptionSpec kOptions[] = {
      parseOut},
     {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",
      parseEvents},
-    {"benchmark", 0, nullptr, "Render as fast as possible and report frame times.",
+    {"benchmark", 0, nullptr,
+     "Render off screen as fast as possible: one warm-up frame, then --frames N timed ones "
+     "(default {benchmark-frames}); print their times as one JSON object.",
      [](Options& o, std::string_view, const std::string&) { o.benchmark = true; }},
     {"effects", 0, "LIST",
      "Append effects to the post-processing chain, in order: built in ({effects}) or programs "
@@ -100,6 +107,7 @@ std::string shortest(float value) {
 Options parseOptions(std::span<const char* const> args) {
     Options options;
     parseWithTable(kOptions, args, options);
+    if (options.benchmark && !options.framesGiven) options.frames = kBenchmarkFrames;
     checkOptionRules(options);
     return options;
 }
@@ -110,6 +118,7 @@ std::string usageText() {
         {"{keys}", crystalKeyList()},
         {"{size}", std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight)},
         {"{fov}", shortest(kDefaultFovDegrees)},
+        {"{benchmark-frames}", std::to_string(kBenchmarkFrames)},
     };
     return "Usage: crystals [OPTIONS]\n"
            "The crystals scene: three animated crystals in a skybox (keys " +

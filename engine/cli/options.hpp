@@ -20,6 +20,8 @@ namespace crystals {
 
 // The default image (headless) and window size.
 inline constexpr uint32_t kDefaultWidth = 1280, kDefaultHeight = 720;
+// --benchmark's timed frames without --frames (after one warm-up frame): enough for a p99.
+inline constexpr uint32_t kBenchmarkFrames = 300;
 // A sanity bound on --size and script sizes; the device's own limit (checked once it is
 // chosen) is usually lower.
 inline constexpr uint32_t kMaxImageSide = 65536;
@@ -50,7 +52,7 @@ struct Options {
     bool benchmark = false;
     int logLevel = 1;                                         // -l N, 0..5
     uint32_t width = kDefaultWidth, height = kDefaultHeight;  // --size WxH, each >= 1
-    uint32_t frames = 1;                                      // --frames N, >= 1
+    uint32_t frames = 1;      // --frames N, >= 1; --benchmark: kBenchmarkFrames unless given
     uint32_t firstFrame = 0;  // --first-frame K: the frames drawn are K .. K + frames - 1
     bool firstFrameGiven = false;
     std::string out = "crystals.png";  // --out PATH: one PNG, or a printf-style %d pattern
@@ -68,6 +70,8 @@ struct Options {
     uint32_t msaa = 1;                      // --msaa N / -a N: power of two; 0 and 1 mean off
     std::optional<std::string> gpu;         // --gpu INDEX|NAME
     std::optional<std::string> assets;      // --assets ARCHIVE
+    // --export-assets DIR: the built-in assets written there as files
+    std::optional<std::string> exportAssets;
     // Window mode (desktop demo).
     bool fullscreen = false;                    // -f
     int sensitivity = 100;                      // -s N, 0..100

@@ -20,10 +20,10 @@ LevelStyle styleOf(LogLevel level) {
     switch (level) {
         case LogLevel::Debug:
             return {"debug", "\x1b[90m"};
-        case LogLevel::Normal:
-            return {"normal", "\x1b[0m"};
         case LogLevel::Info:
             return {"info", "\x1b[36m"};
+        case LogLevel::Normal:
+            return {"normal", "\x1b[0m"};
         case LogLevel::Warning:
             return {"warning", "\x1b[33m"};
         case LogLevel::Error:

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -138,11 +139,43 @@ TEST_F(Cli, MsaaAboveTheMaximumWarnsAndUsesTheLargest) {
     EXPECT_TRUE(fs::exists(work() / "msaa.png"));
 }
 
+// A count the device lacks below its maximum rounds up: lavapipe offers 1 and 4, and a user
+// asking for 2 wants anti-aliasing, not none.
+TEST_F(Cli, MsaaBetweenSupportedCountsRoundsUp) {
+    auto r = headless({"--msaa", "2", "--out", (work() / "msaa2.png").string()});
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_CONTAINS(r.output, "[warning] --msaa 2 is not supported");
+    EXPECT_CONTAINS(r.output, "supported: 1, 4); using 4");
+    auto four = headless({"--msaa", "4", "--out", (work() / "msaa4.png").string()});
+    EXPECT_EQ(four.status, 0) << four.output;
+    EXPECT_EQ(four.output.find("[warning]"), std::string::npos) << four.output;
+    const std::string two = readFile(work() / "msaa2.png");
+    EXPECT_FALSE(two.empty());
+    EXPECT_TRUE(two == readFile(work() / "msaa4.png")) << "--msaa 2 differs from --msaa 4";
+}
+
 TEST_F(Cli, UnwritableOutputFailsBeforeRendering) {
     auto r = headless({"-l", "0", "--out", "/nonexistent-folder/x.png"});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "/nonexistent-folder/x.png");
     EXPECT_EQ(r.output.find("device:"), std::string::npos) << "a device was created: " << r.output;
+}
+
+// -l N shows level N and the more severe ones: the default 1 (info) shows the device and the
+// result, 2 (normal) the result without the details, 3 (warning) neither.
+TEST_F(Cli, HigherLogLevelsShowLess) {
+    const std::string out = (work() / "levels.png").string();
+    const auto one = headless({"--out", out});
+    ASSERT_EQ(one.status, 0) << one.output;
+    EXPECT_CONTAINS(one.output, "[info] device: ");
+    EXPECT_CONTAINS(one.output, "[normal] wrote " + out);
+    const auto two = headless({"-l", "2", "--out", out});
+    ASSERT_EQ(two.status, 0) << two.output;
+    EXPECT_EQ(two.output.find("[info]"), std::string::npos) << two.output;
+    EXPECT_CONTAINS(two.output, "[normal] wrote " + out);
+    const auto three = headless({"-l", "3", "--out", out});
+    ASSERT_EQ(three.status, 0) << three.output;
+    EXPECT_EQ(three.output.find("wrote"), std::string::npos) << three.output;
 }
 
 TEST_F(Cli, MissingAssetsArchiveNamesIt) {
@@ -156,6 +189,81 @@ TEST_F(Cli, CorruptMeshEntryNamesTheEntry) {
     auto r = headless({"--assets", archive.string(), "--out", (work() / "b.png").string()});
     EXPECT_EQ(r.status, 1);
     EXPECT_CONTAINS(r.output, "meshes/emerald.obj");
+}
+
+TEST_F(Cli, CrystalMeshWithoutNormalsIsRefused) {
+    auto archive = archiveWith("meshes/emerald.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "n.png").string()});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output, archive.string() + ":meshes/emerald.obj: line 4: ");
+    EXPECT_CONTAINS(r.output, "normals");
+    EXPECT_FALSE(fs::exists(work() / "n.png"));
+}
+
+// An entry nothing reads was ignored without a word: a folder above the asset names (what
+// packing `find` output from outside DIR gives) or a misspelt name.
+TEST_F(Cli, AssetsEntryNothingReadsIsNamed) {
+    const std::string mesh = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+    auto archive = archiveWith("mod/meshes/emerald.obj", mesh);
+    auto r = headless({"--assets", archive.string(), "--out", (work() / "m.png").string()});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output, "--assets: " + archive.string() +
+                                  ": entry \"mod/meshes/emerald.obj\" is no asset the program "
+                                  "reads; did you mean meshes/emerald.obj? pack with -C DIR");
+    EXPECT_CONTAINS(r.output, "programs/NAME.{vert.spv,frag.spv,reflect}");
+    EXPECT_FALSE(fs::exists(work() / "m.png"));
+    archive = archiveWith("meshes/emerld.obj", mesh);
+    r = headless({"--assets", archive.string(), "--out", (work() / "m.png").string()});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output,
+                    "entry \"meshes/emerld.obj\" is no asset the program reads. The "
+                    "names read: meshes/{emerald,polyhedron,torus_knot,skybox_cube}.obj");
+    // The same mesh under its own name is read (and an effect of a new name is an asset).
+    archive = archiveWith("meshes/emerald.obj", mesh);
+    r = headless({"--assets", archive.string(), "--out", (work() / "m.png").string()});
+    EXPECT_EQ(r.status, 0) << r.output;
+}
+
+// The mod's starting point: the built-in assets exported, packed again the README's way (find
+// prints ./NAME), read back by --assets: the same picture, byte for byte.
+TEST_F(Cli, ExportedAssetsPackBackIntoTheSamePicture) {
+    const fs::path dir = work() / "mod";
+    auto r = run({"--export-assets", dir.string()});
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_CONTAINS(r.output, "exported ");
+    for (const char* entry : {"meshes/emerald.obj", "textures/skybox/top.png",
+                              "programs/crystal.frag.spv", "sources/post/fullscreen.vert"})
+        EXPECT_TRUE(fs::is_regular_file(dir / entry)) << entry;
+    const fs::path log = work() / "pack.log";
+    ASSERT_EQ(
+        crystals::test::run(
+            {"/bin/sh", "-c", "\"$0\" -o mod.res -C mod $(cd mod && find . -type f)", RESGEN_BIN},
+            {.cwd = work(), .log = log}),
+        0)
+        << readFile(log);
+    r = headless({"--assets", (work() / "mod.res").string(), "--effects", "blur", "--out",
+                  (work() / "mod.png").string()});
+    ASSERT_EQ(r.status, 0) << r.output;
+    r = headless({"--effects", "blur", "--out", (work() / "embedded.png").string()});
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string embedded = readFile(work() / "embedded.png");
+    EXPECT_FALSE(embedded.empty());
+    EXPECT_TRUE(readFile(work() / "mod.png") == embedded) << "the exported assets draw otherwise";
+
+    // Again into the same folder: refused before anything is written.
+    const auto before = fs::last_write_time(dir / "meshes/emerald.obj");
+    r = run({"--export-assets", dir.string()});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_CONTAINS(r.output, "--export-assets: " + dir.string() + ": the folder is not empty");
+    EXPECT_EQ(fs::last_write_time(dir / "meshes/emerald.obj"), before);
+    r = run({"--export-assets", (work() / "mod.res").string()});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_CONTAINS(r.output, "not a folder");
+    r = run({"--export-assets", (work() / "other").string(), "--headless"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_CONTAINS(r.output, "--export-assets");
+    EXPECT_CONTAINS(r.output, "--headless");
+    EXPECT_FALSE(fs::exists(work() / "other"));
 }
 
 TEST_F(Cli, CorruptProgramEntriesNameTheEntry) {
@@ -261,14 +369,117 @@ TEST_F(Cli, PatternWritesEveryFrameQuietlyWhenNotATerminal) {
     EXPECT_EQ(r.output.find("frames/s"), std::string::npos) << "progress shown off a terminal";
 }
 
+// On a terminal (script(1) gives the run one): the progress line is ended before the closing
+// "wrote ..." line, which starts a line of its own, and the progress is not printed again.
+TEST_F(Cli, ProgressOnATerminalEndsBeforeTheClosingLine) {
+    const fs::path dir = work() / "tty";
+    fs::create_directories(dir);
+    std::string command;
+    for (const std::string& a :
+         headlessArgs({"--frames", "3", "--out", (dir / "frame-%02d.png").string()}))
+        command += "'" + a + "' ";
+    const fs::path typescript = work() / "typescript", log = work() / "script.log";
+    const int status = crystals::test::run(
+        {"/usr/bin/script", "-qfec", command, typescript.string()}, {.cwd = work(), .log = log});
+    ASSERT_EQ(status, 0) << readFile(log);
+    const std::string text = readFile(typescript);
+    EXPECT_CONTAINS(text, "frame 3/3");  // the progress was shown
+    const size_t wrote = text.find("] wrote 3 frames");
+    ASSERT_NE(wrote, std::string::npos) << text;
+    const size_t lineStart = text.rfind('\n', wrote);
+    ASSERT_NE(lineStart, std::string::npos) << text;
+    EXPECT_EQ(text.substr(lineStart, wrote - lineStart).find("frames/s"), std::string::npos)
+        << "the closing line is glued onto the progress line:\n"
+        << text;
+    EXPECT_EQ(text.find("frames/s", wrote), std::string::npos)
+        << "the progress line is printed after the closing line:\n"
+        << text;
+}
+
+// A flat JSON object's members, each value as written (strings unquoted, without escapes);
+// empty when `text` is not one object of string, number, true, false or null members.
+std::map<std::string, std::string> flatJson(const std::string& text) {
+    std::map<std::string, std::string> members;
+    size_t i = 0;
+    const auto skip = [&] {
+        while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    };
+    const auto string = [&](std::string& out) {
+        if (i >= text.size() || text[i] != '"') return false;
+        const size_t end = text.find('"', i + 1);
+        if (end == std::string::npos) return false;
+        out = text.substr(i + 1, end - i - 1);
+        i = end + 1;
+        return true;
+    };
+    skip();
+    if (i >= text.size() || text[i++] != '{') return {};
+    for (;;) {
+        skip();
+        std::string key, value;
+        if (!string(key)) return {};
+        skip();
+        if (i >= text.size() || text[i++] != ':') return {};
+        skip();
+        if (!string(value)) {
+            const size_t end = text.find_first_of(",}", i);
+            if (end == std::string::npos) return {};
+            value = text.substr(i, end - i);
+            while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back())))
+                value.pop_back();
+            const bool word = value == "true" || value == "false" || value == "null";
+            char* stop = nullptr;
+            std::strtod(value.c_str(), &stop);
+            if (!word && (value.empty() || *stop != '\0')) return {};
+            i = end;
+        }
+        if (!members.emplace(key, value).second) return {};
+        skip();
+        if (i < text.size() && text[i] == ',') {
+            ++i;
+            continue;
+        }
+        if (i >= text.size() || text[i++] != '}') return {};
+        skip();
+        return i == text.size() ? members : std::map<std::string, std::string>{};
+    }
+}
+
 TEST_F(Cli, BenchmarkPrintsOneJsonObject) {
-    auto r = run({"--benchmark", "--gpu", "llvmpipe", "--frames", "5", "--size", "64x36",
-                  "--effects", "blur", "-l", "3"});
-    EXPECT_EQ(r.status, 0) << r.output;
-    for (const char* key : {"\"frames\": 5", "\"mean_ms\"", "\"median_ms\"", "\"p95_ms\"",
-                            "\"p99_ms\"", "\"fps\"", "\"first_frame_ms\"", "\"width\": 64",
-                            "\"height\": 36", "\"effects\": \"blur\"", "\"device\""})
-        EXPECT_CONTAINS(r.output, key);
+    const auto r = crystals::test::capture(
+        {CRYSTALS_BIN, "--benchmark", "--gpu", "llvmpipe", "--frames", "5", "--size", "64x36",
+         "--effects", "blur", "--msaa", "2", "--overlay", "-l", "3"},
+        {.cwd = work()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto json = flatJson(r.out);
+    ASSERT_FALSE(json.empty()) << "not one flat JSON object: " << r.out;
+    EXPECT_EQ(json.at("frames"), "5");
+    for (const char* key : {"mean_ms", "median_ms", "p95_ms", "p99_ms", "fps"})
+        EXPECT_GT(std::strtod(json.at(key).c_str(), nullptr), 0.0) << key << " in " << r.out;
+    EXPECT_GT(std::strtod(json.at("first_frame_ms").c_str(), nullptr), 0.0) << r.out;
+    EXPECT_EQ(json.at("width"), "64");
+    EXPECT_EQ(json.at("height"), "36");
+    EXPECT_EQ(json.at("effects"), "blur");
+    EXPECT_EQ(json.at("msaa"), "4");  // lavapipe offers 1 and 4: 2 rounds up
+    EXPECT_EQ(json.at("msaa_requested"), "2");
+    EXPECT_EQ(json.at("overlay"), "true");
+    EXPECT_EQ(json.at("present"), "null");  // off screen
+    EXPECT_NE(json.at("device").find("llvmpipe"), std::string::npos) << r.out;
+    const auto version = crystals::test::capture({CRYSTALS_BIN, "--version"}, {.cwd = work()});
+    EXPECT_EQ(version.out, "crystals " + json.at("version") + "\n");
+}
+
+// Without --frames, enough frames for the percentiles to mean something: never one frame and
+// a zero mean.
+TEST_F(Cli, BenchmarkDefaultsToManyFrames) {
+    const auto r = crystals::test::capture(
+        {CRYSTALS_BIN, "--benchmark", "--gpu", "llvmpipe", "--size", "16x16", "-l", "3"},
+        {.cwd = work()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto json = flatJson(r.out);
+    ASSERT_FALSE(json.empty()) << r.out;
+    EXPECT_EQ(json.at("frames"), "300");
+    EXPECT_GT(std::strtod(json.at("mean_ms").c_str(), nullptr), 0.0) << r.out;
 }
 
 TEST_F(Cli, WithoutDisplayTheWindowSaysSoAndHowToRenderHeadless) {

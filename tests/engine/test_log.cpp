@@ -97,14 +97,36 @@ TEST(Log, Threshold) {
     std::fclose(file);
 }
 
-TEST(Log, DefaultThresholdIsNormal) {
+TEST(Log, DefaultThresholdShowsAllButDebug) {
+    std::FILE* file = std::tmpfile();
+    ASSERT_NE(file, nullptr);
+    const Log log(LogLevel::Info, file);
+    log.debug("x");
+    log.info("y");
+    log.normal("z");
+    const std::string text = contents(file);
+    EXPECT_EQ(text.find("[debug]"), std::string::npos) << text;
+    EXPECT_NE(text.find("[info] y"), std::string::npos) << text;
+    EXPECT_NE(text.find("[normal] z"), std::string::npos) << text;
+    EXPECT_EQ(Log().threshold(), LogLevel::Info);
+    std::fclose(file);
+}
+
+// The numbers read by severity: info (details) is below normal (results), so -l 2 keeps the
+// "wrote ..." lines and drops the details, and -l N shows N and everything above it.
+TEST(Log, LevelsAscendBySeverity) {
+    EXPECT_EQ(int(LogLevel::Debug), 0);
+    EXPECT_EQ(int(LogLevel::Info), 1);
+    EXPECT_EQ(int(LogLevel::Normal), 2);
+    EXPECT_EQ(int(LogLevel::Warning), 3);
     std::FILE* file = std::tmpfile();
     ASSERT_NE(file, nullptr);
     const Log log(LogLevel::Normal, file);
-    log.debug("x");
-    log.normal("y");
-    EXPECT_EQ(contents(file).find("[debug]"), std::string::npos);
-    EXPECT_EQ(Log().threshold(), LogLevel::Normal);
+    log.info("detail");
+    log.normal("wrote x.png");
+    const std::string text = contents(file);
+    EXPECT_EQ(text.find("detail"), std::string::npos) << text;
+    EXPECT_NE(text.find("[normal] wrote x.png"), std::string::npos) << text;
     std::fclose(file);
 }
 
