@@ -390,6 +390,26 @@ TEST_P(Window, FramesOutAndEventsOfTheHeadlessProgram) {
     EXPECT_FALSE(fs::exists(p.dir / "f-3.png"));
 }
 
+// The overlay's frame time is the interval between frames presented, as the title's and the
+// closing line's frames/s count them (it once timed the gap after a draw: thousands of
+// frames/s against a hundred). A wide factor: the two figures cover nearly the same frames.
+TEST_P(Window, OverlayFrameTimeIsTheIntervalBetweenFrames) {
+    const auto r =
+        run("overlay_fps", {"--size", "640x360", "--overlay", "--frames", "90", "-l", "0"});
+    expectClean(r);
+    std::smatch closing, overlay;
+    ASSERT_TRUE(std::regex_search(r.log, closing,
+                                  std::regex(R"(window: 90 frames presented, ([0-9.]+) frames/s)")))
+        << r.log;
+    ASSERT_TRUE(
+        std::regex_search(r.log, overlay, std::regex(R"(overlay: last shown ([0-9.]+) frames/s)")))
+        << r.log;
+    const double window = std::stod(closing[1]), shown = std::stod(overlay[1]);
+    ASSERT_GT(window, 0.0) << r.log;
+    EXPECT_LT(shown, 3.0 * window) << "the overlay's frames/s is not the frame rate: " << r.log;
+    EXPECT_GT(shown, window / 3.0) << r.log;
+}
+
 TEST_P(Window, CloseStepAndDragExitCleanly) {
     const auto r = run("drag", {"--size", kSize, "--script", "P@0,drag=120:-40@2,P@3,close@4"});
     expectClean(r);
