@@ -344,13 +344,7 @@ int WindowApp::run() {
     if (out_) out_->finish(frame);
     const std::string summary = windowSummary(frame, times, output_->extent(), output_->describe());
     if (!summary.empty()) log_.normal(summary);
-    if (overlay_.shown() && log_.enabled(LogLevel::Debug)) {
-        const FramePanel& shown = overlay_.data().frame;
-        char line[96];
-        std::snprintf(line, sizeof line, "overlay: last shown %.1f frames/s, frame time %.2f ms",
-                      shown.framesPerSecond, shown.frameMs);
-        log_.debug(line);
-    }
+    if (overlay_.shown()) log_.debug(overlayFrameLine(overlay_.data().frame));
     return 0;
 }
 

@@ -41,4 +41,11 @@ std::string windowSummary(uint32_t frames, const FrameTimes& times, VkExtent2D e
     return line;
 }
 
+std::string overlayFrameLine(const FramePanel& shown) {
+    char line[96];
+    std::snprintf(line, sizeof line, "overlay: last shown %.1f frames/s, frame time %.2f ms",
+                  shown.framesPerSecond, shown.frameMs);
+    return line;
+}
+
 }  // namespace crystals

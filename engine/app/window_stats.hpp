@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/frame_stats.hpp"
+#include "app/overlay_data.hpp"
 #include "render/renderer.hpp"
 #include "window/window.hpp"
 
@@ -36,5 +37,9 @@ class WindowTitle {
 // empty when fewer than two frames were drawn.
 std::string windowSummary(uint32_t frames, const FrameTimes& times, VkExtent2D extent,
                           const std::string& presentation);
+
+// "overlay: last shown F frames/s, frame time T ms": what the overlay's frame panel showed
+// last, logged at debug level on closing (the window tests compare it with the closing line).
+std::string overlayFrameLine(const FramePanel& shown);
 
 }  // namespace crystals
