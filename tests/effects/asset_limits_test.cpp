@@ -103,7 +103,8 @@ TEST_F(AssetLimits, MeshWithAFacePastItsVerticesIsRefused) {
 // Truncated to nothing after the first frame is out: the run goes on and ends normally (the
 // SIGBUS of a mapping is shown by resgen_reader_test's ReadArchiveSurvivesItsFileTruncated).
 TEST_F(AssetLimits, ArchiveTruncatedWhileRunningDoesNotCrash) {
-    const fs::path archive = pack({{"meshes/emerald.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}});
+    const fs::path archive =
+        pack({{"meshes/emerald.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n"}});
     const pid_t pid =
         spawn({CRYSTALS_BIN, "--headless", "--gpu", "llvmpipe", "--size", "32x32", "--frames",
                "120", "--assets", archive.string(), "--out", (workDir() / "f%03d.png").string()},

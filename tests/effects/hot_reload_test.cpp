@@ -113,7 +113,7 @@ std::vector<std::string> reloadCommand(const fs::path& dir, const std::vector<st
                                         "--frames",
                                         "1000000",
                                         "--log-level",
-                                        "2",
+                                        "1",
                                         "--out",
                                         (dir / "f%06d.png").string()};
     command.insert(command.end(), extra.begin(), extra.end());

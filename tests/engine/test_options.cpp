@@ -317,6 +317,23 @@ TEST(Options, Gpu) {
     EXPECT_CONTAINS(errorOf({"--gpu="}), "--gpu: expected a device index or a name");
 }
 
+TEST(Options, BenchmarkDefaultsToManyFrames) {
+    EXPECT_EQ(parse({"--benchmark"}).frames, crystals::kBenchmarkFrames);
+    EXPECT_EQ(crystals::kBenchmarkFrames, 300u);
+    EXPECT_EQ(parse({"--benchmark", "--frames", "7"}).frames, 7u);
+    EXPECT_EQ(parse({"--headless"}).frames, 1u);
+}
+
+TEST(Options, ExportAssetsStandsAlone) {
+    EXPECT_EQ(*parse({"--export-assets", "mod"}).exportAssets, "mod");
+    EXPECT_CONTAINS(errorOf({"--export-assets="}), "--export-assets: expected a folder");
+    for (const char* other : {"--headless", "--benchmark", "--list-gpus"})
+        EXPECT_CONTAINS(errorOf({"--export-assets", "mod", other}),
+                        std::string("it does not combine with ") + other);
+    EXPECT_CONTAINS(errorOf({"--export-assets", "mod", "--out", "x.png"}), "with --out");
+    EXPECT_CONTAINS(errorOf({"--export-assets", "mod", "--assets", "m.res"}), "with --assets");
+}
+
 TEST(Options, Assets) {
     EXPECT_EQ(*parse({"--assets", "data/assets.res"}).assets, "data/assets.res");
     EXPECT_CONTAINS(errorOf({"--assets="}), "--assets: expected the path of a RES archive");
