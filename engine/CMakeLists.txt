@@ -4,7 +4,8 @@
 include(${PROJECT_SOURCE_DIR}/cmake/EngineLayers.cmake)
 
 add_subdirectory(core)    # errors and the log
-add_subdirectory(res)     # the RES archive format, and the checked POSIX file I/O it uses
+add_subdirectory(files)   # POSIX files: checked reads, descriptor names, the one output policy
+add_subdirectory(res)     # the RES archive format
 add_subdirectory(glsl)    # GL 3.3 GLSL to SPIR-V (glslang), reflection
 add_subdirectory(vk)      # one Vulkan concern per file
 add_subdirectory(scene)   # the scene as data: crystals, animations, camera, OBJ meshes

@@ -6,11 +6,11 @@
 #include <optional>
 
 #include "cli.hpp"
+#include "files/read.hpp"
 #include "fullscreen_vert.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "glsl/program.hpp"
 #include "res/archive.hpp"
-#include "res/io.hpp"
 #include "res/writer.hpp"
 
 namespace resgen {
@@ -19,7 +19,7 @@ namespace {
 // A regular file within the engine's limit on shader sources (a FIFO would block, /dev/zero
 // never end).
 std::string readSource(const std::filesystem::path& path) {
-    const std::vector<std::byte> bytes = res::readRegularFile(path, glsl::kMaxSourceBytes);
+    const std::vector<std::byte> bytes = files::readRegularFile(path, glsl::kMaxSourceBytes);
     return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
 }
 

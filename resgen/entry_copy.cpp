@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "res/crc32c.hpp"
-#include "res/io.hpp"
+#include "res/output_sink.hpp"
 
 namespace resgen {
 

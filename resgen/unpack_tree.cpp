@@ -9,6 +9,7 @@
 #include <cstring>
 #include <system_error>
 
+#include "files/replacement.hpp"
 #include "res/archive.hpp"
 
 namespace resgen {
@@ -50,15 +51,15 @@ UnpackTree::UnpackTree(std::filesystem::path root, bool create)
     const int fd = ::open(root_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0 && (create_ || errno != ENOENT))
         throw res::Error(root_.string() + ": cannot open the folder: " + errorText(errno));
-    rootFd_ = res::FileDescriptor(fd);
+    rootFd_ = files::FileDescriptor(fd);
 }
 
-res::FileDescriptor UnpackTree::openFolder(int parent, const std::string& component,
-                                           const std::filesystem::path& path) {
+files::FileDescriptor UnpackTree::openFolder(int parent, const std::string& component,
+                                             const std::filesystem::path& path) {
     for (int attempt = 0; attempt < 10; ++attempt) {
         const int fd =
             ::openat(parent, component.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-        if (fd >= 0) return res::FileDescriptor(fd);
+        if (fd >= 0) return files::FileDescriptor(fd);
         const int err = errno;
         if (err == ENOENT) {
             if (!create_) return {};
@@ -90,7 +91,7 @@ int UnpackTree::folderOf(std::string_view name) {
     int fd = keep > 0 ? chain_.back().second.get() : rootFd_.get();
     for (std::size_t i = keep; i < parts.size(); ++i) {
         path /= parts[i];
-        res::FileDescriptor next = openFolder(fd, parts[i], path);
+        files::FileDescriptor next = openFolder(fd, parts[i], path);
         if (!next) return -1;
         fd = next.get();
         chain_.emplace_back(parts[i], std::move(next));
@@ -112,30 +113,11 @@ void UnpackTree::write(std::string_view name,
     const int folder = folderOf(name);
     const std::string leaf = leafOf(name);
     const std::string label = (root_ / name).string();
-    // Beside the file, so the rename stays on its file system; O_EXCL never reuses a file.
-    std::string temporary;
-    int fd = -1;
-    for (int attempt = 1; fd < 0; ++attempt) {
-        temporary.assign(1, '.');  // piecewise: GCC 12 warns falsely on = and + here (-Wrestrict)
-        temporary.append(leaf, 0, 200).append(".tmp-").append(std::to_string(::getpid()));
-        temporary.append("-").append(std::to_string(temporaries_++));
-        fd = ::openat(folder, temporary.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
-                      0666);
-        if (fd < 0 && (errno != EEXIST || attempt == 100))
-            throw res::Error(label +
-                             ": cannot create a temporary file beside it: " + errorText(errno));
-    }
-    res::FileDescriptor file(fd);
-    try {
-        fill(file.get(), label);
-        file.close(label);
-        if (::renameat(folder, temporary.c_str(), folder, leaf.c_str()) != 0)
-            throw res::Error(label + ": cannot rename " + temporary +
-                             " over it: " + errorText(errno));
-    } catch (...) {
-        ::unlinkat(folder, temporary.c_str(), 0);
-        throw;
-    }
+    // Beside the file (openat in its folder, O_EXCL | O_NOFOLLOW), so the rename stays on its
+    // file system and replaces whatever is at the name, a link included.
+    files::Replacement file(leaf, label, folder);
+    fill(file.fd(), label);
+    file.commit();
 }
 
 }  // namespace resgen

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "res/io.hpp"
+#include "files/descriptor.hpp"
 
 namespace resgen {
 
@@ -32,15 +32,14 @@ class UnpackTree {
 
   private:
     int folderOf(std::string_view name);  // -1: a folder is missing (only without create)
-    res::FileDescriptor openFolder(int parent, const std::string& component,
-                                   const std::filesystem::path& path);
+    files::FileDescriptor openFolder(int parent, const std::string& component,
+                                     const std::filesystem::path& path);
 
     std::filesystem::path root_;
     bool create_;
-    res::FileDescriptor rootFd_;
+    files::FileDescriptor rootFd_;
     // The folders of the last name, outermost first: sorted names share them.
-    std::vector<std::pair<std::string, res::FileDescriptor>> chain_;
-    unsigned temporaries_ = 0;
+    std::vector<std::pair<std::string, files::FileDescriptor>> chain_;
 };
 
 }  // namespace resgen

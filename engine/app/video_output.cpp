@@ -15,7 +15,7 @@
 
 #include "cli/frame_pattern.hpp"
 #include "core/error.hpp"
-#include "res/io.hpp"
+#include "files/output.hpp"
 
 extern char** environ;
 
@@ -85,7 +85,7 @@ VideoOutput::VideoOutput(const std::string& path, uint32_t width, uint32_t heigh
         throw Error("cannot write \"" + path + "\": " + ext + " video needs an even width and " +
                     "height, not " + std::to_string(width) + "x" + std::to_string(height));
     try {
-        file_ = std::make_unique<res::AtomicOutput>(path);
+        file_ = std::make_unique<files::Output>(files::Output::replacing(path));
     } catch (const std::exception& e) {
         throw Error(e.what());
     }

@@ -1,6 +1,7 @@
 // --out anim.mp4 | .webm | .gif: raw RGBA frames streamed on a pipe to the ffmpeg program at
-// 60 frames/s. ffmpeg writes a temporary file in the destination's folder, renamed over the
-// destination once ffmpeg has ended well; on any failure or interruption it is removed.
+// 60 frames/s. ffmpeg writes a temporary file in the destination's folder (a link's target's),
+// renamed over the destination once ffmpeg has ended well (files::Output); on any failure or
+// interruption it is removed.
 #pragma once
 
 #include <sys/types.h>
@@ -10,8 +11,8 @@
 #include <span>
 #include <string>
 
-namespace res {
-class AtomicOutput;
+namespace files {
+class Output;
 }
 
 namespace crystals {
@@ -36,7 +37,7 @@ class VideoOutput {
     void stopEncoder();
 
     std::string path_;
-    std::unique_ptr<res::AtomicOutput> file_;
+    std::unique_ptr<files::Output> file_;
     int pipe_ = -1;  // ffmpeg's standard input
     pid_t ffmpeg_ = -1;
 };

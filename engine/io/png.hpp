@@ -1,5 +1,6 @@
-// PNG output, written atomically: a temporary file beside the target, then a rename, so a
-// failed or interrupted write never leaves a half-written picture.
+// PNG output through the files layer's one output policy (files/destination.hpp): a file is
+// written under a temporary name and renamed, so a failed or interrupted write never leaves a
+// half-written picture.
 #pragma once
 
 #include <cstdint>

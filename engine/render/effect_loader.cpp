@@ -7,9 +7,9 @@
 #include "assets/asset_source.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "files/read.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "render/builtin_effects.hpp"
-#include "res/io.hpp"
 
 namespace crystals {
 namespace {
@@ -96,12 +96,9 @@ ProgramLoader::ProgramLoader(const AssetSource& assets, std::optional<std::strin
 
 std::string ProgramLoader::readStage(const Stage& stage) const {
     if (stage.entry) return std::string(asText(assets_->get(stage.path)));
-    try {
-        const std::vector<std::byte> bytes = res::readRegularFile(stage.path, kMaxSourceBytes);
-        return std::string(asText(bytes));
-    } catch (const res::Error& e) {
-        throw Error(e.what());
-    }
+    // A files::Error is a crystals::Error, naming the file.
+    const std::vector<std::byte> bytes = files::readRegularFile(stage.path, kMaxSourceBytes);
+    return std::string(asText(bytes));
 }
 
 ProgramBinary ProgramLoader::compile(const Slot& slot) const {

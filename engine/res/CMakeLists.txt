@@ -1,6 +1,7 @@
 # The RES archive format: the reader (mapped, in-memory and table-only views), the writer, CRC-32C,
-# and the checked POSIX file I/O they share. The engine's assets, the resgen tool and the tests
-# link it.
+# and the archive's streamed output (output_sink: copies with CRC-32C). Its files are the files
+# layer's. The engine's assets, the resgen tool and the tests link it.
 crystals_add_layer(res
-  SOURCES archive.cpp crc32c.cpp io.cpp mapped_file.cpp text.cpp writer.cpp
+  SOURCES archive.cpp crc32c.cpp mapped_file.cpp output_sink.cpp text.cpp writer.cpp
+  LAYERS files
   PUBLIC_LIBS Threads::Threads)

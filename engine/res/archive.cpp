@@ -10,10 +10,10 @@
 #include <cstring>
 #include <limits>
 
+#include "files/read.hpp"
 #include "res/bytes.hpp"
 #include "res/crc32c.hpp"
 #include "res/format.hpp"
-#include "res/io.hpp"
 #include "res/mapped_file.hpp"
 
 namespace res {
@@ -53,7 +53,7 @@ Archive Archive::open(const std::filesystem::path& path, Check check) {
 
 Archive Archive::read(const std::filesystem::path& path, std::uint64_t maxBytes, Check check) {
     Archive a;
-    a.copy_ = readRegularFile(path, maxBytes);
+    a.copy_ = files::readRegularFile(path, maxBytes);
     a.bytes_ = a.copy_;
     a.fileSize_ = a.bytes_.size();
     a.label_ = path.string();
@@ -113,8 +113,8 @@ Archive Archive::openTable(const std::filesystem::path& path, std::uint64_t tabl
                            Check check) {
     Archive a;
     std::uint64_t size = 0;
-    a.file_ = std::make_unique<FileDescriptor>(
-        openRegularFile(path, std::numeric_limits<std::uint64_t>::max(), size));
+    a.file_ = std::make_unique<files::FileDescriptor>(
+        files::openRegularFile(path, std::numeric_limits<std::uint64_t>::max(), size));
     a.label_ = path.string();
     a.fileSize_ = size;
     a.copy_ = readTable(a.file_->get(), a.label_, size, tableLimit);

@@ -8,18 +8,22 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/error.hpp"
+
+namespace files {
+class FileDescriptor;
+}
+
 namespace res {
 
 // Every failure of the library: the message names the archive (or file), and for archive
-// contents the entry index and byte offset.
-class Error : public std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// contents the entry index and byte offset. The engine's one error type, which the files
+// layer's failures (reads, outputs) also are: a handler of res::Error catches those too.
+using Error = crystals::Error;
 
 struct EntryView {
     std::string_view name;
@@ -27,7 +31,6 @@ struct EntryView {
 };
 
 class MappedFile;
-class FileDescriptor;
 
 // The largest entry table (with the header) openTable() reads into memory.
 inline constexpr std::uint64_t maxTableBytes = 16ull << 20;
@@ -92,10 +95,10 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     void parse(Check check);
 
     std::unique_ptr<MappedFile> mapping_;
-    std::unique_ptr<FileDescriptor> file_;   // openTable()'s
-    std::vector<std::byte> copy_;            // read()'s bytes, openTable()'s table
-    std::vector<std::byte> checksumRecord_;  // openTable()'s
-    std::span<const std::byte> bytes_;       // openTable(): the table only
+    std::unique_ptr<files::FileDescriptor> file_;  // openTable()'s
+    std::vector<std::byte> copy_;                  // read()'s bytes, openTable()'s table
+    std::vector<std::byte> checksumRecord_;        // openTable()'s
+    std::span<const std::byte> bytes_;             // openTable(): the table only
     std::uint64_t fileSize_ = 0;
     std::vector<std::uint32_t> offsets_, sizes_;  // of each user entry's data
     std::string label_;

@@ -8,19 +8,19 @@
 #include <cstdint>
 #include <utility>
 
-#include "res/bytes.hpp"
+#include "files/read.hpp"
 #include "res/archive.hpp"
-#include "res/io.hpp"
+#include "res/bytes.hpp"
 
 namespace res {
 
 MappedFile::MappedFile(const std::filesystem::path& path) {
-    fd_ = openForReading(path);
-    const FileDescriptor& fd = fd_;
+    fd_ = files::openForReading(path);
+    const files::FileDescriptor& fd = fd_;
     struct stat st {};
     if (::fstat(fd.get(), &st) != 0)
         throw Error(path.string() + ": cannot stat: " + detail::errnoText(errno));
-    if (!S_ISREG(st.st_mode)) throw Error(notRegularFile(path, st.st_mode));
+    if (!S_ISREG(st.st_mode)) throw Error(files::notRegularFile(path, st.st_mode));
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ == 0) return;  // mmap refuses length 0
     void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd.get(), 0);

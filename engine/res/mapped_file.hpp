@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <span>
 
-#include "res/io.hpp"
+#include "files/descriptor.hpp"
 
 namespace res {
 
@@ -23,7 +23,7 @@ class MappedFile {
     int fd() const { return fd_.get(); }  // for pread/copy_file_range of large ranges
 
   private:
-    FileDescriptor fd_;
+    files::FileDescriptor fd_;
     const std::byte* data_ = nullptr;
     std::size_t size_ = 0;
 };

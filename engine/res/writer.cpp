@@ -14,14 +14,19 @@
 #include <thread>
 #include <vector>
 
-#include "res/bytes.hpp"
+#include "files/read.hpp"
 #include "res/archive.hpp"
+#include "res/bytes.hpp"
 #include "res/crc32c.hpp"
 #include "res/format.hpp"
-#include "res/io.hpp"
+#include "res/output_sink.hpp"
 
 namespace res {
 namespace {
+
+using files::FileDescriptor;
+using files::notRegularFile;
+using files::openForReading;
 
 struct Layout {
     std::vector<std::uint64_t> offsets;  // per user entry, in name order

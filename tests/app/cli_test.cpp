@@ -350,6 +350,30 @@ TEST_F(Cli, OutCharacterDeviceIsWrittenInPlace) {
     EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced by a file";
 }
 
+// The one file policy (docs/architecture.md#file-outputs), as resgen -o: a link is kept and its
+// target replaced, the temporary beside the target; a link to nothing is refused before
+// rendering, nothing created.
+TEST_F(Cli, OutLinkIsKeptAndItsTargetReplaced) {
+    fs::create_directories(work() / "renders");
+    writeFile(work() / "renders" / "shot.png", "old");
+    fs::create_symlink("renders/shot.png", work() / "link.png");
+    auto r = headless({"--out", "link.png"});
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::is_symlink(work() / "link.png")) << "the link was replaced by a file";
+    expectOnlyAPng(readFile(work() / "renders" / "shot.png"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(work() / "renders"), fs::directory_iterator()),
+              1)
+        << "a temporary is left beside the target";
+
+    fs::create_symlink("renders/missing.png", work() / "dangling.png");
+    r = headless({"-l", "0", "--out", "dangling.png"});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_CONTAINS(r.output, "cannot write \"dangling.png\": a symbolic link to a missing file");
+    EXPECT_EQ(r.output.find("device:"), std::string::npos) << "rendered first: " << r.output;
+    EXPECT_TRUE(fs::is_symlink(work() / "dangling.png"));
+    EXPECT_FALSE(fs::exists(work() / "renders" / "missing.png"));
+}
+
 TEST_F(Cli, CameraStraightDownRendersAPicture) {
     const fs::path out = work() / "down.png";
     const auto r = headless({"--camera", "0,3,0:0,-1,0", "--out", out.string()});

@@ -1,6 +1,6 @@
 // Where -o writes: a new path or a regular file is replaced atomically; "-" is standard output;
 // anything else that exists (a FIFO, a device, /proc/self/fd/N) is written in place, never
-// replaced; a symbolic link is followed.
+// replaced; a symbolic link is kept and its target replaced (the files layer's one policy).
 #include <fcntl.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -12,8 +12,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "files/output.hpp"
 #include "res/archive.hpp"
-#include "res/io.hpp"
 #include "support.hpp"
 
 namespace {
@@ -168,6 +168,19 @@ TEST_F(Output, SymlinkIsFollowed) {
     EXPECT_FALSE(fs::exists(dir / "missing.res"));
 }
 
+// The temporary goes beside the target, so the rename stays on the target's file system, and
+// extract follows the same policy (files::Output, as crystals --out does).
+TEST_F(Output, LinkTargetInAnotherFolderIsReplacedThere) {
+    writeFile(dir / "elsewhere/real.txt", "old");
+    fs::create_symlink("elsewhere/real.txt", dir / "link.txt");
+    const auto r = pack({"extract", "ref.res", "in/a.txt", "-o", "link.txt"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(kind(dir / "link.txt"), fs::file_type::symlink);
+    EXPECT_EQ(text(readFile(dir / "elsewhere/real.txt")), "alpha\n");
+    EXPECT_EQ(entriesIn(dir / "elsewhere"), 1u);
+    EXPECT_EQ(entriesIn(dir.path()), 4u);  // in/, ref.res, elsewhere/, link.txt: no temporary
+}
+
 TEST_F(Output, TerminalIsRefused) {
     const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
     if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0)
@@ -180,12 +193,13 @@ TEST_F(Output, TerminalIsRefused) {
     EXPECT_TRUE(contains(r.err, "refusing to write binary data to a terminal")) << r.err;
 }
 
-TEST(AtomicOutput, ReplacesOnlyRegularFiles) {
+// What a video needs (a file another process writes by name): never a FIFO.
+TEST(ReplacingOutput, ReplacesOnlyRegularFiles) {
     TempDir dir;
     const fs::path fifo = dir / "fifo";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
     try {
-        res::AtomicOutput out(fifo);
+        files::Output out = files::Output::replacing(fifo);
         out.commit();
         ADD_FAILURE() << "a FIFO was replaced";
     } catch (const res::Error& e) {

@@ -1,0 +1,7 @@
+# POSIX files for both programs: checked descriptors, regular-file reads with a size limit, the
+# names of our own descriptors ("-", /dev/stdout, /dev/fd/N), and the one output module that
+# decides how a destination path is written (docs/architecture.md#file-outputs).
+crystals_add_layer(files
+  SOURCES error.cpp descriptor.cpp read.cpp descriptor_name.cpp replacement.cpp destination.cpp
+          output.cpp
+  LAYERS core)

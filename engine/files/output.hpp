@@ -1,0 +1,51 @@
+// One output file, opened for a destination path by the policy of files/destination.hpp and
+// completed by commit(). Nothing is renamed to the final name, and nothing reported, before
+// commit() ran after the last write and its fsync, close and rename succeeded: an Output that
+// goes without commit() removes its temporary file, leaving any old file as it was.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "files/descriptor.hpp"
+#include "files/destination.hpp"
+#include "files/replacement.hpp"
+
+namespace files {
+
+class Output {
+  public:
+    // Opens the destination (a FIFO waits here for its reader); throws files::Error.
+    explicit Output(const std::filesystem::path& path);
+    explicit Output(Destination destination);
+    // Only a destination that is replaced (a temporary file that another process may write by
+    // name, as ffmpeg does); anything else is refused: "PATH: not a regular file: ...".
+    static Output replacing(const std::filesystem::path& path);
+
+    Output(Output&&) noexcept = default;
+    Output& operator=(Output&&) noexcept = default;
+    ~Output() = default;  // uncommitted: the temporary goes, an in-place file is closed
+
+    int fd() const;
+    const std::string& label() const { return destination_.label; }
+    Destination::Kind kind() const { return destination_.kind; }
+    // The file written, for Kind::replaced; empty otherwise.
+    std::filesystem::path temporary() const;
+    bool isTerminal() const;
+
+    // All of `bytes`, retried on EINTR: "LABEL: write failed: ...".
+    void write(std::span<const std::byte> bytes);
+    // Replaced: fsync, close, rename; in place: close, checked; a descriptor stays open.
+    void commit();
+
+  private:
+    Destination destination_;
+    std::unique_ptr<Replacement> replacement_;  // Kind::replaced
+    FileDescriptor inPlace_;                    // Kind::inPlace
+};
+
+}  // namespace files

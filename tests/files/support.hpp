@@ -1,0 +1,18 @@
+// Small helpers of the files layer's tests: whole files, a folder's names, a child process.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace filestest {
+
+std::string readAll(const std::filesystem::path& path);
+void writeAll(const std::filesystem::path& path, const std::string& text);
+// The names in `folder`, sorted (a leftover temporary shows here).
+std::vector<std::string> namesIn(const std::filesystem::path& folder);
+// Runs `body` in a forked child; its exit status (0 when body returned), -1 if it was killed.
+int inChild(const std::function<int()>& body);
+
+}  // namespace filestest
