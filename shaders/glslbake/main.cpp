@@ -14,6 +14,8 @@
 #include <system_error>
 #include <vector>
 
+#include "files/error.hpp"
+#include "files/output.hpp"
 #include "glsl/program.hpp"
 
 namespace {
@@ -37,28 +39,15 @@ std::string readFile(const std::string& path) {
     return text;
 }
 
-// Writes to PATH.tmp, then renames over PATH: readers never see a partial file.
+// Through files::Output (the programs' one policy, docs/architecture.md#file-outputs): a
+// temporary file renamed over PATH, so readers never see a partial file.
 void writeAtomically(const std::filesystem::path& path, const void* data, size_t size) {
-    std::filesystem::path temp = path;
-    temp += ".tmp";
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) throw IoError{temp.string() + ": cannot open for writing"};
-        out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-        out.flush();
-        if (!out) {
-            out.close();
-            std::error_code ignored;
-            std::filesystem::remove(temp, ignored);
-            throw IoError{temp.string() + ": write error"};
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(temp, ignored);
-        throw IoError{path.string() + ": cannot rename into place: " + ec.message()};
+    try {
+        files::Output out(path);
+        out.write({static_cast<const std::byte*>(data), size});
+        out.commit();
+    } catch (const files::Error& e) {
+        throw IoError{e.what()};
     }
 }
 
