@@ -4,9 +4,9 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "files/output.hpp"
 #include "res/archive.hpp"
 #include "res/embedded/crystals_assets.hpp"
-#include "res/io.hpp"
 
 namespace crystals {
 namespace fs = std::filesystem;
@@ -32,10 +32,8 @@ void writeEntry(const fs::path& path, std::span<const std::byte> bytes) {
     std::error_code error;
     fs::create_directories(path.parent_path(), error);
     if (error) throw Error(path.parent_path().string() + ": cannot create: " + error.message());
-    res::AtomicOutput out(path);
-    res::OutputSink sink(out.fd(), path.string());
-    sink.write(bytes);
-    sink.flush();
+    files::Output out(path);
+    out.write(bytes);
     out.commit();
 }
 
