@@ -21,3 +21,8 @@ set_tests_properties(app_sequence_test PROPERTIES LABELS app TIMEOUT 600 WORKING
                                                   ${CMAKE_CURRENT_BINARY_DIR})
 
 crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS crystals_app ASAN)
+
+# The overlay's data and its text runs, without a GPU.
+foreach(module overlay_data overlay_text_runs)
+  crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
+endforeach()

@@ -17,6 +17,3 @@ add_dependencies(effects_user_test crystals resgen)
 add_test(NAME effects_user_test COMMAND effects_user_test --gtest_brief=1)
 set_tests_properties(effects_user_test PROPERTIES LABELS render TIMEOUT 600 WORKING_DIRECTORY
                                                   ${CMAKE_CURRENT_BINARY_DIR})
-
-# The poller of hot reload, without a GPU.
-crystals_add_gtest(effects_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_io)

@@ -101,7 +101,7 @@ TEST_F(AssetLimits, MeshWithAFacePastItsVerticesIsRefused) {
 }
 
 // Truncated to nothing after the first frame is out: the run goes on and ends normally (the
-// SIGBUS of a mapping is shown by resgen_reader_test's ReadArchiveSurvivesItsFileTruncated).
+// SIGBUS of a mapping is shown by res_reader_test's ReadArchiveSurvivesItsFileTruncated).
 TEST_F(AssetLimits, ArchiveTruncatedWhileRunningDoesNotCrash) {
     const fs::path archive = pack({{"meshes/emerald.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}});
     const pid_t pid =

@@ -16,6 +16,8 @@ crystals_run_under_sanitizers(render_golden_test DISCOVERED render)
 
 crystals_add_gtest(render_projection_test SOURCES projection_test.cpp
                    LIBS crystals_render ASAN)
+# The overlay's moves, removals and additions of effects, without a GPU.
+crystals_add_gtest(render_chain_edit_test SOURCES chain_edit_test.cpp LIBS crystals_render ASAN)
 
 add_executable(render_effects_test effects_test.cpp headless_run.cpp)
 target_link_libraries(render_effects_test PRIVATE crystals_options crystals_test_support

@@ -1,26 +1,18 @@
-# Tests of the RES library, the resgen tool and resgen_add_archive.
-add_library(resgen_test_support STATIC support.cpp)
-target_link_libraries(resgen_test_support PUBLIC crystals_options crystals_test_process)
-target_include_directories(resgen_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)  # support/
-
-crystals_add_gtest(resgen_crc32c_test SOURCES crc32c_test.cpp LIBS crystals_res resgen_test_support ASAN)
-crystals_add_gtest(resgen_reader_test SOURCES reader_test.cpp LIBS crystals_res resgen_test_support ASAN)
-crystals_add_gtest(resgen_writer_test SOURCES writer_test.cpp LIBS crystals_res resgen_test_support ASAN)
-
-crystals_add_gtest(resgen_cli_test SOURCES cli_test.cpp LIBS crystals_res resgen_test_support ASAN)
+# Tests of the resgen tool and resgen_add_archive; their support is tests/res's.
+crystals_add_gtest(resgen_cli_test SOURCES cli_test.cpp LIBS crystals_res res_test_support ASAN)
 target_compile_definitions(resgen_cli_test PRIVATE RESGEN_EXE="$<TARGET_FILE:resgen>"
                                                    RESREAD_EXE="$<TARGET_FILE_DIR:resgen>/resread")
 add_dependencies(resgen_cli_test resgen)
 
 # Special -o destinations (FIFOs, devices, descriptors, links); unpack into a prepared folder.
 foreach(t output unpack)
-  crystals_add_gtest(resgen_${t}_test SOURCES ${t}_test.cpp LIBS crystals_res resgen_test_support ASAN)
+  crystals_add_gtest(resgen_${t}_test SOURCES ${t}_test.cpp LIBS crystals_res res_test_support ASAN)
   target_compile_definitions(resgen_${t}_test PRIVATE RESGEN_EXE="$<TARGET_FILE:resgen>")
   add_dependencies(resgen_${t}_test resgen)
 endforeach()
 
 # An archive of the files under data/, embedded into the test executable.
-crystals_add_gtest(resgen_embed_test SOURCES embed_test.cpp LIBS crystals_res resgen_test_support ASAN)
+crystals_add_gtest(resgen_embed_test SOURCES embed_test.cpp LIBS crystals_res res_test_support ASAN)
 resgen_add_archive(resgen_embed_test NAME resgen_test_data BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data
                    FILES hello.txt empty.txt sub/numbers.txt)
 target_compile_definitions(resgen_embed_test PRIVATE

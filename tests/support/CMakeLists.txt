@@ -10,3 +10,7 @@ target_include_directories(crystals_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(crystals_test_process PUBLIC GTest::gtest PRIVATE crystals_options)
 
 crystals_add_gtest(support_process_test SOURCES process_test.cpp LIBS crystals_test_process ASAN)
+crystals_add_gtest(support_image_compare_test SOURCES image_compare_test.cpp
+                   LIBS crystals_test_support ASAN)
+target_compile_definitions(support_image_compare_test PRIVATE
+                           CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens")

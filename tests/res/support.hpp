@@ -1,4 +1,5 @@
-// Shared by the resgen tests: temporary folders, whole-file I/O and running the built tool.
+// Shared by the tests of the RES library and of the resgen tool: temporary folders, whole-file I/O
+// and running a built tool.
 #pragma once
 
 #include <cstddef>

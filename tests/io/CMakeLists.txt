@@ -1,0 +1,6 @@
+# Unit tests of the io layer (engine/io): PNG writing and decoding, our deflate, the file watch.
+crystals_add_gtest(io_png_test SOURCES png_test.cpp LIBS crystals_io stb ASAN)
+target_include_directories(io_png_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/temp_dir.hpp
+crystals_add_gtest(io_deflate_test SOURCES deflate_test.cpp LIBS crystals_io ZLIB::ZLIB ASAN)  # zlib inflates what we deflate
+# The poller of hot reload, without a GPU.
+crystals_add_gtest(io_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_io)
