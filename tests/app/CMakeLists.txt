@@ -22,7 +22,8 @@ set_tests_properties(app_sequence_test PROPERTIES LABELS app TIMEOUT 600 WORKING
 
 crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS crystals_app ASAN)
 
-# The overlay's data and its text runs, without a GPU.
-foreach(module overlay_data overlay_text_runs)
+# The app's modules without a GPU: the overlay's data and text runs, frame statistics, the scene
+# over time, --events.
+foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback)
   crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
 endforeach()
