@@ -2,5 +2,5 @@
 # and the checked POSIX file I/O they share. The engine's assets, the resgen tool and the tests
 # link it.
 crystals_add_layer(res
-  SOURCES archive.cpp crc32c.cpp io.cpp mapped_file.cpp text.cpp writer.cpp
+  SOURCES archive.cpp archive_file.cpp archive_table.cpp crc32c.cpp io.cpp mapped_file.cpp text.cpp writer.cpp
   PUBLIC_LIBS Threads::Threads)

@@ -28,6 +28,10 @@ struct EntryView {
 
 class MappedFile;
 class FileDescriptor;
+namespace detail {
+struct ArchiveBytes;
+struct EntryTable;
+}  // namespace detail
 
 // The largest entry table (with the header) openTable() reads into memory.
 inline constexpr std::uint64_t maxTableBytes = 16ull << 20;
@@ -69,9 +73,9 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
 
     // Index in the archive's entry table of entries()[i] (differs once the reserved checksum
     // entry sorts before it); used in messages.
-    std::uint32_t tableIndex(std::size_t i) const { return tableIndex_[i]; }
-    std::uint32_t byteOffset(std::size_t i) const { return offsets_[i]; }  // of entries()[i]
-    std::uint32_t dataSize(std::size_t i) const { return sizes_[i]; }      // of entries()[i]
+    std::uint32_t tableIndex(std::size_t i) const { return places_[i].tableIndex; }
+    std::uint32_t byteOffset(std::size_t i) const { return places_[i].offset; }  // of entries()[i]
+    std::uint32_t dataSize(std::size_t i) const { return places_[i].size; }      // of entries()[i]
 
     bool hasChecksums() const { return checksumEntry_.has_value(); }
     // The CRC-32C recorded for entries()[i], when the archive carries checksums.
@@ -89,7 +93,14 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
 
   private:
     Archive() = default;
+    // The checks of archive_table.hpp in turn, then the entries and checksums taken from them.
     void parse(Check check);
+    void takeEntries(const detail::EntryTable& table, const std::vector<std::uint32_t>& byName);
+    void takeChecksums(const detail::ArchiveBytes& archive, const detail::EntryTable& table);
+
+    struct Place {  // of a user entry, by entries() index
+        std::uint32_t tableIndex, offset, size;
+    };
 
     std::unique_ptr<MappedFile> mapping_;
     std::unique_ptr<FileDescriptor> file_;   // openTable()'s
@@ -97,10 +108,9 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
     std::vector<std::byte> checksumRecord_;  // openTable()'s
     std::span<const std::byte> bytes_;       // openTable(): the table only
     std::uint64_t fileSize_ = 0;
-    std::vector<std::uint32_t> offsets_, sizes_;  // of each user entry's data
     std::string label_;
     std::vector<EntryView> entries_;
-    std::vector<std::uint32_t> tableIndex_;
+    std::vector<Place> places_;          // one per user entry
     std::vector<std::uint32_t> sorted_;  // indexes into entries_, by name
     std::optional<EntryView> checksumEntry_;
     std::uint32_t checksumTableIndex_ = 0;
