@@ -1,4 +1,4 @@
-// Render pass 3 for headless runs, the output: frames in flight, each rendered and, when
+// The output stage of headless runs: frames in flight, each rendered and, when
 // asked, its final image copied into host memory for the PNG writer. Rows come back
 // bottom-up (GL order; see gl_conventions.hpp).
 #pragma once

@@ -1,5 +1,5 @@
 // Golden-image comparison. stb_image decodes (its implementation private to this file); writing
-// goes through the engine's crystals::writePng, which owns stb_image_write.
+// goes through the engine's crystals::writePng (engine/io: its own encoder, png_encode).
 #include "support/image_compare.hpp"
 
 #include <algorithm>
