@@ -85,15 +85,16 @@ TEST(Simulation, ModelsAtRestSitAtTheCrystalsPositions) {
 
 TEST(Simulation, EachModelFollowsItsOwnCrystalsAnimation) {
     SceneState scene;
-    triggerCrystal(scene, kEmerald, 0.0);     // up 2 units/s for 0.5 s
+    triggerCrystal(scene, kEmerald, 0.125);   // up 2 units/s for 0.5 s
     triggerCrystal(scene, kPolyhedron, 0.0);  // scale 1 -> 0 over 1 s
     triggerCrystal(scene, kTorusKnot, 0.0);   // one turn about +Y in 1 s
     const FrameState s = makeFrameState(scene, 0.25, 15, 100, 100, kDefaultFovDegrees);
     const glm::vec3 emerald = kCrystals[kEmerald].position;
     const glm::vec3 polyhedron = kCrystals[kPolyhedron].position;
     const glm::vec3 torus = kCrystals[kTorusKnot].position;
-    expectNear(place(s.models[kEmerald], glm::vec3(0.0f)), emerald + glm::vec3(0, 0.5f, 0));
-    expectNear(place(s.models[kEmerald], glm::vec3(1, 0, 0)), emerald + glm::vec3(1, 0.5f, 0));
+    // The emerald 0.125 s in, the others 0.25 s in.
+    expectNear(place(s.models[kEmerald], glm::vec3(0.0f)), emerald + glm::vec3(0, 0.25f, 0));
+    expectNear(place(s.models[kEmerald], glm::vec3(1, 0, 0)), emerald + glm::vec3(1, 0.25f, 0));
     expectNear(place(s.models[kPolyhedron], glm::vec3(1, 1, 1)), polyhedron + glm::vec3(0.75f));
     // A quarter turn about +Y (right-handed): +X goes to -Z.
     expectNear(place(s.models[kTorusKnot], glm::vec3(1, 0, 0)), torus + glm::vec3(0, 0, -1));
