@@ -12,24 +12,17 @@
 namespace crystals::test {
 namespace {
 
-bool g_redirectRefused = false;
-int onError(Display*, XErrorEvent* error) {
-    g_redirectRefused = error->error_code == BadAccess;
-    return 0;
-}
-
-// A window manager holds the root window's substructure redirection, which only one client
-// may select: asking for it is refused while one runs.
+// A window manager selects the root window's substructure redirection, which only one client
+// may hold. The root's event masks of all clients show it once twm holds it; reading them takes
+// nothing, where asking for the redirection here would hold it for a moment and make twm's own
+// request fail ("another window manager is already running") if they met.
 bool windowManagerRuns(const std::string& name) {
     Display* display = XOpenDisplay(name.c_str());
     if (!display) return false;
-    g_redirectRefused = false;
-    const auto previous = XSetErrorHandler(onError);
-    XSelectInput(display, DefaultRootWindow(display), SubstructureRedirectMask);
-    XSync(display, False);
-    XSetErrorHandler(previous);
+    XWindowAttributes root{};
+    const bool read = XGetWindowAttributes(display, DefaultRootWindow(display), &root) != 0;
     XCloseDisplay(display);
-    return g_redirectRefused;
+    return read && (root.all_event_masks & SubstructureRedirectMask) != 0;
 }
 
 }  // namespace
