@@ -122,10 +122,13 @@ Reflection parseReflection(std::string_view text, std::string_view label);
 
 // What a reflection (a .reflect read back) says that the program's SPIR-V modules do not: one
 // message per disagreement ("sampler 'noise': binding 2 in the reflection, 1 in the SPIR-V"),
-// empty when they agree. Checked: the uniform block's binding and size, each uniform's offset,
-// type, array count and stride, each sampler's name, binding and kind (both ways), the vertex
-// inputs' names and locations (both ways), the number of fragment outputs. Throws
-// std::runtime_error on a malformed module.
+// empty when they agree. Checked both ways (everything a module uses is declared, everything
+// declared is in a module): the uniform block (present or absent, its set, binding and size,
+// each member's name, offset, type, array count and stride), each sampler's name, set, binding
+// and kind, the vertex inputs' names, locations and types, the number of fragment outputs; and
+// the stages' own interface: each fragment input written by a vertex output at its location
+// with its type, the fragment output at location 0. Throws std::runtime_error on a malformed
+// module.
 std::vector<std::string> reflectionMismatches(const Reflection& r,
                                               const std::vector<uint32_t>& vertexSpirv,
                                               const std::vector<uint32_t>& fragmentSpirv);

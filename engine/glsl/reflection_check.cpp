@@ -1,6 +1,7 @@
 // A reflection against the interface its SPIR-V modules declare (reflectionMismatches).
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "glsl/program.hpp"
 #include "glsl/spirv_interface.hpp"
@@ -32,16 +33,30 @@ std::string spirvTypeOf(UniformType t) {
     return t == UniformType::Bool ? "uint" : std::string(uniformTypeName(t));
 }
 
-void checkBlock(const Reflection& r, const ModuleInterface& vs, const ModuleInterface& fs,
-                std::vector<std::string>& out) {
-    if (r.uniformBlockSize == 0) return;
-    std::vector<const detail::UniformBlock*> blocks;
-    for (const ModuleInterface* m : {&vs, &fs})
-        for (const auto& b : m->uniformBlocks) blocks.push_back(&b);
+using Blocks = std::vector<const detail::UniformBlock*>;
+
+// The block the reflection describes is the one every stage that uses uniforms declares.
+bool checkBlockPresence(const Reflection& r, const ModuleInterface& vs, const ModuleInterface& fs,
+                        const Blocks& blocks, std::vector<std::string>& out) {
+    for (const auto& [stage, m] : {std::pair{"vertex", &vs}, std::pair{"fragment", &fs}})
+        if (m->uniformBlocks.size() > 1)
+            out.push_back("uniform block: the " + std::string(stage) + " SPIR-V declares " +
+                          str(static_cast<uint32_t>(m->uniformBlocks.size())) +
+                          " uniform blocks; the reflection describes one");
     if (blocks.empty()) {
-        out.push_back("uniform block: the reflection declares one of " + str(r.uniformBlockSize) +
-                      " bytes, the SPIR-V none");
-        return;
+        if (r.uniformBlockSize != 0)
+            out.push_back("uniform block: the reflection declares one of " +
+                          str(r.uniformBlockSize) + " bytes, the SPIR-V none");
+        return false;
+    }
+    if (r.uniformBlockSize == 0) {
+        std::string members;
+        for (const BlockMember& m : blocks.front()->members)
+            members += (members.empty() ? "" : ", ") + m.name;
+        out.push_back("uniform block: the SPIR-V uses one (set " + str(blocks.front()->set) +
+                      " binding " + str(blocks.front()->binding) + ", members " + members +
+                      "), the reflection declares none");
+        return false;
     }
     for (const auto* b : blocks)
         if (b->set != 0 || b->binding != r.uniformBlockBinding) {
@@ -50,7 +65,33 @@ void checkBlock(const Reflection& r, const ModuleInterface& vs, const ModuleInte
                           " in the SPIR-V");
             break;
         }
-    uint32_t end = 0;
+    return true;
+}
+
+void checkMember(const Uniform& u, const BlockMember& m, std::vector<std::string>& out) {
+    const std::string what = "uniform '" + u.name + "': ";
+    if (m.offset != u.offset)
+        out.push_back(what + "offset " + str(u.offset) + " in the reflection, " + str(m.offset) +
+                      " in the SPIR-V");
+    if (m.type != spirvTypeOf(u.type))
+        out.push_back(what + "type " + std::string(uniformTypeName(u.type)) +
+                      " in the reflection, " + (m.type.empty() ? "another" : m.type) +
+                      " in the SPIR-V");
+    const uint32_t count = m.arrayStride != 0 ? m.arrayCount : 1;
+    if (count != u.arrayCount || m.arrayStride != u.arrayStride)
+        out.push_back(what + "array count " + str(u.arrayCount) + " stride " + str(u.arrayStride) +
+                      " in the reflection, count " + str(count) + " stride " + str(m.arrayStride) +
+                      " in the SPIR-V");
+}
+
+// Both ways: each uniform of the reflection is a member of the SPIR-V's block with its layout,
+// each member of a SPIR-V block is a uniform of the reflection, and the size is the members'.
+void checkBlock(const Reflection& r, const ModuleInterface& vs, const ModuleInterface& fs,
+                std::vector<std::string>& out) {
+    Blocks blocks;
+    for (const ModuleInterface* m : {&vs, &fs})
+        for (const auto& b : m->uniformBlocks) blocks.push_back(&b);
+    if (!checkBlockPresence(r, vs, fs, blocks, out)) return;
     for (const Uniform& u : r.uniforms) {
         const BlockMember* found = nullptr;
         for (const auto* b : blocks) {
@@ -58,26 +99,20 @@ void checkBlock(const Reflection& r, const ModuleInterface& vs, const ModuleInte
                                         [&](const BlockMember& bm) { return bm.name == u.name; });
             if (m != b->members.end()) found = &*m;
         }
-        const std::string what = "uniform '" + u.name + "': ";
-        if (!found) {
-            out.push_back(what + "not in the SPIR-V's uniform block");
-            continue;
-        }
-        const BlockMember& m = *found;
-        if (m.offset != u.offset)
-            out.push_back(what + "offset " + str(u.offset) + " in the reflection, " +
-                          str(m.offset) + " in the SPIR-V");
-        if (m.type != spirvTypeOf(u.type))
-            out.push_back(what + "type " + std::string(uniformTypeName(u.type)) +
-                          " in the reflection, " + (m.type.empty() ? "another" : m.type) +
-                          " in the SPIR-V");
-        const uint32_t count = m.arrayStride != 0 ? m.arrayCount : 1;
-        if (count != u.arrayCount || m.arrayStride != u.arrayStride)
-            out.push_back(what + "array count " + str(u.arrayCount) + " stride " +
-                          str(u.arrayStride) + " in the reflection, count " + str(count) +
-                          " stride " + str(m.arrayStride) + " in the SPIR-V");
-        end = std::max(end, m.offset + memberSize(m));
+        if (found)
+            checkMember(u, *found, out);
+        else
+            out.push_back("uniform '" + u.name + "': not in the SPIR-V's uniform block");
     }
+    uint32_t end = 0;
+    std::set<std::string> reported;
+    for (const auto* b : blocks)
+        for (const BlockMember& m : b->members) {
+            end = std::max(end, m.offset + memberSize(m));
+            if (!r.findUniform(m.name) && reported.insert(m.name).second)
+                out.push_back("uniform '" + m.name + "': in the SPIR-V's uniform block (offset " +
+                              str(m.offset) + "), not in the reflection");
+        }
     const uint32_t size = (end + 15u) & ~15u;
     if (size != r.uniformBlockSize)
         out.push_back("uniform block: size " + str(r.uniformBlockSize) + " in the reflection, " +
@@ -112,9 +147,11 @@ void checkSamplers(const Reflection& r, const ModuleInterface& vs, const ModuleI
                           (v.kind.empty() ? "another kind" : v.kind) + " in the SPIR-V");
     }
     for (const auto& [name, v] : declared)
-        if (v->hasBinding && !r.findSampler(name))
-            out.push_back("sampler '" + name + "': in the SPIR-V (binding " + str(v->binding) +
-                          "), not in the reflection");
+        if (!r.findSampler(name))
+            out.push_back(
+                "sampler '" + name + "': in the SPIR-V (" +
+                (v->hasBinding ? "binding " + str(v->binding) : std::string("no binding")) +
+                "), not in the reflection");
 }
 
 void checkVertexInputs(const Reflection& r, const ModuleInterface& vs,
@@ -129,11 +166,40 @@ void checkVertexInputs(const Reflection& r, const ModuleInterface& vs,
                           " in the reflection, " +
                           (v->hasLocation ? str(v->location) : std::string("none")) +
                           " in the SPIR-V");
+        else if (v->type != uniformTypeName(in.type))
+            out.push_back("vertex input '" + in.name + "': type " +
+                          std::string(uniformTypeName(in.type)) + " in the reflection, " +
+                          (v->type.empty() ? "another" : v->type) + " in the SPIR-V");
     }
     for (const auto& v : vs.inputs)
         if (std::none_of(r.vertexInputs.begin(), r.vertexInputs.end(),
                          [&](const VertexInput& in) { return in.name == v.name; }))
             out.push_back("vertex input '" + v.name + "': in the SPIR-V, not in the reflection");
+}
+
+// The stages' own interface, which no reflection line states: each fragment input is written
+// by the vertex stage at its location with its type (else it reads undefined values), and
+// the one fragment output is at location 0, the chain's colour target.
+void checkStageInterface(const ModuleInterface& vs, const ModuleInterface& fs,
+                         std::vector<std::string>& out) {
+    for (const auto& in : fs.inputs) {
+        const auto w = std::find_if(vs.outputs.begin(), vs.outputs.end(), [&](const auto& o) {
+            return o.hasLocation && in.hasLocation && o.location == in.location;
+        });
+        const std::string what = "fragment input '" + in.name + "' (" +
+                                 (in.type.empty() ? "another type" : in.type) + ", location " +
+                                 (in.hasLocation ? str(in.location) : std::string("none")) + "): ";
+        if (w == vs.outputs.end())
+            out.push_back(what + "no vertex output writes it");
+        else if (w->type != in.type)
+            out.push_back(what + "the vertex output there is '" + w->name + "' (" +
+                          (w->type.empty() ? "another type" : w->type) + ")");
+    }
+    for (const auto& o : fs.outputs)
+        if (!o.hasLocation || o.location != 0)
+            out.push_back("fragment output '" + o.name + "': location " +
+                          (o.hasLocation ? str(o.location) : std::string("none")) +
+                          " in the SPIR-V; the engine's colour target is at 0");
 }
 
 }  // namespace
@@ -147,6 +213,7 @@ std::vector<std::string> reflectionMismatches(const Reflection& r,
     checkBlock(r, vs, fs, out);
     checkSamplers(r, vs, fs, out);
     checkVertexInputs(r, vs, out);
+    checkStageInterface(vs, fs, out);
     if (fs.outputs.size() != r.fragmentOutputs)
         out.push_back("fragment outputs: " + str(r.fragmentOutputs) + " in the reflection, " +
                       str(static_cast<uint32_t>(fs.outputs.size())) + " in the SPIR-V");

@@ -251,6 +251,7 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
             iv.hasLocation = true;
             iv.location = l->second;
         }
+        if (type != pointee.end()) iv.type = types.nameOf(type->second);
         (v.storage == kStorageInput ? result.inputs : result.outputs).push_back(std::move(iv));
     }
     return result;

@@ -11,6 +11,7 @@ struct InterfaceVariable {
     std::string name;  // OpName; empty when the module carries none
     bool hasLocation = false;
     uint32_t location = 0;
+    std::string type;  // "float", "vec2", "ivec3"...; "" for any other type
 };
 
 struct BlockMember {

@@ -1,8 +1,8 @@
 // Programs that would draw a wrong picture are refused before any pipeline is built: an effect
 // that GL would not compile (a uniform redeclared; once a glslang crash), an effect with no
 // fragment output, and a baked program (resgen bake, then --assets) whose .reflect disagrees
-// with its SPIR-V (taken from another program, or edited), or whose SPIR-V is not valid (an id
-// bound past the limit, a module cut short: SIGSEGV in the driver before).
+// with its SPIR-V (taken from another program, or edited, either way round), or whose SPIR-V is not
+// valid (an id bound past the limit, a module cut short: SIGSEGV in the driver before).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -154,6 +154,34 @@ TEST_F(ProgramChecks, WrongBlockSizeIsRefused) {
         repack(baked, "pulse", replaced(reflect, "block 0 16\n", "block 0 32\n"));
     const std::string log = refused(archive, "pulse");
     EXPECT_CONTAINS(log, "uniform block: size 32 in the reflection, 16 from the SPIR-V's members");
+}
+
+// A .reflect that declares no uniform block for modules that use one: accepted before, it drew
+// with a layout lacking the block (a crash in lavapipe under --validate).
+TEST_F(ProgramChecks, NoBlockForModulesThatUseOneIsRefused) {
+    const fs::path baked = bake("pulse", "pulse.frag");
+    const std::string reflect = extract(baked, "programs/pulse.reflect");
+    const fs::path archive =
+        repack(baked, "pulse",
+               replaced(reflect, "block 0 16\nuniform time float 0 4 1 0\n", "block 0 0\n"));
+    const std::string log = refused(archive, "pulse");
+    EXPECT_CONTAINS(log, archive.string() + ": programs/pulse.reflect disagrees");
+    EXPECT_CONTAINS(log,
+                    "uniform block: the SPIR-V uses one (set 0 binding 0, members time), the "
+                    "reflection declares none");
+}
+
+// A uniform of the SPIR-V's block that the .reflect leaves out (its offset and size kept).
+TEST_F(ProgramChecks, MemberLeftOutOfTheReflectIsRefused) {
+    const fs::path baked = bake("uniforms", "uniforms.frag");
+    std::string reflect = extract(baked, "programs/uniforms.reflect");
+    const size_t at = reflect.find("uniform time ");
+    ASSERT_NE(at, std::string::npos) << reflect;
+    reflect.erase(at, reflect.find('\n', at) + 1 - at);
+    const fs::path archive = repack(baked, "uniforms", reflect);
+    const std::string log = refused(archive, "uniforms");
+    EXPECT_CONTAINS(log, "uniform 'time': in the SPIR-V's uniform block (offset ");
+    EXPECT_CONTAINS(log, "), not in the reflection");
 }
 
 // SPIR-V whose header claims more ids than any module may have: the driver crashed on it.

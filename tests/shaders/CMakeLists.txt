@@ -15,6 +15,10 @@ crystals_add_gtest(shaders_reflection_text_test SOURCES reflection_text_test.cpp
                    crystals_glsl crystals_test_process ASAN)
 target_compile_definitions(shaders_reflection_text_test PRIVATE ${shader_test_definitions})
 
+crystals_add_gtest(shaders_reflection_check_test SOURCES reflection_check_test.cpp support.cpp
+                   LIBS crystals_glsl crystals_test_process ASAN)
+target_compile_definitions(shaders_reflection_check_test PRIVATE ${shader_test_definitions})
+
 crystals_add_gtest(shaders_glslbake_test SOURCES glslbake_test.cpp support.cpp LIBS crystals_glsl
                    crystals_test_process)
 target_compile_definitions(shaders_glslbake_test PRIVATE ${shader_test_definitions}
