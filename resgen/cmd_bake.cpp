@@ -76,6 +76,11 @@ int runBake(Args args) {
         return exitData;
     }
     for (const std::string& w : program.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (const std::string problem = glsl::effectVertexInputProblem(program.reflection, vertex.path);
+        !problem.empty()) {
+        std::fprintf(stderr, "%s\n", problem.c_str());
+        return exitData;
+    }
     const std::string reflection = glsl::serializeReflection(program.reflection);
 
     const std::string base = "programs/" + *name;

@@ -78,4 +78,19 @@ inline std::string fullscreenVertexFor(std::string vertex, std::string_view frag
     return vertex;
 }
 
+// The effects' draw feeds no vertex attribute: one full-screen triangle built from gl_VertexID
+// (0, 1, 2), as post/fullscreen.vert does. A vertex stage that takes an input would read
+// undefined values (transparent black on lavapipe). Empty when the program has none, else one
+// "VERTEX_PATH: vertex input 'NAME' (TYPE, location N) is not fed: ..." line per input.
+inline std::string effectVertexInputProblem(const Reflection& r, const std::string& vertexPath) {
+    std::string problem;
+    for (const VertexInput& in : r.vertexInputs)
+        problem += (problem.empty() ? "" : "\n") + vertexPath + ": vertex input '" + in.name +
+                   "' (" + std::string(uniformTypeName(in.type)) + ", location " +
+                   std::to_string(in.location) +
+                   ") is not fed: the engine draws an effect as one full-screen triangle with no "
+                   "vertex attributes, only gl_VertexID (0, 1, 2), as post/fullscreen.vert uses";
+    return problem;
+}
+
 }  // namespace glsl

@@ -9,20 +9,11 @@
 #include "core/log.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "render/builtin_effects.hpp"
+#include "render/engine_uniforms.hpp"
 #include "res/io.hpp"
 
 namespace crystals {
 namespace {
-
-struct EngineUniform {
-    const char* name;
-    glsl::UniformType type;
-};
-constexpr EngineUniform kEngineUniforms[] = {{"time", glsl::UniformType::Float},
-                                             {"frame", glsl::UniformType::Int},
-                                             {"resolution", glsl::UniformType::Vec2},
-                                             {"mouse", glsl::UniformType::Vec2}};
-constexpr const char* kEngineSamplers[] = {"screenTexture", "depthTexture"};
 
 bool isBuiltinEffect(std::string_view name) {
     const auto names = builtinEffectNames();
@@ -53,6 +44,15 @@ void checkHasOutput(const ProgramBinary& effect, const std::string& where) {
     if (effect.reflection.fragmentOutputs == 0)
         throw Error(where + ": effect " + effect.name +
                     " declares no fragment output (expected one `out vec4`, at location 0)");
+}
+
+// What the chain's draw cannot feed, refused before any pipeline: no output, a vertex input.
+void checkEffectStages(const ProgramBinary& effect, const std::string& vertexWhere,
+                       const std::string& fragmentWhere) {
+    checkHasOutput(effect, fragmentWhere);
+    if (const std::string problem = glsl::effectVertexInputProblem(effect.reflection, vertexWhere);
+        !problem.empty())
+        throw Error(problem);
 }
 
 }  // namespace
@@ -86,7 +86,8 @@ void checkEffectInterface(const ProgramBinary& effect, const Log& log) {
     }
     if (!unknown.empty())
         log.warning("effect " + effect.name + ": the engine does not fill " + joined(unknown) +
-                    " (uniforms stay zero, samplers read black); it fills float time, int frame, "
+                    " (uniforms stay zero unless --uniform sets them, samplers read black); it "
+                    "fills float time, int frame, "
                     "vec2 resolution, vec2 mouse, sampler2D screenTexture and depthTexture");
 }
 
@@ -120,7 +121,7 @@ ProgramBinary ProgramLoader::compile(const Slot& slot) const {
                          std::move(program.fragmentSpirv), std::move(program.reflection),
                          slot.fragment.path};
     if (slot.effect) {
-        checkHasOutput(binary, slot.fragment.path);
+        checkEffectStages(binary, slot.vertex.path, slot.fragment.path);
         checkEffectInterface(binary, *log_);
     }
     return binary;
@@ -168,7 +169,13 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
         std::find(archived.begin(), archived.end(), entry.value) != archived.end();
     if (isBuiltinEffect(entry.value) && !(inArchive && !shaderDir_)) {
         LoadedProgram loaded = loadBuiltin(entry.value);
-        if (loaded.slot < 0) checkEffectInterface(loaded.binary, *log_);
+        if (loaded.slot < 0) {
+            const std::string base = "programs/" + entry.value;
+            checkEffectStages(loaded.binary,
+                              assets_->origin(base + ".vert.spv") + ": " + base + ".vert.spv",
+                              assets_->origin(base + ".frag.spv") + ": " + base + ".frag.spv");
+            checkEffectInterface(loaded.binary, *log_);
+        }
         return loaded;
     }
     if (!inArchive) {
@@ -189,7 +196,8 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
         throw Error(extra->label() + ": program " + entry.value + " has " +
                     std::to_string(binary.reflection.fragmentOutputs) +
                     " fragment outputs; exactly one is supported");
-    checkHasOutput(binary, extra->label() + ": programs/" + entry.value + ".frag.spv");
+    const std::string base = extra->label() + ": programs/" + entry.value;
+    checkEffectStages(binary, base + ".vert.spv", base + ".frag.spv");
     checkEffectInterface(binary, *log_);
     return {std::move(binary), -1};
 }
@@ -226,7 +234,7 @@ std::optional<ProgramLoader::Reload> ProgramLoader::finishReload(
                              std::move(result.program->fragmentSpirv),
                              std::move(result.program->reflection), slot.fragment.path};
         if (slot.effect) {
-            checkHasOutput(binary, slot.fragment.path);
+            checkEffectStages(binary, slot.vertex.path, slot.fragment.path);
             checkEffectInterface(binary, *log_);
         }
         return Reload{static_cast<int>(i), std::move(binary), result.compileMs};

@@ -16,6 +16,13 @@ namespace {
 std::vector<vk::VertexAttribute> vertexAttributes(const GpuProgram& program) {
     std::vector<vk::VertexAttribute> out;
     for (const auto& input : program.reflection().vertexInputs) {
+        using T = glsl::UniformType;
+        // The attributes are 32-bit floats: an integer input would read their bits undefined.
+        if (input.type != T::Float && input.type != T::Vec2 && input.type != T::Vec3 &&
+            input.type != T::Vec4)
+            throw Error("program " + program.name() + ": vertex input " + input.name +
+                        " is declared as " + std::string(glsl::uniformTypeName(input.type)) +
+                        "; the mesh provides floats: vec3 position, vec2 texCoord, vec3 normal");
         if (input.name == "position")
             out.push_back({input.location, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)});
         else if (input.name == "texCoord")
