@@ -10,6 +10,7 @@ crystals_add_layer(app
     interrupt.cpp
     overlay.cpp
     overlay_data.cpp
+    overlay_uniforms.cpp
     overlay_font.cpp
     overlay_panel.cpp
     overlay_plot.cpp

@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "app/headless.hpp"
-#include "cli/options.hpp"
 #include "app/window_app.hpp"
+#include "cli/options.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/instance.hpp"
@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
             }
             status = runWindow(options, log, report);
         }
+    } catch (const UsageError& e) {  // an option the loaded programs refuse (--uniform)
+        std::fprintf(stderr, "crystals: %s\nTry 'crystals --help'.\n", e.what());
+        return 2;
     } catch (const NoWindowError& e) {
         log.error(std::string(e.what()) + "; --headless renders off screen to a PNG");
         return kExitNoWindow;

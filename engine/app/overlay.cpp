@@ -29,7 +29,8 @@ const OverlayFrame* Overlay::build(const SceneState& scene, const FrameState& fr
     history_.describe(data_.frame);
     data_.effects.resize(renderer.effectCount());
     for (size_t i = 0; i < data_.effects.size(); ++i)
-        data_.effects[i] = {renderer.effectLabel(i), renderer.effectEnabled(i)};
+        data_.effects[i] = {renderer.effectLabel(i), renderer.effectEnabled(i),
+                            uniformSliders(renderer.effectUniforms(i))};
     data_.samples = renderer.samples();
     data_.sampleCounts = renderer.sampleChoices();
     return panel_.build(data_, input, actions);

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "app/overlay_uniforms.hpp"
 #include "app/simulation.hpp"
 
 namespace crystals {
@@ -50,6 +51,7 @@ struct FramePanel {
 struct EffectPanel {
     std::string label;
     bool enabled = true;
+    std::vector<UniformSlider> sliders;  // its own uniforms (app/overlay_uniforms.hpp)
 };
 
 struct OverlayData {

@@ -117,6 +117,13 @@ void effectRows(const OverlayData& data, OverlayActions& actions,
         const std::string label = std::to_string(i + 1) + ": " + data.effects[i].label;
         if (ImGui::Checkbox(label.c_str(), &on)) actions.toggleEffect = i;
         noteControl(controls, row + " box");
+        for (const UniformSlider& s : data.effects[i].sliders) {
+            float v = s.value;
+            ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+            if (ImGui::SliderFloat(s.label.c_str(), &v, s.min, s.max, "%.3f"))
+                actions.uniform = UniformMove{i, s.uniform, s.component, v};
+            noteControl(controls, row + " " + s.label);
+        }
         ImGui::PopID();
     }
     ImGui::BeginDisabled(count >= kMaxChainEffects);

@@ -37,13 +37,14 @@ struct OverlayActions {
     std::optional<float> fovDegrees;     // the field-of-view slider moved
     std::optional<ChainEdit> chainEdit;  // an effect moved or removed, a built-in appended
     std::optional<uint32_t> samples;     // an MSAA choice (samples per pixel)
+    std::optional<UniformMove> uniform;  // an effect's uniform slider moved
     bool toggleVsync = false;
     bool vsyncLockedClicked = false;  // the disabled vsync box: the app says why
 };
 
 // A control of a build: its name ("F", "normal emerald", "field of view", "effect 2 down",
-// "effect 2 box", "add", "add blur" while the combo is open, "MSAA 4x", "vsync") and its
-// rectangle in frame pixels.
+// "effect 2 box", "effect 2 gain" (a uniform's slider), "add", "add blur" while the combo is open,
+// "MSAA 4x", "vsync") and its rectangle in frame pixels.
 struct PanelControl {
     std::string name;
     glm::vec2 min, max;

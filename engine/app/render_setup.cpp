@@ -17,6 +17,7 @@ RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Dev
     RendererConfig config{extent, samples, o.effects};
     config.chain = o.chain;
     config.shaderDir = o.shaderDir;
+    config.uniforms = o.uniforms;
     config.log = &log;
     return config;
 }
@@ -35,7 +36,7 @@ Renderer createRenderer(const Options& o, VkExtent2D extent, const vk::Device& d
                         std::optional<OverlayAtlas> overlay) {
     RendererConfig config = rendererConfig(o, extent, device, log);
     config.overlayAtlas = std::move(overlay);
-    return wordedAs<UnknownEffect>("--effects: ", [&] { return Renderer(device, assets, config); });
+    return wordedAsChainOptions([&] { return Renderer(device, assets, config); });
 }
 
 AssetSource openAssets(const Options& o) {

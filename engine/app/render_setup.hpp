@@ -2,9 +2,10 @@
 // scene, both from the options.
 #pragma once
 
-#include "cli/options.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
+#include "cli/option_wording.hpp"
+#include "cli/options.hpp"
 #include "render/renderer.hpp"
 
 namespace crystals {
@@ -15,6 +16,17 @@ class Log;
 // with a warning), post chain and shader folder, logging to `log`.
 RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Device& device,
                               const Log& log);
+
+// Runs `f`, which makes a Renderer: its unknown --effects names are worded as that option (an
+// Error), its --uniform settings that fit no effect as a usage error (exit status 2).
+template <class F>
+decltype(auto) wordedAsChainOptions(F&& f) {
+    try {
+        return wordedAs<UnknownEffect>("--effects: ", f);
+    } catch (const UniformSettingError& e) {
+        throw UsageError(std::string("--uniform ") + e.what());
+    }
+}
 
 // The renderer of rendererConfig(), its unknown --effects names worded as that option.
 // `overlay`: the overlay's font, when it is drawn.

@@ -16,7 +16,6 @@
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
 #include "app/glfw_callbacks.hpp"
-#include "cli/option_wording.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/screenshot.hpp"
@@ -25,6 +24,7 @@
 #include "app/window_output.hpp"
 #include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
+#include "cli/option_wording.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/check.hpp"
@@ -61,8 +61,7 @@ class WindowApp final : public InputHandler {
         overlay_.setVsync(output_->vsync(), output_->vsyncLocked());
         RendererConfig config = rendererConfig(o, output_->extent(), device_, log);
         config.overlayAtlas = overlay_.atlas();
-        wordedAs<UnknownEffect>("--effects: ",
-                                [&] { renderer_.emplace(device_, assets_, config); });
+        wordedAsChainOptions([&] { renderer_.emplace(device_, assets_, config); });
         forwardInput(window_.handle(), *this);
     }
 
@@ -182,6 +181,8 @@ void WindowApp::apply(const OverlayActions& actions) {
     if (actions.trigger && triggerCrystal(scene_, *actions.trigger, now_))
         log_.info(std::string(kCrystals[*actions.trigger].name) + " started from the overlay");
     if (actions.fovDegrees) fov_ = *actions.fovDegrees;
+    if (const auto& m = actions.uniform)  // before any edit of the chain moves the effects
+        renderer_->setEffectUniform(m->effect, m->uniform, m->component, m->value);
     if (actions.toggleEffect) toggleEffect(*actions.toggleEffect);
     if (actions.chainEdit) editChain(*actions.chainEdit);
     if (actions.samples) setSamples(*actions.samples);

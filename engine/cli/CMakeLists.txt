@@ -12,5 +12,6 @@ crystals_add_layer(cli
     script_keys.cpp
     script_language.cpp
     text_values.cpp
+    uniform_option.cpp
     usage_error.cpp
   LAYERS core vk scene render)

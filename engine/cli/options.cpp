@@ -8,6 +8,7 @@
 #include "cli/option_parser.hpp"
 #include "cli/option_rules.hpp"
 #include "cli/option_values.hpp"
+#include "cli/uniform_option.hpp"
 
 namespace crystals {
 namespace {
@@ -59,6 +60,11 @@ const OptionSpec kOptions[] = {
      "Append a GL 3.3 fragment shader (in vec2 TexCoords; uniform sampler2D screenTexture) to "
      "the chain, compiled at run time and reloaded when the file changes. Repeatable.",
      parseEffectFile},
+    {"uniform", 0, "NAME=VALUE",
+     "Set an effect's own uniform: VALUE is a float or a vector, 1.5 or 0.2,0.4,1 (float, vec2 "
+     "to vec4); every effect declaring NAME gets it, or only EFFECT's as EFFECT:NAME=VALUE (a "
+     "--effects name or --effect path). Repeatable; the overlay shows them as sliders.",
+     parseUniform},
     {"shader-dir", 0, "DIR",
      "Compile the engine's shaders from DIR (laid out like shaders/) instead of the built-in "
      "programs, and reload them when they change.",

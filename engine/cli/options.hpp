@@ -14,6 +14,7 @@
 #include "cli/script_language.hpp"
 #include "cli/usage_error.hpp"
 #include "render/effect_entry.hpp"
+#include "render/uniform_setting.hpp"
 #include "scene/camera.hpp"
 
 namespace crystals {
@@ -62,6 +63,7 @@ struct Options {
     std::vector<EffectEntry> chain;
     std::vector<std::string> effects;       // one label per chain entry: its name or file path
     std::optional<std::string> shaderDir;   // --shader-dir DIR: engine shaders compiled from DIR
+    std::vector<UniformSetting> uniforms;   // --uniform [EFFECT:]NAME=VALUE, in order
     std::optional<CameraPose> camera;       // --camera X,Y,Z:DX,DY,DZ
     float fovDegrees = kDefaultFovDegrees;  // --fov DEG, in (0, 180)
     bool overlay = false;                   // --overlay: the overlay shown from the start

@@ -5,6 +5,7 @@ crystals_add_layer(render
     program.cpp
     program_limits.cpp
     uniforms.cpp
+    effect_uniforms.cpp
     uniform_ring.cpp
     descriptors.cpp
     mesh_buffers.cpp

@@ -55,14 +55,36 @@ PostChain::Effect PostChain::makeEffect(ProgramBinary binary) {
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(*device_, desc);
     DescriptorSet set = pool_->allocate(program->setLayout());
     UniformBlock uniforms(program->reflection(), program->name());
-    return {std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
+    std::vector<OwnUniform> own = ownUniformsOf(program->reflection());
+    return {std::move(program), std::move(pipeline), std::move(set), std::move(uniforms),
+            std::move(own)};
 }
 
 void PostChain::replaceProgram(size_t index, ProgramBinary program) {
     Effect& old = effects_.at(index);
     Effect effect = makeEffect(std::move(program));
     effect.enabled = old.enabled;
+    effect.own = carryOver(old.own, effect.program->reflection());
+    writeOwnUniforms(effect.own, effect.uniforms);
     old = std::move(effect);  // the old set goes back to the pool
+}
+
+void PostChain::setUniforms(std::span<const UniformSetting> settings,
+                            std::span<const std::string> labels) {
+    std::vector<EffectUniforms> effects;
+    for (size_t i = 0; i < effects_.size(); ++i)
+        effects.push_back({i < labels.size() ? &labels[i] : &effects_[i].program->name(),
+                           &effects_[i].program->reflection(), &effects_[i].own});
+    applyUniformSettings(settings, effects);
+    for (Effect& e : effects_) writeOwnUniforms(e.own, e.uniforms);
+}
+
+void PostChain::setOwnUniform(size_t index, size_t uniform, uint32_t component, float value) {
+    Effect& effect = effects_.at(index);
+    OwnUniform& u = effect.own.at(uniform);
+    if (component >= u.components) return;
+    u.value[component] = value;
+    writeOwnUniforms({u}, effect.uniforms);
 }
 
 void PostChain::edit(const ChainEdit& edit, std::optional<ProgramBinary> appended) {

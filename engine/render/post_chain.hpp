@@ -6,11 +6,13 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "render/chain_edit.hpp"
 #include "render/descriptors.hpp"
+#include "render/effect_uniforms.hpp"
 #include "render/frame_state.hpp"
 #include "render/program.hpp"
 #include "render/targets.hpp"
@@ -47,6 +49,16 @@ class PostChain {
     void edit(const ChainEdit& edit, std::optional<ProgramBinary> appended);
     // True when some effect samples depthTexture: the scene depth must then be kept, sampled.
     bool needsDepth() const;
+    // --uniform: each setting into the effects it names (`labels`: each effect's, in chain
+    // order). Throws UniformSettingError, nothing changed, when one does not fit
+    // (applyUniformSettings). The values survive hot reload while the uniform is declared.
+    void setUniforms(std::span<const UniformSetting> settings, std::span<const std::string> labels);
+    // Effect `index`'s own uniforms (render/effect_uniforms.hpp), with their values.
+    const std::vector<OwnUniform>& ownUniforms(size_t index) const {
+        return effects_.at(index).own;
+    }
+    // Component `component` of own uniform `uniform` of effect `index`, from the next frame.
+    void setOwnUniform(size_t index, size_t uniform, uint32_t component, float value);
 
   private:
     struct Effect {
@@ -54,6 +66,7 @@ class PostChain {
         vk::UniquePipeline pipeline;
         DescriptorSet set;
         UniformBlock uniforms;
+        std::vector<OwnUniform> own;  // in `uniforms` too
         bool enabled = true;
     };
 

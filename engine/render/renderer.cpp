@@ -139,6 +139,7 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       post_(device, takeBinaries(chain_), descriptors_, uploadPool_) {
     chain_.clear();
     scene_.clear();
+    post_.setUniforms(config.uniforms, labels_);
     // Always the archive's program: --shader-dir covers the scene and the effects.
     if (config.overlayAtlas)
         overlay_.emplace(device, loadProgram(assets, "overlay"), *config.overlayAtlas, uploadPool_,

@@ -31,6 +31,7 @@ struct RendererConfig {
     std::vector<std::string> effects;  // program names, in chain order (used when chain is empty)
     std::vector<EffectEntry> chain;    // the post chain (--effects names and --effect files)
     std::optional<std::string> shaderDir;  // --shader-dir: built-in programs compiled from it
+    std::vector<UniformSetting> uniforms;  // --uniform: effects' own uniforms (PostChain)
     const Log* log = nullptr;              // warnings and reloads (default: stderr, normal)
     // The overlay's font: given, the frame draws FrameState::overlay over the post chain.
     std::optional<OverlayAtlas> overlayAtlas;
@@ -74,6 +75,13 @@ class Renderer {
     // loaded; an appended built-in is loaded and its pipeline made. The device must be idle.
     // Throws crystals::Error, the chain unchanged, when the edit cannot apply.
     void editChain(const ChainEdit& edit);
+    // Effect `index`'s own uniforms and the overlay's slider moves (PostChain's).
+    const std::vector<OwnUniform>& effectUniforms(size_t index) const {
+        return post_.ownUniforms(index);
+    }
+    void setEffectUniform(size_t index, size_t uniform, uint32_t component, float value) {
+        post_.setOwnUniform(index, uniform, component, value);
+    }
     // MSAA changed on the overlay: the scene pass, its pipelines and the targets are made
     // again for `samples` (one the device supports); the device must be idle. Throws
     // crystals::Error, nothing changed, when an effect's depthTexture rules it out.

@@ -2,6 +2,7 @@
 # lavapipe under validation, checked against CPU references of a --effects none render.
 add_executable(effects_user_test user_effects_test.cpp hot_reload_test.cpp program_checks_test.cpp
                                  effect_limits_test.cpp asset_limits_test.cpp vertex_stage_test.cpp
+                                 uniform_option_test.cpp
                                  effects_support.cpp
                                  ${CMAKE_SOURCE_DIR}/tests/render/headless_run.cpp)
 target_include_directories(effects_user_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)

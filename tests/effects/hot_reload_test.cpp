@@ -176,6 +176,24 @@ TEST_F(HotReload, EffectFileRewrittenWhileRunning) {
         [&](int k) { expectSolid(framePath(workDir() / "reload", k), 0, 255, 0); });
 }
 
+// A --uniform value survives the reload of a program that still declares the uniform.
+TEST_F(HotReload, UniformValueSurvivesAReload) {
+    const fs::path file = workDir() / "gain.frag";
+    auto gainAs = [](const char* rgb) {
+        return std::string(
+                   "#version 330 core\nuniform float gain;\nout vec4 FragColor;\n"
+                   "void main() {\n    FragColor = vec4(") +
+               rgb + ", 1.0);\n}\n";
+    };
+    saveAtomically(file, gainAs("gain, 0.0, 0.0"));
+    runReload(
+        "gain", file, {"--effect", file.string(), "--uniform", "gain=0.4"},
+        [&] { saveAtomically(file, gainAs("0.0, gain, 0.0")); },
+        [&] { saveAtomically(file, gainAs("0.0, gain 0.0")); },
+        [&](int) { expectSolid(framePath(workDir() / "gain", 0), 102, 0, 0); },
+        [&](int k) { expectSolid(framePath(workDir() / "gain", k), 0, 102, 0); });
+}
+
 // A rewrite into a macro bomb is refused as a compile error is: logged, the run goes on.
 TEST_F(HotReload, EffectRewrittenIntoAMacroBombIsRefused) {
     const fs::path file = workDir() / "bomb.frag";

@@ -1,6 +1,7 @@
 # Unit tests of the engine's GPU-free modules: one executable per module, each linking the
 # layer it tests; all run again under ASan.
 foreach(module_layer options:app overlay_data:app overlay_text_runs:app chain_edit:render animation:scene matrices:scene
+                     uniform_option:cli overlay_uniforms:app effect_uniforms:render
                      camera:scene png:io deflate:io log:core)
   string(REPLACE ":" ";" pair ${module_layer})
   list(GET pair 0 module)

@@ -1,0 +1,49 @@
+// An effect's own uniforms: the members of its block the engine does not fill (see
+// render/engine_uniforms.hpp). Those of type float and vec2 to vec4, not arrays, take values
+// from --uniform and the overlay's sliders; any other stays zero.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "glsl/program.hpp"
+#include "render/uniform_setting.hpp"
+#include "render/uniforms.hpp"
+
+namespace crystals {
+
+struct OwnUniform {
+    std::string name;
+    uint32_t components = 1;         // 1 for a float, N for a vecN
+    std::array<float, 4> value{};    // what the effect reads now
+    std::array<float, 4> initial{};  // the --uniform value; zeros when none was given
+    bool given = false;              // a --uniform set it
+    bool operator==(const OwnUniform&) const = default;
+};
+
+// The settable own uniforms of a program, in block order, all zero.
+std::vector<OwnUniform> ownUniformsOf(const glsl::Reflection& reflection);
+// A reloaded program's own uniforms: one still declared with as many components keeps its
+// value (and --uniform value) from `old`; a new one starts at zero.
+std::vector<OwnUniform> carryOver(const std::vector<OwnUniform>& old,
+                                  const glsl::Reflection& reflection);
+// Copies every value into the effect's block.
+void writeOwnUniforms(const std::vector<OwnUniform>& own, UniformBlock& block);
+
+// One effect of the chain, as applyUniformSettings sees it.
+struct EffectUniforms {
+    const std::string* label;  // its --effects name or --effect path
+    const glsl::Reflection* reflection;
+    std::vector<OwnUniform>* own;
+};
+
+// Sets each setting in the effects it names (EFFECT: one whose label it is; none: every effect
+// declaring NAME). Checks all first: throws UniformSettingError, nothing changed, for an
+// EFFECT not in the chain, a NAME no such effect declares, or one of another type or count.
+void applyUniformSettings(std::span<const UniformSetting> settings,
+                          std::span<const EffectUniforms> effects);
+
+}  // namespace crystals
