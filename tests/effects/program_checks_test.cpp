@@ -17,6 +17,13 @@ using namespace crystals::test;
 
 namespace {
 
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "\"" << text << "\" lacks \"" << from << "\"";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
 class ProgramChecks : public EffectsTest {
   protected:
     // resgen bake --name NAME --frag effect(FRAG) -o DIR/NAME.res
@@ -60,6 +67,15 @@ class ProgramChecks : public EffectsTest {
         EXPECT_EQ(status, 0) << readFile(log);
         return archive;
     }
+    // pulse.frag baked, its .reflect's `from` replaced by `to`, repacked and run: the archive
+    // and the log of the refusal.
+    std::pair<fs::path, std::string> refusedPulse(const std::string& from,
+                                                  const std::string& to) const {
+        const fs::path baked = bake("pulse", "pulse.frag");
+        const std::string reflect = extract(baked, "programs/pulse.reflect");
+        const fs::path archive = repack(baked, "pulse", replaced(reflect, from, to));
+        return {archive, refused(archive, "pulse")};
+    }
     // A run of the archive's effect NAME, expected to fail with exit status 1.
     std::string refused(const fs::path& archive, const std::string& name) const {
         const RunResult r =
@@ -69,13 +85,6 @@ class ProgramChecks : public EffectsTest {
         return r.log;
     }
 };
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << "\"" << text << "\" lacks \"" << from << "\"";
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-}
 
 TEST_F(ProgramChecks, EffectWithoutOutputIsRefused) {
     const RunResult run = runCrystals("no_output", {"--effect", effect("no_output.frag")});
@@ -123,12 +132,8 @@ TEST_F(ProgramChecks, ReflectOfAnotherProgramIsRefused) {
 }
 
 TEST_F(ProgramChecks, MovedSamplerBindingIsRefused) {
-    const fs::path baked = bake("pulse", "pulse.frag");
-    const std::string reflect = extract(baked, "programs/pulse.reflect");
-    const fs::path archive = repack(baked, "pulse",
-                                    replaced(reflect, "sampler screenTexture sampler2D 1\n",
-                                             "sampler screenTexture sampler2D 2\n"));
-    const std::string log = refused(archive, "pulse");
+    const auto [archive, log] =
+        refusedPulse("sampler screenTexture sampler2D 1\n", "sampler screenTexture sampler2D 2\n");
     EXPECT_CONTAINS(log, archive.string());
     EXPECT_CONTAINS(log, "programs/pulse.reflect disagrees");
     EXPECT_CONTAINS(log,
@@ -137,34 +142,22 @@ TEST_F(ProgramChecks, MovedSamplerBindingIsRefused) {
 }
 
 TEST_F(ProgramChecks, WrongMemberOffsetIsRefused) {
-    const fs::path baked = bake("pulse", "pulse.frag");
-    const std::string reflect = extract(baked, "programs/pulse.reflect");
-    const fs::path archive =
-        repack(baked, "pulse",
-               replaced(reflect, "uniform time float 0 4 1 0\n", "uniform time float 4 4 1 0\n"));
-    const std::string log = refused(archive, "pulse");
+    const auto [archive, log] =
+        refusedPulse("uniform time float 0 4 1 0\n", "uniform time float 4 4 1 0\n");
     EXPECT_CONTAINS(log, archive.string());
     EXPECT_CONTAINS(log, "uniform 'time': offset 4 in the reflection, 0 in the SPIR-V");
 }
 
 TEST_F(ProgramChecks, WrongBlockSizeIsRefused) {
-    const fs::path baked = bake("pulse", "pulse.frag");
-    const std::string reflect = extract(baked, "programs/pulse.reflect");
-    const fs::path archive =
-        repack(baked, "pulse", replaced(reflect, "block 0 16\n", "block 0 32\n"));
-    const std::string log = refused(archive, "pulse");
+    const auto [archive, log] = refusedPulse("block 0 16\n", "block 0 32\n");
     EXPECT_CONTAINS(log, "uniform block: size 32 in the reflection, 16 from the SPIR-V's members");
 }
 
 // A .reflect that declares no uniform block for modules that use one: accepted before, it drew
 // with a layout lacking the block (a crash in lavapipe under --validate).
 TEST_F(ProgramChecks, NoBlockForModulesThatUseOneIsRefused) {
-    const fs::path baked = bake("pulse", "pulse.frag");
-    const std::string reflect = extract(baked, "programs/pulse.reflect");
-    const fs::path archive =
-        repack(baked, "pulse",
-               replaced(reflect, "block 0 16\nuniform time float 0 4 1 0\n", "block 0 0\n"));
-    const std::string log = refused(archive, "pulse");
+    const auto [archive, log] =
+        refusedPulse("block 0 16\nuniform time float 0 4 1 0\n", "block 0 0\n");
     EXPECT_CONTAINS(log, archive.string() + ": programs/pulse.reflect disagrees");
     EXPECT_CONTAINS(log,
                     "uniform block: the SPIR-V uses one (set 0 binding 0, members time), the "
