@@ -10,6 +10,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -538,6 +539,57 @@ TEST_P(Window, OverlayControlsSwitchMsaaVsyncAndEditTheChain) {
     const auto paths = screenshotsIn(dir, log);
     ASSERT_EQ(paths.size(), 2u) << log;
     EXPECT_GT(changedShare(t::loadPng(paths[0]), t::loadPng(paths[1]), 0.55, 0.55, 1, 1), 0.002);
+}
+
+// An effect's own uniform on the overlay (--uniform's slider): a click on the slider of gain,
+// unset so its range is [0, 1], sets a value inside it, and the next frames draw it.
+TEST_P(Window, UniformSliderChangesTheNextFrames) {
+    const fs::path dir = this->dir("uniform_slider");
+    fs::create_directories(dir);
+    const fs::path fx = dir / "tint.frag";
+    std::ofstream(fx)
+        << "#version 330 core\nuniform vec3 tint;\nuniform float gain;\n"
+           "out vec4 FragColor;\nvoid main() { FragColor = vec4(tint * gain, 1.0); }\n";
+    const OpenWindow window =
+        openWindow(program({"--size", "640x480", "--overlay", "--effect", fx.string(), "--uniform",
+                            "tint=1,1,1", "-l", "0"}),
+                   dir);
+    const pid_t pid = window.pid;
+    const std::string id = window.id;
+    if (id.empty()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    xdotool({"key", "--window", id, "p"});
+    EXPECT_TRUE(logShows(dir / "log.txt", "screenshot: wrote", 1)) << t::readFile(dir / "log.txt");
+    const auto at = controlCentre(dir / "log.txt", "effect 1 gain");
+    ASSERT_TRUE(at) << t::readFile(dir / "log.txt");
+    xdotool({"mousemove", "--window", id, (*at)[0], (*at)[1]});
+    xdotool({"click", "1"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    xdotool({"key", "--window", id, "p"});
+    EXPECT_TRUE(logShows(dir / "log.txt", "screenshot: wrote", 2)) << t::readFile(dir / "log.txt");
+    // Clean but for the load's one warning that the engine does not fill tint and gain.
+    xdotool({"key", "--window", id, "Escape"});
+    const auto [status, seconds] = exitAfter(pid);
+    const std::string log = t::readFile(dir / "log.txt");
+    EXPECT_EQ(status.value_or(-1), 0) << log;
+    EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
+    const size_t warning = log.find("[warning]");
+    EXPECT_EQ(log.find("[warning] effect " + fx.string() +
+                       ": the engine does not fill vec3 tint, "
+                       "float gain"),
+              warning)
+        << log;
+    EXPECT_EQ(log.find("[warning]", warning + 1), std::string::npos) << log;
+    const auto paths = screenshotsIn(dir, log);
+    ASSERT_EQ(paths.size(), 2u) << log;
+    // Between the two panels, at the bottom: black (gain 0), then grey.
+    const t::Image before = t::loadPng(paths[0]), after = t::loadPng(paths[1]);
+    const size_t i = (size_t(before.height - 10) * before.width + before.width / 2) * 4;
+    EXPECT_EQ(before.rgba[i], 0);
+    // Where in [0, 1] depends on the layout (the control spans the label too): not 0 nor 1.
+    EXPECT_GT(after.rgba[i], 25);
+    EXPECT_LT(after.rgba[i], 230);
+    EXPECT_EQ(after.rgba[i], after.rgba[i + 2]);
 }
 
 TEST_P(Window, CloseButtonExitsWithinASecond) {
