@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
             }
             status = runWindow(options, log, report);
         }
+    } catch (const UsageError& e) {  // an option the loaded programs refuse (--uniform)
+        std::fprintf(stderr, "crystals: %s\nTry 'crystals --help'.\n", e.what());
+        return 2;
     } catch (const NoWindowError& e) {
         log.error(std::string(e.what()) + "; --headless renders off screen to a PNG");
         return kExitNoWindow;

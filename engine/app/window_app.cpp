@@ -59,8 +59,7 @@ class WindowApp final : public InputHandler {
         overlay_.setVsync(output_->vsync(), output_->vsyncLocked());
         RendererConfig config = rendererConfig(o, output_->extent(), device_, log);
         config.overlayAtlas = overlay_.atlas();
-        wordedAs<UnknownEffect>("--effects: ",
-                                [&] { renderer_.emplace(device_, assets_, config); });
+        wordedAsChainOptions([&] { renderer_.emplace(device_, assets_, config); });
         forwardInput(window_.handle(), *this);
     }
 
@@ -177,6 +176,8 @@ void WindowApp::apply(const OverlayActions& actions) {
     if (actions.trigger && triggerCrystal(scene_, *actions.trigger, now_))
         log_.info(std::string(kCrystals[*actions.trigger].name) + " started from the overlay");
     if (actions.fovDegrees) fov_ = *actions.fovDegrees;
+    if (const auto& m = actions.uniform)  // before any edit of the chain moves the effects
+        renderer_->setEffectUniform(m->effect, m->uniform, m->component, m->value);
     if (actions.toggleEffect) toggleEffect(*actions.toggleEffect);
     if (actions.chainEdit && editChainAndLog(*renderer_, *actions.chainEdit, log_))
         title_.refresh(wallClock(), *renderer_);

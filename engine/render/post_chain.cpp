@@ -55,7 +55,9 @@ PostChain::Effect PostChain::makeEffect(ChainEffect entry) {
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(*device_, desc);
     DescriptorSet set = pool_->allocate(program->setLayout());
     UniformBlock uniforms(program->reflection(), program->name());
+    std::vector<OwnUniform> own = ownUniformsOf(program->reflection());
     Effect effect{std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
+    effect.own = std::move(own);
     effect.label = std::move(entry.label);
     effect.reloadKey = entry.reloadKey;
     return effect;
@@ -73,7 +75,24 @@ void PostChain::replaceProgram(size_t index, ProgramBinary program) {
     Effect& old = effects_.at(index);
     Effect effect = makeEffect({std::move(program), old.label, old.reloadKey});
     effect.enabled = old.enabled;
+    effect.own = carryOver(old.own, effect.program->reflection());
+    writeOwnUniforms(effect.own, effect.uniforms);
     old = std::move(effect);  // the old set goes back to the pool
+}
+
+void PostChain::setUniforms(std::span<const UniformSetting> settings) {
+    std::vector<EffectUniforms> effects;
+    for (Effect& e : effects_) effects.push_back({&e.label, &e.program->reflection(), &e.own});
+    applyUniformSettings(settings, effects);
+    for (Effect& e : effects_) writeOwnUniforms(e.own, e.uniforms);
+}
+
+void PostChain::setOwnUniform(size_t index, size_t uniform, uint32_t component, float value) {
+    Effect& effect = effects_.at(index);
+    OwnUniform& u = effect.own.at(uniform);
+    if (component >= u.components) return;
+    u.value[component] = value;
+    writeOwnUniforms({u}, effect.uniforms);
 }
 
 void PostChain::edit(const ChainEdit& edit, std::optional<ChainEffect> appended) {

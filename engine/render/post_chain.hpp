@@ -6,11 +6,13 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "render/chain_edit.hpp"
 #include "render/descriptors.hpp"
+#include "render/effect_uniforms.hpp"
 #include "render/frame_state.hpp"
 #include "render/program.hpp"
 #include "render/targets.hpp"
@@ -55,6 +57,16 @@ class PostChain {
     // built-in) added last for an Append. The device must be idle; bindTargets must run again
     // before recording.
     void edit(const ChainEdit& edit, std::optional<ChainEffect> appended);
+    // --uniform: each setting into the effects it names (by their labels). Throws
+    // UniformSettingError, nothing changed, when one does not fit (applyUniformSettings). The
+    // values survive hot reload while the uniform is declared.
+    void setUniforms(std::span<const UniformSetting> settings);
+    // Effect `index`'s own uniforms (render/effect_uniforms.hpp), with their values.
+    const std::vector<OwnUniform>& ownUniforms(size_t index) const {
+        return effects_.at(index).own;
+    }
+    // Component `component` of own uniform `uniform` of effect `index`, from the next frame.
+    void setOwnUniform(size_t index, size_t uniform, uint32_t component, float value);
 
   private:
     // Everything the chain keeps per entry, moved and removed as one.
@@ -65,6 +77,7 @@ class PostChain {
         UniformBlock uniforms;
         std::string label;
         int reloadKey = -1;
+        std::vector<OwnUniform> own;  // in `uniforms` too
         bool enabled = true;
     };
 

@@ -155,6 +155,7 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       post_(device, std::move(chain_), descriptors_, uploadPool_) {
     chain_.clear();
     scene_.clear();
+    post_.setUniforms(config.uniforms);
     // Always the archive's program: --shader-dir covers the scene and the effects.
     if (config.overlayAtlas)
         overlay_.emplace(device, loadProgram(assets, "overlay"), *config.overlayAtlas, uploadPool_,
