@@ -6,27 +6,31 @@
 
 namespace crystals {
 
-FrameOutput::FrameOutput(std::string out, std::optional<uint32_t> frames, const Log& log)
-    : out_(std::move(out)), pattern_(isFramePattern(out_)), frames_(frames), log_(&log) {}
+FrameOutput::FrameOutput(OutputTarget target, std::optional<uint32_t> frames, const Log& log)
+    : target_(std::move(target)), frames_(frames), log_(&log) {}
+
+std::string FrameOutput::pathOf(uint32_t frame) const {
+    return target_.kind == OutputKind::PngPattern ? framePath(target_.path, frame) : target_.path;
+}
 
 void FrameOutput::checkWritable() const {
-    crystals::checkWritable(framePath(out_, 0));
+    crystals::checkWritable(pathOf(0));
 }
 
 bool FrameOutput::wants(uint32_t frame) const {
-    return pattern_ || (frames_ && frame + 1 == *frames_);
+    return target_.kind == OutputKind::PngPattern || (frames_ && frame + 1 == *frames_);
 }
 
 void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
                         std::span<const uint8_t> rgba, bool bottomUp) const {
-    const std::string path = framePath(out_, frame);
-    writePng(path, width, height, rgba, bottomUp);
-    if (!pattern_) log_->normal("wrote " + path);
+    const std::string path = pathOf(frame);
+    writePng(path, width, height, rgba, bottomUp);  // throws before any rename when it fails
+    if (target_.kind != OutputKind::PngPattern) log_->normal("wrote " + path);
 }
 
 void FrameOutput::finish(uint32_t framesDrawn) const {
-    if (pattern_ && framesDrawn > 0)
-        log_->normal("wrote " + std::to_string(framesDrawn) + " frames as " + out_);
+    if (target_.kind == OutputKind::PngPattern && framesDrawn > 0)
+        log_->normal("wrote " + std::to_string(framesDrawn) + " frames as " + target_.path);
 }
 
 }  // namespace crystals

@@ -1,5 +1,6 @@
-// --out: the frames a run writes as PNG, every frame of a pattern (frame-%04d.png), else the
-// last one, each named in the log or, for a pattern, all of them in one line at the end.
+// --out as PNG: every frame of a pattern (frame-%04d.png), else the last one (a file, standard
+// output or a descriptor), each named in the log or, for a pattern, all of them in one line at
+// the end.
 #pragma once
 
 #include <cstdint>
@@ -7,29 +8,33 @@
 #include <span>
 #include <string>
 
+#include "cli/output_target.hpp"
+
 namespace crystals {
 
 class Log;
 
 class FrameOutput {
   public:
-    // `frames`: how many frames the run draws, if known; one file is the last of them (none
-    // written when unknown).
-    FrameOutput(std::string out, std::optional<uint32_t> frames, const Log& log);
+    // `target`: a PNG kind (not a video). `frames`: how many frames the run draws, if known;
+    // one file is the last of them (none written when unknown).
+    FrameOutput(OutputTarget target, std::optional<uint32_t> frames, const Log& log);
 
     // Fails (crystals::Error naming the path) when the first file cannot be created, so that
     // a run fails before it renders.
     void checkWritable() const;
     // Whether frame `frame` is written.
     bool wants(uint32_t frame) const;
+    // Frame `frame`'s PNG, renamed into place (and logged) only once it is complete.
     void write(uint32_t frame, uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
                bool bottomUp) const;
     // After `framesDrawn` frames: a pattern's summary line.
     void finish(uint32_t framesDrawn) const;
 
   private:
-    std::string out_;
-    bool pattern_;
+    std::string pathOf(uint32_t frame) const;
+
+    OutputTarget target_;
     std::optional<uint32_t> frames_;
     const Log* log_;
 };

@@ -39,7 +39,7 @@ class SequenceOutput {
     const Log* log_;
     std::string path_;
     uint32_t width_, height_;
-    FrameOutput files_;
+    std::optional<FrameOutput> files_;  // the PNG kinds
     std::unique_ptr<VideoOutput> video_;
     std::optional<EncoderQueue> queue_;  // destroyed before video_, which its thread writes
 };

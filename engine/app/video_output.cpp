@@ -13,7 +13,6 @@
 #include <cstring>
 #include <vector>
 
-#include "cli/frame_pattern.hpp"
 #include "core/error.hpp"
 #include "res/io.hpp"
 
@@ -75,8 +74,10 @@ int waitForExit(pid_t pid) {
 
 }  // namespace
 
-VideoOutput::VideoOutput(const std::string& path, uint32_t width, uint32_t height) : path_(path) {
-    const std::string ext = outputExtension(path);
+VideoOutput::VideoOutput(const std::string& path, VideoContainer container, uint32_t width,
+                         uint32_t height)
+    : path_(path) {
+    const std::string ext = containerName(container);
     const std::string ffmpeg = findFfmpeg();
     if (ffmpeg.empty())
         throw Error("cannot write \"" + path + "\": a video needs the ffmpeg program, which is " +

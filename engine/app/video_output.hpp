@@ -10,6 +10,8 @@
 #include <span>
 #include <string>
 
+#include "cli/output_target.hpp"
+
 namespace res {
 class AtomicOutput;
 }
@@ -20,7 +22,7 @@ class VideoOutput {
   public:
     // Starts ffmpeg; throws crystals::Error naming the Debian package when it is not in PATH,
     // and for a destination that cannot be written. mp4 and webm need an even width and height.
-    VideoOutput(const std::string& path, uint32_t width, uint32_t height);
+    VideoOutput(const std::string& path, VideoContainer container, uint32_t width, uint32_t height);
     // Unless finished: ffmpeg stopped, the temporary removed.
     ~VideoOutput();
     VideoOutput(const VideoOutput&) = delete;

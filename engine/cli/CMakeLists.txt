@@ -9,8 +9,9 @@ crystals_add_layer(cli
     option_rules.cpp
     option_values.cpp
     options.cpp
+    output_target.cpp
     script_keys.cpp
     script_language.cpp
     text_values.cpp
     usage_error.cpp
-  LAYERS core vk scene render)
+  LAYERS core res vk scene render)

@@ -1,7 +1,6 @@
 #include "cli/option_rules.hpp"
 
 #include "cli/crystal_keys.hpp"
-#include "cli/frame_pattern.hpp"
 #include "cli/options.hpp"
 #include "cli/usage_error.hpp"
 
@@ -16,18 +15,22 @@ void checkOptionRules(const Options& o) {
     if (!window && !o.listGpus && !o.script.empty())
         throw UsageError("--script drives the window; off screen, --events presses " +
                          crystalKeyList() + " by frame");
-    if (window && o.outGiven && !o.framesGiven && !isFramePattern(o.out))
+    if (o.benchmark && o.outGiven)
+        throw UsageError("--out " + o.out.path +
+                         ": --benchmark takes no --out (it writes no file; it prints its frame "
+                         "times on standard output)");
+    if (window && o.outGiven && o.out.kind == OutputKind::Video)
+        throw UsageError("--out " + o.out.path +
+                         ": videos are written by --headless runs; the window writes PNGs");
+    if (window && o.outGiven && !o.framesGiven && o.out.kind != OutputKind::PngPattern)
         throw UsageError(
             "--out: in the window the frame written is the last of --frames N; add "
             "--frames, or give a pattern such as frame-%04d.png for every frame");
-    if (window && o.outGiven && isVideoPath(o.out))
-        throw UsageError("--out " + o.out +
-                         ": videos are written by --headless runs; the window writes PNGs");
     if (o.firstFrameGiven) {
         if (window)
             throw UsageError("--first-frame: for --headless runs (the window starts at frame 0)");
-        if (!o.benchmark && !isFramePattern(o.out) && !isVideoPath(o.out))
-            throw UsageError("--first-frame: --out \"" + o.out +
+        if (!o.benchmark && o.out.onePng())
+            throw UsageError("--first-frame: --out \"" + o.out.path +
                              "\" is one PNG; a piece of a sequence needs a pattern such as "
                              "frame-%04d.png (or a video)");
         if (uint64_t{o.firstFrame} + o.frames - 1 > std::numeric_limits<uint32_t>::max())

@@ -5,8 +5,8 @@ namespace crystals {
 
 struct Options;
 
-// Throws UsageError for --script off screen, and for a single --out in the window without
-// --frames (which frame would it be?).
+// Throws UsageError for --script off screen, --out with --benchmark, a video or a single --out
+// in the window without --frames (which frame would it be?), and --first-frame with one PNG.
 void checkOptionRules(const Options& options);
 
 }  // namespace crystals

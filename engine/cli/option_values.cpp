@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "cli/crystal_keys.hpp"
-#include "cli/frame_pattern.hpp"
 #include "cli/options.hpp"
 #include "cli/text_values.hpp"
 #include "cli/usage_error.hpp"
@@ -74,22 +73,7 @@ void parseFirstFrame(Options& o, std::string_view value, const std::string& name
 }
 
 void parseOut(Options& o, std::string_view value, const std::string& name) {
-    if (!isValidOutput(value)) {
-        failExpected(name,
-                     "a PNG path, or a pattern with exactly one integer conversion such as "
-                     "frame-%04d.png (%% for a literal %)",
-                     value);
-    }
-    // A pattern writes one file per frame: none of them can be standard output or a descriptor.
-    if (isFramePattern(std::string(value)) &&
-        (value.starts_with("-") || value.starts_with("/dev/fd/") ||
-         value.starts_with("/proc/self/fd/") || value.starts_with("/dev/std"))) {
-        failExpected(name,
-                     "a pattern naming files (- is standard output, for one PNG, not a "
-                     "pattern)",
-                     value);
-    }
-    o.out = std::string(value);
+    o.out = parseOutputTarget(value, name);
     o.outGiven = true;
 }
 

@@ -44,8 +44,8 @@ const OptionSpec kOptions[] = {
     {"out", 0, "PATH",
      "Output: one PNG (the last frame; - for standard output), a pattern such as "
      "frame-%04d.png (every frame), or a video: .mp4 or .webm at 60 frames/s, .gif at 50, encoded "
-     "by the ffmpeg program; headless default crystals.png. In the window the last frame is "
-     "that of --frames.",
+     "by the ffmpeg program (extensions in any case; others are refused); headless default "
+     "crystals.png. In the window the last frame is that of --frames.",
      parseOut},
     {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",
      parseEvents},

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "cli/output_target.hpp"
 #include "cli/script_language.hpp"
 #include "cli/usage_error.hpp"
 #include "render/effect_entry.hpp"
@@ -53,7 +54,7 @@ struct Options {
     uint32_t frames = 1;                                      // --frames N, >= 1
     uint32_t firstFrame = 0;  // --first-frame K: the frames drawn are K .. K + frames - 1
     bool firstFrameGiven = false;
-    std::string out = "crystals.png";  // --out PATH: one PNG, or a printf-style %d pattern
+    OutputTarget out;  // --out PATH: one PNG (default crystals.png), a %d pattern, a video
     // Given on the command line: the window then stops after --frames and writes --out.
     bool framesGiven = false, outGiven = false;
     std::vector<KeyEvent> events;  // --events "F@0,G@12"

@@ -305,6 +305,29 @@ TEST_F(Cli, PatternOnStandardOutputIsAUsageError) {
     }
 }
 
+// A name whose extension is not one crystals writes, a pattern for a video and --out with
+// --benchmark are usage errors naming --out, what was given and what it takes; nothing is
+// written. Extensions match in any case.
+TEST_F(Cli, OutNamesWhatItWrites) {
+    for (const char* out : {"x.avi", "x.jpg", "x", "v-%03d.mp4"}) {
+        const auto r = headless({"--out", out});
+        EXPECT_EQ(r.status, 2) << out << "\n" << r.output;
+        EXPECT_CONTAINS(r.output, std::string("--out: expected a "));
+        EXPECT_CONTAINS(r.output, std::string("got \"") + out + "\"");
+        EXPECT_CONTAINS(r.output, "ending in .png");
+    }
+    EXPECT_CONTAINS(headless({"--out", "x.avi"}).output, ".png (one PNG), .mp4, .webm or .gif");
+    const auto bench =
+        run({"--benchmark", "--gpu", "llvmpipe", "--size", "64x36", "--out", "b.png"});
+    EXPECT_EQ(bench.status, 2) << bench.output;
+    EXPECT_CONTAINS(bench.output, "--out b.png: --benchmark takes no --out");
+    for (const char* name : {"x.avi", "x.jpg", "x", "v-%03d.mp4", "v-000.mp4", "b.png"})
+        EXPECT_FALSE(fs::exists(work() / name)) << name;
+    const auto upper = headless({"--out", "SHOT.PNG"});
+    ASSERT_EQ(upper.status, 0) << upper.output;
+    expectOnlyAPng(readFile(work() / "SHOT.PNG"));
+}
+
 TEST_F(Cli, OutFifoIsWrittenInPlaceForItsReader) {
     const fs::path fifo = work() / "frames.fifo";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);

@@ -41,7 +41,7 @@ TEST(Options, Defaults) {
     EXPECT_EQ(o.width, 1280u);
     EXPECT_EQ(o.height, 720u);
     EXPECT_EQ(o.frames, 1u);
-    EXPECT_EQ(o.out, "crystals.png");
+    EXPECT_EQ(o.out.path, "crystals.png");
     EXPECT_TRUE(o.events.empty());
     EXPECT_TRUE(o.effects.empty());
     EXPECT_FALSE(o.camera);
@@ -122,14 +122,35 @@ TEST(Options, Frames) {
 }
 
 TEST(Options, Out) {
-    EXPECT_EQ(parse({"--headless", "--out", "shot.png"}).out, "shot.png");
-    EXPECT_EQ(parse({"--out=frames/frame-%04d.png"}).out, "frames/frame-%04d.png");
-    EXPECT_EQ(parse({"--out", "100%%-%d.png"}).out, "100%%-%d.png");
+    EXPECT_EQ(parse({"--headless", "--out", "shot.png"}).out.path, "shot.png");
+    EXPECT_EQ(parse({"--out=frames/frame-%04d.png"}).out.path, "frames/frame-%04d.png");
+    EXPECT_EQ(parse({"--out", "100%%-%d.png"}).out.path, "100%%-%d.png");
     for (const char* bad : {"a%s.png", "%d-%d.png", "frame%.png", "x%", "%ld.png", "%f.png", ""}) {
         const std::string e = errorOf({"--out", bad});
         EXPECT_CONTAINS(e, "--out: expected a PNG path, or a pattern with exactly one integer");
         EXPECT_CONTAINS(e, std::string("got \"") + bad + "\"");
     }
+}
+
+// --out is parsed once into the kind of output every user switches on.
+TEST(Options, OutTarget) {
+    EXPECT_EQ(parse({}).out.kind, OutputKind::PngFile);
+    EXPECT_EQ(parse({"--headless", "--out", "a.Png"}).out.kind, OutputKind::PngFile);
+    EXPECT_EQ(parse({"--out", "f-%04d.PNG"}).out.kind, OutputKind::PngPattern);
+    const Options video = parse({"--headless", "--out", "anim.WebM"});
+    EXPECT_EQ(video.out.kind, OutputKind::Video);
+    EXPECT_EQ(video.out.container, VideoContainer::Webm);
+    EXPECT_EQ(parse({"--headless", "--out", "a.gif"}).out.container, VideoContainer::Gif);
+    const Options dash = parse({"--headless", "--out", "-"});
+    EXPECT_EQ(dash.out.kind, OutputKind::StandardOutput);
+    EXPECT_EQ(dash.out.descriptor, 1);
+    const Options fd = parse({"--headless", "--out", "/dev/fd/3"});
+    EXPECT_EQ(fd.out.kind, OutputKind::Descriptor);
+    EXPECT_EQ(fd.out.descriptor, 3);
+    EXPECT_EQ(parse({"--headless", "--out", "/dev/null"}).out.kind, OutputKind::PngFile);
+    EXPECT_CONTAINS(errorOf({"--headless", "--out", "a.jpg"}), "got \"a.jpg\"");
+    EXPECT_CONTAINS(errorOf({"--headless", "--out", "f-%d.gif"}), "a pattern ending in .png");
+    EXPECT_CONTAINS(errorOf({"--benchmark", "--out", "b.png"}), "--benchmark takes no --out");
 }
 
 // The window writes --out only with the frame it names: the last of --frames, or every frame of
