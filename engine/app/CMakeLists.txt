@@ -2,6 +2,7 @@ crystals_add_layer(app
   SOURCES
     camera_motion.cpp
     event_playback.cpp
+    encoder_process.cpp
     encoder_queue.cpp
     frame_output.cpp
     frame_stats.cpp

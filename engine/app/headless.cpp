@@ -12,12 +12,12 @@
 #include "app/event_playback.hpp"
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
-#include "cli/option_wording.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
+#include "cli/option_wording.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"
 #include "render/readback.hpp"
@@ -168,14 +168,15 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
         if (k > first) finish(k - 1);
     }
     if (k > first) finish(k - 1);
-    if (const int signal = interrupts.received()) {
+    // finish() waits for the encoders; a signal ends those waits too (it returns false).
+    const bool finished = interrupts.received() == 0 && (!output || output->finish(o.frames));
+    if (const int signal = finished ? 0 : interrupts.received()) {
         if (output) output->interrupt();
         progress.end(k - first);
         log.warning(std::string(::strsignal(signal)) + ": stopped after " +
                     std::to_string(k - first) + " frame(s); only complete files are left");
         return 128 + signal;
     }
-    if (output) output->finish(o.frames);
     progress.end(o.frames);
     if (o.benchmark) printBenchmark(times, o, gpu.properties.deviceName);
     return 0;

@@ -34,4 +34,8 @@ int InterruptWatch::received() const {
     return gReceived;
 }
 
+int interruptReceived() {
+    return gReceived;
+}
+
 }  // namespace crystals

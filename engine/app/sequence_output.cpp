@@ -1,5 +1,6 @@
 #include "app/sequence_output.hpp"
 
+#include "app/interrupt.hpp"
 #include "cli/options.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"
@@ -43,24 +44,32 @@ bool SequenceOutput::wants(uint32_t frame) const {
 }
 
 void SequenceOutput::take(uint32_t frame, std::span<const uint8_t> rgba) {
-    if (queue_)
-        queue_->push(frame, rgba);
-    else
-        files_->write(frame, width_, height_, rgba, gl::kImagesBottomUp);
+    try {
+        if (queue_)
+            queue_->push(frame, rgba);
+        else
+            files_->write(frame, width_, height_, rgba, gl::kImagesBottomUp);
+    } catch (const Interrupted&) {
+        // The encoder's wait ended by a signal: the render loop sees it and stops.
+    }
 }
 
 size_t SequenceOutput::pending() const {
     return queue_ ? queue_->pending() : 0;
 }
 
-void SequenceOutput::finish(uint32_t framesDrawn) {
-    if (queue_) queue_->drain();
-    if (video_) {
-        video_->finish();
-        log_->normal("wrote " + std::to_string(framesDrawn) + " frames to " + path_);
-        return;
+bool SequenceOutput::finish(uint32_t framesDrawn) {
+    try {
+        if (queue_) queue_->drain();
+        if (video_) video_->finish();
+    } catch (const Interrupted&) {
+        return false;
     }
-    files_->finish(framesDrawn);
+    if (video_)
+        log_->normal("wrote " + std::to_string(framesDrawn) + " frames to " + path_);
+    else
+        files_->finish(framesDrawn);
+    return true;
 }
 
 void SequenceOutput::interrupt() {

@@ -26,12 +26,15 @@ class SequenceOutput {
     ~SequenceOutput();
 
     bool wants(uint32_t frame) const;
-    // Frame `frame`'s pixels, rows bottom-up; waits while the encoders are behind.
+    // Frame `frame`'s pixels, rows bottom-up; waits while the encoders are behind (a wait that
+    // SIGINT or SIGTERM ends drops the frame: the render loop stops on the signal).
     void take(uint32_t frame, std::span<const uint8_t> rgba);
     // Frames taken and not yet on disk (or in ffmpeg).
     size_t pending() const;
-    // Every frame taken is written; a video is complete and renamed into place.
-    void finish(uint32_t framesDrawn);
+    // Every frame taken is written; a video is complete and renamed into place. Throws
+    // crystals::Error when a writer failed (nothing incomplete is left or logged); false when
+    // a signal ended the wait (then interrupt()).
+    bool finish(uint32_t framesDrawn);
     // After a signal: the PNGs already taken are written; a video is discarded (no file).
     void interrupt();
 

@@ -1,15 +1,16 @@
 // --out anim.mp4 | .webm | .gif: raw RGBA frames streamed on a pipe to the ffmpeg program at
-// 60 frames/s. ffmpeg writes a temporary file in the destination's folder, renamed over the
-// destination once ffmpeg has ended well; on any failure or interruption it is removed.
+// 60 frames/s. ffmpeg writes a temporary file in the destination's folder (the container named
+// with -f), renamed over the destination only once ffmpeg has exited 0 without reporting an
+// error; on any failure or interruption it is removed and any old file is left as it was.
 #pragma once
-
-#include <sys/types.h>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
+#include "app/encoder_process.hpp"
 #include "cli/output_target.hpp"
 
 namespace res {
@@ -28,19 +29,19 @@ class VideoOutput {
     VideoOutput(const VideoOutput&) = delete;
     VideoOutput& operator=(const VideoOutput&) = delete;
 
-    // One frame, rows bottom-up (GL order). Throws crystals::Error naming ffmpeg when it ended.
+    // One frame, rows bottom-up (GL order). Throws crystals::Error quoting ffmpeg when it
+    // ended, Interrupted when a signal came while ffmpeg did not read.
     void write(std::span<const uint8_t> rgba);
-    // Closes the stream, waits for ffmpeg and renames the file into place; throws naming
-    // ffmpeg when it failed.
+    // Closes the stream, waits for ffmpeg and renames the file into place; throws
+    // crystals::Error quoting ffmpeg when it failed, Interrupted on a signal.
     void finish();
 
   private:
-    void stopEncoder();
+    [[noreturn]] void fail(const std::string& what, int status);
 
     std::string path_;
     std::unique_ptr<res::AtomicOutput> file_;
-    int pipe_ = -1;  // ffmpeg's standard input
-    pid_t ffmpeg_ = -1;
+    std::optional<EncoderProcess> ffmpeg_;  // before file_ goes: it writes the temporary
 };
 
 }  // namespace crystals

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "sequence_support.hpp"
 #include "support/image_compare.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
@@ -37,30 +38,6 @@ struct Result {
     int status;
     std::string output;  // stdout and stderr
 };
-
-// The children of `pid` (its threads' children lists), for ffmpeg under crystals.
-std::vector<pid_t> childrenOf(pid_t pid) {
-    std::vector<pid_t> children;
-    const fs::path tasks = "/proc/" + std::to_string(pid) + "/task";
-    std::error_code ec;
-    for (const auto& task : fs::directory_iterator(tasks, ec)) {
-        std::ifstream in(task.path() / "children");
-        pid_t child;
-        while (in >> child) children.push_back(child);
-    }
-    return children;
-}
-
-// Waits up to `seconds` for `ready`; false on time-out.
-template <typename F>
-bool waitUntil(F ready, double seconds) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (!ready()) {
-        if (std::chrono::steady_clock::now() > deadline) return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return true;
-}
 
 class Sequence : public testing::Test {
   protected:
@@ -84,22 +61,6 @@ class Sequence : public testing::Test {
 
     Result headless(const std::vector<std::string>& args) { return run(command(args)); }
 
-    // The names in `dir` (not recursive), sorted.
-    static std::set<std::string> namesIn(const fs::path& dir) {
-        std::set<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir))
-            names.insert(entry.path().filename().string());
-        return names;
-    }
-
-    // Names in `dir` that are temporaries of an atomic write (".NAME.tmp-...").
-    static std::vector<std::string> temporariesIn(const fs::path& dir) {
-        std::vector<std::string> found;
-        for (const std::string& name : namesIn(dir))
-            if (name.find(".tmp-") != std::string::npos) found.push_back(name);
-        return found;
-    }
-
     // ffprobe's value of `entry` for the first video stream (after counting frames).
     static std::string probe(const fs::path& video, const std::string& entry) {
         std::string value = output(
@@ -118,22 +79,6 @@ class Sequence : public testing::Test {
                               "-y", png.string()});
         EXPECT_EQ(r.status, 0) << r.output;
         return png;
-    }
-
-    // ffmpeg's pid once `crystals` runs it and its temporary exists, and frames have flowed
-    // for half a second; 0 after 60 s without.
-    pid_t streamingFfmpeg(pid_t crystals) const {
-        pid_t ffmpeg = 0;
-        const bool started = waitUntil(
-            [&] {
-                const auto children = childrenOf(crystals);
-                if (!children.empty()) ffmpeg = children.front();
-                return ffmpeg > 0 && temporariesIn(work()).size() == 1;
-            },
-            60);
-        if (!started) return 0;
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        return ffmpeg;
     }
 
   private:
@@ -292,7 +237,7 @@ TEST_F(Sequence, FfmpegKilledHalfWayIsAnError) {
     const fs::path log = work() / "killed.log";
     const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.mp4"}, "64x36"),
                             {.cwd = work(), .log = log});
-    const pid_t ffmpeg = streamingFfmpeg(pid);
+    const pid_t ffmpeg = streamingFfmpeg(pid, work());
     ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n"
                          << readFile(log);  // frames are flowing
     ASSERT_EQ(::kill(ffmpeg, SIGKILL), 0);
@@ -337,7 +282,7 @@ TEST_F(Sequence, SigtermLeavesNoHalfVideo) {
     const fs::path log = work() / "terminated.log";
     const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.webm"}, "64x36"),
                             {.cwd = work(), .log = log});
-    const pid_t ffmpeg = streamingFfmpeg(pid);
+    const pid_t ffmpeg = streamingFfmpeg(pid, work());
     ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n" << readFile(log);
     ASSERT_EQ(::kill(pid, SIGTERM), 0);
     const std::optional<int> status = waitFor(pid, 30);
