@@ -10,8 +10,9 @@ add_test(NAME app_cli_test COMMAND app_cli_test --gtest_brief=1)
 set_tests_properties(app_cli_test PROPERTIES LABELS app WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
-# (Debian packages parallel and ffmpeg), real signals.
-add_executable(app_sequence_test sequence_test.cpp)
+# (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
+# disk through sh's ulimit -f, an ffmpeg that stops reading).
+add_executable(app_sequence_test sequence_test.cpp video_test.cpp)
 target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
                                                 crystals_test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(app_sequence_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
@@ -21,14 +22,3 @@ set_tests_properties(app_sequence_test PROPERTIES LABELS app TIMEOUT 600 WORKING
                                                   ${CMAKE_CURRENT_BINARY_DIR})
 
 crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS crystals_app ASAN)
-
-# Outputs that cannot be completed: a full disk (RLIMIT_FSIZE through sh's ulimit), an ffmpeg
-# that stops reading while crystals gets SIGINT.
-add_executable(app_video_test video_test.cpp)
-target_link_libraries(app_video_test PRIVATE crystals_options crystals_test_process
-                                             crystals_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(app_video_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
-add_dependencies(app_video_test crystals)
-add_test(NAME app_video_test COMMAND app_video_test --gtest_brief=1)
-set_tests_properties(app_video_test PROPERTIES LABELS app TIMEOUT 300 WORKING_DIRECTORY
-                                               ${CMAKE_CURRENT_BINARY_DIR})

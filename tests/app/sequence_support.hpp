@@ -1,5 +1,6 @@
-// What the sequence and video tests share: the children of a crystals process (its ffmpeg),
-// bounded waits, and the names a run leaves in its folder.
+// What the sequence and video tests share (CRYSTALS_BIN defined by the build): the command, the
+// children of a crystals process (its ffmpeg), bounded waits, and the names a run leaves in
+// its folder.
 #pragma once
 
 #include <sys/types.h>
@@ -13,6 +14,17 @@
 #include <vector>
 
 namespace crystals::test {
+
+// `crystals` headless on lavapipe under validation at `size`, then `args`: the blur and events
+// that start all three animations (160x90 and a few frames keep each run short).
+inline std::vector<std::string> headlessCommand(const std::vector<std::string>& args,
+                                                const std::string& size = "160x90") {
+    std::vector<std::string> all = {CRYSTALS_BIN, "--headless", "--validate",   "--gpu",
+                                    "llvmpipe",   "--size",     size,           "--effects",
+                                    "blur",       "--events",   "F@0,G@10,H@20"};
+    all.insert(all.end(), args.begin(), args.end());
+    return all;
+}
 
 // The children of `pid` (its threads' children lists), for ffmpeg under crystals.
 inline std::vector<pid_t> childrenOf(pid_t pid) {

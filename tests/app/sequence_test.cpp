@@ -28,9 +28,6 @@ using namespace crystals::test;
 
 namespace {
 
-// 160x90 and a few frames keep each run short; the events start all three animations.
-const std::vector<std::string> kScene = {"--effects", "blur", "--events", "F@0,G@10,H@20"};
-
 #define EXPECT_CONTAINS(haystack, needle) \
     EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
@@ -45,11 +42,7 @@ class Sequence : public testing::Test {
 
     static std::vector<std::string> command(const std::vector<std::string>& args,
                                             const std::string& size = "160x90") {
-        std::vector<std::string> all = {CRYSTALS_BIN, "--headless", "--validate", "--gpu",
-                                        "llvmpipe",   "--size",     size};
-        all.insert(all.end(), kScene.begin(), kScene.end());
-        all.insert(all.end(), args.begin(), args.end());
-        return all;
+        return headlessCommand(args, size);
     }
 
     Result run(const std::vector<std::string>& argv,

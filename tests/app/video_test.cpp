@@ -46,15 +46,6 @@ class Video : public testing::Test {
   protected:
     const fs::path& work() const { return dir_.path(); }
 
-    static std::vector<std::string> command(const std::vector<std::string>& args,
-                                            const std::string& size = "160x90") {
-        std::vector<std::string> all = {CRYSTALS_BIN, "--headless", "--validate",   "--gpu",
-                                        "llvmpipe",   "--size",     size,           "--effects",
-                                        "blur",       "--events",   "F@0,G@10,H@20"};
-        all.insert(all.end(), args.begin(), args.end());
-        return all;
-    }
-
     // `argv` under a shell that limits the size of every file it and its children write
     // (ulimit -f) and ignores SIGXFSZ, so that such writes fail instead of killing them.
     static std::vector<std::string> onAFullDisk(const std::vector<std::string>& argv) {
@@ -82,7 +73,8 @@ class Video : public testing::Test {
 TEST_F(Video, FullDiskVideoIsAnErrorQuotingFfmpegAndKeepsTheOldFile) {
     for (const std::string name : {"v.mp4", "v.webm", "v.gif"}) {
         writeOld(work() / name);
-        const auto [status, log] = run(onAFullDisk(command({"--frames", "30", "--out", name})));
+        const auto [status, log] =
+            run(onAFullDisk(headlessCommand({"--frames", "30", "--out", name})));
         EXPECT_EQ(status, 1) << name << "\n" << log;
         EXPECT_CONTAINS(log, "cannot write \"" + name + "\"");
         EXPECT_CONTAINS(log, "ffmpeg said:");
@@ -96,14 +88,14 @@ TEST_F(Video, FullDiskVideoIsAnErrorQuotingFfmpegAndKeepsTheOldFile) {
 // The PNG writers likewise: no frame of a pattern, and no single PNG, is renamed into place
 // or reported when its write failed.
 TEST_F(Video, FullDiskPngsAreErrorsAndLeaveNoFrame) {
-    auto [status, log] = run(onAFullDisk(command({"--frames", "3", "--out", "f-%d.png"})));
+    auto [status, log] = run(onAFullDisk(headlessCommand({"--frames", "3", "--out", "f-%d.png"})));
     EXPECT_EQ(status, 1) << log;
     EXPECT_CONTAINS(log, "File too large");
     EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
     EXPECT_EQ(namesIn(work()), std::set<std::string>{"run.log"});
 
     writeOld(work() / "one.png");
-    std::tie(status, log) = run(onAFullDisk(command({"--out", "one.png"})));
+    std::tie(status, log) = run(onAFullDisk(headlessCommand({"--out", "one.png"})));
     EXPECT_EQ(status, 1) << log;
     EXPECT_CONTAINS(log, "cannot write \"one.png\": File too large");
     EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
@@ -116,7 +108,7 @@ TEST_F(Video, FullDiskPngsAreErrorsAndLeaveNoFrame) {
 // no temporary, and leave no ffmpeg behind.
 TEST_F(Video, SigintEndsARunWhoseFfmpegStoppedReading) {
     const fs::path log = work() / "stopped.log";
-    const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.mp4"}, "64x36"),
+    const pid_t pid = spawn(headlessCommand({"--frames", "1000000", "--out", "anim.mp4"}, "64x36"),
                             {.cwd = work(), .log = log});
     const pid_t ffmpeg = streamingFfmpeg(pid, work());
     ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n" << readFile(log);
