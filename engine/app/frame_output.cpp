@@ -13,8 +13,8 @@ std::string FrameOutput::pathOf(uint32_t frame) const {
     return target_.kind == OutputKind::PngPattern ? framePath(target_.path, frame) : target_.path;
 }
 
-void FrameOutput::checkWritable() const {
-    crystals::checkWritable(pathOf(0));
+void FrameOutput::checkWritable(uint32_t firstFrame) const {
+    crystals::checkWritable(pathOf(firstFrame));
 }
 
 bool FrameOutput::wants(uint32_t frame) const {

@@ -20,9 +20,9 @@ class FrameOutput {
     // one file is the last of them (none written when unknown).
     FrameOutput(OutputTarget target, std::optional<uint32_t> frames, const Log& log);
 
-    // Fails (crystals::Error naming the path) when the first file cannot be created, so that
-    // a run fails before it renders.
-    void checkWritable() const;
+    // Fails (crystals::Error naming the path) when the first file, that of `firstFrame` for a
+    // pattern, cannot be created, so that a run fails before it renders.
+    void checkWritable(uint32_t firstFrame = 0) const;
     // Whether frame `frame` is written.
     bool wants(uint32_t frame) const;
     // Frame `frame`'s PNG, renamed into place (and logged) only once it is complete.

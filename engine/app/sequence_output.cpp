@@ -18,7 +18,7 @@ SequenceOutput::SequenceOutput(const Options& o, const Log& log)
             return;
         case OutputKind::PngPattern: {
             files_.emplace(o.out, o.firstFrame + o.frames, log);
-            files_->checkWritable();
+            files_->checkWritable(o.firstFrame);
             const unsigned threads = encoderThreads();
             queue_.emplace(
                 threads, queueCapacity(frameBytes, threads),
