@@ -146,15 +146,20 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
         if (k > first) finish(k - 1);
     }
     if (k > first) finish(k - 1);
-    if (const int signal = interrupts.received()) {
-        progress.end(k - first, nullptr);  // no waiting for a video that is discarded
+    // Then the encoders' last waits, which a signal ends too (finish() returns false).
+    const bool drawnAll = interrupts.received() == 0;
+    bool finished = false;
+    if (drawnAll) {
+        progress.end(count, output ? &*output : nullptr);
+        finished = !output || output->finish(o.frames);
+    }
+    if (const int signal = finished ? 0 : interrupts.received()) {
+        if (!drawnAll) progress.end(k - first, nullptr);  // no waiting for a video discarded
         if (output) output->interrupt();
         log.warning(std::string(::strsignal(signal)) + ": stopped after " +
                     std::to_string(k - first) + " frame(s); only complete files are left");
         return 128 + signal;
     }
-    progress.end(count, output ? &*output : nullptr);
-    if (output) output->finish(o.frames);
     if (o.benchmark)
         std::cout << benchmarkJson(times, o, {gpu.properties.deviceName, renderer.samples()})
                   << std::endl;

@@ -9,9 +9,10 @@ crystals_add_layer(cli
     option_rules.cpp
     option_values.cpp
     options.cpp
+    output_target.cpp
     script_keys.cpp
     script_language.cpp
     text_values.cpp
     uniform_option.cpp
     usage_error.cpp
-  LAYERS core vk scene render)
+  LAYERS core files vk scene render)
