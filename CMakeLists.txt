@@ -45,6 +45,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # engine/io/image_decode.cpp (libspng-dev)
 # engine/io (libdeflate-dev): SIMD CRC-32 and Adler-32 for the PNG frames (png_encode, zlib_literals)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# engine/window/wayland_frames.cpp (libwayland-dev): frame callbacks of a Wayland window
+pkg_check_modules(WAYLAND_CLIENT REQUIRED IMPORTED_TARGET wayland-client)
 # Dear ImGui (libimgui-dev): the overlay (render/overlay_pass, app/overlay_panel). Its headers
 # are third-party: SYSTEM, so that our warnings do not apply to them.
 pkg_check_modules(IMGUI REQUIRED imgui)

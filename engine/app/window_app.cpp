@@ -1,7 +1,7 @@
 // The window loop: events, script steps and gamepad; the camera moved by the frame time; one
 // frame drawn and presented (app/window_output.hpp), which is recreated when the framebuffer
 // changes size or presentation reports it stale; the loop sleeps in glfwWaitEvents while the
-// window is minimised.
+// window is minimised or, on Wayland, while the compositor does not show it.
 #include "app/window_app.hpp"
 
 #include <chrono>
@@ -16,7 +16,6 @@
 #include "app/frame_output.hpp"
 #include "app/frame_stats.hpp"
 #include "app/glfw_callbacks.hpp"
-#include "cli/option_wording.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
 #include "app/screenshot.hpp"
@@ -25,11 +24,13 @@
 #include "app/window_output.hpp"
 #include "app/window_stats.hpp"
 #include "assets/asset_source.hpp"
+#include "cli/option_wording.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "vk/check.hpp"
 #include "vk/instance.hpp"
 #include "window/input.hpp"
+#include "window/wayland_frames.hpp"
 #include "window/window.hpp"
 
 namespace crystals {
@@ -87,6 +88,7 @@ class WindowApp final : public InputHandler {
     const Log& log_;
     GlfwLibrary glfw_;
     Window window_;
+    WaylandFrames wayland_{window_.handle()};  // frame callbacks, the compositor's connection
     vk::Instance instance_;
     Surface surface_;
     vk::GpuInfo gpu_;
@@ -278,13 +280,15 @@ int WindowApp::run() {
     for (uint32_t tick = 0; !glfwWindowShouldClose(window_.handle()); ++tick) {
         now_ = scripted ? fixedFrameTime(tick) : wallClock();
         glfwPollEvents();
+        if (const auto lost = wayland_.connectionError()) throw Error(*lost);
         script_.play(tick);
         if (glfwWindowShouldClose(window_.handle())) break;
 
         const VkExtent2D fb = window_.framebufferExtent();
-        if (fb.width == 0 || fb.height == 0 || window_.iconified()) {
-            // Minimised (0x0 on some systems, iconified with its size kept on X11): sleep until
-            // something happens; a script keeps its pace.
+        if (fb.width == 0 || fb.height == 0 || window_.iconified() ||
+            wayland_.hidden(wallClock())) {
+            // Minimised (0x0 on some systems, iconified with its size kept on X11; on Wayland,
+            // no frame callback): sleep until something happens; a script keeps its pace.
             if (scripted)
                 glfwWaitEventsTimeout(1.0 / kFixedFrameRate);
             else
@@ -316,6 +320,7 @@ int WindowApp::run() {
         if (const auto layout = overlay_.layoutChange()) log_.info(*layout);
         if (log_.enabled(LogLevel::Debug))
             if (const auto controls = overlay_.controlsChange()) log_.debug(*controls);
+        wayland_.beforePresent();
         const auto status =
             output_->draw(*renderer_, state, screenshotWanted_ || writeOut ? &shot : nullptr);
         apply(actions);
@@ -323,6 +328,7 @@ int WindowApp::run() {
             stale = true;  // drawn again after recreation; a screenshot stays wanted
             continue;
         }
+        wayland_.presented(wallClock());
         stale = status == PresentFrames::Status::Stale;
         if (screenshotWanted_) {
             saveScreenshot(shot, log_);
@@ -338,6 +344,8 @@ int WindowApp::run() {
         title_.frameDrawn(wall, *renderer_);
     }
 
+    // GLFW ends the loop with a close request when the compositor goes away: not a quit.
+    if (const auto lost = wayland_.connectionError(true)) throw Error(*lost);
     if (out_) out_->finish(frame);
     const std::string summary = windowSummary(frame, times, output_->extent(), output_->describe());
     if (!summary.empty()) log_.normal(summary);

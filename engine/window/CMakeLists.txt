@@ -1,6 +1,7 @@
-# GLFW's native X11 accessors are looked up at run time (x11_image_present.cpp), so that a
-# Wayland-only GLFW still starts.
+# GLFW's native X11 and Wayland accessors are looked up at run time (x11_image_present.cpp,
+# wayland_frames.cpp), so that a GLFW built for either platform alone still starts.
+# wayland-client (libwayland-dev): the frame callbacks of the window's Wayland surface.
 crystals_add_layer(window
-  SOURCES window.cpp input.cpp x11_image_present.cpp x11_frames.cpp
+  SOURCES window.cpp input.cpp x11_image_present.cpp x11_frames.cpp wayland_frames.cpp
   LAYERS core vk scene render
-  PRIVATE_LIBS glfw X11::X11)
+  PRIVATE_LIBS glfw X11::X11 PkgConfig::WAYLAND_CLIENT)

@@ -26,6 +26,12 @@ CRYSTALS_PACKAGES=(
                                              # overlay (Dear ImGui builds its draw lists)
     libgtest-dev                             # tests/
     xvfb xdotool                             # tests/window: an X server and its input
+    weston                                   # tests/wayland: Weston 10, its headless back end
+                                             # (libweston-10-0), desktop shell and
+                                             # weston-screenshooter
+    libwayland-dev                           # engine/window/wayland_frames: frame callbacks
+    libwayland-cursor0 libwayland-egl1       # tests/wayland: what the Wayland GLFW (unpacked by
+    libxkbcommon0                            # crystals_fetch_wayland_glfw, not installed) loads
     twm xfonts-base xfonts-75dpi             # tests/window/minimise_test: a window manager; twm
                                              # needs the core font "variable" (xfonts-75dpi)
     time                                     # scripts/bench: peak memory (/usr/bin/time)
@@ -67,6 +73,43 @@ crystals_install_missing() {
     "${sudo[@]}" apt-get update -q >&2 || return 1
     DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends \
         "${missing[@]}" >&2 || return 1
+}
+
+# tests/wayland and scripts/bench window: GLFW's Wayland build, Debian's libglfw3-wayland of
+# libglfw3-dev's version, unpacked into build/wayland-glfw/ (lib/ holds libglfw.so.3). It is
+# never installed: it conflicts with the libglfw3 the build links. Fetched here, where the
+# packages are, so that the CMake build needs no network; the .deb is kept, so only the first
+# run needs it. Where it cannot be fetched, says why and goes on: the Wayland tests then skip.
+crystals_fetch_wayland_glfw() {
+    local dir="$CRYSTALS_ROOT/build/wayland-glfw" version deb lib
+    version=$(dpkg-query -W -f='${Version}' libglfw3-dev 2>/dev/null) || {
+        echo "crystals: libglfw3-dev is not installed; no Wayland GLFW to fetch" >&2
+        return 0
+    }
+    [ -e "$dir/lib/libglfw.so.3" ] && [ "$(cat "$dir/version" 2>/dev/null)" = "$version" ] &&
+        return 0
+    deb="$dir/libglfw3-wayland.deb"
+    mkdir -p "$dir" || return 1
+    if [ "$(dpkg-deb -f "$deb" Version 2>/dev/null)" != "$version" ]; then
+        rm -rf "$dir/download" && mkdir -p "$dir/download" || return 1
+        local get=(apt-get download -q "libglfw3-wayland=$version")
+        if ! (cd "$dir/download" && "${get[@]}") >"$dir/download.log" 2>&1; then
+            # No package lists yet (a fresh root): read them, as root only.
+            [ "$(id -u)" -eq 0 ] && apt-get update -q >>"$dir/download.log" 2>&1 &&
+                (cd "$dir/download" && "${get[@]}") >>"$dir/download.log" 2>&1
+        fi
+        local got=("$dir"/download/libglfw3-wayland_*.deb)
+        if [ ! -f "${got[0]}" ]; then
+            echo "crystals: could not fetch libglfw3-wayland $version (apt-get download;" \
+                "$dir/download.log); the Wayland tests will skip" >&2
+            return 0
+        fi
+        mv "${got[0]}" "$deb" && rm -rf "$dir/download" || return 1
+    fi
+    rm -rf "$dir/root" "$dir/lib" && dpkg-deb -x "$deb" "$dir/root" || return 1
+    lib=$(find "$dir/root" -name libglfw.so.3 -printf '%h\n' | head -n 1)
+    [ -n "$lib" ] || { echo "crystals: $deb holds no libglfw.so.3" >&2; return 1; }
+    ln -s "${lib#"$dir/"}" "$dir/lib" && echo "$version" >"$dir/version"
 }
 
 # crystals_build PRESET [TARGET...]: configure (once) and build with a CMake preset.

@@ -1,0 +1,18 @@
+# The window on Wayland: the crystals binary with Debian's Wayland GLFW (libglfw3-wayland,
+# unpacked into the build tree by scripts/lib/common.sh's crystals_fetch_wayland_glfw, never
+# installed: it conflicts with libglfw3) on a headless Weston 10 that each test starts and
+# stops. Release only (label wayland): each test starts a compositor and several programs.
+set(CRYSTALS_WAYLAND_GLFW "${PROJECT_SOURCE_DIR}/build/wayland-glfw/lib" CACHE PATH
+    "Folder holding the Wayland build of libglfw.so.3 for tests/wayland")
+add_executable(wayland_test wayland_test.cpp wayland_rules_test.cpp wayland_fixture.cpp
+                            weston_session.cpp screen_search.cpp)
+target_link_libraries(wayland_test PRIVATE crystals_options crystals_test_support
+                                           crystals_test_process GTest::gtest_main)
+target_compile_definitions(wayland_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+                                                CRYSTALS_WAYLAND_GLFW="${CRYSTALS_WAYLAND_GLFW}")
+add_dependencies(wayland_test crystals)
+if(NOT CRYSTALS_SANITIZE)
+  add_test(NAME wayland_test COMMAND wayland_test --gtest_brief=1)
+  set_tests_properties(wayland_test PROPERTIES LABELS "wayland;window" TIMEOUT 600
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+endif()
