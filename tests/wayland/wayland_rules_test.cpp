@@ -32,13 +32,18 @@ class WaylandRules : public t::WaylandTest, public testing::WithParamInterface<s
         return args;
     }
     // Starts crystals with `args`, waits for its first screenshot, then measures its CPU
-    // over two seconds once a second has passed; the process is left running.
+    // over two seconds once a second has passed; the process is left running, and must still
+    // run then: a loop that draws unseen frames at full speed would have played its script
+    // (600 ticks, 10 s when paced at 60 Hz) to the end instead.
     double cpuWhileUnseen(const fs::path& dir, const std::vector<std::string>& args, pid_t& pid) {
         pid = t::spawn(program(vsync(args)), options(dir));
         EXPECT_TRUE(t::logShows(dir / "log.txt", "screenshot: wrote", 1))
             << t::readFile(dir / "log.txt");
         std::this_thread::sleep_for(std::chrono::seconds(1));
-        return coreShare(pid, 2.0);
+        const double share = coreShare(pid, 2.0);
+        EXPECT_FALSE(t::waitFor(pid, 0.0).has_value())
+            << "the script ran to its end unseen: " << t::readFile(dir / "log.txt");
+        return share;
     }
 };
 
@@ -49,7 +54,7 @@ TEST_P(WaylandRules, MinimisedWindowDoesNotSpin) {
     if (IsSkipped()) return;
     const fs::path dir = workDir("minimised");
     pid_t pid = -1;
-    const double share = cpuWhileUnseen(dir, {"--script", "P@20,iconify@21,Escape@360"}, pid);
+    const double share = cpuWhileUnseen(dir, {"--script", "P@20,iconify@21,Escape@600"}, pid);
     EXPECT_LT(share, 0.3 * t::kSanitizerAllowance)
         << "of a core while minimised: " << t::readFile(dir / "log.txt");
     if (GetParam() == "on") {
@@ -71,7 +76,7 @@ TEST_P(WaylandRules, WindowOnNoOutputDoesNotSpin) {
     if (IsSkipped()) return;
     const fs::path dir = workDir("no_output");
     pid_t pid = -1;
-    const double share = cpuWhileUnseen(dir, {"--script", "P@0,Escape@300"}, pid);
+    const double share = cpuWhileUnseen(dir, {"--script", "P@0,Escape@600"}, pid);
     EXPECT_LT(share, 0.3 * t::kSanitizerAllowance)
         << "of a core on no output: " << t::readFile(dir / "log.txt");
     if (GetParam() == "on") {
