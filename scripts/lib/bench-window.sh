@@ -3,6 +3,8 @@
 # lavapipe, vsync off, the full scene with the blur effect, as the program measures it (the
 # "window: ..." line it logs at exit: frames/s after the first frame, median and p95 frame
 # times). The headless figure of the same frames is printed beside it. Target: >= 80 frames/s.
+# Then the same window on Wayland (bench-wayland.sh: headless Weston, with the CPU time per
+# frame of crystals and Weston), which must keep >= 0.9x the X11 images' frames/s.
 # Usage: bash scripts/lib/bench-window.sh BUILD_DIR [FRAMES]
 set -euo pipefail
 
@@ -33,7 +35,7 @@ run() {
 echo "== window: $frames frames, 1280x720, vsync off, Xvfb ($DISPLAY), lavapipe"
 echo "   (--present auto: X11 images for a CPU device on a server without DRI3)"
 blur_fps=$(run "blur" --effects blur)
-run "no effect" --effects none >/dev/null
+none_fps=$(run "no effect" --effects none)
 echo "== the same through Mesa's swapchain (--present swapchain)" >&2
 run "blur, swapchain" --effects blur --present swapchain >/dev/null
 run "no effect, swapchain" --effects none --present swapchain >/dev/null
@@ -41,3 +43,5 @@ echo "== headless, same frames, for comparison" >&2
 "$bin" --benchmark --gpu llvmpipe --frames "$frames" --size 1280x720 --effects blur >&2
 awk -v fps="$blur_fps" 'BEGIN {
     printf "window frames/s with blur: %.1f (target >= 80: %s)\n", fps, (fps >= 80) ? "met" : "MISSED" }'
+bash "$(dirname "$0")/bench-wayland.sh" "$build_dir" "$frames" "$blur_fps" "$none_fps" ||
+    echo "bench-window: the Wayland part did not run (its reason above)" >&2
