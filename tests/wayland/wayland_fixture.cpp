@@ -35,10 +35,11 @@ bool logShows(const fs::path& log, const std::string& text, size_t count, double
 }
 
 void WaylandTest::startWeston(const WestonConfig& config) {
-    ASSERT_TRUE(fs::exists(fs::path(CRYSTALS_WAYLAND_GLFW) / "libglfw.so.3"))
-        << "no Wayland GLFW at " << CRYSTALS_WAYLAND_GLFW
-        << " (scripts/test unpacks Debian's libglfw3-wayland there: "
-           "scripts/lib/common.sh, crystals_fetch_wayland_glfw)";
+    if (!fs::exists(fs::path(CRYSTALS_WAYLAND_GLFW) / "libglfw.so.3"))
+        GTEST_SKIP() << "no Wayland GLFW at " << CRYSTALS_WAYLAND_GLFW
+                     << " (scripts/test unpacks Debian's libglfw3-wayland there with "
+                        "scripts/lib/common.sh's crystals_fetch_wayland_glfw, which says why "
+                        "when apt-get download cannot fetch it)";
     weston_ = std::make_unique<WestonSession>(dir_.path() / "weston", config);
     if (!weston_->skipReason().empty()) GTEST_SKIP() << weston_->skipReason();
 }

@@ -32,8 +32,8 @@ bool logShows(const std::filesystem::path& log, const std::string& text, size_t 
 
 class WaylandTest : public testing::Test {
   protected:
-    // Starts Weston (skips the test with Weston's reason where it cannot start, fails where
-    // the Wayland GLFW is missing).
+    // Starts Weston; skips the test with Weston's reason where it cannot start, and where
+    // the Wayland GLFW could not be fetched.
     void startWeston(const WestonConfig& config = {});
     WestonSession& weston() { return *weston_; }
     std::filesystem::path workDir(const std::string& name) const;

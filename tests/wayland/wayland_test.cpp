@@ -50,7 +50,7 @@ TEST_F(Wayland, TheCompositorShowsTheHeadlessFrame) {
     const auto at = t::findFrame(shown, reference);
     if (!at) t::writeFailureImages(dir, "compositor", shown, reference);
     ASSERT_TRUE(at.has_value()) << "the frame is nowhere in the compositor's screenshot " << screen;
-    EXPECT_GE(at->y, 24u) << "the window overlaps the shell's panel";
+    EXPECT_GE(at->y, 32u) << "the frame overlaps the shell's 32-pixel panel";
     expectMatch(t::cropOpaque(shown, *at, reference.width, reference.height),
                 t::cropOpaque(reference, {}, reference.width, reference.height), "compositor");
 }
