@@ -43,7 +43,8 @@ WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
                                      "--idle-time=0"};
     if (!config.outputs) argv.push_back("--no-outputs");
     try {
-        pid_ = spawn(argv, {.log = log_, .env = {{"XDG_RUNTIME_DIR", runtime_.string()}}});
+        pid_ =
+            spawn(argv, {.cwd = dir, .log = log_, .env = {{"XDG_RUNTIME_DIR", runtime_.string()}}});
     } catch (const std::exception& e) {
         skipReason_ = std::string("weston did not start: ") + e.what();
         return;
