@@ -3,5 +3,5 @@
 # wayland-client (libwayland-dev): the frame callbacks of the window's Wayland surface.
 crystals_add_layer(window
   SOURCES window.cpp input.cpp x11_image_present.cpp x11_frames.cpp wayland_frames.cpp
-  LAYERS core vk scene render
+  LAYERS core vk scene io render
   PRIVATE_LIBS glfw X11::X11 PkgConfig::WAYLAND_CLIENT)
