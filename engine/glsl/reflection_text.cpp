@@ -83,52 +83,11 @@ class Parser {
             if (keyword == "end" && line_ == "end") break;
             if (sawOutputs) error("expected 'end'");
             if (keyword == "uniform") {
-                split("uniform", 7);
-                Uniform u;
-                u.name = name(1, names);
-                u.type = type(2);
-                u.offset = number(3, "offset");
-                u.size = number(4, "size");
-                u.arrayCount = number(5, "array_count");
-                u.arrayStride = number(6, "array_stride");
-                if (u.arrayCount == 0) error("field 'array_count': must be at least 1");
-                if (u.arrayStride == 0 && u.arrayCount != 1)
-                    error("field 'array_stride': 0 for an array");
-                if (!r.uniforms.empty() && uint64_t{u.offset} < uint64_t{r.uniforms.back().offset} +
-                                                                    r.uniforms.back().size)
-                    error("field 'offset': overlaps the previous uniform (block order)");
-                if (uint64_t{u.offset} + u.size > r.uniformBlockSize)
-                    error("field 'size': the uniform ends past the block (size " +
-                          std::to_string(r.uniformBlockSize) + ")");
-                r.uniforms.push_back(std::move(u));
+                r.uniforms.push_back(uniform(r, names));
             } else if (keyword == "sampler") {
-                split("sampler", 4);
-                Sampler s;
-                s.name = name(1, names);
-                if (fields_[2] == "sampler2D") {
-                    s.kind = SamplerKind::Sampler2D;
-                } else if (fields_[2] == "samplerCube") {
-                    s.kind = SamplerKind::SamplerCube;
-                } else {
-                    error("field 'kind': unknown sampler kind '" + std::string(fields_[2]) + "'");
-                }
-                s.binding = number(3, "binding");
-                if (!bindings.insert(s.binding).second)
-                    error("field 'binding': binding " + std::to_string(s.binding) +
-                          " already used");
-                r.samplers.push_back(std::move(s));
+                r.samplers.push_back(sampler(names, bindings));
             } else if (keyword == "input") {
-                split("input", 4);
-                VertexInput v;
-                std::set<std::string, std::less<>> inputNames;
-                for (const VertexInput& other : r.vertexInputs) inputNames.insert(other.name);
-                v.name = name(1, inputNames);
-                v.location = number(2, "location");
-                v.type = type(3);
-                if (!locations.insert(v.location).second)
-                    error("field 'location': location " + std::to_string(v.location) +
-                          " already used");
-                r.vertexInputs.push_back(std::move(v));
+                r.vertexInputs.push_back(input(r, locations));
             } else if (keyword == "outputs") {
                 split("outputs", 2);
                 r.fragmentOutputs = number(1, "count");
@@ -146,6 +105,59 @@ class Parser {
     }
 
   private:
+    // "uniform NAME TYPE OFFSET SIZE ARRAY_COUNT ARRAY_STRIDE", in block order, inside the block.
+    Uniform uniform(const Reflection& r, std::set<std::string, std::less<>>& names) {
+        split("uniform", 7);
+        Uniform u;
+        u.name = name(1, names);
+        u.type = type(2);
+        u.offset = number(3, "offset");
+        u.size = number(4, "size");
+        u.arrayCount = number(5, "array_count");
+        u.arrayStride = number(6, "array_stride");
+        if (u.arrayCount == 0) error("field 'array_count': must be at least 1");
+        if (u.arrayStride == 0 && u.arrayCount != 1) error("field 'array_stride': 0 for an array");
+        if (!r.uniforms.empty() &&
+            uint64_t{u.offset} < uint64_t{r.uniforms.back().offset} + r.uniforms.back().size)
+            error("field 'offset': overlaps the previous uniform (block order)");
+        if (uint64_t{u.offset} + u.size > r.uniformBlockSize)
+            error("field 'size': the uniform ends past the block (size " +
+                  std::to_string(r.uniformBlockSize) + ")");
+        return u;
+    }
+
+    // "sampler NAME KIND BINDING", its binding used by nothing else.
+    Sampler sampler(std::set<std::string, std::less<>>& names, std::set<uint32_t>& bindings) {
+        split("sampler", 4);
+        Sampler s;
+        s.name = name(1, names);
+        if (fields_[2] == "sampler2D") {
+            s.kind = SamplerKind::Sampler2D;
+        } else if (fields_[2] == "samplerCube") {
+            s.kind = SamplerKind::SamplerCube;
+        } else {
+            error("field 'kind': unknown sampler kind '" + std::string(fields_[2]) + "'");
+        }
+        s.binding = number(3, "binding");
+        if (!bindings.insert(s.binding).second)
+            error("field 'binding': binding " + std::to_string(s.binding) + " already used");
+        return s;
+    }
+
+    // "input NAME LOCATION TYPE": a vertex input, named and located once.
+    VertexInput input(const Reflection& r, std::set<uint32_t>& locations) {
+        split("input", 4);
+        VertexInput v;
+        std::set<std::string, std::less<>> inputNames;
+        for (const VertexInput& other : r.vertexInputs) inputNames.insert(other.name);
+        v.name = name(1, inputNames);
+        v.location = number(2, "location");
+        v.type = type(3);
+        if (!locations.insert(v.location).second)
+            error("field 'location': location " + std::to_string(v.location) + " already used");
+        return v;
+    }
+
     [[noreturn]] void error(const std::string& message) const {
         throw std::runtime_error(std::string(label_) + ":" + std::to_string(lineNo_) + ": " +
                                  message);

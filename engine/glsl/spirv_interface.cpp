@@ -120,12 +120,14 @@ struct Types {
 
 }  // namespace
 
-ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
-    if (spirv.size() < 5 || spirv[0] != kMagic) throw std::runtime_error("SPIR-V: bad header");
+namespace {
 
-    struct Variable {
-        uint32_t id, pointerType, storage;
-    };
+struct Variable {
+    uint32_t id, pointerType, storage;
+};
+
+// What the module's debug names, decorations and type declarations say, by id.
+struct ModuleFacts {
     std::map<uint32_t, std::string> names;
     std::map<uint32_t, uint32_t> locations;
     std::set<uint32_t> builtIns;           // variables decorated BuiltIn
@@ -140,12 +142,18 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
     std::vector<Variable> variables;
     Types types;
 
-    for (size_t at = 5; at < spirv.size();) {
-        const uint32_t wordCount = spirv[at] >> 16;
-        const uint32_t opcode = spirv[at] & 0xffffu;
-        if (wordCount == 0 || at + wordCount > spirv.size())
-            throw std::runtime_error("SPIR-V: truncated instruction");
-        const uint32_t* op = &spirv[at];
+    void decorate(const uint32_t* op, uint32_t wordCount) {
+        if (wordCount < 3) return;
+        if (op[2] == kDecorationBuiltIn) builtIns.insert(op[1]);
+        if (op[2] == kDecorationBlock) blocks.insert(op[1]);
+        if (wordCount < 4) return;
+        if (op[2] == kDecorationLocation) locations[op[1]] = op[3];
+        if (op[2] == kDecorationArrayStride) arrayStrides[op[1]] = op[3];
+        if (op[2] == kDecorationBinding) bindings[op[1]] = op[3];
+        if (op[2] == kDecorationDescriptorSet) sets[op[1]] = op[3];
+    }
+
+    void record(uint32_t opcode, const uint32_t* op, uint32_t wordCount) {
         types.add(opcode, op, wordCount);
         switch (opcode) {
             case kOpName:
@@ -162,14 +170,7 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
                 if (wordCount >= 2) structMembers[op[1]].assign(op + 2, op + wordCount);
                 break;
             case kOpDecorate:
-                if (wordCount < 3) break;
-                if (op[2] == kDecorationBuiltIn) builtIns.insert(op[1]);
-                if (op[2] == kDecorationBlock) blocks.insert(op[1]);
-                if (wordCount < 4) break;
-                if (op[2] == kDecorationLocation) locations[op[1]] = op[3];
-                if (op[2] == kDecorationArrayStride) arrayStrides[op[1]] = op[3];
-                if (op[2] == kDecorationBinding) bindings[op[1]] = op[3];
-                if (op[2] == kDecorationDescriptorSet) sets[op[1]] = op[3];
+                decorate(op, wordCount);
                 break;
             case kOpMemberDecorate:
                 if (wordCount >= 4 && op[3] == kDecorationBuiltIn) builtInStructs.insert(op[1]);
@@ -185,75 +186,109 @@ ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
             default:
                 break;
         }
-        at += wordCount;
     }
+};
 
-    ModuleInterface result;
-    result.largestArray = types.largestArray;
-    result.largestStruct = types.largestStruct;
-    for (const Variable& v : variables) {
+BlockMember blockMember(ModuleFacts& f, uint32_t block, uint32_t index, uint32_t type) {
+    BlockMember m;
+    if (const auto n = f.memberNames.find({block, index}); n != f.memberNames.end())
+        m.name = n->second;
+    const auto offset = f.memberOffsets.find({block, index});
+    if (offset == f.memberOffsets.end())
+        throw std::runtime_error("SPIR-V: block member without an Offset");
+    m.offset = offset->second;
+    m.type = f.types.nameOf(type);
+    if (f.arrays.count(type)) {
+        const auto stride = f.arrayStrides.find(type);
+        if (stride == f.arrayStrides.end())
+            throw std::runtime_error("SPIR-V: block array without an ArrayStride");
+        m.arrayStride = stride->second;
+        m.type = f.types.nameOf(f.types.arrayElement[type]);
+        const auto length = f.types.constants.find(f.types.arrayLength[type]);
+        m.arrayCount = length == f.types.constants.end() ? 0 : length->second;
+    }
+    return m;
+}
+
+std::vector<UniformBlock> uniformBlocks(ModuleFacts& f) {
+    std::vector<UniformBlock> out;
+    for (const Variable& v : f.variables) {
         if (v.storage != kStorageUniform) continue;
-        const auto type = pointee.find(v.pointerType);
-        if (type == pointee.end() || !blocks.count(type->second)) continue;
+        const auto type = f.pointee.find(v.pointerType);
+        if (type == f.pointee.end() || !f.blocks.count(type->second)) continue;
         const uint32_t s = type->second;
         UniformBlock block;
-        if (const auto n = names.find(s); n != names.end()) block.typeName = n->second;
-        if (const auto b = bindings.find(v.id); b != bindings.end()) block.binding = b->second;
-        if (const auto d = sets.find(v.id); d != sets.end()) block.set = d->second;
-        const std::vector<uint32_t>& memberTypes = structMembers[s];
-        for (uint32_t i = 0; i < memberTypes.size(); ++i) {
-            BlockMember m;
-            if (const auto n = memberNames.find({s, i}); n != memberNames.end()) m.name = n->second;
-            const auto offset = memberOffsets.find({s, i});
-            if (offset == memberOffsets.end())
-                throw std::runtime_error("SPIR-V: block member without an Offset");
-            m.offset = offset->second;
-            m.type = types.nameOf(memberTypes[i]);
-            if (arrays.count(memberTypes[i])) {
-                const auto stride = arrayStrides.find(memberTypes[i]);
-                if (stride == arrayStrides.end())
-                    throw std::runtime_error("SPIR-V: block array without an ArrayStride");
-                m.arrayStride = stride->second;
-                m.type = types.nameOf(types.arrayElement[memberTypes[i]]);
-                const auto length = types.constants.find(types.arrayLength[memberTypes[i]]);
-                m.arrayCount = length == types.constants.end() ? 0 : length->second;
-            }
-            block.members.push_back(std::move(m));
-        }
-        result.uniformBlocks.push_back(std::move(block));
+        if (const auto n = f.names.find(s); n != f.names.end()) block.typeName = n->second;
+        if (const auto b = f.bindings.find(v.id); b != f.bindings.end()) block.binding = b->second;
+        if (const auto d = f.sets.find(v.id); d != f.sets.end()) block.set = d->second;
+        const std::vector<uint32_t>& memberTypes = f.structMembers[s];
+        for (uint32_t i = 0; i < memberTypes.size(); ++i)
+            block.members.push_back(blockMember(f, s, i, memberTypes[i]));
+        out.push_back(std::move(block));
     }
-    for (const Variable& v : variables) {
+    return out;
+}
+
+std::vector<SamplerVariable> samplers(ModuleFacts& f) {
+    std::vector<SamplerVariable> out;
+    for (const Variable& v : f.variables) {
         if (v.storage != kStorageUniformConstant) continue;
-        const auto type = pointee.find(v.pointerType);
-        if (type == pointee.end()) continue;
-        const auto image = types.sampledImages.find(type->second);
-        if (image == types.sampledImages.end()) continue;
+        const auto type = f.pointee.find(v.pointerType);
+        if (type == f.pointee.end()) continue;
+        const auto image = f.types.sampledImages.find(type->second);
+        if (image == f.types.sampledImages.end()) continue;
         SamplerVariable sv;
-        if (const auto n = names.find(v.id); n != names.end()) sv.name = n->second;
-        if (const auto b = bindings.find(v.id); b != bindings.end()) {
+        if (const auto n = f.names.find(v.id); n != f.names.end()) sv.name = n->second;
+        if (const auto b = f.bindings.find(v.id); b != f.bindings.end()) {
             sv.hasBinding = true;
             sv.binding = b->second;
         }
-        if (const auto d = sets.find(v.id); d != sets.end()) sv.set = d->second;
-        const auto dim = types.imageDims.find(image->second);
-        if (dim != types.imageDims.end() && dim->second == kDim2D) sv.kind = "sampler2D";
-        if (dim != types.imageDims.end() && dim->second == kDimCube) sv.kind = "samplerCube";
-        result.samplers.push_back(std::move(sv));
+        if (const auto d = f.sets.find(v.id); d != f.sets.end()) sv.set = d->second;
+        const auto dim = f.types.imageDims.find(image->second);
+        if (dim != f.types.imageDims.end() && dim->second == kDim2D) sv.kind = "sampler2D";
+        if (dim != f.types.imageDims.end() && dim->second == kDimCube) sv.kind = "samplerCube";
+        out.push_back(std::move(sv));
     }
-    for (const Variable& v : variables) {
+    return out;
+}
+
+// The stage's inputs and outputs, built-ins (gl_Position, gl_PerVertex's members) left out.
+void stageVariables(ModuleFacts& f, ModuleInterface& result) {
+    for (const Variable& v : f.variables) {
         if (v.storage != kStorageInput && v.storage != kStorageOutput) continue;
-        if (builtIns.count(v.id)) continue;
-        const auto type = pointee.find(v.pointerType);
-        if (type != pointee.end() && builtInStructs.count(type->second)) continue;
+        if (f.builtIns.count(v.id)) continue;
+        const auto type = f.pointee.find(v.pointerType);
+        if (type != f.pointee.end() && f.builtInStructs.count(type->second)) continue;
         InterfaceVariable iv;
-        if (const auto n = names.find(v.id); n != names.end()) iv.name = n->second;
-        if (const auto l = locations.find(v.id); l != locations.end()) {
+        if (const auto n = f.names.find(v.id); n != f.names.end()) iv.name = n->second;
+        if (const auto l = f.locations.find(v.id); l != f.locations.end()) {
             iv.hasLocation = true;
             iv.location = l->second;
         }
-        if (type != pointee.end()) iv.type = types.nameOf(type->second);
+        if (type != f.pointee.end()) iv.type = f.types.nameOf(type->second);
         (v.storage == kStorageInput ? result.inputs : result.outputs).push_back(std::move(iv));
     }
+}
+
+}  // namespace
+
+ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
+    if (spirv.size() < 5 || spirv[0] != kMagic) throw std::runtime_error("SPIR-V: bad header");
+    ModuleFacts facts;
+    for (size_t at = 5; at < spirv.size();) {
+        const uint32_t wordCount = spirv[at] >> 16;
+        const uint32_t opcode = spirv[at] & 0xffffu;
+        if (wordCount == 0 || at + wordCount > spirv.size())
+            throw std::runtime_error("SPIR-V: truncated instruction");
+        facts.record(opcode, &spirv[at], wordCount);
+        at += wordCount;
+    }
+    ModuleInterface result;
+    result.largestArray = facts.types.largestArray;
+    result.largestStruct = facts.types.largestStruct;
+    result.uniformBlocks = uniformBlocks(facts);
+    result.samplers = samplers(facts);
+    stageVariables(facts, result);
     return result;
 }
 
