@@ -2,7 +2,7 @@
 # and the archive's streamed output (output_sink: copies with CRC-32C). Its files are the files
 # layer's. The engine's assets, the resgen tool and the tests link it.
 crystals_add_layer(res
-  SOURCES archive.cpp archive_file.cpp archive_table.cpp crc32c.cpp mapped_file.cpp output_sink.cpp
-          text.cpp writer.cpp
+  SOURCES archive.cpp archive_file.cpp archive_table.cpp checksummer.cpp crc32c.cpp mapped_file.cpp
+          output_sink.cpp text.cpp writer.cpp
   LAYERS files
   PUBLIC_LIBS Threads::Threads)

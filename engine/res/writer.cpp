@@ -7,16 +7,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <condition_variable>
 #include <cstring>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 #include "files/read.hpp"
 #include "res/archive.hpp"
 #include "res/bytes.hpp"
+#include "res/checksummer.hpp"
 #include "res/crc32c.hpp"
 #include "res/format.hpp"
 #include "res/output_sink.hpp"
@@ -34,61 +31,6 @@ struct Layout {
     std::uint64_t checksumOffset = 0;
     std::uint64_t checksumSize = 0;
     std::uint64_t total = 0;
-};
-
-// CRC-32C of the file-backed entries, computed by a second thread reading the inputs while
-// the writing thread copies them (in the kernel where it can): packing then costs about one
-// copy of the data instead of two. Memory sources are checksummed by the writing thread.
-class Checksummer {
-  public:
-    struct Job {
-        std::filesystem::path file;
-        std::string origin;
-        std::uint64_t offset = 0, size = 0;
-    };
-    explicit Checksummer(std::vector<Job> jobs)
-        : jobs_(std::move(jobs)),
-          crcs_(jobs_.size()),
-          worker_([this](std::stop_token stop) { run(stop); }) {}
-
-    // All the results, in job order, once the worker is done; rethrows its error.
-    std::vector<std::uint32_t> results() {
-        worker_.join();
-        if (error_) std::rethrow_exception(error_);
-        return crcs_;
-    }
-
-  private:
-    void run(std::stop_token stop) {
-        try {
-            std::vector<std::byte> chunk(1024 * 1024);
-            for (std::size_t k = 0; k < jobs_.size() && !stop.stop_requested(); ++k) {
-                const Job& job = jobs_[k];
-                FileDescriptor in = openForReading(job.file);
-                std::uint32_t crc = 0;
-                for (std::uint64_t done = 0; done < job.size && !stop.stop_requested();) {
-                    const std::size_t want = static_cast<std::size_t>(
-                        std::min<std::uint64_t>(chunk.size(), job.size - done));
-                    const ssize_t n = ::pread(in.get(), chunk.data(), want,
-                                              static_cast<off_t>(job.offset + done));
-                    if (n < 0 && errno == EINTR) continue;
-                    if (n < 0)
-                        throw Error(job.origin + ": read failed: " + detail::errnoText(errno));
-                    if (n == 0) throw Error(job.origin + ": changed size while being packed");
-                    crc = crc32c({chunk.data(), static_cast<std::size_t>(n)}, crc);
-                    done += static_cast<std::uint64_t>(n);
-                }
-                crcs_[k] = crc;
-            }
-        } catch (...) {
-            error_ = std::current_exception();
-        }
-    }
-
-    std::vector<Job> jobs_;
-    std::vector<std::uint32_t> crcs_;
-    std::exception_ptr error_;
-    std::jthread worker_;  // last: starts once the rest exists, joins first on destruction
 };
 
 }  // namespace
@@ -272,11 +214,11 @@ void Writer::write(int fd, const std::string& label) const {
     }
 
     // Checksums are needed for the record, and to check entries merged from archives.
-    std::vector<Checksummer::Job> jobs;
+    std::vector<detail::Checksummer::Job> jobs;
     for (const auto& [name, s] : entries_)
         if (!s.file.empty() && (options_.checksums || s.crc))
             jobs.push_back({s.file, s.origin, s.offset, s.size});
-    Checksummer checksummer(std::move(jobs));
+    detail::Checksummer checksummer(std::move(jobs));
     const std::vector<std::uint32_t> memoryCrcs = copyEntries(entries_, l, out);
 
     const std::vector<std::uint32_t> fileCrcs = checksummer.results();
