@@ -25,6 +25,7 @@ crystals_add_layer(app
     simulation.cpp
     video_output.cpp
     window_app.cpp
+    window_input.cpp
     window_controls.cpp
     window_output.cpp
     window_stats.cpp

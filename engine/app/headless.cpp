@@ -75,6 +75,28 @@ class Progress {
     int width_ = 0;
 };
 
+// Window-only options given to a headless run: said once, not an error.
+void warnWindowOnly(const Options& o, const Log& log) {
+    if (o.windowOnly.empty()) return;
+    std::string names;
+    for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
+    log.warning(names + ": for the window; ignored off screen");
+}
+
+// Frame k's state at its time on the fixed clock, with the overlay drawn over it when shown
+// (without a mouse: nothing is clicked).
+FrameState frameStateAt(const Options& o, const SceneState& scene, uint32_t k,
+                        const Renderer& renderer, Overlay* overlay) {
+    FrameState state = makeFrameState(scene, fixedFrameTime(k), k, o.width, o.height, o.fovDegrees);
+    if (overlay) {
+        OverlayActions none;
+        state.overlay =
+            overlay->build(scene, state, o.fovDegrees, renderer, float(1000.0 / kFixedFrameRate),
+                           {.displaySize = {float(o.width), float(o.height)}}, none);
+    }
+    return state;
+}
+
 }  // namespace
 
 int listDevices(const Options& options, const Log& log, vk::ValidationReport& report) {
@@ -93,11 +115,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     const auto gpus = vk::listGpus(instance);
     const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
     log.info(std::string("device: ") + gpu.properties.deviceName);
-    if (!o.windowOnly.empty()) {
-        std::string names;
-        for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
-        log.warning(names + ": for the window; ignored off screen");
-    }
+    warnWindowOnly(o, log);
     vk::Device device(gpu, VK_NULL_HANDLE, log);
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
@@ -135,13 +153,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     for (; k < end && interrupts.received() == 0; ++k) {
         const double t = fixedFrameTime(k);
         events.pressThrough(k, scene, t);
-        FrameState state = makeFrameState(scene, t, k, o.width, o.height, o.fovDegrees);
-        if (overlay) {  // on the fixed clock, without a mouse: nothing is clicked
-            OverlayActions none;
-            state.overlay = overlay->build(
-                scene, state, o.fovDegrees, renderer, float(1000.0 / kFixedFrameRate),
-                {.displaySize = {float(o.width), float(o.height)}}, none);
-        }
+        const FrameState state = frameStateAt(o, scene, k, renderer, overlay ? &*overlay : nullptr);
         frames.submit(k % kFramesInFlight, renderer, state, wanted(k));
         if (k > first) finish(k - 1);
     }
