@@ -27,9 +27,22 @@ void main() {
 }
 )";
 
+// The tint effect of --uniform's examples (tests/effects/shaders/tint.frag).
+constexpr std::string_view kTint = R"(#version 330 core
+uniform vec3 tint;
+uniform float gain;
+out vec4 FragColor;
+
+void main() {
+    FragColor = vec4(tint * gain, 1.0);
+}
+)";
+
 using Source = Fixture::Source;
 constexpr Fixture kFixtures[] = {
     {"docs/effects.md", "my/sepia.frag", Source::text, kSepia},
+    {"docs/effects.md", "my/tint.frag", Source::text, kTint},
+    {"docs/effects.md", "my/dim.frag", Source::text, kTint},
     // The effect of "Writing an effect", so that it is compiled and run as well.
     {"docs/effects.md", "a.frag", Source::documentBlock, "glsl"},
     {"docs/effects.md", "b.frag", Source::documentBlock, "glsl"},
@@ -50,9 +63,9 @@ constexpr NeverRun kNeverRun[] = {
 };
 
 constexpr ExpectedCount kExpectedCounts[] = {
-    {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 5, 0},
+    {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
     {"docs/fuzzing.md", 0, 0},    {"docs/rendering.md", 2, 3},    {"docs/res-format.md", 0, 0},
-    {"docs/sanitizers.md", 0, 0}, {"docs/validation.md", 0, 0},
+    {"docs/sanitizers.md", 0, 0}, {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
 };
 
 }  // namespace
