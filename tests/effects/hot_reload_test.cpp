@@ -308,13 +308,24 @@ TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
     EXPECT_GE(during - first, 3) << "frames stopped while the shader compiled: " << text;
     // The old program drew them.
     expectSolid(framePath(dir, during), 255, 0, 0);
-    // Then the new one: the scene, not solid red.
-    const Image after = loadPng(framePath(dir, framesLater(dir, 3)));
-    ASSERT_FALSE(after.rgba.empty());
-    bool red = true;
-    for (size_t i = 0; i < after.rgba.size() && red; i += 4)
-        red = after.rgba[i] == 255 && after.rgba[i + 1] == 0 && after.rgba[i + 2] == 0;
-    EXPECT_FALSE(red) << "the reloaded program does not draw";
+    // Then the new one: the scene, not solid red. Frames rendered before the reload took
+    // effect may still be in the encoders' queue, written after it was logged, so the check
+    // looks at the frames that follow, up to 30 of them, for one the new program drew.
+    auto solidRed = [&](int k) {
+        const Image image = loadPng(framePath(dir, k));
+        if (image.rgba.empty()) return true;
+        for (size_t i = 0; i < image.rgba.size(); i += 4)
+            if (image.rgba[i] != 255 || image.rgba[i + 1] != 0 || image.rgba[i + 2] != 0)
+                return false;
+        return true;
+    };
+    const int reloadedAt = framesLater(dir, 1);
+    bool drawn = false;
+    for (int k = reloadedAt; k < reloadedAt + 30 && !drawn; ++k) {
+        if (lastFrame(dir) < k) framesLater(dir, k - lastFrame(dir));
+        drawn = lastFrame(dir) >= k && !solidRed(k);
+    }
+    EXPECT_TRUE(drawn) << "the reloaded program does not draw (30 frames after the reload)";
     EXPECT_TRUE(p.stop()) << "it did not end on SIGTERM";
 }
 

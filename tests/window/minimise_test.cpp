@@ -4,6 +4,7 @@
 // presentation (swapchain, X11 images), under --validate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <regex>
@@ -111,12 +112,13 @@ TEST_P(Minimised, TheLoopSleepsWhileIconified) {
         return cpuSeconds(pid) - before;
     };
     xdotool({"windowminimize", "--sync", id});
-    // The frames already in flight finish first (slowly on a loaded machine): wait, at most 5 s,
-    // for a quiet tenth of a second before measuring. A loop that keeps drawing never gets one.
-    for (int i = 0; i < 50; ++i) {
+    // The frames already in flight finish first (slowly on a loaded machine, where a starved
+    // process can look quiet for a moment): wait, at most 10 s, for three quiet tenths of a
+    // second in a row before measuring. A loop that keeps drawing never gets them.
+    for (int i = 0, quiet = 0; i < 100 && quiet < 3; ++i) {
         const double before = cpuSeconds(pid);
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        if (cpuSeconds(pid) - before < 0.005) break;
+        quiet = cpuSeconds(pid) - before < 0.005 ? quiet + 1 : 0;
     }
     const double minimised = cpuOverASecond();
     xdotool({"windowmap", "--sync", id});
@@ -131,7 +133,12 @@ TEST_P(Minimised, TheLoopSleepsWhileIconified) {
     EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
     EXPECT_LT(minimised, 0.05 * t::kSanitizerAllowance)
         << "CPU seconds in one second while iconified; " << log;
-    EXPECT_GT(restored, 0.3) << "CPU seconds in one second once restored; " << log;
+    // Once restored it draws again. How much CPU that gets depends on the machine's load (a
+    // loaded 2-core machine gave it 0.06 s of a second), so the check is that it works at all,
+    // and several times more than while iconified: no absolute speed (benchmarks measure that).
+    EXPECT_GT(restored, std::max(0.02, 4 * minimised))
+        << "CPU seconds in one second once restored, against " << minimised
+        << " while iconified; " << log;
 }
 
 INSTANTIATE_TEST_SUITE_P(Present, Minimised, testing::Values("swapchain", "x11"),

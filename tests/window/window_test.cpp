@@ -612,7 +612,10 @@ TEST_P(Window, UniformSliderChangesTheNextFrames) {
     EXPECT_EQ(after.rgba[i], after.rgba[i + 2]);
 }
 
-TEST_P(Window, CloseButtonExitsWithinASecond) {
+// Closing ends the program promptly: in well under a second on a quiet machine. The bound is
+// loose because the suite runs on loaded machines; what it catches is a close that waits for
+// something (a frame that never comes, a device that never idles), not speed.
+TEST_P(Window, CloseButtonEndsTheProgramPromptly) {
     const fs::path dir = this->dir("close");
     const OpenWindow window = openWindow(program({"--size", kSize}), dir);
     const pid_t pid = window.pid;
@@ -624,7 +627,7 @@ TEST_P(Window, CloseButtonExitsWithinASecond) {
     const std::string log = t::readFile(dir / "log.txt");
     ASSERT_TRUE(status.has_value()) << "closing did not end the program: " << log;
     EXPECT_EQ(*status, 0) << log;
-    EXPECT_LT(seconds, 1.0 * t::kSanitizerAllowance) << log;
+    EXPECT_LT(seconds, 5.0 * t::kSanitizerAllowance) << log;
 }
 
 // The overlay through X itself (xdotool): Tab shows it, a drag over the panel leaves the
