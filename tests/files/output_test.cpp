@@ -19,6 +19,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using filestest::failure;
 using filestest::namesIn;
 using filestest::readAll;
 using filestest::writeAll;
@@ -35,16 +36,6 @@ ino_t inode(const fs::path& p) {
     return st.st_ino;
 }
 
-// The message of the files::Error `f` throws, or "" when it throws none.
-template <typename F>
-std::string failure(F&& f) {
-    try {
-        f();
-    } catch (const files::Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 struct FileOutput : testing::Test {
     crystals::test::TempDir dir;

@@ -15,16 +15,8 @@
 namespace {
 
 namespace fs = std::filesystem;
+using filestest::failure;
 
-template <typename F>
-std::string failure(F&& f) {
-    try {
-        f();
-    } catch (const files::Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 TEST(ReadRegularFile, ReadsTheWholeFile) {
     crystals::test::TempDir dir;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "files/error.hpp"
+
 namespace filestest {
 
 std::string readAll(const std::filesystem::path& path);
@@ -14,5 +16,16 @@ void writeAll(const std::filesystem::path& path, const std::string& text);
 std::vector<std::string> namesIn(const std::filesystem::path& folder);
 // Runs `body` in a forked child; its exit status (0 when body returned), -1 if it was killed.
 int inChild(const std::function<int()>& body);
+
+// The message of the files::Error `f` throws, or "" when it throws none.
+template <typename F>
+std::string failure(F&& f) {
+    try {
+        f();
+    } catch (const files::Error& e) {
+        return e.what();
+    }
+    return "";
+}
 
 }  // namespace filestest

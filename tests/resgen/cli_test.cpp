@@ -7,17 +7,11 @@
 
 #include "golden.hpp"
 #include "res/archive.hpp"
-#include "support.hpp"
+#include "tool_support.hpp"
 
 namespace {
 
-using restest::contains;
-using restest::readFile;
-using restest::run;
-using restest::TempDir;
-using restest::writeFile;
-
-const std::string resgen = RESGEN_EXE;
+using namespace resgentest;
 const std::string resread = RESREAD_EXE;
 
 // A source tree: in/a.txt, in/sub/b.bin, in/empty.

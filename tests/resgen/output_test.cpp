@@ -14,18 +14,12 @@
 
 #include "files/output.hpp"
 #include "res/archive.hpp"
-#include "support.hpp"
+#include "tool_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using restest::contains;
-using restest::readFile;
-using restest::run;
-using restest::TempDir;
-using restest::writeFile;
-
-const std::string resgen = RESGEN_EXE;
+using namespace resgentest;
 
 std::string text(const std::vector<std::byte>& b) {
     return {reinterpret_cast<const char*>(b.data()), b.size()};

@@ -6,18 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "res/archive.hpp"
-#include "support.hpp"
+#include "tool_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using restest::contains;
-using restest::readFile;
-using restest::run;
-using restest::TempDir;
-using restest::writeFile;
-
-const std::string resgen = RESGEN_EXE;
+using namespace resgentest;
 
 std::string text(const fs::path& p) {
     const auto b = readFile(p);

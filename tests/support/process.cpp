@@ -122,4 +122,15 @@ std::string readFile(const std::filesystem::path& path) {
     return s.str();
 }
 
+double cpuSeconds(pid_t pid) {
+    const std::string stat = readFile("/proc/" + std::to_string(pid) + "/stat");
+    if (stat.empty()) return 0.0;
+    std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+    std::string field;
+    double ticks = 0;
+    for (int i = 3; i <= 15 && fields >> field; ++i)
+        if (i >= 14) ticks += std::stod(field);  // utime, stime
+    return ticks / double(sysconf(_SC_CLK_TCK));
+}
+
 }  // namespace crystals::test

@@ -53,4 +53,7 @@ std::string output(const std::vector<std::string>& argv, double timeoutSeconds =
 // The whole file; empty when it cannot be read.
 std::string readFile(const std::filesystem::path& path);
 
+// User plus system CPU seconds of a process so far (/proc/PID/stat); 0 once it is gone.
+double cpuSeconds(pid_t pid);
+
 }  // namespace crystals::test

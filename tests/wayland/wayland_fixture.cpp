@@ -11,17 +11,6 @@ namespace fs = std::filesystem;
 
 namespace crystals::test {
 
-double cpuSeconds(pid_t pid) {
-    const std::string stat = readFile("/proc/" + std::to_string(pid) + "/stat");
-    if (stat.empty()) return 0.0;
-    std::istringstream fields(stat.substr(stat.rfind(')') + 2));
-    std::string field;
-    double ticks = 0;
-    for (int i = 3; i <= 15 && fields >> field; ++i)
-        if (i >= 14) ticks += std::stod(field);  // utime, stime
-    return ticks / double(sysconf(_SC_CLK_TCK));
-}
-
 bool logShows(const fs::path& log, const std::string& text, size_t count, double seconds) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < end) {

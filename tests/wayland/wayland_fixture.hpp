@@ -24,8 +24,6 @@ struct WaylandRun {
     std::filesystem::path dir;
 };
 
-// User plus system CPU seconds of a process so far (/proc/PID/stat).
-double cpuSeconds(pid_t pid);
 // Waits up to `seconds` for `text` to appear `count` times in the file `log`.
 bool logShows(const std::filesystem::path& log, const std::string& text, size_t count,
               double seconds = 60.0);

@@ -45,6 +45,21 @@ class WaylandRules : public t::WaylandTest, public testing::WithParamInterface<s
             << "the script ran to its end unseen: " << t::readFile(dir / "log.txt");
         return share;
     }
+
+    // Without vsync the script's Escape ends the unseen run cleanly. With it, Mesa's FIFO
+    // present blocks until the callback that never comes (no CPU, no events): stopped here.
+    void endsOnItsScript(const fs::path& dir, pid_t pid) {
+        if (GetParam() == "on") {
+            t::stop(pid);
+            return;
+        }
+        const auto status = t::waitFor(pid, 60.0);
+        if (!status) t::kill(pid);
+        const std::string log = t::readFile(dir / "log.txt");
+        ASSERT_TRUE(status.has_value()) << "the script's Escape did not end it: " << log;
+        EXPECT_EQ(*status, 0) << log;
+        EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
+    }
 };
 
 // Minimised (xdg_toplevel.set_minimized; Weston's shell takes the view off its output): no
@@ -57,17 +72,7 @@ TEST_P(WaylandRules, MinimisedWindowDoesNotSpin) {
     const double share = cpuWhileUnseen(dir, {"--script", "P@20,iconify@21,Escape@600"}, pid);
     EXPECT_LT(share, 0.3 * t::kSanitizerAllowance)
         << "of a core while minimised: " << t::readFile(dir / "log.txt");
-    if (GetParam() == "on") {
-        // Mesa's FIFO present blocks until the callback that never comes: no CPU, no events.
-        t::stop(pid);
-        return;
-    }
-    const auto status = t::waitFor(pid, 60.0);
-    if (!status) t::kill(pid);
-    const std::string log = t::readFile(dir / "log.txt");
-    ASSERT_TRUE(status.has_value()) << "the script's Escape did not end it: " << log;
-    EXPECT_EQ(*status, 0) << log;
-    EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
+    endsOnItsScript(dir, pid);
 }
 
 // A compositor with no output: the surface is on none and never gets a frame callback.
@@ -79,15 +84,7 @@ TEST_P(WaylandRules, WindowOnNoOutputDoesNotSpin) {
     const double share = cpuWhileUnseen(dir, {"--script", "P@0,Escape@600"}, pid);
     EXPECT_LT(share, 0.3 * t::kSanitizerAllowance)
         << "of a core on no output: " << t::readFile(dir / "log.txt");
-    if (GetParam() == "on") {
-        t::stop(pid);
-        return;
-    }
-    const auto status = t::waitFor(pid, 60.0);
-    if (!status) t::kill(pid);
-    const std::string log = t::readFile(dir / "log.txt");
-    ASSERT_TRUE(status.has_value()) << "the script's Escape did not end it: " << log;
-    EXPECT_EQ(*status, 0) << log;
+    endsOnItsScript(dir, pid);
 }
 
 // The compositor killed under a running window: a clear error, an exit status below 128.

@@ -21,17 +21,6 @@ namespace t = crystals::test;
 
 namespace {
 
-// User plus system CPU time of a process so far, in seconds (/proc/PID/stat).
-double cpuSeconds(pid_t pid) {
-    const std::string stat = t::readFile("/proc/" + std::to_string(pid) + "/stat");
-    std::istringstream fields(stat.substr(stat.rfind(')') + 2));
-    std::string field;
-    double ticks = 0;
-    for (int i = 3; i <= 15 && fields >> field; ++i)
-        if (i >= 14) ticks += std::stod(field);  // utime, stime
-    return ticks / double(sysconf(_SC_CLK_TCK));
-}
-
 // The display (and twm's files) in a folder of the suite's; each test runs in its own.
 class Minimised : public testing::TestWithParam<std::string> {
   protected:
@@ -107,18 +96,18 @@ TEST_P(Minimised, TheLoopSleepsWhileIconified) {
         FAIL() << "the window did not show frames/s: " << t::readFile(dir / "log.txt");
     }
     auto cpuOverASecond = [&] {
-        const double before = cpuSeconds(pid);
+        const double before = t::cpuSeconds(pid);
         std::this_thread::sleep_for(std::chrono::seconds(1));
-        return cpuSeconds(pid) - before;
+        return t::cpuSeconds(pid) - before;
     };
     xdotool({"windowminimize", "--sync", id});
     // The frames already in flight finish first (slowly on a loaded machine, where a starved
     // process can look quiet for a moment): wait, at most 10 s, for three quiet tenths of a
     // second in a row before measuring. A loop that keeps drawing never gets them.
     for (int i = 0, quiet = 0; i < 100 && quiet < 3; ++i) {
-        const double before = cpuSeconds(pid);
+        const double before = t::cpuSeconds(pid);
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        quiet = cpuSeconds(pid) - before < 0.005 ? quiet + 1 : 0;
+        quiet = t::cpuSeconds(pid) - before < 0.005 ? quiet + 1 : 0;
     }
     const double minimised = cpuOverASecond();
     xdotool({"windowmap", "--sync", id});

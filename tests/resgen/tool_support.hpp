@@ -1,0 +1,18 @@
+// What the resgen tool's tests share: the program, and the RES tests' files and processes.
+#pragma once
+
+#include <string>
+
+#include "support.hpp"
+
+namespace resgentest {
+
+using restest::contains;
+using restest::readFile;
+using restest::run;
+using restest::TempDir;
+using restest::writeFile;
+
+inline const std::string resgen = RESGEN_EXE;
+
+}  // namespace resgentest
