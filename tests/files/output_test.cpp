@@ -36,7 +36,6 @@ ino_t inode(const fs::path& p) {
     return st.st_ino;
 }
 
-
 struct FileOutput : testing::Test {
     crystals::test::TempDir dir;
 };

@@ -17,7 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using filestest::failure;
 
-
 TEST(ReadRegularFile, ReadsTheWholeFile) {
     crystals::test::TempDir dir;
     filestest::writeAll(dir / "a", "abc");
