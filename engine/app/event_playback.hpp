@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <span>
 
-#include "cli/options.hpp"
 #include "app/simulation.hpp"
+#include "cli/options.hpp"
 
 namespace crystals {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <utility>
 
-#include "cli/options.hpp"
 #include "app/overlay_data.hpp"
 #include "app/overlay_panel.hpp"
+#include "cli/options.hpp"
 #include "render/renderer.hpp"
 
 namespace crystals {

@@ -6,9 +6,9 @@
 #include <limits>
 
 #include "files/read.hpp"
+#include "res/archive_table.hpp"
 #include "res/bytes.hpp"
 #include "res/crc32c.hpp"
-#include "res/archive_table.hpp"
 #include "res/format.hpp"
 #include "res/mapped_file.hpp"
 

@@ -96,13 +96,19 @@ glm::mat4 planeRotation(int from, int to, float radians) {
 
 }  // namespace
 
-glm::mat4 rotationX(float radians) { return planeRotation(1, 2, radians); }
+glm::mat4 rotationX(float radians) {
+    return planeRotation(1, 2, radians);
+}
 
-glm::mat4 rotationY(float radians) { return planeRotation(2, 0, radians); }
+glm::mat4 rotationY(float radians) {
+    return planeRotation(2, 0, radians);
+}
 
 // The report prints its third factor with the X pattern again (cos/sin in rows 1-2), a typo:
 // a rotation about Z turns the X-Y plane, as here.
-glm::mat4 rotationZ(float radians) { return planeRotation(0, 1, radians); }
+glm::mat4 rotationZ(float radians) {
+    return planeRotation(0, 1, radians);
+}
 
 glm::mat4 modelMatrix(glm::vec3 base, const Pose& pose) {
     return translationMatrix(base + pose.translation) * rotationX(pose.rotation.x) *

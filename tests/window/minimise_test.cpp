@@ -126,8 +126,8 @@ TEST_P(Minimised, TheLoopSleepsWhileIconified) {
     // loaded 2-core machine gave it 0.06 s of a second), so the check is that it works at all,
     // and several times more than while iconified: no absolute speed (benchmarks measure that).
     EXPECT_GT(restored, std::max(0.02, 4 * minimised))
-        << "CPU seconds in one second once restored, against " << minimised
-        << " while iconified; " << log;
+        << "CPU seconds in one second once restored, against " << minimised << " while iconified; "
+        << log;
 }
 
 INSTANTIATE_TEST_SUITE_P(Present, Minimised, testing::Values("swapchain", "x11"),
