@@ -81,8 +81,8 @@ add_subdirectory(resgen)
 add_subdirectory(shaders)
 add_subdirectory(assets)
 add_subdirectory(engine)
+# After the programs (it installs them), before the tests (tests/package needs HELP2MAN).
+include(cmake/Packaging.cmake)
 if(CRYSTALS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-
-include(cmake/Packaging.cmake)
