@@ -94,6 +94,11 @@ void expectSolid(const fs::path& png, uint8_t r, uint8_t g, uint8_t b) {
 }
 
 // Waits until `count` more frames than now are written; returns the last one.
+// Frames rendered before a reload took effect may still be in the encoders' queue (two per
+// encoder thread) and in flight when it is logged, and are written after it, out of order: a
+// frame this many past the last one written then is surely the new program's.
+const int kFramesPastTheQueue = 2 * int(std::max(1u, std::thread::hardware_concurrency())) + 8;
+
 int framesLater(const fs::path& dir, int count) {
     const int from = lastFrame(dir);
     int last = from;
@@ -144,7 +149,7 @@ void HotReload::runReload(const std::string& name, const fs::path& effectFile,
     change();
     ASSERT_TRUE(waitFor([&] { return readFile(log).find("reloaded ") != std::string::npos; }, 30.0))
         << readFile(log);
-    const int changed = framesLater(dir, 3);
+    const int changed = framesLater(dir, kFramesPastTheQueue);
     checkNew(changed);
     EXPECT_NE(readFile(log).find(" ms (compile "), std::string::npos);
 
@@ -152,7 +157,7 @@ void HotReload::runReload(const std::string& name, const fs::path& effectFile,
     ASSERT_TRUE(
         waitFor([&] { return readFile(log).find("reload failed") != std::string::npos; }, 30.0))
         << readFile(log);
-    const int after = framesLater(dir, 3);
+    const int after = framesLater(dir, kFramesPastTheQueue);
     checkNew(after);
     ASSERT_TRUE(p.running()) << "a broken rewrite must not stop the run: " << readFile(log);
     EXPECT_TRUE(p.stop()) << "it did not end on SIGTERM";
