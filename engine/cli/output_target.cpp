@@ -11,11 +11,6 @@
 namespace crystals {
 namespace {
 
-// "-" is standard output; the names of a descriptor of ours are the files layer's to know.
-std::optional<int> descriptorNamed(std::string_view value) {
-    return files::namedDescriptor(value);
-}
-
 std::optional<VideoContainer> containerOf(const std::string& extension) {
     if (extension == "mp4") return VideoContainer::Mp4;
     if (extension == "webm") return VideoContainer::Webm;
@@ -31,7 +26,7 @@ bool isExistingStream(const std::string& path) {
 
 OutputTarget patternTarget(const std::string& value, const std::string& option) {
     // One file per frame: none of them can be standard output or a descriptor.
-    if (value.starts_with("-") || descriptorNamed(framePath(value, 0)))
+    if (value.starts_with("-") || files::namedDescriptor(framePath(value, 0)))
         failExpected(option,
                      "a pattern naming files (- is standard output, for one PNG, not a "
                      "pattern)",
@@ -54,7 +49,7 @@ OutputTarget parseOutputTarget(std::string_view given, const std::string& option
                      "frame-%04d.png (%% for a literal %)",
                      value);
     if (isFramePattern(value)) return patternTarget(value, option);
-    if (const auto fd = descriptorNamed(value))
+    if (const auto fd = files::namedDescriptor(value))
         return {value == "-" ? OutputKind::StandardOutput : OutputKind::Descriptor, value,
                 VideoContainer::Mp4, *fd};
     const std::string extension = outputExtension(value);
