@@ -52,6 +52,24 @@ std::string languageOf(std::string_view info) {
     return std::string(info.substr(0, end));
 }
 
+// A line `# not run by the tests: REASON` or `# run by tests/FOLDER: WHAT` (which the test
+// also reports as not run, its reason the whole line): true when `line` is one.
+bool readMarker(Block& block, std::string_view line, int lineNumber,
+                std::vector<std::string>& problems) {
+    if (line.starts_with(kRunByMarker)) {
+        block.skipReason = std::string(line.substr(2));
+        const std::string_view folder = line.substr(kRunByMarker.find("tests/"));
+        block.runBy = std::string(folder.substr(0, folder.find_first_of(": \t")));
+        return true;
+    }
+    if (!line.starts_with(kSkipMarker)) return false;
+    block.skipReason = std::string(trimmed(line.substr(kSkipMarker.size())));
+    if (block.skipReason.empty())
+        problems.push_back("line " + std::to_string(lineNumber) + ": \"" +
+                           std::string(kSkipMarker) + "\" needs a reason after the colon");
+    return true;
+}
+
 // The commands of a shell block's lines; `console` ones are the lines after a "$ " prompt.
 void readCommands(Block& block, const std::vector<std::string_view>& lines, int firstLine,
                   std::vector<std::string>& problems) {
@@ -69,14 +87,7 @@ void readCommands(Block& block, const std::vector<std::string_view>& lines, int 
                 if (!t.starts_with("$ ")) continue;  // the output shown
                 t = trimmed(t.substr(2));
             }
-            if (t.starts_with(kSkipMarker)) {
-                block.skipReason = std::string(trimmed(t.substr(kSkipMarker.size())));
-                if (block.skipReason.empty())
-                    problems.push_back("line " + std::to_string(lineNumber) + ": \"" +
-                                       std::string(kSkipMarker) +
-                                       "\" needs a reason after the colon");
-                continue;
-            }
+            if (readMarker(block, t, lineNumber, problems)) continue;
             if (t.empty() || t.front() == '#') continue;  // a comment, #!, #SBATCH
             block.commands.push_back({lineNumber, std::string(t)});
             open = &block.commands.back();
@@ -114,11 +125,11 @@ Document parseMarkdown(std::string_view text) {
         if (j == lines.size())
             doc.problems.push_back("line " + std::to_string(block.line) +
                                    ": the fenced block is never closed");
-        for (std::string_view l : body) {
-            block.body += l;
+        for (size_t k = 0; k < body.size(); ++k) {
+            block.body += body[k];
             block.body += '\n';
-            if (!isShellLanguage(block.language) && trimmed(l).starts_with(kSkipMarker))
-                block.skipReason = std::string(trimmed(trimmed(l).substr(kSkipMarker.size())));
+            if (!isShellLanguage(block.language))
+                readMarker(block, trimmed(body[k]), block.line + 1 + int(k), doc.problems);
         }
         if (isShellLanguage(block.language))
             readCommands(block, body, block.line + 1, doc.problems);

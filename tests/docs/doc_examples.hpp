@@ -1,6 +1,7 @@
 // The command examples of a Markdown document, as tests/docs/README.md defines them: every
 // fenced block names its language; the commands of `sh`, `bash` and `console` blocks are the
-// examples; a line `# not run by the tests: REASON` in any block marks it as not run.
+// examples; a line `# not run by the tests: REASON` in any block marks it as not run, and a
+// line `# run by tests/FOLDER: WHAT` as run by that folder's test instead.
 #pragma once
 
 #include <string>
@@ -20,6 +21,7 @@ struct Block {
     std::string body;               // the lines between the fences
     std::vector<Command> commands;  // of a shell block (sh, bash, console); empty otherwise
     std::string skipReason;         // from "# not run by the tests: REASON"; empty: run
+    std::string runBy;              // "tests/farm" from "# run by tests/farm: ..."; also a skip
 };
 
 struct Document {
@@ -28,6 +30,7 @@ struct Document {
 };
 
 inline constexpr std::string_view kSkipMarker = "# not run by the tests:";
+inline constexpr std::string_view kRunByMarker = "# run by tests/";
 
 bool isShellLanguage(std::string_view language);
 Document parseMarkdown(std::string_view text);

@@ -88,4 +88,21 @@ std::span<const KnownFailure> knownFailures() {
     return {};
 }
 
+std::string substitute(std::string_view document, std::string_view text, std::vector<bool>& used,
+                       std::vector<std::string>& applied) {
+    std::string result(text);
+    used.resize(std::size(kSubstitutions), false);
+    for (size_t i = 0; i < std::size(kSubstitutions); ++i) {
+        const Substitution& s = kSubstitutions[i];
+        if (s.document != document) continue;
+        for (size_t at = result.find(s.from); at != std::string::npos;
+             at = result.find(s.from, at + s.to.size())) {
+            result.replace(at, s.from.size(), s.to);
+            used[i] = true;
+            applied.push_back(std::string(s.why));
+        }
+    }
+    return result;
+}
+
 }  // namespace crystals::docs

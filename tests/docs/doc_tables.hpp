@@ -4,7 +4,9 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace crystals::docs {
 
@@ -50,5 +52,11 @@ std::span<const Fixture> fixtures();
 std::span<const NeverRun> neverRun();
 std::span<const ExpectedCount> expectedCounts();
 std::span<const KnownFailure> knownFailures();
+
+// `text` with every substitution of `document` applied, in the table's order (the docs test,
+// and tests/farm on the blocks it runs): `used` (one flag per entry of substitutions()) marks
+// those that matched, `applied` gets the why of each replacement made.
+std::string substitute(std::string_view document, std::string_view text, std::vector<bool>& used,
+                       std::vector<std::string>& applied);
 
 }  // namespace crystals::docs

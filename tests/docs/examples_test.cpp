@@ -137,18 +137,7 @@ class DocExamples : public testing::TestWithParam<std::string> {
 
 std::string DocExamples::substituted(const std::string& command,
                                      std::vector<std::string>& applied) {
-    std::string text = command;
-    for (size_t i = 0; i < substitutions().size(); ++i) {
-        const Substitution& s = substitutions()[i];
-        if (s.document != doc_) continue;
-        for (size_t at = text.find(s.from); at != std::string::npos;
-             at = text.find(s.from, at + s.to.size())) {
-            text.replace(at, s.from.size(), s.to);
-            used_[i] = true;
-            applied.push_back(std::string(s.why));
-        }
-    }
-    return text;
+    return substitute(doc_, command, used_, applied);
 }
 
 void DocExamples::writeFixtures(const fs::path& work) {
@@ -226,6 +215,9 @@ void DocExamples::runCommand(const Block& block, const Command& command, const f
 }
 
 void DocExamples::runBlock(const Block& block) {
+    if (!block.runBy.empty() && !fs::is_directory(kSource / block.runBy))
+        ADD_FAILURE() << doc_ << ":" << block.line << ": the block is marked as run by "
+                      << block.runBy << ", which is not a folder of the repository";
     if (!block.skipReason.empty()) {
         const int count = isShellLanguage(block.language) ? int(block.commands.size()) : 1;
         std::printf("%s:%d: %s block not run (%s)\n", doc_.c_str(), block.line,

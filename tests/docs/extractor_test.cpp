@@ -72,6 +72,22 @@ TEST(DocExtractor, TheMarkerSkipsABlockWithItsReason) {
     EXPECT_EQ(d.problems[0].rfind("line 11: ", 0), 0u) << d.problems[0];
 }
 
+TEST(DocExtractor, TheRunByMarkerNamesTheFolderWhoseTestRunsTheBlock) {
+    const Document d = parseMarkdown(
+        "```bash\n#SBATCH --array=0-3\n# run by tests/farm: under Slurm\nsh piece.sh\n```\n"
+        "```yaml\n# run by tests/k8s\nkind: Job\n```\n"
+        "```sh\n# run by hand\ncrystals -h\n```\n");
+    ASSERT_TRUE(d.problems.empty()) << d.problems.front();
+    ASSERT_EQ(d.blocks.size(), 3u);
+    EXPECT_EQ(d.blocks[0].runBy, "tests/farm");
+    EXPECT_EQ(d.blocks[0].skipReason, "run by tests/farm: under Slurm");
+    EXPECT_EQ(d.blocks[0].commands.size(), 1u);
+    EXPECT_EQ(d.blocks[1].runBy, "tests/k8s");
+    EXPECT_EQ(d.blocks[1].skipReason, "run by tests/k8s");
+    EXPECT_TRUE(d.blocks[2].runBy.empty());  // an ordinary comment
+    EXPECT_TRUE(d.blocks[2].skipReason.empty());
+}
+
 TEST(DocExtractor, AFenceWithoutALanguageIsAProblem) {
     const Document d = parseMarkdown("text\n\n```\ncrystals --headless\n```\n");
     ASSERT_EQ(d.problems.size(), 1u);
