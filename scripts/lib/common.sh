@@ -39,6 +39,8 @@ CRYSTALS_PACKAGES=(
                                              # program, run at that moment); ffprobe in tests/app
     parallel                                 # tests/app/sequence_test and scripts/bench anim:
                                              # --first-frame pieces run side by side (GNU parallel)
+    munge slurmctld slurmd slurm-client      # tests/farm: a one-node Slurm (munged, slurmctld,
+                                             # slurmd, sbatch) runs docs/rendering.md's job array
     help2man                                 # cmake/Packaging.cmake: man pages from --help
     dpkg-dev file                            # scripts/package: CPack's dpkg-shlibdeps and its
                                              # ELF detection (file) for the .deb's Depends

@@ -12,6 +12,7 @@ constexpr Substitution kSubstitutions[] = {
     {"docs/effects.md", "crystals --", kWindowRun, "a window closed after 2 frames, 64x36"},
     {"docs/rendering.md", "crystals --headless", kHeadlessRun, "64x36 instead of 1280x720"},
     {"docs/rendering.md", "--frames 150", "--frames 2", "2 frames a piece instead of 150"},
+    {"docs/rendering.md", "$((PIECE * 150))", "$((PIECE * 2))", "piece PIECE starts at 2*PIECE"},
 };
 
 // A sepia effect for the `my/sepia.frag` that docs/effects.md runs and bakes.
@@ -64,7 +65,7 @@ constexpr NeverRun kNeverRun[] = {
 
 constexpr ExpectedCount kExpectedCounts[] = {
     {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
-    {"docs/fuzzing.md", 0, 0},    {"docs/rendering.md", 2, 3},    {"docs/res-format.md", 0, 0},
+    {"docs/fuzzing.md", 0, 0},    {"docs/rendering.md", 4, 2},    {"docs/res-format.md", 0, 0},
     {"docs/sanitizers.md", 0, 0}, {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
 };
 
