@@ -4,8 +4,11 @@
 // for byte those of one run of the whole range, and a task that fails fails the submission.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <regex>
 #include <string>
@@ -69,6 +72,12 @@ void writeFile(const fs::path& path, const std::string& text,
     fs::permissions(path, perms);
 }
 
+// PATH with `bin` first: the job's crystals.
+std::string pathWith(const fs::path& bin) {
+    const char* inherited = std::getenv("PATH");
+    return bin.string() + ":" + (inherited ? inherited : "/usr/bin:/bin");
+}
+
 // The files of a folder, by name, with their contents.
 std::map<std::string, std::string> filesIn(const fs::path& dir) {
     std::map<std::string, std::string> files;
@@ -97,6 +106,7 @@ class SlurmJobArray : public testing::Test {
 
   protected:
     void SetUp() override {
+        ASSERT_TRUE(cluster) << "the cluster's set-up threw (see above)";
         if (!cluster->skipReason().empty()) GTEST_SKIP() << cluster->skipReason();
         ASSERT_TRUE(cluster->failure().empty()) << cluster->failure();
         scripts_ = readFarmScripts();
@@ -112,7 +122,7 @@ class SlurmJobArray : public testing::Test {
         writeFile(dir / "render.sh", scripts_.job);
         fs::create_directories(dir / "log");
         auto env = cluster->clientEnv();
-        env["PATH"] = (dir / "bin").string() + ":" + std::getenv("PATH");
+        env["PATH"] = pathWith(dir / "bin");
         return t::run({"sbatch", "--quiet", "--wait", "--array=0-" + std::to_string(kPieces - 1),
                        "--output=" + (dir / "log" / "slurm-%a.out").string(), "render.sh"},
                       {.cwd = dir, .log = dir / "log" / "sbatch.log", .env = env}, kJobSeconds);
@@ -148,8 +158,7 @@ TEST_F(SlurmJobArray, PiecesAreByteIdenticalToOneRunOfTheWholeRange) {
     ASSERT_EQ(t::run({"sh", std::string(kPieceScript)},
                      {.cwd = whole,
                       .log = whole / "run.log",
-                      .env = {{"PIECE", "0"},
-                              {"PATH", (whole / "bin").string() + ":" + std::getenv("PATH")}}},
+                      .env = {{"PIECE", "0"}, {"PATH", pathWith(whole / "bin")}}},
                      kJobSeconds),
               0)
         << t::readFile(whole / "run.log");
