@@ -18,6 +18,8 @@ crystals_add_layer(app
     overlay_plot.cpp
     overlay_text_runs.cpp
     presentation_choice.cpp
+    progress.cpp
+    progress_line.cpp
     render_setup.cpp
     screenshot.cpp
     script_playback.cpp

@@ -1,20 +1,16 @@
 #include "app/headless.hpp"
 
-#include <unistd.h>
-
-#include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <optional>
-#include <thread>
 
 #include "app/benchmark_report.hpp"
 #include "app/event_playback.hpp"
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
 #include "app/overlay.hpp"
+#include "app/progress.hpp"
 #include "app/render_setup.hpp"
 #include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
@@ -34,46 +30,6 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0, Clock::time_point t1) {
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
-
-// On a terminal: frames drawn of the range, frames/s, time left, and the frames the encoders
-// still hold (the render loop waits for them when their queue is full).
-class Progress {
-  public:
-    explicit Progress(uint32_t total)
-        : total_(total), enabled_(isatty(STDERR_FILENO)), start_(Clock::now()) {}
-    void update(uint32_t done, size_t encoding) {
-        if (!enabled_) return;
-        double s = msSince(start_, Clock::now()) / 1000.0;
-        double fps = s > 0 ? done / s : 0.0;
-        double left = fps > 0 ? (total_ - done + encoding) / fps : 0.0;
-        char line[160];
-        int n = std::snprintf(line, sizeof line, "frame %u/%u  %.1f frames/s  %.1f s left", done,
-                              total_, fps, left);
-        if (encoding > 0 && n > 0 && size_t(n) < sizeof line)
-            n += std::snprintf(line + n, sizeof line - size_t(n), "  %zu encoding", encoding);
-        // Spaces over what a longer line before left.
-        const int width = std::max(n, width_);
-        width_ = n;
-        std::fprintf(stderr, "\r%-*s", width, line);
-    }
-    // After the last frame: the encoders' count down to none, then the line ended, so that
-    // the output's closing "wrote ..." line starts a line of its own and nothing follows it.
-    void end(uint32_t done, const SequenceOutput* output) {
-        if (!enabled_) return;
-        while (output && output->pending() > 0) {
-            update(done, output->pending());
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        }
-        update(done, 0);
-        std::fputc('\n', stderr);
-    }
-
-  private:
-    uint32_t total_;
-    bool enabled_;
-    Clock::time_point start_;
-    int width_ = 0;
-};
 
 // Window-only options given to a headless run: said once, not an error.
 void warnWindowOnly(const Options& o, const Log& log) {
@@ -133,7 +89,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     if (overlay) overlay->recordEarlierFrames(o.firstFrame, float(1000.0 / kFixedFrameRate));
     // --benchmark: a warm-up frame (first_frame_ms), then --frames timed ones.
     const uint32_t count = o.benchmark ? o.frames + 1 : o.frames;
-    Progress progress(count);
+    Progress progress(count, o.progress);
     const auto start = Clock::now();
     // ms since start; the intervals only for --benchmark's exact percentiles.
     FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
@@ -166,7 +122,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
         finished = !output || output->finish(o.frames);
     }
     if (const int signal = finished ? 0 : interrupts.received()) {
-        if (!drawnAll) progress.end(k - first, nullptr);  // no waiting for a video discarded
+        progress.stop(k - first, output ? output->pending() : 0);  // unless end() closed it
         if (output) output->interrupt();
         log.warning(std::string(::strsignal(signal)) + ": stopped after " +
                     std::to_string(k - first) + " frame(s); only complete files are left");

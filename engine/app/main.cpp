@@ -41,6 +41,12 @@ int main(int argc, char** argv) {
         std::cout << "crystals " CRYSTALS_VERSION "\n";
         return 0;
     }
+    try {
+        applyProgressVariable(options, std::getenv(kProgressVariable));
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "crystals: %s\nTry 'crystals --help'.\n", e.what());
+        return 2;
+    }
     Log log(static_cast<LogLevel>(options.logLevel));
     vk::ValidationReport report;
     int status = 1;

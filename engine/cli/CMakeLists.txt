@@ -10,6 +10,7 @@ crystals_add_layer(cli
     option_values.cpp
     options.cpp
     output_target.cpp
+    progress_option.cpp
     script_keys.cpp
     script_language.cpp
     text_values.cpp

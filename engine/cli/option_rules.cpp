@@ -27,6 +27,10 @@ void checkOptionRules(const Options& o) {
     if (!window && !o.listGpus && !o.script.empty())
         throw UsageError("--script drives the window; off screen, --events presses " +
                          crystalKeyList() + " by frame");
+    if (window && o.progress)
+        throw UsageError(
+            "--progress: for --headless and --benchmark runs (the window shows "
+            "frames/s in its title and overlay)");
     if (o.benchmark && o.outGiven)
         throw UsageError("--out " + o.out.path +
                          ": --benchmark takes no --out (it writes no file; it prints its frame "

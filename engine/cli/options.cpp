@@ -8,6 +8,7 @@
 #include "cli/option_parser.hpp"
 #include "cli/option_rules.hpp"
 #include "cli/option_values.hpp"
+#include "cli/progress_option.hpp"
 #include "cli/uniform_option.hpp"
 
 namespace crystals {
@@ -53,6 +54,14 @@ const OptionSpec kOptions[] = {
      "by the ffmpeg program (extensions in any case; others are refused); headless default "
      "crystals.png. In the window the last frame is that of --frames.",
      parseOut},
+    {"progress", 0, "PERIOD",
+     "Headless: progress as lines for logs on standard error, one per PERIOD of seconds (10s, "
+     "0.5s) or of frames (50f), and a last one when the range is done or a signal stops it: "
+     "\"progress frames=D/N fps=F elapsed_s=E left_s=L encoding=Q kept=K state=running\" (done, "
+     "stopped), on a terminal too. Without it a terminal shows one line redrawn in place, and "
+     "a file or pipe nothing. The variable CRYSTALS_PROGRESS=PERIOD asks for the same from a "
+     "job script (the option wins; empty is unset).",
+     parseProgress},
     {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",
      parseEvents},
     {"benchmark", 0, nullptr,

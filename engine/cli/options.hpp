@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "cli/output_target.hpp"
+#include "cli/progress_option.hpp"
 #include "cli/script_language.hpp"
 #include "cli/usage_error.hpp"
 #include "render/effect_entry.hpp"
@@ -60,6 +61,8 @@ struct Options {
     OutputTarget out;  // --out PATH: one PNG (default crystals.png), a %d pattern, a video
     // Given on the command line: the window then stops after --frames and writes --out.
     bool framesGiven = false, outGiven = false;
+    // --progress PERIOD (or CRYSTALS_PROGRESS, applied by main): progress as lines for logs
+    std::optional<ProgressPeriod> progress;
     std::vector<KeyEvent> events;  // --events "F@0,G@12"
     // The post-processing chain in command-line order: --effects names and --effect files.
     // "--effects none" empties the chain built so far.

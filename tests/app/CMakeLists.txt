@@ -12,7 +12,7 @@ set_tests_properties(app_cli_test PROPERTIES LABELS app WORKING_DIRECTORY ${CMAK
 # Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
 # (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
 # disk through sh's ulimit -f, an ffmpeg that stops reading).
-add_executable(app_sequence_test sequence_test.cpp video_test.cpp)
+add_executable(app_sequence_test sequence_test.cpp video_test.cpp progress_log_test.cpp)
 target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
                                                 crystals_test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(app_sequence_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
@@ -25,6 +25,7 @@ crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS cr
 
 # The app's modules without a GPU: the overlay's data and text runs, frame statistics, the scene
 # over time, --events.
-foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms)
+foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms
+        progress_line)
   crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
 endforeach()
