@@ -161,8 +161,12 @@ TEST_F(ProgressLog, ASignalEndsWithAStoppedLine) {
         const std::string log = readFile(errors);
         return log.substr(0, log.rfind('\n') + 1);
     };
-    ASSERT_TRUE(waitUntil([&] { return progressLines(written()).size() >= 3; }, 120))
-        << readFile(errors);
+    std::optional<int> early;  // an exit before the lines came
+    const bool came = waitUntil(
+        [&] { return progressLines(written()).size() >= 3 || (early = waitFor(pid, 0.0)); }, 120);
+    if (!came) kill(pid);
+    ASSERT_TRUE(came) << "no 3 lines in 120 s\n" << readFile(errors);
+    ASSERT_FALSE(early) << "exited " << *early << " before 3 lines\n" << readFile(errors);
     ASSERT_EQ(::kill(pid, SIGTERM), 0);
     const std::optional<int> status = waitFor(pid, 30);
     if (!status) kill(pid);
