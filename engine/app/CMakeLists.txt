@@ -17,6 +17,7 @@ crystals_add_layer(app
     overlay_panel.cpp
     overlay_plot.cpp
     overlay_text_runs.cpp
+    pipeline_cache_file.cpp
     presentation_choice.cpp
     render_setup.cpp
     screenshot.cpp
@@ -29,7 +30,7 @@ crystals_add_layer(app
     window_controls.cpp
     window_output.cpp
     window_stats.cpp
-  LAYERS core vk scene io assets render window cli
+  LAYERS core vk files scene io assets render window cli
   PRIVATE_LIBS glfw)
 
 # The version for --version and --benchmark's report.

@@ -15,6 +15,7 @@
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
 #include "app/overlay.hpp"
+#include "app/pipeline_cache_file.hpp"
 #include "app/render_setup.hpp"
 #include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
@@ -116,7 +117,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
     log.info(std::string("device: ") + gpu.properties.deviceName);
     warnWindowOnly(o, log);
-    vk::Device device(gpu, VK_NULL_HANDLE, log);
+    const PipelineCacheFile pipelineCache(o.pipelineCache, gpu.properties, log);
+    vk::Device device(gpu, VK_NULL_HANDLE, log, pipelineCache.initialData());
+    const PipelineCacheSave savedAtExit(pipelineCache, device);
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
 

@@ -25,6 +25,10 @@ const OptionSpec kOptions[] = {
      parseGpu},
     {"validate", 0, nullptr, "Enable the Vulkan validation layers.",
      [](Options& o, std::string_view, const std::string&) { o.validate = true; }},
+    {"no-pipeline-cache", 0, nullptr,
+     "Neither read nor write the pipeline cache (kept in $XDG_CACHE_HOME/crystals, else "
+     "~/.cache/crystals, one file per device and driver).",
+     [](Options& o, std::string_view, const std::string&) { o.pipelineCache = false; }},
     {"log-level", 'l', "N",
      "Log level 0..5, the least severe shown (lower shows more): 0 debug, 1 info (the "
      "default: the device, reloads), 2 normal (results: files written), 3 warning, 4 error, "

@@ -72,6 +72,7 @@ struct Options {
     bool overlay = false;                   // --overlay: the overlay shown from the start
     uint32_t msaa = 1;                      // --msaa N / -a N: power of two; 0 and 1 mean off
     std::optional<std::string> gpu;         // --gpu INDEX|NAME
+    bool pipelineCache = true;              // off: --no-pipeline-cache
     std::optional<std::string> assets;      // --assets ARCHIVE
     // --export-assets DIR: the built-in assets written there as files
     std::optional<std::string> exportAssets;

@@ -11,6 +11,7 @@ crystals_add_layer(vk
     commands.cpp
     sync.cpp
     pipeline.cpp
+    pipeline_cache.cpp
     sampler.cpp
     swapchain.cpp
   LAYERS core

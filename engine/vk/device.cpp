@@ -8,7 +8,8 @@
 
 namespace crystals::vk {
 
-Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
+Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log,
+               std::optional<std::span<const std::byte>> pipelineCache)
     : log_(&log), physical_(gpu.handle), properties_(gpu.properties) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
@@ -70,6 +71,12 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
     device_ = UniqueDevice(device);
     depthResolve_ = depthResolve_ && vkCreateRenderPass2KHR != nullptr;
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+    if (pipelineCache) cache_.emplace(device_.get(), *pipelineCache);
+}
+
+std::optional<std::vector<std::byte>> Device::pipelineCacheData() const {
+    if (!cache_) return std::nullopt;
+    return cache_->data();
 }
 
 uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {

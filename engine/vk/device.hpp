@@ -1,8 +1,14 @@
 // The logical device and its one queue: graphics, and presentation when a surface is given.
 #pragma once
 
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
 #include "vk/handle.hpp"
 #include "vk/physical_device.hpp"
+#include "vk/pipeline_cache.hpp"
 
 namespace crystals {
 class Log;
@@ -14,7 +20,10 @@ class Device {
   public:
     // `surface` may be VK_NULL_HANDLE (headless): then no swapchain extension is enabled.
     // `log` outlives the device: failures in destructors, which must not throw, go there.
-    Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log);
+    // `pipelineCache`: the initial data of the pipeline cache every pipeline is created with
+    // (empty: an empty cache); nullopt: no cache.
+    Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log,
+           std::optional<std::span<const std::byte>> pipelineCache = std::nullopt);
     Device(const Device&) = delete;
     Device& operator=(const Device&) = delete;
 
@@ -34,6 +43,10 @@ class Device {
     // VK_KHR_depth_stencil_resolve (with VK_KHR_create_renderpass2) is enabled: a render pass
     // can resolve a multisampled depth (used when an effect samples depthTexture under MSAA).
     bool depthResolve() const { return depthResolve_; }
+    // VK_NULL_HANDLE without a cache.
+    VkPipelineCache pipelineCache() const { return cache_ ? cache_->get() : VK_NULL_HANDLE; }
+    // What the cache holds now; nullopt without a cache.
+    std::optional<std::vector<std::byte>> pipelineCacheData() const;
 
   private:
     const Log* log_;
@@ -44,6 +57,7 @@ class Device {
     UniqueDevice device_;
     VkQueue queue_ = VK_NULL_HANDLE;
     bool depthResolve_ = false;
+    std::optional<PipelineCache> cache_;  // after device_: destroyed before it
 };
 
 }  // namespace crystals::vk

@@ -101,7 +101,8 @@ UniquePipeline createGraphicsPipeline(const Device& device, const PipelineDesc& 
     info.layout = desc.layout;
     info.renderPass = desc.renderPass;
     VkPipeline pipeline;
-    VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    VK_CHECK(
+        vkCreateGraphicsPipelines(device, device.pipelineCache(), 1, &info, nullptr, &pipeline));
     return UniquePipeline(device, pipeline);
 }
 
