@@ -28,3 +28,14 @@ crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS cr
 foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms)
   crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
 endforeach()
+
+# The pipeline cache between runs, real files in the test's folder (docs/portability.md).
+add_executable(app_pipeline_cache_test pipeline_cache_test.cpp)
+target_link_libraries(app_pipeline_cache_test PRIVATE crystals_options crystals_test_process
+                                                      crystals_test_support GTest::gtest
+                                                      GTest::gtest_main)
+target_compile_definitions(app_pipeline_cache_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
+add_dependencies(app_pipeline_cache_test crystals)
+add_test(NAME app_pipeline_cache_test COMMAND app_pipeline_cache_test --gtest_brief=1)
+set_tests_properties(app_pipeline_cache_test PROPERTIES LABELS app WORKING_DIRECTORY
+                                                        ${CMAKE_CURRENT_BINARY_DIR})

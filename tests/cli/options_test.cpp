@@ -52,6 +52,7 @@ TEST(Options, Defaults) {
     EXPECT_FALSE(o.fullscreen);
     EXPECT_FALSE(o.gpu);
     EXPECT_FALSE(o.assets);
+    EXPECT_TRUE(o.pipelineCache);
 }
 
 TEST(Options, Flags) {
@@ -61,6 +62,7 @@ TEST(Options, Flags) {
                 o.fullscreen);
     EXPECT_TRUE(parse({"-h"}).help);
     EXPECT_TRUE(parse({"-f"}).fullscreen);
+    EXPECT_FALSE(parse({"--no-pipeline-cache"}).pipelineCache);
 }
 
 TEST(Options, FlagsTakeNoValue) {
@@ -409,6 +411,7 @@ TEST(Options, UsageListsEveryOption) {
                              "--gpu INDEX|NAME",
                              "--list-gpus",
                              "--validate",
+                             "--no-pipeline-cache",
                              "-l, --log-level N",
                              "--assets ARCHIVE",
                              "--benchmark",

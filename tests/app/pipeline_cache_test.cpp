@@ -1,0 +1,283 @@
+// The pipeline cache kept between runs (docs/portability.md#pipeline-cache), on lavapipe under
+// validation with real files: written by a first run with the device's header, read by the
+// next; a truncated, corrupt, foreign or oversized file ignored with one warning and replaced;
+// a folder that cannot be made, a warning; --no-pipeline-cache touching nothing. Each run has
+// XDG_CACHE_HOME (or HOME) in the test's own folder.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using crystals::test::readFile;
+
+namespace {
+
+using Env = std::map<std::string, std::optional<std::string>>;
+
+struct RunResult {
+    int status;
+    std::string log;
+};
+
+size_t count(const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+uint32_t littleEndian32(const std::string& bytes, size_t offset) {
+    uint32_t value = 0;
+    for (size_t i = 0; i < 4; ++i) value |= uint32_t(uint8_t(bytes[offset + i])) << (8 * i);
+    return value;
+}
+
+void writeFile(const fs::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+class PipelineCache : public testing::Test {
+  protected:
+    fs::path cacheHome() const { return dir_ / "cache"; }
+    fs::path folder() const { return cacheHome() / "crystals"; }
+
+    // crystals headless on lavapipe, 64x36, with XDG_CACHE_HOME in the test's folder.
+    RunResult run(std::vector<std::string> extra = {}, Env env = {}) {
+        std::vector<std::string> args = {CRYSTALS_BIN, "--headless", "--validate",
+                                         "--gpu",      "llvmpipe",   "--size",
+                                         "64x36",      "--out",      (dir_ / "out.png").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        env.try_emplace("XDG_CACHE_HOME", cacheHome().string());
+        const fs::path log = dir_ / ("run" + std::to_string(runs_++) + ".log");
+        const int status = crystals::test::run(args, {.cwd = dir_.path(), .log = log, .env = env});
+        return {status, readFile(log)};
+    }
+
+    // The files of `where`: after a run, the one cache file and no temporary left.
+    static std::vector<fs::path> filesIn(const fs::path& where) {
+        std::vector<fs::path> found;
+        if (fs::is_directory(where))
+            for (const auto& entry : fs::directory_iterator(where)) found.push_back(entry.path());
+        return found;
+    }
+
+    // A first run: the cache file it wrote, checked whole.
+    fs::path firstRun() {
+        const RunResult first = run();
+        EXPECT_EQ(first.status, 0) << first.log;
+        const auto files = filesIn(folder());
+        EXPECT_EQ(files.size(), 1u) << "one cache file, no temporary left";
+        if (files.empty()) return {};
+        EXPECT_NE(first.log.find("pipeline cache: wrote \"" + files[0].string() + "\""),
+                  std::string::npos)
+            << first.log;
+        expectValid(files[0]);
+        good_ = readFile(files[0]);
+        return files[0];
+    }
+
+    // The header is the one the file's name promises: pipelines-VENDOR-DEVICE-UUID.bin.
+    static void expectValid(const fs::path& file) {
+        const std::string bytes = readFile(file);
+        ASSERT_GE(bytes.size(), 32u) << file;
+        EXPECT_GE(littleEndian32(bytes, 0), 32u) << "headerSize";
+        EXPECT_LE(littleEndian32(bytes, 0), bytes.size()) << "headerSize";
+        EXPECT_EQ(littleEndian32(bytes, 4), 1u) << "VK_PIPELINE_CACHE_HEADER_VERSION_ONE";
+        char expected[128];
+        std::snprintf(expected, sizeof expected, "pipelines-%x-%x-", littleEndian32(bytes, 8),
+                      littleEndian32(bytes, 12));
+        std::string name = expected;
+        for (size_t i = 16; i < 32; ++i) {
+            std::snprintf(expected, sizeof expected, "%02x", unsigned(uint8_t(bytes[i])));
+            name += expected;
+        }
+        EXPECT_EQ(file.filename().string(), name + ".bin");
+    }
+
+    // The first run's cache spoilt by `spoil` at its name: the next run warns once, naming the
+    // file and `problem`, succeeds, and leaves the good cache in its place.
+    void expectIgnoredAndReplaced(const std::function<std::string(std::string)>& spoil,
+                                  const std::string& problem) {
+        const fs::path file = firstRun();
+        ASSERT_FALSE(file.empty());
+        writeFile(file, spoil(good_));
+        const RunResult second = run();
+        EXPECT_EQ(second.status, 0) << second.log;
+        EXPECT_EQ(count(second.log, "[warning]"), 1u) << second.log;
+        EXPECT_NE(second.log.find("pipeline cache \"" + file.string() + "\" ignored"),
+                  std::string::npos)
+            << second.log;
+        EXPECT_NE(second.log.find(problem), std::string::npos) << second.log;
+        EXPECT_NE(second.log.find("pipeline cache: wrote"), std::string::npos) << second.log;
+        EXPECT_EQ(filesIn(folder()).size(), 1u);
+        EXPECT_EQ(readFile(file), good_) << "the good cache written again";
+    }
+
+    std::string good_;  // what the first run wrote
+    crystals::test::TempDir dir_;
+    int runs_ = 0;
+};
+
+TEST_F(PipelineCache, FirstRunWritesTheDeviceHeader) {
+    const fs::path file = firstRun();
+    ASSERT_FALSE(file.empty());
+    // Mesa's vendor ID (VK_VENDOR_ID_MESA): the header is lavapipe's own.
+    EXPECT_EQ(littleEndian32(good_, 8), 0x10005u);
+}
+
+TEST_F(PipelineCache, SecondRunReadsItAndLeavesItWhenUnchanged) {
+    const fs::path file = firstRun();
+    ASSERT_FALSE(file.empty());
+    struct stat before {};
+    ASSERT_EQ(::stat(file.c_str(), &before), 0);
+    const RunResult second = run();
+    EXPECT_EQ(second.status, 0) << second.log;
+    EXPECT_NE(second.log.find("pipeline cache: read \"" + file.string() + "\" (" +
+                              std::to_string(good_.size()) + " bytes)"),
+              std::string::npos)
+        << second.log;
+    EXPECT_EQ(second.log.find("[warning]"), std::string::npos) << second.log;
+    EXPECT_EQ(second.log.find("pipeline cache: wrote"), std::string::npos) << second.log;
+    struct stat after {};
+    ASSERT_EQ(::stat(file.c_str(), &after), 0);
+    EXPECT_EQ(after.st_ino, before.st_ino) << "not replaced: the data did not change";
+}
+
+TEST_F(PipelineCache, TruncatedIsIgnored) {
+    expectIgnoredAndReplaced([](std::string good) { return good.substr(0, 20); },
+                             "truncated: 20 bytes, less than the 32-byte header");
+}
+
+TEST_F(PipelineCache, EmptyIsIgnored) {
+    expectIgnoredAndReplaced([](std::string) { return std::string(); }, "truncated: 0 bytes");
+}
+
+TEST_F(PipelineCache, CorruptHeaderVersionIsIgnored) {
+    expectIgnoredAndReplaced(
+        [](std::string bad) {
+            bad[4] = 2;  // headerVersion 2
+            return bad;
+        },
+        "corrupt header: header version 2, expected 1");
+}
+
+TEST_F(PipelineCache, CorruptHeaderSizeIsIgnored) {
+    expectIgnoredAndReplaced(
+        [](std::string bad) {
+            bad[0] = 8;  // headerSize 8
+            return bad;
+        },
+        "corrupt header: header size 8, expected at least 32");
+}
+
+TEST_F(PipelineCache, ForeignDeviceIsIgnored) {
+    expectIgnoredAndReplaced(
+        [](std::string bad) {
+            // NVIDIA's vendor ID (0x10de), device 0x2786 (a GeForce RTX 4070).
+            return bad.replace(8, 8, std::string("\xde\x10\0\0\x86\x27\0\0", 8));
+        },
+        "written by another device: vendor 0x10de, device 0x2786");
+}
+
+TEST_F(PipelineCache, ForeignDriverUuidIsIgnored) {
+    expectIgnoredAndReplaced(
+        [](std::string bad) {
+            const char flipped = char(bad.at(16) ^ 0xff);  // the UUID's first byte
+            return bad.replace(16, 1, 1, flipped);
+        },
+        "written by another driver: cache UUID");
+}
+
+TEST_F(PipelineCache, OversizedIsIgnored) {
+    expectIgnoredAndReplaced(
+        [](std::string bad) {
+            bad.resize((32u << 20) + 1, '\0');  // a valid header, one byte over the cap
+            return bad;
+        },
+        "too large: 33554433 bytes, over the cap of 33554432 bytes");
+}
+
+// A regular file where the cache folder would be: no folder can be made through it, whatever
+// the permissions (the tests run as root).
+TEST_F(PipelineCache, UnwritableFolderIsAWarning) {
+    writeFile(dir_ / "plain-file", "not a folder");
+    const RunResult r = run({}, {{"XDG_CACHE_HOME", (dir_ / "plain-file").string()}});
+    EXPECT_EQ(r.status, 0) << r.log;
+    EXPECT_EQ(count(r.log, "[warning]"), 1u) << r.log;
+    EXPECT_NE(r.log.find("pipeline cache \"" + (dir_ / "plain-file/crystals/").string()),
+              std::string::npos)
+        << r.log;
+    EXPECT_NE(r.log.find("not written: cannot create the folder \"" +
+                         (dir_ / "plain-file/crystals").string() + "\": Not a directory"),
+              std::string::npos)
+        << r.log;
+    EXPECT_TRUE(fs::exists(dir_ / "out.png")) << "the run itself went on";
+}
+
+// The XDG base directory rule: a relative XDG_CACHE_HOME is ignored for HOME/.cache, as is an
+// unset one.
+TEST_F(PipelineCache, WithoutAnAbsoluteXdgCacheHomeItIsUnderHome) {
+    for (const std::optional<std::string>& xdg :
+         {std::optional<std::string>("relative/cache"), std::optional<std::string>()}) {
+        const fs::path home = dir_ / ("home" + std::to_string(runs_));
+        fs::create_directory(home);
+        const RunResult r = run({}, {{"XDG_CACHE_HOME", xdg}, {"HOME", home.string()}});
+        EXPECT_EQ(r.status, 0) << r.log;
+        const auto files = filesIn(home / ".cache/crystals");
+        ASSERT_EQ(files.size(), 1u) << r.log;
+        expectValid(files[0]);
+        EXPECT_FALSE(fs::exists(dir_ / "relative")) << "a relative XDG_CACHE_HOME is not used";
+    }
+}
+
+TEST_F(PipelineCache, NoPipelineCacheReadsAndWritesNothing) {
+    const RunResult fresh = run({"--no-pipeline-cache"});
+    EXPECT_EQ(fresh.status, 0) << fresh.log;
+    EXPECT_FALSE(fs::exists(folder())) << "nothing created";
+    // A corrupt file at the name is neither read (no warning) nor replaced.
+    const fs::path file = firstRun();
+    ASSERT_FALSE(file.empty());
+    writeFile(file, "corrupt");
+    const RunResult off = run({"--no-pipeline-cache"});
+    EXPECT_EQ(off.status, 0) << off.log;
+    EXPECT_EQ(off.log.find("[warning]"), std::string::npos) << off.log;
+    EXPECT_EQ(off.log.find("pipeline cache:"), std::string::npos) << off.log;
+    EXPECT_EQ(readFile(file), "corrupt");
+}
+
+// Two instances at once, both writing a new cache: each renames a whole file of its own over
+// the name, so the last one stays, whole, and no temporary is left.
+TEST_F(PipelineCache, TwoInstancesLeaveOneWholeFile) {
+    std::vector<pid_t> children;
+    for (int i = 0; i < 2; ++i) {
+        const fs::path out = dir_ / ("out" + std::to_string(i) + ".png");
+        children.push_back(
+            crystals::test::spawn({CRYSTALS_BIN, "--headless", "--validate", "--gpu", "llvmpipe",
+                                   "--size", "64x36", "--out", out.string()},
+                                  {.cwd = dir_.path(),
+                                   .log = dir_ / ("both" + std::to_string(i) + ".log"),
+                                   .env = {{"XDG_CACHE_HOME", cacheHome().string()}}}));
+    }
+    for (int i = 0; i < 2; ++i) {
+        const std::optional<int> status = crystals::test::waitFor(children[i], 120.0);
+        if (!status) crystals::test::kill(children[i]);
+        EXPECT_EQ(status, std::optional<int>(0))
+            << readFile(dir_ / ("both" + std::to_string(i) + ".log"));
+    }
+    const auto files = filesIn(folder());
+    ASSERT_EQ(files.size(), 1u) << "one cache file, no temporary left";
+    expectValid(files[0]);
+}
+
+}  // namespace
