@@ -14,7 +14,11 @@ struct HeadlessRun {
     std::filesystem::path out;  // DIR/NAME.png
 };
 
-// crystals --headless --validate --gpu llvmpipe --size SIZE --out DIR/NAME.png ARGS..., run in
+// The device of these runs: CRYSTALS_TEST_GPU (an index or part of a name, as --gpu takes it;
+// scripts/gpu-check sets it), lavapipe ("llvmpipe") when unset or empty.
+std::string testGpu();
+
+// crystals --headless --validate --gpu testGpu() --size SIZE --out DIR/NAME.png ARGS..., run in
 // DIR with its log in DIR/NAME.log.
 HeadlessRun runHeadless(const std::filesystem::path& dir, const std::string& name,
                         const std::string& size, const std::vector<std::string>& args);
