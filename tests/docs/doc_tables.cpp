@@ -57,6 +57,7 @@ constexpr NeverRun kNeverRun[] = {
     {"scripts/fuzz", "builds the sanitize preset and fuzzes for minutes"},
     {"scripts/regen-goldens", "rewrites the golden images in the source tree"},
     {"scripts/readme-animation", "rewrites docs/animation.gif in the source tree"},
+    {"scripts/gpu-check", "builds, then runs the render tests and minutes of renders on a GPU"},
     {"fresh-machine", "builds a whole Debian root and runs scripts/test in it"},
     {"sbatch", "needs a Slurm cluster"},
     {"kubectl", "needs a Kubernetes cluster"},
@@ -64,8 +65,9 @@ constexpr NeverRun kNeverRun[] = {
 
 constexpr ExpectedCount kExpectedCounts[] = {
     {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
-    {"docs/fuzzing.md", 0, 0},    {"docs/rendering.md", 2, 3},    {"docs/res-format.md", 0, 0},
-    {"docs/sanitizers.md", 0, 0}, {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
+    {"docs/fuzzing.md", 0, 0},    {"docs/portability.md", 4, 2},  {"docs/rendering.md", 2, 3},
+    {"docs/res-format.md", 0, 0}, {"docs/sanitizers.md", 0, 0},   {"docs/validation.md", 0, 0},
+    {"docs/wayland.md", 0, 2},
 };
 
 }  // namespace
