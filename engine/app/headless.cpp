@@ -11,6 +11,7 @@
 #include "app/interrupt.hpp"
 #include "app/overlay.hpp"
 #include "app/progress.hpp"
+#include "app/pipeline_cache_file.hpp"
 #include "app/render_setup.hpp"
 #include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
@@ -72,7 +73,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
     log.info(std::string("device: ") + gpu.properties.deviceName);
     warnWindowOnly(o, log);
-    vk::Device device(gpu, VK_NULL_HANDLE, log);
+    const PipelineCacheFile pipelineCache(o.pipelineCache, gpu.properties, log);
+    vk::Device device(gpu, VK_NULL_HANDLE, log, pipelineCache.initialData());
+    const PipelineCacheSave savedAtExit(pipelineCache, device);
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
 
