@@ -15,8 +15,9 @@ WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::D
     : device_(&device), window_(&window), log_(&log), surface_(&surface) {
     const bool x11 = presentsX11Images(o.present, gpu, window.handle());
     if (x11) {
+        const std::string plainBecause = x11PlainBecause();
         try {
-            x11_.emplace(window.handle());
+            x11_.emplace(window.handle(), log, plainBecause);
         } catch (const Error& e) {  // the window layer states the fact; this is the option's
             throw Error("--present x11: " + std::string(e.what()) + " (use --present swapchain)");
         }

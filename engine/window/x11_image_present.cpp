@@ -8,7 +8,9 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "io/image_rows.hpp"
+#include "core/log.hpp"
+#include "window/x11_pixels.hpp"
+#include "window/x11_shm_images.hpp"
 
 namespace crystals {
 namespace {
@@ -40,7 +42,8 @@ bool x11ServerLacksDri3(GLFWwindow* window) {
     return !XQueryExtension(x.display, "DRI3", &opcode, &event, &error);
 }
 
-X11ImagePresenter::X11ImagePresenter(GLFWwindow* window) {
+X11ImagePresenter::X11ImagePresenter(GLFWwindow* window, const Log& log, std::string plainBecause)
+    : log_(&log) {
     const GlfwX11 x = glfwX11(window);
     if (!x.display || !x.window) throw Error("the window is not an X11 window");
     display_ = x.display;
@@ -68,6 +71,12 @@ X11ImagePresenter::X11ImagePresenter(GLFWwindow* window) {
     depth_ = attributes.depth;
     redFirst_ = redLow;
     gc_ = XCreateGC(display_, window_, 0, nullptr);
+    if (plainBecause.empty())
+        shm_ = X11ShmImages::open({DisplayString(display_), window_,
+                                   XVisualIDFromVisual(attributes.visual), depth_, redFirst_},
+                                  plainBecause);
+    log.info(shm_ ? "X11 images: MIT-SHM shared memory, two segments"
+                  : "X11 images: XPutImage through the X connection (" + plainBecause + ")");
 }
 
 X11ImagePresenter::~X11ImagePresenter() {
@@ -78,9 +87,24 @@ X11ImagePresenter::~X11ImagePresenter() {
     if (gc_) XFreeGC(display_, gc_);
 }
 
+void X11ImagePresenter::finish() {
+    if (shm_) shm_->finish();
+    XSync(display_, False);
+}
+
 void X11ImagePresenter::present(std::span<const uint8_t> rgba, uint32_t width, uint32_t height) {
     if (rgba.size() < size_t(width) * height * 4)
         throw Error("X11 presentation: the frame holds fewer pixels than its size");
+    if (shm_) {
+        std::string whyNot;
+        if (shm_->put(rgba, width, height, whyNot)) return;
+        shm_.reset();
+        log_->info("X11 images: XPutImage through the X connection from now on (" + whyNot + ")");
+    }
+    putPlain(rgba, width, height);
+}
+
+void X11ImagePresenter::putPlain(std::span<const uint8_t> rgba, uint32_t width, uint32_t height) {
     if (!image_ || uint32_t(image_->width) != width || uint32_t(image_->height) != height) {
         if (image_) {
             image_->data = nullptr;
@@ -95,15 +119,7 @@ void X11ImagePresenter::present(std::span<const uint8_t> rgba, uint32_t width, u
         // the other order.
         image_->byte_order = std::endian::native == std::endian::little ? LSBFirst : MSBFirst;
     }
-    // Rows reversed (bottom-up to top-down) and each pixel put in the visual's channel order.
-    for (uint32_t y = 0; y < height; ++y) {
-        const uint8_t* src = rowFromTop(rgba, size_t(width) * 4, height, y, true).data();
-        uint32_t* dst = pixels_.data() + size_t(y) * width;
-        for (uint32_t x = 0; x < width; ++x) {
-            const uint32_t r = src[4 * x], g = src[4 * x + 1], b = src[4 * x + 2];
-            dst[x] = redFirst_ ? b << 16 | g << 8 | r : r << 16 | g << 8 | b;
-        }
-    }
+    toX11Pixels(rgba, width, height, redFirst_, pixels_.data());
     XPutImage(display_, window_, gc_, image_, 0, 0, 0, 0, width, height);
     XFlush(display_);
 }

@@ -16,6 +16,7 @@ CRYSTALS_PACKAGES=(
     libglm-dev                               # scene maths (engine/scene)
     libglfw3-dev                             # engine/window: GLFW/glfw3.h
     libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h
+    libxext-dev                              # engine/window/x11_shm_images: MIT-SHM (XShm.h)
     libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
     libstb-dev                               # tests: stb_image, a second PNG decoder
     zlib1g-dev                               # tests/app/cli_test: zlib streams of its PNGs
