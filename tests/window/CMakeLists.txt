@@ -33,6 +33,18 @@ add_test(NAME window_test COMMAND window_test --gtest_brief=1 ${window_test_filt
 set_tests_properties(window_test PROPERTIES LABELS "window;render" TIMEOUT 900
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
 
+# X11 images through MIT-SHM and, forced by CRYSTALS_X11_SHM=0, through XPutImage: the same
+# screen, read from the server by x11_grab.
+add_executable(window_x11_shm_test x11_shm_window_test.cpp test_display.cpp)
+target_link_libraries(window_x11_shm_test PRIVATE crystals_options crystals_test_support
+                                                  crystals_test_process GTest::gtest)
+target_compile_definitions(window_x11_shm_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+                                                       X11_GRAB_BIN="$<TARGET_FILE:x11_grab>")
+add_dependencies(window_x11_shm_test crystals x11_grab)
+add_test(NAME window_x11_shm_test COMMAND window_x11_shm_test --gtest_brief=1)
+set_tests_properties(window_x11_shm_test PROPERTIES LABELS "window;render" TIMEOUT 300
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+
 # A minimised window needs a window manager: twm on a private Xvfb.
 add_executable(window_minimise_test minimise_test.cpp managed_display.cpp test_display.cpp)
 target_link_libraries(window_minimise_test PRIVATE crystals_options crystals_test_process
