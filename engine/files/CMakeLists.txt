@@ -3,5 +3,5 @@
 # decides how a destination path is written (docs/architecture.md#file-outputs).
 crystals_add_layer(files
   SOURCES error.cpp descriptor.cpp read.cpp descriptor_name.cpp replacement.cpp destination.cpp
-          output.cpp
+          output.cpp temporary_sweep.cpp
   LAYERS core)

@@ -2,6 +2,8 @@
 // commit(), so that the destination holds its old contents or all of the new ones, never a
 // part. The temporary is created exclusively (O_EXCL, never through a link), open for reading
 // and writing, with the usual 0666 less the umask; it is removed unless commit() succeeded.
+// While it lives it is locked (flock), so that a sweep after a killed run tells a live
+// writer's temporary from a dead one's (files/temporary_sweep.hpp).
 #pragma once
 
 #include <fcntl.h>
@@ -12,6 +14,9 @@
 #include "files/descriptor.hpp"
 
 namespace files {
+
+// ".NAME.tmp-" for a destination named NAME: how its temporaries' names start.
+std::string temporaryPrefix(const std::filesystem::path& destination);
 
 class Replacement {
   public:
@@ -31,6 +36,9 @@ class Replacement {
     void commit();
 
   private:
+    // Locks the temporary; false when a sweep removed its name before the lock was taken.
+    bool lockUnderItsName();
+
     int folder_;
     std::filesystem::path destination_;
     std::string label_;
