@@ -6,3 +6,5 @@ crystals_add_gtest(io_image_rows_test SOURCES image_rows_test.cpp LIBS crystals_
 crystals_add_gtest(io_deflate_test SOURCES deflate_test.cpp LIBS crystals_io ZLIB::ZLIB ASAN)  # zlib inflates what we deflate
 # The poller of hot reload, without a GPU.
 crystals_add_gtest(io_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_io)
+# --skip-existing's check of a frame on disk, against the encoder's output and libspng.
+crystals_add_gtest(io_png_check_test SOURCES png_check_test.cpp LIBS crystals_io PkgConfig::DEFLATE ASAN)
