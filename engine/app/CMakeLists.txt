@@ -3,6 +3,7 @@ crystals_add_layer(app
     benchmark_report.cpp
     camera_motion.cpp
     event_playback.cpp
+    existing_frames.cpp
     encoder_process.cpp
     encoder_queue.cpp
     frame_output.cpp

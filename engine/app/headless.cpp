@@ -12,6 +12,7 @@
 
 #include "app/benchmark_report.hpp"
 #include "app/event_playback.hpp"
+#include "app/existing_frames.hpp"
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
 #include "app/overlay.hpp"
@@ -83,6 +84,14 @@ void warnWindowOnly(const Options& o, const Log& log) {
     log.warning(names + ": for the window; ignored off screen");
 }
 
+// The overlay's frame time on the fixed clock.
+constexpr float kFrameMs = float(1000.0 / kFixedFrameRate);
+
+// A frame submitted, not yet handed on: its number and its slot.
+struct InFlight {
+    uint32_t frame, slot;
+};
+
 // Frame k's state at its time on the fixed clock, with the overlay drawn over it when shown
 // (without a mouse: nothing is clicked).
 FrameState frameStateAt(const Options& o, const SceneState& scene, uint32_t k,
@@ -90,11 +99,19 @@ FrameState frameStateAt(const Options& o, const SceneState& scene, uint32_t k,
     FrameState state = makeFrameState(scene, fixedFrameTime(k), k, o.width, o.height, o.fovDegrees);
     if (overlay) {
         OverlayActions none;
-        state.overlay =
-            overlay->build(scene, state, o.fovDegrees, renderer, float(1000.0 / kFixedFrameRate),
-                           {.displaySize = {float(o.width), float(o.height)}}, none);
+        state.overlay = overlay->build(scene, state, o.fovDegrees, renderer, kFrameMs,
+                                       {.displaySize = {float(o.width), float(o.height)}}, none);
     }
     return state;
+}
+
+// After a signal that stopped the run `frames` frames into its range: the PNGs taken are
+// written, a video is discarded; the exit status.
+int stopped(int signal, uint32_t frames, SequenceOutput* output, const Log& log) {
+    if (output) output->interrupt();
+    log.warning(std::string(::strsignal(signal)) + ": stopped after " + std::to_string(frames) +
+                " frame(s); only complete files are left");
+    return 128 + signal;
 }
 
 }  // namespace
@@ -110,6 +127,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     // An output that cannot be written (or a video without ffmpeg) fails before any rendering.
     std::optional<SequenceOutput> output;
     if (!o.benchmark) output.emplace(o, log);
+    const ExistingFrames existing(o, log);  // --skip-existing: the frames not drawn again
 
     vk::Instance instance = createInstanceFor(o, {}, log, report);
     const auto gpus = vk::listGpus(instance);
@@ -130,47 +148,54 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     SceneState scene = startScene(o);
     // A range starting later: the keys of earlier frames pressed at their own times.
     events.pressBefore(o.firstFrame, scene, fixedFrameTime);
-    if (overlay) overlay->recordEarlierFrames(o.firstFrame, float(1000.0 / kFixedFrameRate));
+    if (overlay) overlay->recordEarlierFrames(o.firstFrame, kFrameMs);
     // --benchmark: a warm-up frame (first_frame_ms), then --frames timed ones.
     const uint32_t count = o.benchmark ? o.frames + 1 : o.frames;
-    Progress progress(count);
+    const uint32_t toDraw = count - existing.count();
+    Progress progress(toDraw);
     const auto start = Clock::now();
     // ms since start; the intervals only for --benchmark's exact percentiles.
     FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
     const auto wanted = [&](uint32_t k) { return output && output->wants(k); };
 
-    // Hands frame k to the output (or times it) once the GPU is done with it.
-    auto finish = [&](uint32_t k) {
-        auto pixels = frames.wait(k % kFramesInFlight);
+    // Hands a frame to the output (or times it) once the GPU is done with it. Slots go round in
+    // the order frames are submitted: a kept frame takes none.
+    uint32_t submitted = 0, drawn = 0;
+    auto finish = [&](InFlight f) {
+        auto pixels = frames.wait(f.slot);
         times.frameDone(msSince(start, Clock::now()));
-        if (wanted(k)) output->take(k, pixels);
-        progress.update(k + 1 - o.firstFrame, output ? output->pending() : 0);
+        if (wanted(f.frame)) output->take(f.frame, pixels);
+        progress.update(++drawn, output ? output->pending() : 0);
     };
 
-    // Frames first .. end - 1; a signal stops the loop after the frame in hand.
+    // Frames first .. end - 1; a signal stops the loop after the frame in hand. A frame kept
+    // still advances the scene (its events) and the overlay's history, as if it were drawn.
     const uint32_t first = o.firstFrame, end = o.firstFrame + count;
+    std::optional<InFlight> previous;
     uint32_t k = first;
     for (; k < end && interrupts.received() == 0; ++k) {
-        const double t = fixedFrameTime(k);
-        events.pressThrough(k, scene, t);
+        events.pressThrough(k, scene, fixedFrameTime(k));
+        if (existing.kept(k)) {
+            if (overlay) overlay->recordEarlierFrames(1, kFrameMs);
+            continue;
+        }
         const FrameState state = frameStateAt(o, scene, k, renderer, overlay ? &*overlay : nullptr);
-        frames.submit(k % kFramesInFlight, renderer, state, wanted(k));
-        if (k > first) finish(k - 1);
+        const InFlight now{k, submitted++ % kFramesInFlight};
+        frames.submit(now.slot, renderer, state, wanted(k));
+        if (previous) finish(*previous);
+        previous = now;
     }
-    if (k > first) finish(k - 1);
+    if (previous) finish(*previous);
     // Then the encoders' last waits, which a signal ends too (finish() returns false).
     const bool drawnAll = interrupts.received() == 0;
     bool finished = false;
     if (drawnAll) {
-        progress.end(count, output ? &*output : nullptr);
-        finished = !output || output->finish(o.frames);
+        progress.end(toDraw, output ? &*output : nullptr);
+        finished = !output || output->finish(drawn);
     }
     if (const int signal = finished ? 0 : interrupts.received()) {
-        if (!drawnAll) progress.end(k - first, nullptr);  // no waiting for a video discarded
-        if (output) output->interrupt();
-        log.warning(std::string(::strsignal(signal)) + ": stopped after " +
-                    std::to_string(k - first) + " frame(s); only complete files are left");
-        return 128 + signal;
+        if (!drawnAll) progress.end(drawn, nullptr);  // no waiting for a video discarded
+        return stopped(signal, k - first, output ? &*output : nullptr, log);
     }
     if (o.benchmark)
         std::cout << benchmarkJson(times, o, {gpu.properties.deviceName, renderer.samples()})

@@ -9,6 +9,47 @@
 #include <string>
 
 namespace crystals {
+namespace {
+
+// What --out is when it is not a pattern, for --skip-existing's refusal.
+std::string outputDescription(const Options& o) {
+    if (!o.outGiven) return "without --out the run writes one PNG (" + o.out.path + ")";
+    const std::string out = "--out \"" + o.out.path + "\" is ";
+    switch (o.out.kind) {
+        case OutputKind::Video:
+            return out + "a video, written whole";
+        case OutputKind::StandardOutput:
+            return out + "standard output";
+        case OutputKind::Descriptor:
+            return out + "a descriptor";
+        case OutputKind::PngFile:
+        case OutputKind::PngPattern:
+            break;
+    }
+    return out + "one PNG";
+}
+
+// --skip-existing keeps the files of a pattern: any other output is refused.
+void checkSkipExisting(const Options& o, bool window) {
+    if (!o.skipExisting || o.listGpus) return;
+    const std::string needs = "--headless with --out a pattern such as frame-%04d.png";
+    if (o.benchmark)
+        throw UsageError(
+            "--skip-existing: --benchmark writes no files; keeping the frames that "
+            "exist needs " +
+            needs);
+    if (window)
+        throw UsageError(
+            "--skip-existing: the window draws every frame; keeping the frames that "
+            "exist needs " +
+            needs);
+    if (o.out.kind != OutputKind::PngPattern)
+        throw UsageError("--skip-existing: " + outputDescription(o) +
+                         "; keeping the frames that exist needs a pattern such as "
+                         "frame-%04d.png");
+}
+
+}  // namespace
 
 void checkOptionRules(const Options& o) {
     if (o.exportAssets) {
@@ -50,6 +91,7 @@ void checkOptionRules(const Options& o) {
                              std::to_string(o.frames) + ": the last frame number would exceed " +
                              std::to_string(std::numeric_limits<uint32_t>::max()));
     }
+    checkSkipExisting(o, window);
 }
 
 }  // namespace crystals

@@ -47,6 +47,11 @@ const OptionSpec kOptions[] = {
      "Headless: start at frame K >= 0 (at time K/60 s; --events keep their frame numbers), so "
      "that separate runs each draw a piece of one sequence (--out a pattern or a video).",
      parseFirstFrame},
+    {"skip-existing", 0, nullptr,
+     "Headless, --out a pattern: keep every frame whose file already exists as a complete PNG "
+     "of this --size, and render only the others, so that a piece that was killed or requeued "
+     "resumes; a truncated, corrupt or wrong-size file is rendered again, with a warning.",
+     [](Options& o, std::string_view, const std::string&) { o.skipExisting = true; }},
     {"out", 0, "PATH",
      "Output: one PNG (the last frame; - for standard output), a pattern such as "
      "frame-%04d.png (every frame), or a video: .mp4 or .webm at 60 frames/s, .gif at 50, encoded "

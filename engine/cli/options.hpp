@@ -57,6 +57,8 @@ struct Options {
     uint32_t frames = 1;      // --frames N, >= 1; --benchmark: kBenchmarkFrames unless given
     uint32_t firstFrame = 0;  // --first-frame K: the frames drawn are K .. K + frames - 1
     bool firstFrameGiven = false;
+    // --skip-existing: frames of the --out pattern already complete on disk are not drawn again
+    bool skipExisting = false;
     OutputTarget out;  // --out PATH: one PNG (default crystals.png), a %d pattern, a video
     // Given on the command line: the window then stops after --frames and writes --out.
     bool framesGiven = false, outGiven = false;

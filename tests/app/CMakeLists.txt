@@ -12,11 +12,13 @@ set_tests_properties(app_cli_test PROPERTIES LABELS app WORKING_DIRECTORY ${CMAK
 # Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
 # (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
 # disk through sh's ulimit -f, an ffmpeg that stops reading).
-add_executable(app_sequence_test sequence_test.cpp video_test.cpp)
+add_executable(app_sequence_test sequence_test.cpp video_test.cpp resume_test.cpp)
 target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
                                                 crystals_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(app_sequence_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
-add_dependencies(app_sequence_test crystals)
+# resume_test counts vkQueueSubmit with the fault layer (tests/fault_layer).
+target_compile_definitions(app_sequence_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+  CRYSTALS_FAULT_LAYER_HOME="${PROJECT_BINARY_DIR}/tests/fault_layer/xdg")
+add_dependencies(app_sequence_test crystals VkLayer_crystals_fault)
 add_test(NAME app_sequence_test COMMAND app_sequence_test --gtest_brief=1)
 set_tests_properties(app_sequence_test PROPERTIES LABELS app TIMEOUT 600 WORKING_DIRECTORY
                                                   ${CMAKE_CURRENT_BINARY_DIR})
