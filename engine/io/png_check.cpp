@@ -3,7 +3,6 @@
 #include <libdeflate.h>
 
 #include <cstring>
-#include <memory>
 #include <vector>
 
 namespace crystals {
@@ -14,10 +13,6 @@ constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, 
 uint32_t bigEndian32(const std::byte* p) {
     return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
 }
-
-struct DecompressorFree {
-    void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
-};
 
 // What the chunks hold: the header's fields and the IDAT data in order.
 struct Chunks {
@@ -80,36 +75,16 @@ std::optional<std::string> checkFormat(const Chunks& c, uint32_t width, uint32_t
     return std::nullopt;
 }
 
-// The zlib stream inflates to exactly the filtered rows (Adler-32 checked), each row's first
-// byte a filter type 0-4.
-std::optional<std::string> checkPixels(const Chunks& c) {
-    std::vector<std::byte> joined;
-    std::span<const std::byte> stream = c.idat.front();
-    if (c.idat.size() > 1) {
-        for (const auto& part : c.idat) joined.insert(joined.end(), part.begin(), part.end());
-        stream = joined;
-    }
-    const size_t row = 1 + size_t{c.width} * (c.colour == 6 ? 4 : 3);
-    std::vector<uint8_t> rows(row * c.height);
-    const std::unique_ptr<libdeflate_decompressor, DecompressorFree> d(
-        libdeflate_alloc_decompressor());
-    if (!d) return std::string("out of memory for the inflater");
-    size_t consumed = 0;
-    const libdeflate_result r = libdeflate_zlib_decompress_ex(
-        d.get(), stream.data(), stream.size(), rows.data(), rows.size(), &consumed, nullptr);
-    if (r == LIBDEFLATE_SHORT_OUTPUT) return std::string("the pixel data are short of the rows");
-    if (r == LIBDEFLATE_INSUFFICIENT_SPACE)
-        return std::string("the pixel data hold more than the rows");
-    if (r != LIBDEFLATE_SUCCESS)
-        return std::string(
-            "the pixel data are corrupt (they do not inflate, or the zlib Adler-32 "
-            "does not match)");
-    if (consumed != stream.size())
-        return std::to_string(stream.size() - consumed) +
-               " bytes after the pixel data's zlib stream";
-    for (uint32_t y = 0; y < c.height; ++y)
-        if (rows[y * row] > 4)
-            return "row " + std::to_string(y) + " has filter type " + std::to_string(rows[y * row]);
+// The pixel data start with a zlib header (RFC 1950): deflate, no preset dictionary, its check
+// bits right.
+std::optional<std::string> checkZlibHeader(const Chunks& c) {
+    std::vector<uint8_t> head;
+    for (const auto& part : c.idat)
+        for (size_t i = 0; i < part.size() && head.size() < 2; ++i)
+            head.push_back(uint8_t(part[i]));
+    if (head.size() < 2 || (head[0] & 0x0f) != 8 || (head[0] >> 4) > 7 || (head[1] & 0x20) != 0 ||
+        (head[0] * 256 + head[1]) % 31 != 0)
+        return std::string("the pixel data do not start with a zlib header");
     return std::nullopt;
 }
 
@@ -127,7 +102,7 @@ std::optional<std::string> framePngProblem(std::span<const std::byte> bytes, uin
     if (at != bytes.size()) return std::to_string(bytes.size() - at) + " bytes after IEND";
     if (auto problem = checkFormat(c, width, height)) return problem;
     if (c.idat.empty()) return std::string("no pixel data (no IDAT chunk)");
-    return checkPixels(c);
+    return checkZlibHeader(c);
 }
 
 }  // namespace crystals

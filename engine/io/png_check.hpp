@@ -1,8 +1,12 @@
-// Whether a PNG file already on disk is a complete frame, as --skip-existing keeps one: every
-// chunk whole with its CRC-32, the header of the size asked for in a format crystals writes
-// (8-bit RGB or RGBA, not interlaced), IEND last, and the pixel data inflated in full (libdeflate,
-// with the zlib Adler-32) to exactly the rows of that size, each with a valid filter type. That
-// is all a decoder checks; only the unfiltering is left out, which cannot fail.
+// Whether a PNG file already on disk is a complete frame, as --skip-existing keeps one: the
+// signature, every chunk whole with a matching CRC-32 (over every byte the encoder wrote, the
+// compressed pixels included), the header of the size asked for in a format crystals writes
+// (8-bit RGB or RGBA, not interlaced), the pixel data starting with a zlib header, IEND last and
+// nothing after it. A file cut short or changed on disk fails; the pixel data are not inflated
+// (their Adler-32 is not checked): inflating every frame costs a fifth of rendering it, against
+// 0.2 ms per 1280x720 frame for the CRCs (docs/rendering.md). A file another program wrote with
+// matching CRCs over a broken deflate stream would pass: crystals' own encoder is tested by
+// inflating what it writes.
 #pragma once
 
 #include <cstddef>

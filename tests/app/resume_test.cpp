@@ -146,7 +146,7 @@ TEST_F(Resume, DamagedFramesAreRenderedAgainWithAWarningEach) {
     EXPECT_CONTAINS(r.output, "frames/f-0003.png is not a complete frame (64x36, not 160x90)");
     for (int k = 0; k < 6; ++k)
         EXPECT_EQ(occurrences(r.output, pngName(k) + " is not"), k >= 1 && k <= 3 ? 1u : 0u);
-    EXPECT_EQ(contents("frames", 0, 6), reference);
+    EXPECT_TRUE(contents("frames", 0, 6) == reference) << "the frames differ from one run's";
 }
 
 // A frame kept is the same file afterwards: same inode, same modification time.
@@ -158,6 +158,7 @@ TEST_F(Resume, KeptFramesAreNotRewritten) {
     std::map<std::string, struct stat> before;
     for (const auto& [name, bytes] : reference)
         ASSERT_EQ(::stat((dir / name).c_str(), &before[name]), 0);
+    // 12 and 14, both even: a slot chosen by frame number would hand on 14's pixels as 12's.
     fs::remove(dir / pngName(12));
     fs::remove(dir / pngName(14));
 
@@ -175,8 +176,27 @@ TEST_F(Resume, KeptFramesAreNotRewritten) {
             EXPECT_EQ(now.st_mtim.tv_nsec, old.st_mtim.tv_nsec) << name;
         }
     }
-    EXPECT_EQ(contents("frames", 10, 6), reference);
+    EXPECT_TRUE(contents("frames", 10, 6) == reference) << "the frames differ from one run's";
     EXPECT_TRUE(temporariesIn(dir).empty());
+}
+
+// With --overlay: kept frames still enter its frame-time plot, so the frames drawn after them
+// are the bytes of one run (640x360: the plot is on screen).
+TEST_F(Resume, OverlayFramesAfterKeptOnesMatchOneRun) {
+    const auto overlay = [&](bool resume) {
+        std::vector<std::string> args = {"--overlay", "--frames", "6", "--out", "o/f-%04d.png"};
+        if (resume) args.push_back("--skip-existing");
+        return run(headlessCommand(args, "640x360"));
+    };
+    fs::create_directories(work() / "o");
+    Result r = overlay(false);
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto reference = contents("o", 0, 6);
+    for (const int k : {1, 2, 4}) fs::remove(work() / "o" / pngName(k));
+    r = overlay(true);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_CONTAINS(r.output, "kept 3 of 6 frames");
+    EXPECT_TRUE(contents("o", 0, 6) == reference) << "the frames differ from one run's";
 }
 
 // Kept frames are not drawn: with every vkQueueSubmit past the 20th failing (the uploads take

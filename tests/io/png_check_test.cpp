@@ -1,7 +1,7 @@
 // The check --skip-existing makes of a frame already on disk (io/png_check): a frame as the
 // encoder writes it passes; every truncation and every flipped byte fails, as do another size,
-// another format and pixel data whose CRCs were made to match but which do not inflate to the
-// rows. Where libspng's full decode refuses a file, the check refuses it too.
+// another format and pixel data that are not a zlib stream. Where libspng's full decode refuses
+// such a file, the check refuses it too.
 #include <gtest/gtest.h>
 
 #include <libdeflate.h>
@@ -110,24 +110,16 @@ TEST(PngCheck, AnotherSizeOrFormatFails) {
     EXPECT_EQ(problem(after, 40, 20), "1 bytes after IEND");
 }
 
-// CRCs that match over pixel data that are wrong: what only inflating finds.
-TEST(PngCheck, PixelDataThatDoNotInflateToTheRowsFail) {
-    std::vector<uint8_t> corrupt = frame(40, 20);
-    corrupt[chunkData(corrupt, "IDAT") + 40] ^= 0xff;
-    fixCrc(corrupt, "IDAT");
-    EXPECT_FALSE(decodes(corrupt));
-    const auto why = problem(corrupt, 40, 20);
-    ASSERT_TRUE(why);
-    EXPECT_NE(why->find("pixel data"), std::string::npos) << *why;
-
-    std::vector<uint8_t> taller = frame(40, 20);
-    taller[chunkData(taller, "IHDR") + 7] = 21;  // height 21: one row missing
-    fixCrc(taller, "IHDR");
-    EXPECT_EQ(problem(taller, 40, 21), "the pixel data are short of the rows");
-    std::vector<uint8_t> shorter = frame(40, 20);
-    shorter[chunkData(shorter, "IHDR") + 7] = 19;
-    fixCrc(shorter, "IHDR");
-    EXPECT_EQ(problem(shorter, 40, 19), "the pixel data hold more than the rows");
+// Pixel data that do not start as a zlib stream, their CRC made to match.
+TEST(PngCheck, PixelDataWithoutAZlibHeaderFail) {
+    for (const uint8_t first : {0x00, 0x79, 0x88}) {  // no header; CM 9; CINFO 8
+        std::vector<uint8_t> bad = frame(40, 20);
+        bad[chunkData(bad, "IDAT")] = first;
+        fixCrc(bad, "IDAT");
+        EXPECT_EQ(problem(bad, 40, 20), "the pixel data do not start with a zlib header")
+            << int(first);
+        EXPECT_FALSE(decodes(bad)) << int(first);
+    }
 }
 
 }  // namespace
