@@ -6,8 +6,11 @@
 #   - peak memory (RSS) of the PNG pattern for 600 and for LONG frames (target <= 200 MiB)
 #   - four processes of 150 frames (--first-frame) under GNU parallel against one of 600
 #   - --out anim.mp4 for 600 frames: wall and size
+#   - a finished piece of 600 frames run again with --skip-existing against rendering it: the
+#     time of the re-run as a share of the render's (target < 5%)
 # Usage: bash scripts/lib/bench-anim.sh BUILD_DIR
-#   (ANIM_ROUNDS=2, ANIM_FRAMES=600 (a multiple of 4), ANIM_LONG_FRAMES=6000)
+#   (ANIM_ROUNDS=2, ANIM_FRAMES=600 (a multiple of 4), ANIM_LONG_FRAMES=6000;
+#   ANIM_ONLY=resume runs only the last part)
 set -euo pipefail
 
 build_dir=${1:?usage: bench-anim.sh BUILD_DIR}
@@ -35,6 +38,23 @@ timed() {
     cpu=$(calc "$user + $sys")
     echo "$label: $wall s wall, $cpu s CPU, $peak MiB peak"
 }
+
+# A finished piece run again with --skip-existing (every frame checked and kept, none drawn)
+# against rendering it.
+bench_resume() {
+    echo "== a finished piece of $frames frames run again with --skip-existing"
+    rm -rf "$tmp/resume" && mkdir "$tmp/resume"
+    timed "rendering it" --frames "$frames" --out "$tmp/resume/f-%04d.png"
+    local render_wall=$wall render_cpu=$cpu
+    timed "running it again" --frames "$frames" --out "$tmp/resume/f-%04d.png" --skip-existing
+    echo "re-run / render: $(calc "100 * $wall / $render_wall") % wall," \
+        "$(calc "100 * $cpu / $render_cpu") % CPU (target < 5 %)"
+    rm -rf "$tmp/resume"
+}
+if [ "${ANIM_ONLY:-}" = resume ]; then
+    bench_resume
+    exit 0
+fi
 
 echo "== $frames frames: no output (last frame only) against a PNG pattern, $rounds rounds"
 sum_none=0 sum_png=0 cpu_none=0 cpu_png=0
@@ -76,3 +96,5 @@ rm -rf "$tmp/one" "$tmp/four"
 echo "== --out anim.mp4, $frames frames"
 timed "mp4" --frames "$frames" --out "$tmp/anim.mp4"
 echo "  $(du -k "$tmp/anim.mp4" | cut -f1) KiB"
+
+bench_resume
