@@ -85,7 +85,7 @@ class Resume : public testing::Test {
 // The farm's case: a piece preempted with SIGKILL (no handler runs), requeued with the same
 // command line plus --skip-existing.
 TEST_F(Resume, APieceKilledHalfWayResumesToTheBytesOfOneRun) {
-    const int first = 30, count = 120;
+    const int first = 30, count = 200;
     Result r = frames("one", first, count);
     ASSERT_EQ(r.status, 0) << r.output;
     const auto reference = contents("one", first, count);
