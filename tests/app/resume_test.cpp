@@ -180,6 +180,27 @@ TEST_F(Resume, KeptFramesAreNotRewritten) {
     EXPECT_TRUE(temporariesIn(dir).empty());
 }
 
+// Progress lines for logs count kept frames in `frames` and in `kept`, and close at the range's
+// total: a resumed piece's log says how far the whole piece is, not only what was drawn.
+TEST_F(Resume, ProgressLinesCountKeptFrames) {
+    Result r = frames("frames", 10, 6);
+    ASSERT_EQ(r.status, 0) << r.output;
+    fs::remove(work() / "frames" / pngName(12));
+    fs::remove(work() / "frames" / pngName(14));
+    r = run(headlessCommand({"--first-frame", "10", "--frames", "6", "--out", "frames/f-%04d.png",
+                             "--skip-existing", "--progress", "1f"},
+                            "160x90"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_CONTAINS(r.output, "progress frames=1/6 ");  // frame 10, kept
+    EXPECT_EQ(occurrences(r.output, "state=done"), 1u) << r.output;
+    const size_t done = r.output.find("state=done");
+    const size_t line = r.output.rfind("progress frames=", done);
+    ASSERT_NE(line, std::string::npos) << r.output;
+    const std::string closing = r.output.substr(line, done - line);
+    EXPECT_CONTAINS(closing, "frames=6/6 ");
+    EXPECT_CONTAINS(closing, "kept=4 ");
+}
+
 // With --overlay: kept frames still enter its frame-time plot, so the frames drawn after them
 // are the bytes of one run (640x360: the plot is on screen).
 TEST_F(Resume, OverlayFramesAfterKeptOnesMatchOneRun) {
