@@ -67,20 +67,47 @@ ImageSize readImageSize(std::span<const std::byte> bytes, const std::string& lab
     return {ihdr.width, ihdr.height};
 }
 
+namespace {
+
+// The decoder of `bytes` with its header checked, and the RGBA8 size of its pixels.
+Context openForDecode(std::span<const std::byte> bytes, const std::string& label, spng_ihdr& ihdr,
+                      size_t& size) {
+    Context ctx = openPng(bytes, label, ihdr);
+    checkPlausibleSize(ihdr, bytes.size(), label);
+    check(spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size), label);
+    return ctx;
+}
+
+void decodeTo(spng_ctx* ctx, const std::string& label, std::span<uint8_t> out) {
+    // SPNG_DECODE_TRNS: a tRNS chunk becomes alpha, as stb_image did.
+    check(spng_decode_image(ctx, out.data(), out.size(), SPNG_FMT_RGBA8, SPNG_DECODE_TRNS), label);
+}
+
+}  // namespace
+
 DecodedImage decodeImage(std::span<const std::byte> bytes, const std::string& label) {
     spng_ihdr ihdr{};
-    const Context ctx = openPng(bytes, label, ihdr);
-    checkPlausibleSize(ihdr, bytes.size(), label);
     size_t size = 0;
-    check(spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size), label);
+    const Context ctx = openForDecode(bytes, label, ihdr, size);
     DecodedImage image;
     image.width = ihdr.width;
     image.height = ihdr.height;
     image.rgba.resize(size);
-    // SPNG_DECODE_TRNS: a tRNS chunk becomes alpha, as stb_image did.
-    check(spng_decode_image(ctx.get(), image.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS),
-          label);
+    decodeTo(ctx.get(), label, image.rgba);
     return image;
+}
+
+ImageSize decodeImageInto(std::span<const std::byte> bytes, const std::string& label,
+                          std::span<uint8_t> out) {
+    spng_ihdr ihdr{};
+    size_t size = 0;
+    const Context ctx = openForDecode(bytes, label, ihdr, size);
+    if (size != out.size())
+        throw Error(label + ": " + std::to_string(ihdr.width) + "x" + std::to_string(ihdr.height) +
+                    " decodes to " + std::to_string(size) + " bytes of RGBA8, expected " +
+                    std::to_string(out.size()));
+    decodeTo(ctx.get(), label, out);
+    return {ihdr.width, ihdr.height};
 }
 
 }  // namespace crystals

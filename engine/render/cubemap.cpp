@@ -20,31 +20,32 @@ constexpr VkFormat kFormat = VK_FORMAT_R8G8B8A8_UNORM;
 // at a time.
 constexpr uint32_t kMaxCubeFaceSide = 4096;
 
-// One face and its whole mip chain, level after level, each a 2x2 box average of the one
-// before (what a linear blit at exactly half size gives). Made on the CPU, in the decoding
-// thread: llvmpipe's blits took longer than decoding all six faces.
-struct FaceChain {
-    uint32_t size = 0;
-    std::vector<uint8_t> texels;        // RGBA8, all levels
-    std::vector<VkDeviceSize> offsets;  // of each level in `texels`
+// Where each level of a face's mip chain lies in its staging buffer, level after level.
+struct ChainLayout {
+    uint32_t side = 0;
+    std::vector<VkDeviceSize> offsets;
+    VkDeviceSize bytes = 0;
 };
 
-FaceChain buildChain(DecodedImage face) {
-    FaceChain chain;
-    chain.size = face.width;
-    if (face.width != face.height) return chain;  // reported by the caller
-    const uint32_t levels = std::bit_width(face.width);
-    size_t total = 0;
-    for (uint32_t l = 0, s = face.width; l < levels; ++l, s = std::max(1u, s / 2)) {
-        chain.offsets.push_back(total);
-        total += size_t(s) * s * 4;
+ChainLayout chainLayout(uint32_t side) {
+    ChainLayout layout{side, {}, 0};
+    const uint32_t levels = std::bit_width(side);
+    for (uint32_t l = 0, s = side; l < levels; ++l, s = std::max(1u, s / 2)) {
+        layout.offsets.push_back(layout.bytes);
+        layout.bytes += VkDeviceSize(s) * s * 4;
     }
-    chain.texels.resize(total);
-    std::memcpy(chain.texels.data(), face.rgba.data(), face.rgba.size());
-    for (uint32_t l = 1, src = face.width; l < levels; ++l, src = std::max(1u, src / 2)) {
+    return layout;
+}
+
+// Level 1 onwards from level 0, in place: each a 2x2 box average of the one before (what a
+// linear blit at exactly half size gives). Made on the CPU, in the decoding thread: llvmpipe's
+// blits took longer than decoding all six faces.
+void buildMips(uint8_t* texels, const ChainLayout& layout) {
+    for (uint32_t l = 1, src = layout.side; l < layout.offsets.size();
+         ++l, src = std::max(1u, src / 2)) {
         const uint32_t dst = std::max(1u, src / 2);
-        const uint8_t* in = chain.texels.data() + chain.offsets[l - 1];
-        uint8_t* out = chain.texels.data() + chain.offsets[l];
+        const uint8_t* in = texels + layout.offsets[l - 1];
+        uint8_t* out = texels + layout.offsets[l];
         for (uint32_t y = 0; y < dst; ++y) {
             const uint8_t* row0 = in + size_t(std::min(2 * y, src - 1)) * src * 4;
             const uint8_t* row1 = in + size_t(std::min(2 * y + 1, src - 1)) * src * 4;
@@ -57,7 +58,19 @@ FaceChain buildChain(DecodedImage face) {
             }
         }
     }
-    return chain;
+}
+
+// Face `face`'s copies from its staging buffer, every level.
+std::vector<VkBufferImageCopy> faceCopies(const ChainLayout& layout, uint32_t face) {
+    std::vector<VkBufferImageCopy> copies(layout.offsets.size());
+    for (uint32_t l = 0; l < copies.size(); ++l) {
+        const uint32_t s = std::max(1u, layout.side >> l);
+        copies[l] = {};
+        copies[l].bufferOffset = layout.offsets[l];
+        copies[l].imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, face, 1};
+        copies[l].imageExtent = {s, s, 1};
+    }
+    return copies;
 }
 
 // The six faces' headers, before any is decoded: square, of one size, within the device's cube
@@ -90,70 +103,59 @@ uint32_t checkFaceSizes(const vk::Device& device, const AssetSource& assets,
 }  // namespace
 
 Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const AssetSource& assets) {
-    // Decoding dominates start-up, memory too: faces decode (and get their mip chains) two at
-    // a time, each uploaded through one face-sized staging buffer while the next decodes.
+    // Decoding dominates start-up, memory too. Each face is decoded straight into one of two
+    // staging buffers and gets its mip chain there, on a thread, while the face before it is
+    // copied from the other: no decoded copy of a face is kept, and the only memory beyond the
+    // cube map itself is the two buffers, reused (fresh pages cost as much as the decode).
     const auto label = [&](size_t i) {
         const std::string name(kSkyboxFaces[i]);
         return assets.origin(name) + ":" + name;
     };
-    checkFaceSizes(device, assets, label);
+    const ChainLayout layout = chainLayout(checkFaceSizes(device, assets, label));
+    const auto levels = static_cast<uint32_t>(layout.offsets.size());
+    // Read back by the mip chain's averages: host-cached where the device has it.
+    std::array<vk::Buffer, 2> staging;
+    for (vk::Buffer& b : staging)
+        b = vk::createBuffer(device, layout.bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                             vk::HostAccess::Read);
     auto decodeFace = [&](size_t i) {
         auto bytes = assets.get(std::string(kSkyboxFaces[i]));
-        return std::async(std::launch::async, [bytes, label = label(i)] {
-            return buildChain(decodeImage(bytes, label));
+        auto* texels = static_cast<uint8_t*>(staging[i % 2].mapped);
+        return std::async(std::launch::async, [bytes, texels, &layout, label = label(i)] {
+            const size_t side = layout.side;
+            decodeImageInto(bytes, label, {texels, side * side * 4});
+            buildMips(texels, layout);
         });
     };
-    std::array<std::future<FaceChain>, 6> pending;
+    // After the buffers: a decode still running when an error leaves is waited for first.
+    std::array<std::future<void>, 6> pending;
     pending[0] = decodeFace(0);
     pending[1] = decodeFace(1);
 
     Cubemap out;
-    vk::Buffer staging;
-    uint32_t size = 0, levels = 0;
-    for (size_t i = 0; i < 6; ++i) {
-        FaceChain face = pending[i].get();
-        if (i + 2 < 6) pending[i + 2] = decodeFace(i + 2);
-        if (i == 0) {
-            size = face.size;
-            levels = static_cast<uint32_t>(face.offsets.size());
-        }
-        if (face.size != size || face.offsets.size() != levels || levels == 0)
-            throw Error(label(i) + ": skybox face is not square or not of the size of " +
-                        std::string(kSkyboxFaces[0]) + " (" + std::to_string(size) + "x" +
-                        std::to_string(size) + "); expected six square faces of one size");
-        if (i == 0) {
-            out.image = vk::createImage(
-                device, {kFormat,
-                         {size, size},
-                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                         VK_IMAGE_ASPECT_COLOR_BIT,
-                         VK_SAMPLE_COUNT_1_BIT,
-                         levels,
-                         true});
-            staging = vk::createBuffer(device, face.texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                       vk::HostAccess::Write);
-        }
-        std::memcpy(staging.mapped, face.texels.data(), face.texels.size());
-        VkImage image = out.image.image;
+    out.image =
+        vk::createImage(device, {kFormat,
+                                 {layout.side, layout.side},
+                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                 VK_IMAGE_ASPECT_COLOR_BIT,
+                                 VK_SAMPLE_COUNT_1_BIT,
+                                 levels,
+                                 true});
+    VkImage image = out.image.image;
+    for (uint32_t i = 0; i < 6; ++i) {
+        pending[i].get();
         pool.submitAndWait([&](VkCommandBuffer cmd) {
             if (i == 0)
                 vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
                                     vk::kUndefinedToTransferDst);
-            std::vector<VkBufferImageCopy> copies(levels);
-            for (uint32_t l = 0; l < levels; ++l) {
-                const uint32_t s = std::max(1u, size >> l);
-                copies[l] = {};
-                copies[l].bufferOffset = face.offsets[l];
-                copies[l].imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l,
-                                              static_cast<uint32_t>(i), 1};
-                copies[l].imageExtent = {s, s, 1};
-            }
-            vkCmdCopyBufferToImage(cmd, staging.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                   levels, copies.data());
+            const std::vector<VkBufferImageCopy> copies = faceCopies(layout, i);
+            vkCmdCopyBufferToImage(cmd, staging[i % 2].buffer, image,
+                                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels, copies.data());
             if (i == 5)
                 vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
                                     vk::kTransferDstToShaderRead);
         });
+        if (i + 2 < 6) pending[i + 2] = decodeFace(i + 2);
     }
 
     out.sampler = vk::createClampedSampler(device, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR,
