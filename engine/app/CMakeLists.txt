@@ -19,6 +19,7 @@ crystals_add_layer(app
     overlay_text_runs.cpp
     presentation_choice.cpp
     render_setup.cpp
+    resident_pages.cpp
     screenshot.cpp
     script_playback.cpp
     sequence_output.cpp

@@ -16,6 +16,7 @@
 #include "app/interrupt.hpp"
 #include "app/overlay.hpp"
 #include "app/render_setup.hpp"
+#include "app/resident_pages.hpp"
 #include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
@@ -117,6 +118,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     log.info(std::string("device: ") + gpu.properties.deviceName);
     warnWindowOnly(o, log);
     vk::Device device(gpu, VK_NULL_HANDLE, log);
+    releaseDriverLoadPages(log);
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
 
@@ -143,6 +145,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     auto finish = [&](uint32_t k) {
         auto pixels = frames.wait(k % kFramesInFlight);
         times.frameDone(msSince(start, Clock::now()));
+        if (k == o.firstFrame && k + 1 < o.firstFrame + count) releaseFirstFramePages(log);
         if (wanted(k)) output->take(k, pixels);
         progress.update(k + 1 - o.firstFrame, output ? output->pending() : 0);
     };

@@ -6,6 +6,7 @@
 
 #include "app/frame_stats.hpp"
 #include "app/render_setup.hpp"
+#include "app/resident_pages.hpp"
 #include "app/screenshot.hpp"
 #include "app/window_loop.hpp"
 #include "cli/option_wording.hpp"
@@ -29,6 +30,7 @@ WindowApp::WindowApp(const Options& o, const Log& log, vk::ValidationReport& rep
       motion_(o.sensitivity),
       title_(window_) {
     log.info(std::string("device: ") + gpu_.properties.deviceName);
+    releaseDriverLoadPages(log);
     if (o.outGiven) {
         out_.emplace(o.out, o.framesGiven ? std::optional(o.frames) : std::nullopt, log);
         out_->checkWritable();  // before any frame, as headless
@@ -128,7 +130,7 @@ int WindowApp::run() {
         lastIntervalMs = 1000.0 * (wall - lastFrame);
         lastFrame = wall;
         times.frameDone(wall);
-        ++frame;
+        if (++frame == 1) releaseFirstFramePages(log_);
         if (o_.framesGiven && frame >= o_.frames)
             glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
         title_.frameDrawn(wall, *renderer_);

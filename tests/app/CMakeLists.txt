@@ -28,3 +28,6 @@ crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS cr
 foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms)
   crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
 endforeach()
+
+# The start-up pages given back (no sanitizer: it reads this process's own page map).
+crystals_add_gtest(app_resident_pages_test SOURCES resident_pages_test.cpp LIBS crystals_app)
