@@ -118,7 +118,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     log.info(std::string("device: ") + gpu.properties.deviceName);
     warnWindowOnly(o, log);
     vk::Device device(gpu, VK_NULL_HANDLE, log);
-    releaseDriverLoadPages(log);
+    releaseStartUpPages(log, StartUpMoment::DeviceMade);
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
 
@@ -145,7 +145,8 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     auto finish = [&](uint32_t k) {
         auto pixels = frames.wait(k % kFramesInFlight);
         times.frameDone(msSince(start, Clock::now()));
-        if (k == o.firstFrame && k + 1 < o.firstFrame + count) releaseFirstFramePages(log);
+        if (k == o.firstFrame && k + 1 < o.firstFrame + count)
+            releaseStartUpPages(log, StartUpMoment::FirstFrameDone);
         if (wanted(k)) output->take(k, pixels);
         progress.update(k + 1 - o.firstFrame, output ? output->pending() : 0);
     };

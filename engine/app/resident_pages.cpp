@@ -99,16 +99,14 @@ void logReleased(const Log& log, const char* when, size_t before, const Released
 
 }  // namespace
 
-void releaseDriverLoadPages(const Log& log) {
-    const size_t before = residentBytes();
-    logReleased(log, "once the device is made", before, releaseLoadedPages());
-}
-
-void releaseFirstFramePages(const Log& log) {
+void releaseStartUpPages(const Log& log, StartUpMoment moment) {
     const size_t before = residentBytes();
     const ReleasedPages pages = releaseLoadedPages();
-    releaseFreeHeap();
-    logReleased(log, "after the first frame, with the heap's free pages", before, pages);
+    if (moment == StartUpMoment::FirstFrameDone) releaseFreeHeap();
+    const char* when = moment == StartUpMoment::DeviceMade
+                           ? "once the device is made"
+                           : "after the first frame, with the heap's free pages";
+    logReleased(log, when, before, pages);
 }
 
 }  // namespace crystals

@@ -29,10 +29,11 @@ void releaseFreeHeap();
 // This process's resident bytes now (/proc/self/statm), 0 when unknown.
 size_t residentBytes();
 
-// The two moments both programs use, each logged at debug level with the RSS before and after:
-// once the device is made (the drivers loaded and relocated), releaseLoadedPages(); once the
-// first frame is done (its shaders compiled), that again and releaseFreeHeap().
-void releaseDriverLoadPages(const Log& log);
-void releaseFirstFramePages(const Log& log);
+// The moments both programs give pages back, each logged at debug level with the RSS before and
+// after: once the device is made (the drivers loaded and relocated), releaseLoadedPages(); once
+// the first frame is done (its shaders compiled), that again and releaseFreeHeap(). Not once
+// the renderer is made as well: 9 MiB less at the peak of a one-frame run, for 5% more CPU.
+enum class StartUpMoment { DeviceMade, FirstFrameDone };
+void releaseStartUpPages(const Log& log, StartUpMoment moment);
 
 }  // namespace crystals

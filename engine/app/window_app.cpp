@@ -30,7 +30,7 @@ WindowApp::WindowApp(const Options& o, const Log& log, vk::ValidationReport& rep
       motion_(o.sensitivity),
       title_(window_) {
     log.info(std::string("device: ") + gpu_.properties.deviceName);
-    releaseDriverLoadPages(log);
+    releaseStartUpPages(log, StartUpMoment::DeviceMade);
     if (o.outGiven) {
         out_.emplace(o.out, o.framesGiven ? std::optional(o.frames) : std::nullopt, log);
         out_->checkWritable();  // before any frame, as headless
@@ -130,7 +130,7 @@ int WindowApp::run() {
         lastIntervalMs = 1000.0 * (wall - lastFrame);
         lastFrame = wall;
         times.frameDone(wall);
-        if (++frame == 1) releaseFirstFramePages(log_);
+        if (++frame == 1) releaseStartUpPages(log_, StartUpMoment::FirstFrameDone);
         if (o_.framesGiven && frame >= o_.frames)
             glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
         title_.frameDrawn(wall, *renderer_);
