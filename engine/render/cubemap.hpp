@@ -1,5 +1,5 @@
-// The skybox cube map: six faces decoded from PNG, uploaded, with a full mip chain made on
-// the GPU by blits, sampled linearly and clamped to the edge.
+// The skybox cube map: six faces decoded from PNG, each with a full mip chain made on the CPU,
+// uploaded, sampled linearly and clamped to the edge.
 #pragma once
 
 #include "vk/commands.hpp"
