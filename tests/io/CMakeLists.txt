@@ -2,6 +2,7 @@
 # the one row flip.
 crystals_add_gtest(io_png_test SOURCES png_test.cpp LIBS crystals_io stb ASAN)
 target_include_directories(io_png_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/temp_dir.hpp
+crystals_add_gtest(io_image_decode_test SOURCES image_decode_test.cpp LIBS crystals_io ASAN)
 crystals_add_gtest(io_image_rows_test SOURCES image_rows_test.cpp LIBS crystals_io ASAN)
 crystals_add_gtest(io_deflate_test SOURCES deflate_test.cpp LIBS crystals_io ZLIB::ZLIB ASAN)  # zlib inflates what we deflate
 # The poller of hot reload, without a GPU.

@@ -1,9 +1,12 @@
 // A long headless run holds constant memory: nothing kept per frame. The real program runs
 // 60,000 frames at 64x36 (--effects none, no validation, to keep it quick); its stderr is a
 // pseudo-terminal, so that it prints its progress line ("frame K/N") after each frame, and
-// the test samples the child's /proc/PID/status VmRSS as each line arrives: the RSS at the
-// last frame seen must be within 256 KiB of the RSS at frame 2,000. (Sampling by frame number
-// rather than by time: the start-up, of unknown length, does not blur which frame a sample is.)
+// the test samples the child's /proc/PID/status RssAnon as each line arrives: the anonymous
+// memory at the last frame seen must be within 256 KiB of that at frame 2,000. (Sampling by
+// frame number rather than by time: the start-up, of unknown length, does not blur which frame
+// a sample is. Anonymous memory, not VmRSS: the program gives its code's pages back after the
+// first frame (app/resident_pages), and code the run reaches later, its last frame's PNG write
+// among it, maps some again from the files: 0.8 MiB of VmRSS over this run that nothing keeps.)
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -26,12 +29,12 @@ constexpr long kFrames = 60000;
 constexpr long kBaselineFrame = 2000;
 constexpr long kAllowedGrowthKiB = 256;
 
-// VmRSS in KiB; nullopt once the process is gone (or a zombie).
+// RssAnon in KiB; nullopt once the process is gone (or a zombie).
 std::optional<long> residentKiB(pid_t pid) {
     std::ifstream status("/proc/" + std::to_string(pid) + "/status");
     std::string line;
     while (std::getline(status, line))
-        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+        if (line.rfind("RssAnon:", 0) == 0) return std::stol(line.substr(8));
     return std::nullopt;
 }
 
@@ -88,7 +91,7 @@ TEST(ConstantMemory, LongHeadlessRunHoldsItsMemory) {
     ASSERT_GE(lastFrame, kFrames * 9 / 10) << "the last progress lines were not seen";
 
     const double slope = double(lastKiB - baseKiB) * 1024.0 / double(lastFrame - baseFrame);
-    std::printf("VmRSS %ld KiB at frame %ld, %ld KiB at frame %ld: %.2f bytes/frame\n", baseKiB,
+    std::printf("RssAnon %ld KiB at frame %ld, %ld KiB at frame %ld: %.2f bytes/frame\n", baseKiB,
                 baseFrame, lastKiB, lastFrame, slope);
     EXPECT_LE(lastKiB - baseKiB, kAllowedGrowthKiB)
         << "the run grew by " << (lastKiB - baseKiB) << " KiB (" << slope << " bytes/frame)";
