@@ -23,6 +23,7 @@ crystals_add_layer(app
     progress.cpp
     progress_line.cpp
     render_setup.cpp
+    resident_pages.cpp
     screenshot.cpp
     script_playback.cpp
     sequence_output.cpp

@@ -11,9 +11,10 @@
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
 #include "app/overlay.hpp"
-#include "app/progress.hpp"
 #include "app/pipeline_cache_file.hpp"
+#include "app/progress.hpp"
 #include "app/render_setup.hpp"
+#include "app/resident_pages.hpp"
 #include "app/sequence_output.hpp"
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
@@ -93,6 +94,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     warnWindowOnly(o, log);
     const PipelineCacheFile pipelineCache(o.pipelineCache, gpu.properties, log);
     vk::Device device(gpu, VK_NULL_HANDLE, log, pipelineCache.initialData());
+    releaseStartUpPages(log, StartUpMoment::DeviceMade);
     const PipelineCacheSave savedAtExit(pipelineCache, device);
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
@@ -126,6 +128,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
         if (wanted(f.frame)) output->take(f.frame, pixels);
         ++drawn;
         progress.update(++passed, pending());
+        if (drawn == 1 && passed < count) releaseStartUpPages(log, StartUpMoment::FirstFrameDone);
     };
 
     // Frames first .. end - 1; a signal stops the loop after the frame in hand. A frame kept

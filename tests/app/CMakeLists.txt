@@ -42,3 +42,6 @@ add_dependencies(app_pipeline_cache_test crystals)
 add_test(NAME app_pipeline_cache_test COMMAND app_pipeline_cache_test --gtest_brief=1)
 set_tests_properties(app_pipeline_cache_test PROPERTIES LABELS app WORKING_DIRECTORY
                                                         ${CMAKE_CURRENT_BINARY_DIR})
+
+# The start-up pages given back (no sanitizer: it reads this process's own page map).
+crystals_add_gtest(app_resident_pages_test SOURCES resident_pages_test.cpp LIBS crystals_app)
