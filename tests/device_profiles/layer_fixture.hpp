@@ -1,0 +1,52 @@
+// An instance through VK_LAYER_CRYSTALS_device_profile (with the validation layer above it
+// when asked) on real lavapipe, and a device on it: the direct Vulkan calls of
+// device_profiles_layer_test. CRYSTALS_DEVICE_PROFILE and XDG_DATA_HOME come from ctest.
+#pragma once
+
+#define VK_ENABLE_BETA_EXTENSIONS
+#include <gtest/gtest.h>
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
+
+namespace crystals::test {
+
+struct LayerInstance {
+    explicit LayerInstance(bool validation);
+    ~LayerInstance();
+    LayerInstance(const LayerInstance&) = delete;
+    LayerInstance& operator=(const LayerInstance&) = delete;
+
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    std::vector<std::string> messages;  // validation's, warnings and errors
+};
+
+// vkCreateDevice with these extensions and features and one queue of family 0.
+VkResult createDevice(VkPhysicalDevice physical, std::vector<const char*> extensions,
+                      const VkPhysicalDeviceFeatures& features, VkDevice* device);
+
+struct LayerDevice {
+    explicit LayerDevice(bool validation = false);
+    ~LayerDevice();
+    LayerInstance instance;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;
+
+    VkDeviceMemory allocate(uint32_t type, VkDeviceSize size);
+    VkBuffer buffer(VkDeviceSize size, VkDeviceMemory memory);
+    // Submits an empty command buffer and waits: what vkQueueSubmit answers.
+    VkResult submit();
+};
+
+// The layer's lines on stderr while `call` ran, and its result.
+template <typename Call>
+std::string layerStderr(Call&& call) {
+    testing::internal::CaptureStderr();
+    call();
+    return testing::internal::GetCapturedStderr();
+}
+
+}  // namespace crystals::test
