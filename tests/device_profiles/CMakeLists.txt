@@ -9,3 +9,22 @@ add_dependencies(device_profiles_layer_test VkLayer_crystals_device_profile)
 add_test(NAME device_profiles_layer_test COMMAND device_profiles_layer_test --gtest_brief=1)
 set_tests_properties(device_profiles_layer_test PROPERTIES LABELS "render" ENVIRONMENT
   "XDG_DATA_HOME=${device_profile_layer_home};CRYSTALS_DEVICE_PROFILE=${CMAKE_CURRENT_SOURCE_DIR}/layer_test.profile")
+
+# The suite under each profile (profiles/*.profile): one ctest test per profile,
+# device_profiles_NAME_test, each the same program with CRYSTALS_DEVICE_PROFILE set.
+add_executable(device_profiles_suite profile_suite_test.cpp ../window/test_display.cpp)
+target_link_libraries(device_profiles_suite PRIVATE crystals_options crystals_test_process
+                                                    crystals_test_support GTest::gtest
+                                                    GTest::gtest_main)
+target_compile_definitions(device_profiles_suite PRIVATE
+  CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+  CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens"
+  CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
+add_dependencies(device_profiles_suite crystals VkLayer_crystals_device_profile)
+foreach(profile nvidia_rtx_4070 amd_rx_580_radv intel_arc_a380_anv apple_m1_moltenvk
+                vulkan_1_1_minimum)
+  add_test(NAME device_profiles_${profile}_test COMMAND device_profiles_suite --gtest_brief=1)
+  set_tests_properties(device_profiles_${profile}_test PROPERTIES LABELS "render;window"
+    TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    ENVIRONMENT "CRYSTALS_DEVICE_PROFILE=${CMAKE_CURRENT_SOURCE_DIR}/profiles/${profile}.profile")
+endforeach()

@@ -138,7 +138,8 @@ VkResult CreateDevice(VkPhysicalDevice physical, const VkDeviceCreateInfo* info,
         emulated ? createOnDriver(physical, *info, allocator, device)
                  : instanceNext(key(physical)).CreateDevice(physical, info, allocator, device);
     if (r != VK_SUCCESS) return r;
-    DeviceState d;
+    std::lock_guard lock(state().mutex);
+    DeviceState& d = state().devices[key(*device)];  // in place: it holds a mutex
     d.physical = physical;
     d.emulated = emulated;
     d.enabledFeatures = enabled;
@@ -154,8 +155,6 @@ VkResult CreateDevice(VkPhysicalDevice physical, const VkDeviceCreateInfo* info,
         d.next.CreateRenderPass2 =
             reinterpret_cast<PFN_vkCreateRenderPass2>(next(*device, "vkCreateRenderPass2KHR"));
     d.next.GetDeviceProcAddr = next;
-    std::lock_guard lock(state().mutex);
-    state().devices[key(*device)] = std::move(d);
     return VK_SUCCESS;
 }
 
@@ -166,13 +165,6 @@ void DestroyDevice(VkDevice device, const VkAllocationCallbacks* allocator) {
         state().devices.erase(key(device));
     }
     destroy(device, allocator);
-}
-
-void GetDeviceQueue(VkDevice device, uint32_t family, uint32_t index, VkQueue* queue) {
-    DeviceState& d = deviceState(key(device));
-    if (!d.emulated) return d.next.GetDeviceQueue(device, family, index, queue);
-    // Every emulated queue is lavapipe's one queue (its only family has one).
-    d.next.GetDeviceQueue(device, 0, 0, queue);
 }
 
 }  // namespace device_profile

@@ -13,33 +13,36 @@
 
 namespace device_profile {
 
-#define DP_INSTANCE_CALLS(X)                                                                       \
-    X(DestroyInstance)                                                                             \
-    X(CreateDevice) X(EnumerateDeviceExtensionProperties) X(GetPhysicalDeviceProperties)           \
-        X(GetPhysicalDeviceProperties2) X(GetPhysicalDeviceFeatures) X(GetPhysicalDeviceFeatures2) \
-            X(GetPhysicalDeviceFormatProperties) X(GetPhysicalDeviceFormatProperties2)             \
-                X(GetPhysicalDeviceImageFormatProperties)                                          \
-                    X(GetPhysicalDeviceImageFormatProperties2)                                     \
-                        X(GetPhysicalDeviceMemoryProperties) X(GetPhysicalDeviceMemoryProperties2) \
-                            X(GetPhysicalDeviceQueueFamilyProperties)                              \
-                                X(GetPhysicalDeviceQueueFamilyProperties2)
+#define DP_INSTANCE_CALLS(X)                                                                    \
+    X(DestroyInstance)                                                                          \
+    X(CreateDevice)                                                                             \
+    X(EnumerateDeviceExtensionProperties)                                                       \
+    X(GetPhysicalDeviceProperties) X(GetPhysicalDeviceProperties2) X(GetPhysicalDeviceFeatures) \
+        X(GetPhysicalDeviceFeatures2) X(GetPhysicalDeviceFormatProperties)                      \
+            X(GetPhysicalDeviceFormatProperties2) X(GetPhysicalDeviceImageFormatProperties)     \
+                X(GetPhysicalDeviceImageFormatProperties2) X(GetPhysicalDeviceMemoryProperties) \
+                    X(GetPhysicalDeviceMemoryProperties2)                                       \
+                        X(GetPhysicalDeviceQueueFamilyProperties)                               \
+                            X(GetPhysicalDeviceQueueFamilyProperties2)
 
-#define DP_SURFACE_CALLS(X)                                                          \
-    X(GetPhysicalDeviceSurfaceSupportKHR)                                            \
-    X(GetPhysicalDeviceSurfaceCapabilitiesKHR) X(GetPhysicalDeviceSurfaceFormatsKHR) \
-        X(GetPhysicalDeviceSurfacePresentModesKHR)
+#define DP_SURFACE_CALLS(X)                    \
+    X(GetPhysicalDeviceSurfaceSupportKHR)      \
+    X(GetPhysicalDeviceSurfaceCapabilitiesKHR) \
+    X(GetPhysicalDeviceSurfaceFormatsKHR) X(GetPhysicalDeviceSurfacePresentModesKHR)
 
 #define DP_DEVICE_CALLS(X)                                                                         \
     X(GetDeviceProcAddr)                                                                           \
-    X(DestroyDevice) X(GetDeviceQueue) X(AllocateMemory) X(FreeMemory) X(MapMemory) X(UnmapMemory) \
-        X(FlushMappedMemoryRanges) X(InvalidateMappedMemoryRanges) X(QueueSubmit)                  \
-            X(GetBufferMemoryRequirements) X(GetImageMemoryRequirements)                           \
-                X(GetBufferMemoryRequirements2) X(GetImageMemoryRequirements2) X(CreateImage)      \
-                    X(DestroyImage) X(CreateImageView) X(CreateSampler) X(CreateRenderPass)        \
-                        X(CreateGraphicsPipelines) X(CmdBlitImage) X(CreateCommandPool)            \
-                            X(CmdPipelineBarrier) X(CreateBuffer) X(CreateEvent)
+    X(DestroyDevice)                                                                               \
+    X(GetDeviceQueue)                                                                              \
+    X(AllocateMemory) X(FreeMemory) X(MapMemory) X(UnmapMemory) X(FlushMappedMemoryRanges)         \
+        X(InvalidateMappedMemoryRanges) X(QueueSubmit) X(GetBufferMemoryRequirements)              \
+            X(GetImageMemoryRequirements) X(GetBufferMemoryRequirements2)                          \
+                X(GetImageMemoryRequirements2) X(CreateImage) X(DestroyImage) X(CreateImageView)   \
+                    X(CreateSampler) X(CreateRenderPass) X(CreateGraphicsPipelines)                \
+                        X(CmdBlitImage) X(CreateCommandPool) X(CmdPipelineBarrier) X(CreateBuffer) \
+                            X(CreateEvent) X(QueueWaitIdle)
 
-#define DP_SWAPCHAIN_CALLS(X) X(CreateSwapchainKHR)
+#define DP_SWAPCHAIN_CALLS(X) X(CreateSwapchainKHR) X(QueuePresentKHR)
 
 #define DP_DECLARE(name) PFN_vk##name name = nullptr;
 
@@ -77,6 +80,13 @@ struct ImageInfo {
     VkImageTiling tiling;
 };
 
+// A dispatchable handle of the layer's own: its first word is the loader's dispatch pointer,
+// as every dispatchable handle's, so the layers above take it for a queue of the device.
+struct QueueAlias {
+    void* dispatch;
+    VkQueue real;
+};
+
 struct DeviceState {
     DeviceNext next;
     VkPhysicalDevice physical = VK_NULL_HANDLE;
@@ -85,6 +95,9 @@ struct DeviceState {
     std::unordered_map<VkDeviceMemory, Allocation> memory;
     std::unordered_map<VkImage, ImageInfo> images;
     std::vector<std::string> enabledExtensions;
+    // The application's queues other than (0, 0), each its own handle for lavapipe's one queue.
+    std::unordered_map<uint64_t, std::unique_ptr<struct QueueAlias>> aliases;
+    std::mutex queueMutex;  // the one real queue, behind every emulated one
     VkPhysicalDeviceFeatures enabledFeatures{};
 };
 

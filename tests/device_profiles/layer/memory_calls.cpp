@@ -203,12 +203,6 @@ bool checkFlushed(DeviceState& d, const char* call) {
     return true;
 }
 
-VkResult QueueSubmit(VkQueue queue, uint32_t count, const VkSubmitInfo* submits, VkFence fence) {
-    DeviceState& d = deviceState(key(queue));
-    if (d.emulated && !checkFlushed(d, "vkQueueSubmit")) return VK_ERROR_VALIDATION_FAILED_EXT;
-    return d.next.QueueSubmit(queue, count, submits, fence);
-}
-
 void GetBufferMemoryRequirements(VkDevice device, VkBuffer buffer, VkMemoryRequirements* req) {
     DeviceState& d = deviceState(key(device));
     d.next.GetBufferMemoryRequirements(device, buffer, req);
