@@ -144,7 +144,7 @@ VkResult PresentFrames::present(VkSemaphore rendered, uint32_t image) const {
     present.swapchainCount = 1;
     present.pSwapchains = &swapchain;
     present.pImageIndices = &image;
-    return vkQueuePresentKHR(device_->queue(), &present);
+    return vkQueuePresentKHR(device_->presentQueue(), &present);
 }
 
 // The swapchain image is top-down already (and perhaps BGRA); the renderer's is bottom-up.

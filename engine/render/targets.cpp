@@ -37,9 +37,14 @@ RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
     const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
     const VkImageUsageFlags sampled =
         sampleDepth && !msaa ? VkImageUsageFlags(VK_IMAGE_USAGE_SAMPLED_BIT) : VkImageUsageFlags(0);
-    t.depth = vk::createImage(
-        device, {depthFormat, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | sampled,
-                 VK_IMAGE_ASPECT_DEPTH_BIT, samples});
+    // Never stored unless sampled (the scene pass's storeOp): transient, which a tile-based GPU
+    // need not back with memory.
+    const VkImageUsageFlags transient =
+        sampled ? VkImageUsageFlags(0) : VkImageUsageFlags(VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT);
+    t.depth =
+        vk::createImage(device, {depthFormat, extent,
+                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | sampled | transient,
+                                 VK_IMAGE_ASPECT_DEPTH_BIT, samples});
     if (sampleDepth && msaa)
         t.depthResolved = vk::createImage(
             device, {depthFormat, extent,

@@ -1,5 +1,6 @@
 #include "vk/device.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,30 +13,16 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
     : log_(&log), physical_(gpu.handle), properties_(gpu.properties) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
-    uint32_t count = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, nullptr);
-    std::vector<VkQueueFamilyProperties> families(count);
-    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, families.data());
-    bool found = false;
-    for (uint32_t i = 0; i < count && !found; ++i) {
-        if (!(families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
-        VkBool32 presents = VK_TRUE;
-        if (surface)
-            VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(physical_, i, surface, &presents));
-        if (presents) {
-            queueFamily_ = i;
-            found = true;
-        }
+    chooseQueueFamilies(surface);
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queueInfos[2] = {{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO},
+                                             {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO}};
+    queueInfos[0].queueFamilyIndex = queueFamily_;
+    queueInfos[1].queueFamilyIndex = presentFamily_;
+    for (auto& q : queueInfos) {
+        q.queueCount = 1;
+        q.pQueuePriorities = &priority;
     }
-    if (!found)
-        throw Error(std::string(properties_.deviceName) +
-                    " has no queue family that draws and presents to this window");
-
-    float priority = 1.0f;
-    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-    queueInfo.queueFamilyIndex = queueFamily_;
-    queueInfo.queueCount = 1;
-    queueInfo.pQueuePriorities = &priority;
 
     std::vector<const char*> extensions;
     if (surface) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
@@ -60,8 +47,8 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
     }
 
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-    info.queueCreateInfoCount = 1;
-    info.pQueueCreateInfos = &queueInfo;
+    info.queueCreateInfoCount = presentFamily_ == queueFamily_ ? 1 : 2;
+    info.pQueueCreateInfos = queueInfos;
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     VkDevice device;
@@ -70,6 +57,39 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
     device_ = UniqueDevice(device);
     depthResolve_ = depthResolve_ && vkCreateRenderPass2KHR != nullptr;
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+    vkGetDeviceQueue(device_, presentFamily_, 0, &presentQueue_);
+}
+
+// The graphics family that presents to the surface, else the first graphics family and the
+// first family that presents (a device whose graphics queues cannot present, as the Vulkan 1.1
+// minimum allows): the swapchain's images are then shared by both (Swapchain::recreate).
+void Device::chooseQueueFamilies(VkSurfaceKHR surface) {
+    uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, families.data());
+    std::vector<bool> presents(count, true);
+    if (surface)
+        for (uint32_t i = 0; i < count; ++i) {
+            VkBool32 yes = VK_FALSE;
+            VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(physical_, i, surface, &yes));
+            presents[i] = yes == VK_TRUE;
+        }
+    std::optional<uint32_t> graphics, present;
+    for (uint32_t i = 0; i < count; ++i) {
+        const bool draws = (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) != 0;
+        if (draws && presents[i]) {
+            graphics = present = i;
+            break;
+        }
+        if (draws && !graphics) graphics = i;
+        if (presents[i] && !present) present = i;
+    }
+    if (!graphics || !present)
+        throw Error(std::string(properties_.deviceName) +
+                    " has no queue family that draws and presents to this window");
+    queueFamily_ = *graphics;
+    presentFamily_ = *present;
 }
 
 uint32_t Device::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {

@@ -1,4 +1,5 @@
-// The logical device and its one queue: graphics, and presentation when a surface is given.
+// The logical device and its queues: graphics, and presentation when a surface is given (the
+// same queue unless the graphics family cannot present).
 #pragma once
 
 #include "vk/handle.hpp"
@@ -26,6 +27,9 @@ class Device {
     VkQueue queue() const { return queue_; }
     const Log& log() const { return *log_; }
     uint32_t queueFamily() const { return queueFamily_; }
+    // The queue that presents: the graphics queue, unless its family cannot present.
+    VkQueue presentQueue() const { return presentQueue_; }
+    uint32_t presentFamily() const { return presentFamily_; }
 
     // A memory type allowed by `typeBits` with all of `required`; throws when there is none.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -36,13 +40,17 @@ class Device {
     bool depthResolve() const { return depthResolve_; }
 
   private:
+    void chooseQueueFamilies(VkSurfaceKHR surface);
+
     const Log* log_;
     VkPhysicalDevice physical_;
     VkPhysicalDeviceProperties properties_;
     VkPhysicalDeviceMemoryProperties memory_;
     uint32_t queueFamily_ = 0;
+    uint32_t presentFamily_ = 0;
     UniqueDevice device_;
     VkQueue queue_ = VK_NULL_HANDLE;
+    VkQueue presentQueue_ = VK_NULL_HANDLE;
     bool depthResolve_ = false;
 };
 

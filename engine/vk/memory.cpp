@@ -28,6 +28,19 @@ uint32_t hostMemoryType(const Device& device, uint32_t typeBits, HostAccess host
     return device.memoryType(typeBits, visible);
 }
 
+// Device-local memory; lazily allocated where the device has it (tile-based GPUs: memory that
+// a transient attachment, never stored, need not be backed by).
+uint32_t imageMemoryType(const Device& device, uint32_t typeBits, VkImageUsageFlags usage) {
+    const VkMemoryPropertyFlags lazy =
+        VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_LAZILY_ALLOCATED_BIT;
+    if (usage & VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT)
+        for (uint32_t i = 0; i < device.memory().memoryTypeCount; ++i)
+            if ((typeBits & (1u << i)) &&
+                (device.memory().memoryTypes[i].propertyFlags & lazy) == lazy)
+                return i;
+    return device.memoryType(typeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+}
+
 UniqueMemory allocate(const Device& device, const VkMemoryRequirements& req, uint32_t type) {
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
@@ -83,8 +96,7 @@ Image createImage(const Device& device, const ImageDesc& desc) {
 
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, image, &req);
-    out.memory = allocate(
-        device, req, device.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+    out.memory = allocate(device, req, imageMemoryType(device, req.memoryTypeBits, desc.usage));
     VkDeviceMemory memory = out.memory;
     VK_CHECK(vkBindImageMemory(device, image, memory, 0));
 

@@ -110,7 +110,9 @@ bool Swapchain::recreate(VkExtent2D framebuffer) {
                     "(no VK_IMAGE_USAGE_TRANSFER_DST_BIT); crystals presents by blitting");
     readable_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
 
-    uint32_t imageCount = caps.minImageCount + 1;
+    // One more than the minimum, and at least three: a surface whose minimum is 1 would
+    // otherwise double-buffer, which under vsync locks the rate to a fraction of the display's.
+    uint32_t imageCount = std::max(caps.minImageCount + 1, 3u);
     if (caps.maxImageCount > 0) imageCount = std::min(imageCount, caps.maxImageCount);
     VkCompositeAlphaFlagBitsKHR alpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
     if (!(caps.supportedCompositeAlpha & alpha))
@@ -129,7 +131,12 @@ bool Swapchain::recreate(VkExtent2D framebuffer) {
     info.imageArrayLayers = 1;
     info.imageUsage =
         VK_IMAGE_USAGE_TRANSFER_DST_BIT | (readable_ ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
-    info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    // A present queue of another family shares the images (no ownership transfers).
+    const uint32_t families[] = {device_->queueFamily(), device_->presentFamily()};
+    info.imageSharingMode =
+        families[0] == families[1] ? VK_SHARING_MODE_EXCLUSIVE : VK_SHARING_MODE_CONCURRENT;
+    info.queueFamilyIndexCount = families[0] == families[1] ? 0 : 2;
+    info.pQueueFamilyIndices = families;
     info.preTransform = (caps.supportedTransforms & VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR)
                             ? VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR
                             : caps.currentTransform;

@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include <vulkan/vulkan.h>
 
 #include "../window/test_display.hpp"
 #include "support/image_compare.hpp"
@@ -49,22 +52,44 @@ std::string readFile(const fs::path& p) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// Runs crystals with ARGS in DIR and checks that the run was clean on the emulated device.
+// The present modes the profile offers (its present-mode lines).
+std::vector<int> profilePresentModes() {
+    std::ifstream in(std::getenv("CRYSTALS_DEVICE_PROFILE"));
+    std::vector<int> modes;
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("present-mode ", 0) == 0) modes.push_back(std::stoi(line.substr(13)));
+    return modes;
+}
+
+// The log without the lines holding `allowed` (a documented fallback's warning).
+std::string without(const std::string& log, const std::string& allowed) {
+    if (allowed.empty()) return log;
+    std::string out, line;
+    std::istringstream in(log);
+    while (std::getline(in, line))
+        if (line.find(allowed) == std::string::npos) out += line + "\n";
+    return out;
+}
+
+// Runs crystals with ARGS in DIR and checks that the run was clean on the emulated device
+// (apart from the warning `allowed`, when given).
 std::string runClean(const fs::path& dir, std::vector<std::string> args,
-                     std::optional<std::string> display = std::nullopt) {
+                     std::optional<std::string> display = std::nullopt,
+                     const std::string& allowed = "") {
     std::vector<std::string> command = {CRYSTALS_BIN, "--validate", "--gpu", profileName()};
     command.insert(command.end(), args.begin(), args.end());
     t::SpawnOptions o = profileEnv(dir);
     if (display) o.env["DISPLAY"] = *display;
     const int status = t::run(command, o, 120);
-    const std::string log = readFile(dir / "run.log");
+    const std::string full = readFile(dir / "run.log");
+    const std::string log = without(full, allowed);
     EXPECT_EQ(status, 0) << log;
     EXPECT_NE(log.find("device: " + profileName()), std::string::npos) << log;
     EXPECT_EQ(log.find("device profile: "), std::string::npos) << log;
     EXPECT_EQ(log.find("vulkan: "), std::string::npos) << "a validation message\n" << log;
     EXPECT_EQ(log.find("[warning]"), std::string::npos) << log;
     EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
-    return log;
+    return full;
 }
 
 void expectGolden(const fs::path& actualPath, const std::string& golden) {
@@ -127,12 +152,16 @@ TEST(Sequence, WritesEveryFrame) {
 TEST(Window, PresentsThroughTheSwapchain) {
     const t::TestDisplay display;
     const t::TempDir dir;
-    for (const char* vsync : {"on", "off"}) {
+    // A surface with FIFO alone: --vsync off takes it, with a warning (the documented fallback).
+    const bool fifoOnly = profilePresentModes() == std::vector<int>{VK_PRESENT_MODE_FIFO_KHR};
+    const std::string fallback = "--vsync off: the window offers neither MAILBOX nor IMMEDIATE";
+    for (const std::string vsync : {"on", "off"}) {
         const std::string log = runClean(dir.path(),
                                          {"--present", "swapchain", "--vsync", vsync, "--size",
                                           "320x180", "--frames", "20", "--out", "shot.png"},
-                                         display.name());
-        EXPECT_NE(log.find("swapchain"), std::string::npos) << log;
+                                         display.name(), fallback);
+        EXPECT_NE(log.find("presentation: swapchain"), std::string::npos) << log;
+        EXPECT_EQ(log.find(fallback) != std::string::npos, fifoOnly && vsync == "off") << log;
         expectGolden(dir.path() / "shot.png", "first_frame");
     }
 }

@@ -440,7 +440,6 @@ heap 11453251584 0x1
 memory-type 0 0x1
 memory-type 0 0x7
 memory-type 0 0x11
-image-memory-types 0x3
 surface-images 2 3
 surface-extent current
 surface-format 44 0
