@@ -3,6 +3,7 @@ add_subdirectory(layer)
 
 # The layer's own tests: direct Vulkan calls through it on lavapipe (layer_test.profile).
 add_executable(device_profiles_layer_test layer_test.cpp layer_fixture.cpp)
+target_include_directories(device_profiles_layer_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(device_profiles_layer_test PRIVATE crystals_options Vulkan::Vulkan
                                                          GTest::gtest GTest::gtest_main)
 add_dependencies(device_profiles_layer_test VkLayer_crystals_device_profile)
@@ -19,6 +20,7 @@ target_link_libraries(device_profiles_suite PRIVATE crystals_options crystals_te
 target_compile_definitions(device_profiles_suite PRIVATE
   CRYSTALS_BIN="$<TARGET_FILE:crystals>"
   CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens"
+  CRYSTALS_EFFECT_SHADERS="${PROJECT_SOURCE_DIR}/tests/effects/shaders"
   CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
 add_dependencies(device_profiles_suite crystals VkLayer_crystals_device_profile)
 foreach(profile nvidia_rtx_4070 amd_rx_580_radv intel_arc_a380_anv apple_m1_moltenvk

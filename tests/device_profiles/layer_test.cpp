@@ -1,9 +1,12 @@
 // VK_LAYER_CRYSTALS_device_profile on real lavapipe with layer_test.profile: what it tells the
 // application, what it refuses (each refusal a VkResult and one stderr line naming the call and
 // the rule), and that the validation layer above it checks against the emulated device.
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 #include "layer_fixture.hpp"
+#include "support/temp_dir.hpp"
 
 namespace t = crystals::test;
 
@@ -235,6 +238,36 @@ TEST(Validation, SeesTheEmulatedDevice) {
         found = found || has(m, "VUID-vkMapMemory-memory-00682");
     EXPECT_TRUE(found) << "validation did not see memory type 0 as device-local only";
     vkFreeMemory(d.device, memory, nullptr);
+}
+
+}  // namespace
+
+namespace {
+
+// A profile the layer cannot read fails vkCreateInstance with the file, line and rule. In a
+// fresh process ("threadsafe" death tests re-execute the test): the layer reads its profile once.
+TEST(ProfileFile, ABadLineFailsInstanceCreationNamingIt) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    const t::TempDir dir;
+    const std::string path = (dir.path() / "bad.profile").string();
+    {
+        std::ofstream out(path);
+        out << "name Bad\nlimit maxImageDimension2D lots\n";
+    }
+    EXPECT_EXIT(
+        {
+            setenv("CRYSTALS_DEVICE_PROFILE", path.c_str(), 1);
+            const char* layer = "VK_LAYER_CRYSTALS_device_profile";
+            VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+            info.enabledLayerCount = 1;
+            info.ppEnabledLayerNames = &layer;
+            VkInstance instance;
+            std::exit(vkCreateInstance(&info, nullptr, &instance) == VK_ERROR_INITIALIZATION_FAILED
+                          ? 0
+                          : 1);
+        },
+        testing::ExitedWithCode(0),
+        "device profile: vkCreateInstance: .*bad.profile:2: limit: \"lots\" is not a number");
 }
 
 }  // namespace

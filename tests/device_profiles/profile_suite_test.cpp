@@ -147,6 +147,49 @@ TEST(Sequence, WritesEveryFrame) {
     }
 }
 
+bool profileOffers(const std::string& extension) {
+    std::ifstream in(std::getenv("CRYSTALS_DEVICE_PROFILE"));
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("extension " + extension + " ", 0) == 0) return true;
+    return false;
+}
+
+// An effect sampling depthTexture under MSAA needs the depth resolve: where the profile lacks
+// it, crystals refuses with the reason (the documented refusal), else it renders.
+TEST(DepthTexture, UnderMsaaRendersOrIsRefusedWithTheReason) {
+    const t::TempDir dir;
+    const std::vector<std::string> args = {CRYSTALS_BIN,
+                                           "--validate",
+                                           "--gpu",
+                                           profileName(),
+                                           "--headless",
+                                           "--size",
+                                           "160x90",
+                                           "--msaa",
+                                           "4",
+                                           "--effect",
+                                           CRYSTALS_EFFECT_SHADERS "/depth.frag",
+                                           "--out",
+                                           "depth.png"};
+    const int status = t::run(args, profileEnv(dir.path()), 120);
+    const std::string log = readFile(dir.path() / "run.log");
+    EXPECT_EQ(log.find("device profile: "), std::string::npos) << log;
+    EXPECT_EQ(log.find("vulkan: "), std::string::npos) << log;
+    if (profileOffers("VK_KHR_depth_stencil_resolve") &&
+        profileOffers("VK_KHR_create_renderpass2")) {
+        EXPECT_EQ(status, 0) << log;
+        EXPECT_EQ(t::loadPng(dir.path() / "depth.png").width, 160u);
+    } else {
+        EXPECT_NE(status, 0) << log;
+        EXPECT_NE(log.find("needs a depth resolve (Vulkan 1.2 or VK_KHR_depth_stencil_resolve), "
+                           "which " +
+                           profileName() + " does not offer"),
+                  std::string::npos)
+            << log;
+        EXPECT_FALSE(fs::exists(dir.path() / "depth.png"));
+    }
+}
+
 // The window through the swapchain: the profile's surface formats, image counts, present
 // modes and extent (0xFFFFFFFF where the profile lets the window decide).
 TEST(Window, PresentsThroughTheSwapchain) {
