@@ -271,3 +271,43 @@ TEST(ProfileFile, ABadLineFailsInstanceCreationNamingIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// Each emulated family's queue is a handle of its own (lavapipe has one queue), so validation
+// tells the present family's queue from the graphics one; both submit, validation-clean.
+TEST(Queues, EachFamilyHasItsOwnHandle) {
+    const t::LayerInstance in(true);
+    uint32_t families = 0;  // validation allows only the families the program has asked about
+    vkGetPhysicalDeviceQueueFamilyProperties(in.physical, &families, nullptr);
+    ASSERT_EQ(families, 2u);
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queues[2] = {{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO},
+                                         {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO}};
+    for (uint32_t i = 0; i < 2; ++i) {
+        queues[i].queueFamilyIndex = i;
+        queues[i].queueCount = 1;
+        queues[i].pQueuePriorities = &priority;
+    }
+    const char* extension = "VK_KHR_portability_subset";
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    info.queueCreateInfoCount = 2;
+    info.pQueueCreateInfos = queues;
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = &extension;
+    VkDevice device;
+    ASSERT_EQ(vkCreateDevice(in.physical, &info, nullptr, &device), VK_SUCCESS);
+    VkQueue graphics, transfer;
+    vkGetDeviceQueue(device, 0, 0, &graphics);
+    vkGetDeviceQueue(device, 1, 0, &transfer);
+    EXPECT_NE(graphics, transfer);
+    for (VkQueue q : {graphics, transfer}) {
+        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        EXPECT_EQ(vkQueueSubmit(q, 1, &submit, VK_NULL_HANDLE), VK_SUCCESS);
+        EXPECT_EQ(vkQueueWaitIdle(q), VK_SUCCESS);
+    }
+    vkDestroyDevice(device, nullptr);
+    for (const std::string& m : in.messages) ADD_FAILURE() << m;
+}
+
+}  // namespace
