@@ -63,9 +63,10 @@ constexpr NeverRun kNeverRun[] = {
 };
 
 constexpr ExpectedCount kExpectedCounts[] = {
-    {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
-    {"docs/fuzzing.md", 0, 0},    {"docs/rendering.md", 2, 3},    {"docs/res-format.md", 0, 0},
-    {"docs/sanitizers.md", 0, 0}, {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
+    {"README.md", 0, 2},           {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
+    {"docs/fuzzing.md", 0, 0},     {"docs/rendering.md", 2, 3},    {"docs/res-format.md", 0, 0},
+    {"docs/sanitizers.md", 0, 0},  {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
+    {"docs/portability.md", 0, 0},
 };
 
 }  // namespace
