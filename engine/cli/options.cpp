@@ -8,6 +8,7 @@
 #include "cli/option_parser.hpp"
 #include "cli/option_rules.hpp"
 #include "cli/option_values.hpp"
+#include "cli/progress_option.hpp"
 #include "cli/uniform_option.hpp"
 
 namespace crystals {
@@ -25,6 +26,10 @@ const OptionSpec kOptions[] = {
      parseGpu},
     {"validate", 0, nullptr, "Enable the Vulkan validation layers.",
      [](Options& o, std::string_view, const std::string&) { o.validate = true; }},
+    {"no-pipeline-cache", 0, nullptr,
+     "Neither read nor write the pipeline cache (kept in $XDG_CACHE_HOME/crystals, else "
+     "~/.cache/crystals, one file per device and driver).",
+     [](Options& o, std::string_view, const std::string&) { o.pipelineCache = false; }},
     {"log-level", 'l', "N",
      "Log level 0..5, the least severe shown (lower shows more): 0 debug, 1 info (the "
      "default: the device, reloads), 2 normal (results: files written), 3 warning, 4 error, "
@@ -53,6 +58,14 @@ const OptionSpec kOptions[] = {
      "by the ffmpeg program (extensions in any case; others are refused); headless default "
      "crystals.png. In the window the last frame is that of --frames.",
      parseOut},
+    {"progress", 0, "PERIOD",
+     "Headless: progress as lines for logs on standard error, one per PERIOD of seconds (10s, "
+     "0.5s) or of frames (50f), and a last one when the range is done or a signal stops it: "
+     "\"progress frames=D/N fps=F elapsed_s=E left_s=L encoding=Q kept=K state=running\" (done, "
+     "stopped), on a terminal too. Without it a terminal shows one line redrawn in place, and "
+     "a file or pipe nothing. The variable CRYSTALS_PROGRESS=PERIOD asks for the same from a "
+     "job script (the option wins; empty is unset).",
+     parseProgress},
     {"events", 0, "LIST", "Key presses by frame, e.g. \"F@0,G@12,H@30\" (keys {keys}).",
      parseEvents},
     {"benchmark", 0, nullptr,

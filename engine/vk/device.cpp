@@ -9,7 +9,8 @@
 
 namespace crystals::vk {
 
-Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
+Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log,
+               std::optional<std::span<const std::byte>> pipelineCache)
     : log_(&log), physical_(gpu.handle), properties_(gpu.properties) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
@@ -58,6 +59,12 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log)
     depthResolve_ = depthResolve_ && vkCreateRenderPass2KHR != nullptr;
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
     vkGetDeviceQueue(device_, presentFamily_, 0, &presentQueue_);
+    if (pipelineCache) cache_.emplace(device_.get(), *pipelineCache);
+}
+
+std::optional<std::vector<std::byte>> Device::pipelineCacheData() const {
+    if (!cache_) return std::nullopt;
+    return cache_->data();
 }
 
 // The graphics family that presents to the surface, else the first graphics family and the

@@ -12,7 +12,7 @@ set_tests_properties(app_cli_test PROPERTIES LABELS app WORKING_DIRECTORY ${CMAK
 # Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
 # (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
 # disk through sh's ulimit -f, an ffmpeg that stops reading).
-add_executable(app_sequence_test sequence_test.cpp video_test.cpp)
+add_executable(app_sequence_test sequence_test.cpp video_test.cpp progress_log_test.cpp)
 target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
                                                 crystals_test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(app_sequence_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
@@ -25,6 +25,18 @@ crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS cr
 
 # The app's modules without a GPU: the overlay's data and text runs, frame statistics, the scene
 # over time, --events.
-foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms)
+foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms
+        progress_line)
   crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
 endforeach()
+
+# The pipeline cache between runs, real files in the test's folder (docs/portability.md).
+add_executable(app_pipeline_cache_test pipeline_cache_test.cpp)
+target_link_libraries(app_pipeline_cache_test PRIVATE crystals_options crystals_test_process
+                                                      crystals_test_support GTest::gtest
+                                                      GTest::gtest_main)
+target_compile_definitions(app_pipeline_cache_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
+add_dependencies(app_pipeline_cache_test crystals)
+add_test(NAME app_pipeline_cache_test COMMAND app_pipeline_cache_test --gtest_brief=1)
+set_tests_properties(app_pipeline_cache_test PROPERTIES LABELS app WORKING_DIRECTORY
+                                                        ${CMAKE_CURRENT_BINARY_DIR})
