@@ -44,6 +44,9 @@ t::SpawnOptions profileEnv(const fs::path& dir) {
     // is then a duplicate).
     o.env = {{"XDG_DATA_HOME", CRYSTALS_PROFILE_LAYER_HOME},
              {"CRYSTALS_DEVICE_PROFILE_STACK", "1"}};
+    // The pipeline cache in the test's own folder: runs in one folder share it (the window
+    // test's second run reads the first's, through the layer's header translation).
+    o.env["XDG_CACHE_HOME"] = dir.string();
     return o;
 }
 
