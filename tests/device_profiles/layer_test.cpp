@@ -311,3 +311,32 @@ TEST(Queues, EachFamilyHasItsOwnHandle) {
 }
 
 }  // namespace
+
+namespace {
+
+// The pipeline cache's header names the emulated device (vendor 0x1234, device 0x5678, the
+// profile's UUID), and data with that header goes back to the driver as its own.
+TEST(PipelineCache, HeaderIsTheEmulatedDevices) {
+    t::LayerDevice d;
+    VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    VkPipelineCache cache;
+    ASSERT_EQ(vkCreatePipelineCache(d.device, &info, nullptr, &cache), VK_SUCCESS);
+    size_t size = 0;
+    ASSERT_EQ(vkGetPipelineCacheData(d.device, cache, &size, nullptr), VK_SUCCESS);
+    ASSERT_GE(size, 32u);
+    std::vector<unsigned char> data(size);
+    ASSERT_EQ(vkGetPipelineCacheData(d.device, cache, &size, data.data()), VK_SUCCESS);
+    vkDestroyPipelineCache(d.device, cache, nullptr);
+    uint32_t vendor = 0, device = 0;
+    std::memcpy(&vendor, data.data() + 8, 4);
+    std::memcpy(&device, data.data() + 12, 4);
+    EXPECT_EQ(vendor, 0x1234u);
+    EXPECT_EQ(device, 0x5678u);
+    for (int i = 0; i < 16; ++i) EXPECT_EQ(data[16 + i], i) << "UUID byte " << i;
+    info.initialDataSize = data.size();
+    info.pInitialData = data.data();
+    ASSERT_EQ(vkCreatePipelineCache(d.device, &info, nullptr, &cache), VK_SUCCESS);
+    vkDestroyPipelineCache(d.device, cache, nullptr);
+}
+
+}  // namespace
