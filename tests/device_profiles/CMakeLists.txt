@@ -1,0 +1,32 @@
+# The emulated devices: the layer (layer/), its own tests, and the suite under each profile.
+add_subdirectory(layer)
+
+# The layer's own tests: direct Vulkan calls through it on lavapipe (layer_test.profile).
+add_executable(device_profiles_layer_test layer_test.cpp layer_fixture.cpp)
+target_include_directories(device_profiles_layer_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(device_profiles_layer_test PRIVATE crystals_options Vulkan::Vulkan
+                                                         GTest::gtest GTest::gtest_main)
+add_dependencies(device_profiles_layer_test VkLayer_crystals_device_profile)
+add_test(NAME device_profiles_layer_test COMMAND device_profiles_layer_test --gtest_brief=1)
+set_tests_properties(device_profiles_layer_test PROPERTIES LABELS "render" ENVIRONMENT
+  "XDG_DATA_HOME=${device_profile_layer_home};CRYSTALS_DEVICE_PROFILE=${CMAKE_CURRENT_SOURCE_DIR}/layer_test.profile")
+
+# The suite under each profile (profiles/*.profile): one ctest test per profile,
+# device_profiles_NAME_test, each the same program with CRYSTALS_DEVICE_PROFILE set.
+add_executable(device_profiles_suite profile_suite_test.cpp ../window/test_display.cpp)
+target_link_libraries(device_profiles_suite PRIVATE crystals_options crystals_test_process
+                                                    crystals_test_support GTest::gtest
+                                                    GTest::gtest_main)
+target_compile_definitions(device_profiles_suite PRIVATE
+  CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+  CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens"
+  CRYSTALS_EFFECT_SHADERS="${PROJECT_SOURCE_DIR}/tests/effects/shaders"
+  CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
+add_dependencies(device_profiles_suite crystals VkLayer_crystals_device_profile)
+foreach(profile nvidia_rtx_4070 amd_rx_580_radv intel_arc_a380_anv apple_m1_moltenvk
+                vulkan_1_1_minimum)
+  add_test(NAME device_profiles_${profile}_test COMMAND device_profiles_suite --gtest_brief=1)
+  set_tests_properties(device_profiles_${profile}_test PROPERTIES LABELS "render;window"
+    TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    ENVIRONMENT "CRYSTALS_DEVICE_PROFILE=${CMAKE_CURRENT_SOURCE_DIR}/profiles/${profile}.profile")
+endforeach()
