@@ -42,6 +42,15 @@ void warnWindowOnly(const Options& o, const Log& log) {
     log.warning(names + ": for the window; ignored off screen");
 }
 
+// The device of the run, named in the log, and the window-only options it ignores.
+const vk::GpuInfo& announceGpu(const Options& o, const std::vector<vk::GpuInfo>& gpus,
+                               const Log& log) {
+    const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
+    log.info(std::string("device: ") + gpu.properties.deviceName);
+    warnWindowOnly(o, log);
+    return gpu;
+}
+
 // The overlay's frame time on the fixed clock.
 constexpr float kFrameMs = float(1000.0 / kFixedFrameRate);
 
@@ -63,11 +72,24 @@ FrameState frameStateAt(const Options& o, const SceneState& scene, uint32_t k,
     return state;
 }
 
-// After a signal that stopped the run `frames` frames into its range: the PNGs taken are
-// written, a video is discarded; the exit status.
-int stopped(int signal, uint32_t frames, SequenceOutput* output, const Log& log) {
+// All frames drawn: the encoders' count down to none and the closing progress line, then the
+// output's last waits; false when a signal ended those.
+bool drain(Progress& progress, uint32_t count, SequenceOutput* output, uint32_t drawn) {
+    progress.end(count, output);
+    return !output || output->finish(drawn);
+}
+
+// How far into its range a run was stopped: frames submitted, and those handed on or kept.
+struct StopPoint {
+    uint32_t frames, passed;
+};
+
+// After a signal that stopped the run: the closing progress line (unless drain() wrote it), the
+// PNGs taken are written, a video is discarded; the exit status.
+int stopped(int signal, StopPoint at, Progress& progress, SequenceOutput* output, const Log& log) {
+    progress.stop(at.passed, output ? output->pending() : 0);
     if (output) output->interrupt();
-    log.warning(std::string(::strsignal(signal)) + ": stopped after " + std::to_string(frames) +
+    log.warning(std::string(::strsignal(signal)) + ": stopped after " + std::to_string(at.frames) +
                 " frame(s); only complete files are left");
     return 128 + signal;
 }
@@ -89,9 +111,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
 
     vk::Instance instance = createInstanceFor(o, {}, log, report);
     const auto gpus = vk::listGpus(instance);
-    const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
-    log.info(std::string("device: ") + gpu.properties.deviceName);
-    warnWindowOnly(o, log);
+    const vk::GpuInfo& gpu = announceGpu(o, gpus, log);
     const PipelineCacheFile pipelineCache(o.pipelineCache, gpu.properties, log);
     vk::Device device(gpu, VK_NULL_HANDLE, log, pipelineCache.initialData());
     releaseStartUpPages(log, StartUpMoment::DeviceMade);
@@ -151,16 +171,10 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     }
     if (previous) finish(*previous);
     // Then the encoders' last waits, which a signal ends too (finish() returns false).
-    const bool drawnAll = interrupts.received() == 0;
-    bool finished = false;
-    if (drawnAll) {
-        progress.end(count, output ? &*output : nullptr);
-        finished = !output || output->finish(drawn);
-    }
-    if (const int signal = finished ? 0 : interrupts.received()) {
-        progress.stop(passed, pending());  // unless end() closed it
-        return stopped(signal, k - first, output ? &*output : nullptr, log);
-    }
+    const bool finished =
+        interrupts.received() == 0 && drain(progress, count, output ? &*output : nullptr, drawn);
+    if (const int signal = finished ? 0 : interrupts.received())
+        return stopped(signal, {k - first, passed}, progress, output ? &*output : nullptr, log);
     if (o.benchmark)
         std::cout << benchmarkJson(times, o, {gpu.properties.deviceName, renderer.samples()})
                   << std::endl;

@@ -18,7 +18,8 @@ namespace device_profile {
     X(CreateDevice)                                                                              \
     X(EnumerateDeviceExtensionProperties)                                                        \
     X(GetPhysicalDeviceProperties)                                                               \
-    X(GetPhysicalDeviceProperties2) X(GetPhysicalDeviceFeatures) X(GetPhysicalDeviceFeatures2)   \
+    X(GetPhysicalDeviceProperties2)                                                              \
+    X(GetPhysicalDeviceFeatures) X(GetPhysicalDeviceFeatures2)                                   \
         X(GetPhysicalDeviceFormatProperties) X(GetPhysicalDeviceFormatProperties2)               \
             X(GetPhysicalDeviceImageFormatProperties) X(GetPhysicalDeviceImageFormatProperties2) \
                 X(GetPhysicalDeviceMemoryProperties) X(GetPhysicalDeviceMemoryProperties2)       \
@@ -30,19 +31,19 @@ namespace device_profile {
     X(GetPhysicalDeviceSurfaceCapabilitiesKHR) \
     X(GetPhysicalDeviceSurfaceFormatsKHR) X(GetPhysicalDeviceSurfacePresentModesKHR)
 
-#define DP_DEVICE_CALLS(X)                                                                         \
-    X(GetDeviceProcAddr)                                                                           \
-    X(DestroyDevice)                                                                               \
-    X(GetDeviceQueue)                                                                              \
-    X(AllocateMemory)                                                                              \
-    X(FreeMemory) X(MapMemory) X(UnmapMemory) X(FlushMappedMemoryRanges)                           \
-        X(InvalidateMappedMemoryRanges) X(QueueSubmit) X(GetBufferMemoryRequirements)              \
-            X(GetImageMemoryRequirements) X(GetBufferMemoryRequirements2)                          \
-                X(GetImageMemoryRequirements2) X(CreateImage) X(DestroyImage) X(CreateImageView)   \
-                    X(CreateSampler) X(CreateRenderPass) X(CreateGraphicsPipelines)                \
-                        X(CmdBlitImage) X(CreateCommandPool) X(CmdPipelineBarrier) X(CreateBuffer) \
-                            X(CreateEvent) X(QueueWaitIdle) X(GetPipelineCacheData)                \
-                                X(CreatePipelineCache)
+#define DP_DEVICE_CALLS(X)                                                                    \
+    X(GetDeviceProcAddr)                                                                      \
+    X(DestroyDevice)                                                                          \
+    X(GetDeviceQueue)                                                                         \
+    X(AllocateMemory)                                                                         \
+    X(FreeMemory)                                                                             \
+    X(MapMemory) X(UnmapMemory) X(FlushMappedMemoryRanges) X(InvalidateMappedMemoryRanges)    \
+        X(QueueSubmit) X(GetBufferMemoryRequirements) X(GetImageMemoryRequirements)           \
+            X(GetBufferMemoryRequirements2) X(GetImageMemoryRequirements2) X(CreateImage)     \
+                X(DestroyImage) X(CreateImageView) X(CreateSampler) X(CreateRenderPass)       \
+                    X(CreateGraphicsPipelines) X(CmdBlitImage) X(CreateCommandPool)           \
+                        X(CmdPipelineBarrier) X(CreateBuffer) X(CreateEvent) X(QueueWaitIdle) \
+                            X(GetPipelineCacheData) X(CreatePipelineCache)
 
 #define DP_SWAPCHAIN_CALLS(X) X(CreateSwapchainKHR) X(QueuePresentKHR)
 
