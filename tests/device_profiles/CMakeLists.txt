@@ -30,3 +30,17 @@ foreach(profile nvidia_rtx_4070 amd_rx_580_radv intel_arc_a380_anv apple_m1_molt
     TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     ENVIRONMENT "CRYSTALS_DEVICE_PROFILE=${CMAKE_CURRENT_SOURCE_DIR}/profiles/${profile}.profile")
 endforeach()
+
+# The pipeline cache under two emulated devices with different pipelineCacheUUIDs.
+add_executable(device_profiles_pipeline_cache_test pipeline_cache_test.cpp)
+target_link_libraries(device_profiles_pipeline_cache_test PRIVATE crystals_test_process
+                                                                  crystals_test_support
+                                                                  GTest::gtest GTest::gtest_main)
+target_compile_definitions(device_profiles_pipeline_cache_test PRIVATE
+  CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+  CRYSTALS_PROFILES="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
+  CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
+add_dependencies(device_profiles_pipeline_cache_test crystals VkLayer_crystals_device_profile)
+add_test(NAME device_profiles_pipeline_cache_test
+         COMMAND device_profiles_pipeline_cache_test --gtest_brief=1)
+set_tests_properties(device_profiles_pipeline_cache_test PROPERTIES LABELS "render")
