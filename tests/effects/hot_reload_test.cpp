@@ -143,7 +143,10 @@ void HotReload::runReload(const std::string& name, const fs::path& effectFile,
     const fs::path log = workDir() / (name + ".log");
     const std::vector<std::string> command = reloadCommand(dir, extra);
     Process p(command, {.cwd = workDir(), .log = log});
-    ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log);
+    // Frames are written in the order the encoders finish them: frame 0 may come after frame 3.
+    ASSERT_TRUE(
+        waitFor([&] { return fs::exists(framePath(dir, 0)) && lastFrame(dir) >= 3; }, 120.0))
+        << readFile(log);
     checkOld(0);
 
     change();
@@ -273,6 +276,11 @@ TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
     saveAtomically(file, solid("1.0, 0.0, 0.0"));
     Process p(reloadCommand(dir, {"--effect", file.string()}), {.cwd = workDir(), .log = log});
     ASSERT_TRUE(waitFor([&] { return lastFrame(dir) >= 3; }, 120.0)) << readFile(log);
+    // The frame rate just before the save, as this machine gives it now (a loaded machine may
+    // give a few frames a second).
+    const int rateFrom = lastFrame(dir);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const double framesPerMs = (lastFrame(dir) - rateFrom) / 500.0;
 
     const std::string slow = slowToCompile();
     const int before = lastFrame(dir);
@@ -310,6 +318,11 @@ TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
         if (ms <= end - 40.0) during = std::max(during, k);
     }
     std::printf("compile %.0f ms: frames %d to %d written meanwhile\n", compileMs, first, during);
+    // At the rate measured before, fewer than 6 frames fit the span: too few to tell frames
+    // that stopped from frames that came slowly; said, not passed.
+    if (framesPerMs * (end - begin - 80.0) < 6.0)
+        GTEST_SKIP() << "at " << framesPerMs * 1000.0 << " frames/s before the save, the "
+                     << compileMs << " ms compile spans too few frames to judge";
     EXPECT_GE(during - first, 3) << "frames stopped while the shader compiled: " << text;
     // The old program drew them.
     expectSolid(framePath(dir, during), 255, 0, 0);

@@ -3,6 +3,7 @@
 #include <netinet/in.h>
 #include <pwd.h>
 #include <sys/socket.h>
+#include <sys/vfs.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -24,6 +25,41 @@ constexpr double kStartSeconds = 30.0;
 // Each daemon runs under `setpriv --pdeathsig=TERM` (which execs it, the PID stays): a test
 // killed outright (ctest's time-out) still ends them, which no destructor would.
 constexpr const char* kDeathSignal = "--pdeathsig=TERM";
+
+// Slurm 22.05's slurmd will not start without a cgroup file system on /sys/fs/cgroup, even with
+// proctrack/linuxproc and task/none, and a chroot (a pristine Debian root made by debootstrap)
+// has none. There it runs in a mount namespace of its own, on a tmpfs with one named cgroup
+// hierarchy without controllers where it looks for systemd's: nothing outside it changes, and
+// its jobs are tracked by /proc as everywhere else.
+constexpr long kCgroup2Magic = 0x63677270, kCgroupMagic = 0x27e0eb, kTmpfsMagic = 0x01021994;
+
+bool hasCgroupFileSystem() {
+    struct statfs root {
+    }, named{};
+    if (::statfs("/sys/fs/cgroup", &root) != 0) return false;
+    if (long(root.f_type) == kCgroup2Magic) return true;
+    return long(root.f_type) == kTmpfsMagic && ::statfs("/sys/fs/cgroup/systemd", &named) == 0 &&
+           long(named.f_type) == kCgroupMagic;
+}
+
+std::vector<std::string> slurmdCommand(const std::string& conf, const char* deathSignal,
+                                       const char* slurmd) {
+    if (hasCgroupFileSystem()) return {"setpriv", deathSignal, slurmd, "-D", "-f", conf};
+    return {"setpriv",
+            deathSignal,
+            "unshare",
+            "--mount",
+            "--propagation",
+            "private",
+            "sh",
+            "-c",
+            "mount -t tmpfs -o size=1M,mode=755 crystals-slurm /sys/fs/cgroup && "
+            "mkdir /sys/fs/cgroup/systemd && "
+            "mount -t cgroup -o none,name=crystals-slurm cgroup /sys/fs/cgroup/systemd && "
+            "exec \"$0\" -D -f \"$1\"",
+            slurmd,
+            conf};
+}
 
 std::string lastLines(const std::string& text, size_t count) {
     size_t start = text.size();
@@ -171,9 +207,9 @@ void OneNodeSlurm::startSlurm() {
         "slurmctld",
         std::vector<std::string>{"setpriv", kDeathSignal, kSlurmctld, "-D", "-i", "-f", conf},
         clientEnv(), folder_ / "log" / "slurmctld.stderr"));
-    daemons_.push_back(std::make_unique<Daemon>(
-        "slurmd", std::vector<std::string>{"setpriv", kDeathSignal, kSlurmd, "-D", "-f", conf},
-        clientEnv(), folder_ / "log" / "slurmd.stderr"));
+    daemons_.push_back(std::make_unique<Daemon>("slurmd",
+                                                slurmdCommand(conf, kDeathSignal, kSlurmd),
+                                                clientEnv(), folder_ / "log" / "slurmd.stderr"));
 }
 
 void OneNodeSlurm::waitForIdleNode() {
