@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <thread>
 
 #include "support/process.hpp"
@@ -31,6 +32,12 @@ WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
     socket_ = "crystals-test-" + std::to_string(getpid()) + "-" + std::to_string(count++);
     fs::create_directories(runtime_);
     ::chmod(runtime_.c_str(), 0700);  // Weston refuses a runtime folder others can read
+    // Weston's defaults, without its animations: the shell's start-up fade from black would
+    // still be darkening the output (by a few levels) when a test takes its screenshot on a
+    // slow machine.
+    const fs::path ini = dir / "weston.ini";
+    std::ofstream(ini) << "[shell]\nstartup-animation=none\nanimation=none\n"
+                          "close-animation=none\nfocus-animation=none\n";
     std::vector<std::string> argv = {"weston",
                                      "--backend=headless-backend.so",
                                      "--use-pixman",
@@ -39,7 +46,7 @@ WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
                                      "--scale=" + std::to_string(config.scale),
                                      "--socket=" + socket_,
                                      "--debug",  // weston-screenshooter needs it
-                                     "--no-config",
+                                     "--config=" + ini.string(),
                                      "--idle-time=0"};
     if (!config.outputs) argv.push_back("--no-outputs");
     try {
