@@ -12,6 +12,8 @@ crystals_add_layer(render
     cubemap.cpp
     targets.cpp
     scene_pass.cpp
+    sky_cache.cpp
+    device_limits.cpp
     scene_draws.cpp
     post_chain.cpp
     overlay_pass.cpp

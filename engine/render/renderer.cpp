@@ -97,44 +97,6 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested) {
-    const VkSampleCountFlags supported = device.framebufferSampleCounts();
-    // The smallest supported count at or above the request (a user asking for 2 on a device
-    // of 1 and 4 wants anti-aliasing), else the largest supported one.
-    uint32_t chosen = 1;
-    for (uint32_t n = 1; n <= 64; n *= 2) {
-        if (!(supported & n)) continue;
-        chosen = n;
-        if (n >= requested) break;
-    }
-    return static_cast<VkSampleCountFlagBits>(chosen);
-}
-
-std::vector<uint32_t> supportedSampleCountList(const vk::Device& device) {
-    const VkSampleCountFlags supported = device.framebufferSampleCounts();
-    std::vector<uint32_t> counts;
-    for (uint32_t n = 1; n <= 64; n *= 2)
-        if (supported & n) counts.push_back(n);
-    return counts;
-}
-
-std::string supportedSampleCounts(const vk::Device& device) {
-    std::string counts;
-    for (uint32_t n : supportedSampleCountList(device))
-        counts += (counts.empty() ? "" : ", ") + std::to_string(n);
-    return counts;
-}
-
-void checkExtent(const vk::Device& device, VkExtent2D extent) {
-    const auto& limits = device.properties().limits;
-    const uint32_t maxW = std::min(limits.maxImageDimension2D, limits.maxFramebufferWidth);
-    const uint32_t maxH = std::min(limits.maxImageDimension2D, limits.maxFramebufferHeight);
-    if (extent.width == 0 || extent.height == 0 || extent.width > maxW || extent.height > maxH)
-        throw Error(std::to_string(extent.width) + "x" + std::to_string(extent.height) + ": " +
-                    device.properties().deviceName + " renders from 1x1 up to " +
-                    std::to_string(maxW) + "x" + std::to_string(maxH));
-}
-
 Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
                    const RendererConfig& config)
     : device_(&device),
@@ -163,6 +125,29 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
     resize(config.extent);
 }
 
+void Renderer::recordScene(VkCommandBuffer cmd, const FrameState& state) {
+    using Use = SkyCache::Use;
+    const Use sky = scenePass_.cachesSky() ? skyCache_.next(sceneDraws_.skyKey(state)) : Use::Draw;
+    if (sky == Use::Draw) {  // crystals, then the skybox behind them
+        scenePass_.begin(cmd, targets_.extent);
+        sceneDraws_.recordCrystals(cmd, ring_, meshes_, state);
+        sceneDraws_.recordSky(cmd, ring_, meshes_, state);
+        vkCmdEndRenderPass(cmd);
+        return;
+    }
+    if (sky == Use::Build) {
+        log_->debug("sky: drawn into its cache at frame " + std::to_string(state.frame) +
+                    ", copied into the frames while the camera does not turn");
+        scenePass_.begin(cmd, targets_.extent, ScenePass::Use::SkyIntoCache);
+        sceneDraws_.recordSky(cmd, ring_, meshes_, state);
+        vkCmdEndRenderPass(cmd);
+    }
+    copyCachedSky(cmd, targets_);
+    scenePass_.begin(cmd, targets_.extent, ScenePass::Use::OverCachedSky);
+    sceneDraws_.recordCrystals(cmd, ring_, meshes_, state);
+    vkCmdEndRenderPass(cmd);
+}
+
 void Renderer::waitForFramesInFlight() const {
     VK_CHECK(vkDeviceWaitIdle(*device_));
 }
@@ -173,6 +158,7 @@ void Renderer::resize(VkExtent2D extent) {
     targets_ = createTargets(*device_, extent, scenePass_.samples(),
                              chooseDepthFormat(*device_, keepDepth_), keepDepth_);
     scenePass_.bindTargets(targets_);
+    skyCache_.invalidate();
     post_.bindTargets(targets_, ring_);
     if (overlay_) overlay_->bindTargets(targets_);
 }
@@ -274,10 +260,7 @@ const vk::Image& Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Fram
     if (loader_.watching()) reloadChangedShaders();
     ring_.beginFrame(slot);
 
-    // Scene pass: crystals, then the skybox behind them.
-    scenePass_.begin(cmd, targets_.extent);
-    sceneDraws_.record(cmd, ring_, meshes_, state);
-    vkCmdEndRenderPass(cmd);
+    recordScene(cmd, state);
 
     // Post-processing chain, one full-screen pass per effect.
     const vk::Image& image = post_.record(cmd, ring_, targets_, state);

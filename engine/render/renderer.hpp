@@ -1,6 +1,6 @@
-// The frame, recorded in one place: the scene pass (crystals, then skybox) and the post chain,
-// over targets of one size. The output stage (readback to PNG, or presentation) reads the
-// image record() returns.
+// The frame, recorded in one place: the scene pass (crystals, then skybox, or the crystals over
+// the cached sky) and the post chain, over targets of one size. The output stage (readback to
+// PNG, or presentation) reads the image record() returns.
 #pragma once
 
 #include <optional>
@@ -10,12 +10,14 @@
 #include "core/log.hpp"
 #include "render/cubemap.hpp"
 #include "render/descriptors.hpp"
+#include "render/device_limits.hpp"
 #include "render/effect_loader.hpp"
 #include "render/mesh_buffers.hpp"
 #include "render/overlay_pass.hpp"
 #include "render/post_chain.hpp"
 #include "render/scene_draws.hpp"
 #include "render/scene_pass.hpp"
+#include "render/sky_cache.hpp"
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
 
@@ -36,17 +38,6 @@ struct RendererConfig {
     // The overlay's font: given, the frame draws FrameState::overlay over the post chain.
     std::optional<OverlayAtlas> overlayAtlas;
 };
-
-// The sample count to use for `requested` (a power of two; 1 = off): the smallest supported
-// one not below it, or the largest supported one when the request is above them all.
-VkSampleCountFlagBits chooseSampleCount(const vk::Device& device, uint32_t requested);
-// The sample counts `device` renders with, ascending, and as "1, 2, 4".
-std::vector<uint32_t> supportedSampleCountList(const vk::Device& device);
-std::string supportedSampleCounts(const vk::Device& device);
-
-// Throws crystals::Error ("WxH: DEVICE renders from 1x1 up to MxN") when the device cannot
-// render that size.
-void checkExtent(const vk::Device& device, VkExtent2D extent);
 
 class Renderer {
   public:
@@ -92,6 +83,8 @@ class Renderer {
     void reloadChangedShaders();
 
   private:
+    // The scene pass, or the cached sky's copy and the crystals over it (render/sky_cache).
+    void recordScene(VkCommandBuffer cmd, const FrameState& state);
     // The renderer's one wait: for the frames in flight, before what they use changes.
     void waitForFramesInFlight() const;
 
@@ -113,6 +106,7 @@ class Renderer {
     PostChain post_;
     std::optional<OverlayPass> overlay_;
     RenderTargets targets_;
+    SkyCache skyCache_;
 };
 
 }  // namespace crystals

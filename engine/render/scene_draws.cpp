@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/error.hpp"
 #include "render/gl_conventions.hpp"
@@ -85,6 +86,7 @@ void SceneDraws::replaceProgram(ProgramBinary program) {
     const bool isSkybox = program.name == "skybox";
     Draw& old = isSkybox ? skybox_ : crystal_;
     old = makeDraw(std::move(program), isSkybox);  // the old set goes back to the pool
+    if (isSkybox) ++skyGeneration_;
 }
 
 void SceneDraws::setScenePass(VkRenderPass scenePass, VkSampleCountFlagBits samples) {
@@ -92,6 +94,7 @@ void SceneDraws::setScenePass(VkRenderPass scenePass, VkSampleCountFlagBits samp
     samples_ = samples;
     crystal_.pipeline = makePipeline(*crystal_.program, false);
     skybox_.pipeline = makePipeline(*skybox_.program, true);
+    ++skyGeneration_;
 }
 
 void SceneDraws::bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring) {
@@ -102,11 +105,9 @@ void SceneDraws::bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring) {
                             &set, offsets, &offset);
 }
 
-void SceneDraws::record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
-                        const FrameState& state) {
+void SceneDraws::recordCrystals(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
+                                const FrameState& state) {
     meshes.bind(cmd);
-
-    // Crystals first, writing depth.
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, crystal_.pipeline);
     UniformBlock& u = crystal_.uniforms;
     u.set("view", state.view);
@@ -123,9 +124,9 @@ void SceneDraws::record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffer
         bind(cmd, crystal_, ring);
         meshes.draw(cmd, i);
     }
+}
 
-    // Then the skybox, behind everything.
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skybox_.pipeline);
+void SceneDraws::setSkyUniforms(const FrameState& state) {
     skybox_.uniforms.set("view", state.skyView);
     skybox_.uniforms.set("proj", state.projection);
     // The sky's level of detail, one for the whole screen: texels per pixel at its centre
@@ -134,6 +135,22 @@ void SceneDraws::record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffer
     const float texelsPerPixel = float(cubemap_->image.desc.extent.width) /
                                  (state.projection[1][1] * float(state.resolution.y));
     skybox_.uniforms.set("skyLod", std::max(0.0f, std::log2(texelsPerPixel)));
+}
+
+std::span<const std::byte> SceneDraws::skyKey(const FrameState& state) {
+    setSkyUniforms(state);
+    const std::span<const std::byte> uniforms = skybox_.uniforms.bytes();
+    skyKey_.resize(sizeof skyGeneration_);
+    std::memcpy(skyKey_.data(), &skyGeneration_, sizeof skyGeneration_);
+    skyKey_.insert(skyKey_.end(), uniforms.begin(), uniforms.end());
+    return skyKey_;
+}
+
+void SceneDraws::recordSky(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
+                           const FrameState& state) {
+    meshes.bind(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skybox_.pipeline);
+    setSkyUniforms(state);
     bind(cmd, skybox_, ring);
     meshes.draw(cmd, kSkyboxMeshIndex);
 }

@@ -3,7 +3,11 @@
 // never covers a crystal and no skybox fragment is shaded behind one.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "render/cubemap.hpp"
 #include "render/descriptors.hpp"
@@ -30,9 +34,14 @@ class SceneDraws {
     // A scene pass of another sample count (MSAA changed): the pipelines are made again for
     // it; the device must be idle.
     void setScenePass(VkRenderPass scenePass, VkSampleCountFlagBits samples);
-    // Records inside the scene pass.
-    void record(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
-                const FrameState& state);
+    // Record inside the scene pass: the crystals first, writing depth, then the sky.
+    void recordCrystals(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
+                        const FrameState& state);
+    void recordSky(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
+                   const FrameState& state);
+    // Everything the sky's pixels depend on in `state`'s frame (render/sky_cache): its program
+    // and pipeline, counted, and its uniform values. Valid until the next call.
+    std::span<const std::byte> skyKey(const FrameState& state);
 
   private:
     struct Draw {
@@ -44,6 +53,7 @@ class SceneDraws {
     vk::UniquePipeline makePipeline(const GpuProgram& program, bool isSkybox) const;
     Draw makeDraw(ProgramBinary binary, bool isSkybox);
     void bind(VkCommandBuffer cmd, Draw& draw, UniformRing& ring);
+    void setSkyUniforms(const FrameState& state);
 
     const vk::Device* device_;
     VkRenderPass pass_;
@@ -53,6 +63,8 @@ class SceneDraws {
     const UniformRing* ring_;
 
     Draw crystal_, skybox_;
+    uint64_t skyGeneration_ = 0;  // counts the sky's programs and pipelines
+    std::vector<std::byte> skyKey_;
 };
 
 }  // namespace crystals

@@ -134,14 +134,16 @@ std::vector<VkAttachmentDescription> sceneAttachments(VkFormat depthFormat,
 
 constexpr VkSubpassDependency kSceneDependencies[2] = {
     // The previous frame's reads of these images (post chain, readback) finish before we
-    // write them again.
+    // write them again; the cached sky's copy into the colour (render/sky_cache) before it is
+    // loaded. One set for every variant: compatible render passes have the same dependencies.
     {VK_SUBPASS_EXTERNAL, 0,
      VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
          VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT,
-     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+         VK_ACCESS_TRANSFER_WRITE_BIT,
+     VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
      0},
     // The scene colour (and the kept depth) is then sampled by the post chain or copied out.
     {0, VK_SUBPASS_EXTERNAL,
@@ -149,6 +151,23 @@ constexpr VkSubpassDependency kSceneDependencies[2] = {
      VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0}};
+
+// A single-subpass render pass of `attachments`.
+vk::UniqueRenderPass createPass(const vk::Device& device,
+                                const std::vector<VkAttachmentDescription>& attachments,
+                                const VkSubpassDescription& subpass,
+                                const VkSubpassDependency (&dependencies)[2]) {
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = static_cast<uint32_t>(attachments.size());
+    info.pAttachments = attachments.data();
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    info.dependencyCount = 2;
+    info.pDependencies = dependencies;
+    VkRenderPass pass;
+    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
+    return vk::UniqueRenderPass(device, pass);
+}
 
 }  // namespace
 
@@ -179,17 +198,40 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
         return;
     }
 
-    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    info.attachmentCount = static_cast<uint32_t>(attachments.size());
-    info.pAttachments = attachments.data();
-    info.subpassCount = 1;
-    info.pSubpasses = &subpass;
-    info.dependencyCount = 2;
-    info.pDependencies = kSceneDependencies;
-    VkRenderPass pass;
-    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-    renderPass_ = vk::UniqueRenderPass(device, pass);
+    renderPass_ = createPass(device, attachments, subpass, kSceneDependencies);
+    if (msaa) return;
+
+    // The sky alone into the cache: its colour is then copied out, every frame it is reused.
+    std::vector<VkAttachmentDescription> skyOnly = attachments;
+    skyOnly[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    skyOnly[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    skyOnly[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    skyOnly_ = createPass(device, skyOnly, subpass, kSceneDependencies);
+
+    // The crystals over that copy: the colour is loaded, after the transfer that wrote it.
+    std::vector<VkAttachmentDescription> over = attachments;
+    over[0].loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    over[0].initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    overCachedSky_ = createPass(device, over, subpass, kSceneDependencies);
 }
+
+namespace {
+
+vk::UniqueFramebuffer createFramebuffer(const vk::Device& device, VkRenderPass pass,
+                                        const std::vector<VkImageView>& views, VkExtent2D extent) {
+    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    info.renderPass = pass;
+    info.attachmentCount = static_cast<uint32_t>(views.size());
+    info.pAttachments = views.data();
+    info.width = extent.width;
+    info.height = extent.height;
+    info.layers = 1;
+    VkFramebuffer framebuffer;
+    VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
+    return vk::UniqueFramebuffer(device, framebuffer);
+}
+
+}  // namespace
 
 void ScenePass::bindTargets(const RenderTargets& targets) {
     std::vector<VkImageView> views;
@@ -200,25 +242,22 @@ void ScenePass::bindTargets(const RenderTargets& targets) {
         views = {targets.sceneMsaa.view, targets.depth.view, targets.scene.view};
     else
         views = {targets.scene.view, targets.depth.view};
-    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    info.renderPass = renderPass_;
-    info.attachmentCount = static_cast<uint32_t>(views.size());
-    info.pAttachments = views.data();
-    info.width = targets.extent.width;
-    info.height = targets.extent.height;
-    info.layers = 1;
-    VkFramebuffer framebuffer;
-    VK_CHECK(vkCreateFramebuffer(*device_, &info, nullptr, &framebuffer));
-    framebuffer_ = vk::UniqueFramebuffer(*device_, framebuffer);
+    framebuffer_ = createFramebuffer(*device_, renderPass_, views, targets.extent);
+    skyFramebuffer_.reset();
+    if (cachesSky() && targets.sky.view)
+        skyFramebuffer_ = createFramebuffer(*device_, skyOnly_,
+                                            {targets.sky.view, targets.depth.view}, targets.extent);
 }
 
-void ScenePass::begin(VkCommandBuffer cmd, VkExtent2D extent) const {
+void ScenePass::begin(VkCommandBuffer cmd, VkExtent2D extent, Use use) const {
     VkClearValue clears[2]{};
     clears[0].color = {{0.0f, 0.0f, 0.0f, 1.0f}};
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    info.renderPass = renderPass_;
-    info.framebuffer = framebuffer_;
+    info.renderPass = use == Use::Whole          ? renderPass_.get()
+                      : use == Use::SkyIntoCache ? skyOnly_.get()
+                                                 : overCachedSky_.get();
+    info.framebuffer = use == Use::SkyIntoCache ? skyFramebuffer_.get() : framebuffer_.get();
     info.renderArea = {{0, 0}, extent};
     info.clearValueCount = 2;
     info.pClearValues = clears;

@@ -50,7 +50,16 @@ RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
             device, {depthFormat, extent,
                      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                      VK_IMAGE_ASPECT_DEPTH_BIT});
-    t.scene = vk::createImage(device, {kColorFormat, extent, colorUsage});
+    if (msaa) {
+        t.scene = vk::createImage(device, {kColorFormat, extent, colorUsage});
+    } else {
+        // The cached sky is copied into the scene colour, then the crystals drawn over it.
+        t.scene = vk::createImage(
+            device, {kColorFormat, extent, colorUsage | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+        t.sky = vk::createImage(
+            device, {kColorFormat, extent,
+                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    }
     for (auto& image : t.post) image = vk::createImage(device, {kColorFormat, extent, colorUsage});
     return t;
 }

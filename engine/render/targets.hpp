@@ -1,5 +1,6 @@
 // The off-screen images a frame renders into: the scene's colour (multisampled when MSAA is
-// on, then resolved) and depth, and the two ping-pong images of the post-processing chain.
+// on, then resolved) and depth, the sky cache, and the two ping-pong images of the
+// post-processing chain.
 #pragma once
 
 #include <array>
@@ -23,6 +24,7 @@ struct RenderTargets {
         return depthResolved.view ? VkImageView(depthResolved.view) : VkImageView(depth.view);
     }
     vk::Image scene;  // single-sample scene colour: the resolve target under MSAA
+    vk::Image sky;    // without MSAA: the sky cache (render/sky_cache), copied into scene
     std::array<vk::Image, 2> post;
 };
 

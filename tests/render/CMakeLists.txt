@@ -2,7 +2,8 @@
 # of the GL-to-Vulkan conventions.
 include(GoogleTest)
 
-add_executable(render_golden_test golden_test.cpp msaa_test.cpp golden_cases.cpp headless_run.cpp)
+add_executable(render_golden_test golden_test.cpp msaa_test.cpp sky_cache_frames_test.cpp
+                                  golden_cases.cpp headless_run.cpp)
 target_link_libraries(render_golden_test PRIVATE crystals_options crystals_test_support
                                                  crystals_test_process GTest::gtest GTest::gtest_main)
 target_compile_definitions(render_golden_test PRIVATE
@@ -14,11 +15,12 @@ gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 crystals_run_under_sanitizers(render_golden_test DISCOVERED render)
 
-crystals_add_gtest(render_projection_test SOURCES projection_test.cpp
+# The renderer's pure parts, without a GPU: the GL-to-Vulkan projection, the overlay's moves,
+# removals and additions of effects, the effects' uniforms, the sky cache's choice per frame.
+crystals_add_gtest(render_unit_test
+                   SOURCES projection_test.cpp chain_edit_test.cpp effect_uniforms_test.cpp
+                           sky_cache_test.cpp
                    LIBS crystals_render ASAN)
-# The overlay's moves, removals and additions of effects, without a GPU.
-crystals_add_gtest(render_chain_edit_test SOURCES chain_edit_test.cpp LIBS crystals_render ASAN)
-crystals_add_gtest(render_effect_uniforms_test SOURCES effect_uniforms_test.cpp LIBS crystals_render ASAN)
 
 add_executable(render_effects_test effects_test.cpp headless_run.cpp)
 target_link_libraries(render_effects_test PRIVATE crystals_options crystals_test_support
