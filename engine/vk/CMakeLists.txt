@@ -8,6 +8,7 @@ crystals_add_layer(vk
     physical_device.cpp
     device.cpp
     memory.cpp
+    huge_pages.cpp
     commands.cpp
     sync.cpp
     pipeline.cpp

@@ -4,6 +4,7 @@
 
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
+#include "vk/huge_pages.hpp"
 
 namespace crystals::vk {
 
@@ -69,8 +70,10 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
     out.memory = allocate(device, req, hostMemoryType(device, req.memoryTypeBits, host));
     VkDeviceMemory memory = out.memory;
     VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
-    if (host != HostAccess::None)
+    if (host != HostAccess::None) {
         VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &out.mapped));
+        if (memoryIsProcessMemory(device)) adviseHugePages(out.mapped, size);
+    }
     return out;
 }
 
@@ -96,9 +99,18 @@ Image createImage(const Device& device, const ImageDesc& desc) {
 
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, image, &req);
-    out.memory = allocate(device, req, imageMemoryType(device, req.memoryTypeBits, desc.usage));
+    const uint32_t type = imageMemoryType(device, req.memoryTypeBits, desc.usage);
+    out.memory = allocate(device, req, type);
     VkDeviceMemory memory = out.memory;
     VK_CHECK(vkBindImageMemory(device, image, memory, 0));
+    // A CPU device's image memory is host-visible process memory: mapped once to advise it.
+    if (memoryIsProcessMemory(device) &&
+        (device.memory().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)) {
+        void* data = nullptr;
+        VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &data));
+        adviseHugePages(data, req.size);
+        vkUnmapMemory(device, memory);
+    }
 
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image;
