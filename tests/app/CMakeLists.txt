@@ -7,7 +7,7 @@ target_compile_definitions(app_cli_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crys
                                                 RESGEN_BIN="$<TARGET_FILE:resgen>")
 add_dependencies(app_cli_test crystals resgen)
 add_test(NAME app_cli_test COMMAND app_cli_test --gtest_brief=1)
-set_tests_properties(app_cli_test PROPERTIES LABELS app WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app_cli_test PROPERTIES COST 17 LABELS app WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
 # (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
@@ -20,7 +20,7 @@ target_compile_definitions(app_sequence_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE
   CRYSTALS_FAULT_LAYER_HOME="${PROJECT_BINARY_DIR}/tests/fault_layer/xdg")
 add_dependencies(app_sequence_test crystals VkLayer_crystals_fault)
 add_test(NAME app_sequence_test COMMAND app_sequence_test --gtest_brief=1)
-set_tests_properties(app_sequence_test PROPERTIES LABELS app TIMEOUT 600 WORKING_DIRECTORY
+set_tests_properties(app_sequence_test PROPERTIES COST 40 LABELS app TIMEOUT 600 WORKING_DIRECTORY
                                                   ${CMAKE_CURRENT_BINARY_DIR})
 
 crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS crystals_app ASAN)
@@ -40,7 +40,7 @@ target_link_libraries(app_pipeline_cache_test PRIVATE crystals_options crystals_
 target_compile_definitions(app_pipeline_cache_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
 add_dependencies(app_pipeline_cache_test crystals)
 add_test(NAME app_pipeline_cache_test COMMAND app_pipeline_cache_test --gtest_brief=1)
-set_tests_properties(app_pipeline_cache_test PROPERTIES LABELS app WORKING_DIRECTORY
+set_tests_properties(app_pipeline_cache_test PROPERTIES COST 14 LABELS app WORKING_DIRECTORY
                                                         ${CMAKE_CURRENT_BINARY_DIR})
 
 # The start-up pages given back (no sanitizer: it reads this process's own page map).

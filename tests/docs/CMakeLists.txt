@@ -21,5 +21,5 @@ target_compile_definitions(docs_examples_test PRIVATE
                            RESREAD_BIN="$<TARGET_FILE_DIR:resgen>/resread")
 add_dependencies(docs_examples_test crystals resgen)
 add_test(NAME docs_examples_test COMMAND docs_examples_test --gtest_brief=1)
-set_tests_properties(docs_examples_test PROPERTIES LABELS docs TIMEOUT 900
+set_tests_properties(docs_examples_test PROPERTIES COST 10 LABELS docs TIMEOUT 900
                                                    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

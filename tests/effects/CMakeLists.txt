@@ -17,5 +17,5 @@ target_compile_definitions(effects_user_test PRIVATE
   FUZZ_REGRESSIONS_DIR="${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/effect")
 add_dependencies(effects_user_test crystals resgen glslbake)
 add_test(NAME effects_user_test COMMAND effects_user_test --gtest_brief=1)
-set_tests_properties(effects_user_test PROPERTIES LABELS render TIMEOUT 600 WORKING_DIRECTORY
+set_tests_properties(effects_user_test PROPERTIES COST 35 LABELS render TIMEOUT 600 WORKING_DIRECTORY
                                                   ${CMAKE_CURRENT_BINARY_DIR})

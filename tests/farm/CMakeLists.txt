@@ -9,6 +9,6 @@ target_compile_definitions(farm_slurm_test PRIVATE CRYSTALS_SOURCE_DIR="${PROJEC
                                                    CRYSTALS_BIN="$<TARGET_FILE:crystals>")
 add_dependencies(farm_slurm_test crystals)
 add_test(NAME farm_slurm_test COMMAND farm_slurm_test --gtest_brief=1)
-set_tests_properties(farm_slurm_test PROPERTIES LABELS farm TIMEOUT 300
+set_tests_properties(farm_slurm_test PROPERTIES COST 14 LABELS farm TIMEOUT 300
                                                 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                                                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

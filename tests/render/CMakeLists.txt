@@ -39,5 +39,5 @@ target_link_libraries(render_memory_test PRIVATE crystals_options crystals_test_
 target_compile_definitions(render_memory_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
 add_dependencies(render_memory_test crystals)
 add_test(NAME render_memory_test COMMAND render_memory_test --gtest_brief=1)
-set_tests_properties(render_memory_test PROPERTIES LABELS render TIMEOUT 300 WORKING_DIRECTORY
+set_tests_properties(render_memory_test PROPERTIES COST 20 LABELS render TIMEOUT 300 WORKING_DIRECTORY
                                                    ${CMAKE_CURRENT_BINARY_DIR})

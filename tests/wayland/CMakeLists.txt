@@ -11,8 +11,12 @@ target_link_libraries(wayland_test PRIVATE crystals_options crystals_test_suppor
 target_compile_definitions(wayland_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
                                                 CRYSTALS_WAYLAND_GLFW="${CRYSTALS_WAYLAND_GLFW}")
 add_dependencies(wayland_test crystals)
+# One ctest test per case, so that the cases (each a compositor of its own) run beside each
+# other and beside the other tests.
 if(NOT CRYSTALS_SANITIZE)
-  add_test(NAME wayland_test COMMAND wayland_test --gtest_brief=1)
-  set_tests_properties(wayland_test PROPERTIES LABELS "wayland;window" TIMEOUT 600
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+  include(GoogleTest)
+  gtest_discover_tests(wayland_test DISCOVERY_MODE PRE_TEST TEST_PREFIX wayland_test.
+                       EXTRA_ARGS --gtest_brief=1
+                       PROPERTIES LABELS wayland TIMEOUT 300
+                                  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()

@@ -25,13 +25,21 @@ target_compile_definitions(window_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:cryst
                                                X11_CLOSE_BIN="$<TARGET_FILE:x11_close>"
                                                X11_GRAB_BIN="$<TARGET_FILE:x11_grab>")
 add_dependencies(window_test crystals x11_close x11_grab)
-# Under the sanitizers, the cases of the swapchain presentation only (the suite's 15 minutes):
-# the X11 presenter (window/x11_image_present) is sanitized by window_x11_present_test, but the
-# frames in flight of that path (window/x11_frames) only in release.
-set(window_test_filter $<$<BOOL:${CRYSTALS_SANITIZE}>:--gtest_filter=-*/x11>)
-add_test(NAME window_test COMMAND window_test --gtest_brief=1 ${window_test_filter})
-set_tests_properties(window_test PROPERTIES LABELS "window;render" TIMEOUT 900
-                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+# One ctest test per case, each on a private Xvfb of its own (DISPLAY unset: TestDisplay starts
+# one), so that they run beside each other and beside the other tests: on the shared display
+# they had to run alone, one program of 40 cases (xdotool's keys and pointer, the focus). Under
+# the sanitizers, the swapchain's cases only (the suite's 15 minutes): the X11 presenter
+# (window/x11_image_present) is sanitized by window_x11_present_test, but the frames in flight
+# of that path (window/x11_frames) only in release.
+include(GoogleTest)
+set(window_test_filter *)
+if(CRYSTALS_SANITIZE)
+  set(window_test_filter -*/x11)
+endif()
+gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST TEST_PREFIX window_test.
+                     TEST_FILTER ${window_test_filter} EXTRA_ARGS --gtest_brief=1
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION DISPLAY=unset:
+                                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # X11 images through MIT-SHM and, forced by CRYSTALS_X11_SHM=0, through XPutImage: the same
 # screen, read from the server by x11_grab.
@@ -73,5 +81,7 @@ foreach(test window_test window_minimise_test window_overlay_scale_test)
   if(CRYSTALS_SANITIZE)
     target_compile_definitions(${test} PRIVATE CRYSTALS_SANITIZED=1)
   endif()
-  crystals_run_under_sanitizers(${test} TESTS ${test})
 endforeach()
+crystals_run_under_sanitizers(window_test DISCOVERED window render)
+crystals_run_under_sanitizers(window_minimise_test TESTS window_minimise_test)
+crystals_run_under_sanitizers(window_overlay_scale_test TESTS window_overlay_scale_test)
