@@ -1,7 +1,7 @@
 #include "render/color_pass.hpp"
 
 #include "render/targets.hpp"
-#include "vk/check.hpp"
+#include "vk/render_pass.hpp"
 
 namespace crystals {
 
@@ -28,30 +28,12 @@ vk::UniqueRenderPass createColorPass(const vk::Device& device, VkAttachmentLoadO
          VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
          VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
          VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0}};
-    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    info.attachmentCount = 1;
-    info.pAttachments = &attachment;
-    info.subpassCount = 1;
-    info.pSubpasses = &subpass;
-    info.dependencyCount = 2;
-    info.pDependencies = dependencies;
-    VkRenderPass pass;
-    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-    return vk::UniqueRenderPass(device, pass);
+    return vk::createRenderPass(device, {&attachment, 1}, subpass, dependencies);
 }
 
 vk::UniqueFramebuffer createColorFramebuffer(const vk::Device& device, VkRenderPass pass,
                                              VkImageView view, VkExtent2D extent) {
-    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    info.renderPass = pass;
-    info.attachmentCount = 1;
-    info.pAttachments = &view;
-    info.width = extent.width;
-    info.height = extent.height;
-    info.layers = 1;
-    VkFramebuffer framebuffer;
-    VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
-    return vk::UniqueFramebuffer(device, framebuffer);
+    return vk::createFramebuffer(device, pass, {&view, 1}, extent);
 }
 
 }  // namespace crystals

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "render/gl_conventions.hpp"
 #include "vk/check.hpp"
+#include "vk/render_pass.hpp"
 
 namespace crystals {
 
@@ -152,23 +153,6 @@ constexpr VkSubpassDependency kSceneDependencies[2] = {
      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT, 0}};
 
-// A single-subpass render pass of `attachments`.
-vk::UniqueRenderPass createPass(const vk::Device& device,
-                                const std::vector<VkAttachmentDescription>& attachments,
-                                const VkSubpassDescription& subpass,
-                                const VkSubpassDependency (&dependencies)[2]) {
-    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    info.attachmentCount = static_cast<uint32_t>(attachments.size());
-    info.pAttachments = attachments.data();
-    info.subpassCount = 1;
-    info.pSubpasses = &subpass;
-    info.dependencyCount = 2;
-    info.pDependencies = dependencies;
-    VkRenderPass pass;
-    VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-    return vk::UniqueRenderPass(device, pass);
-}
-
 }  // namespace
 
 ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCountFlagBits samples,
@@ -198,7 +182,7 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
         return;
     }
 
-    renderPass_ = createPass(device, attachments, subpass, kSceneDependencies);
+    renderPass_ = vk::createRenderPass(device, attachments, subpass, kSceneDependencies);
     if (msaa) return;
 
     // The sky alone into the cache: its colour is then copied out, every frame it is reused.
@@ -206,32 +190,14 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
     skyOnly[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     skyOnly[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     skyOnly[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    skyOnly_ = createPass(device, skyOnly, subpass, kSceneDependencies);
+    skyOnly_ = vk::createRenderPass(device, skyOnly, subpass, kSceneDependencies);
 
     // The crystals over that copy: the colour is loaded, after the transfer that wrote it.
     std::vector<VkAttachmentDescription> over = attachments;
     over[0].loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     over[0].initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    overCachedSky_ = createPass(device, over, subpass, kSceneDependencies);
+    overCachedSky_ = vk::createRenderPass(device, over, subpass, kSceneDependencies);
 }
-
-namespace {
-
-vk::UniqueFramebuffer createFramebuffer(const vk::Device& device, VkRenderPass pass,
-                                        const std::vector<VkImageView>& views, VkExtent2D extent) {
-    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    info.renderPass = pass;
-    info.attachmentCount = static_cast<uint32_t>(views.size());
-    info.pAttachments = views.data();
-    info.width = extent.width;
-    info.height = extent.height;
-    info.layers = 1;
-    VkFramebuffer framebuffer;
-    VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
-    return vk::UniqueFramebuffer(device, framebuffer);
-}
-
-}  // namespace
 
 void ScenePass::bindTargets(const RenderTargets& targets) {
     std::vector<VkImageView> views;
@@ -242,11 +208,12 @@ void ScenePass::bindTargets(const RenderTargets& targets) {
         views = {targets.sceneMsaa.view, targets.depth.view, targets.scene.view};
     else
         views = {targets.scene.view, targets.depth.view};
-    framebuffer_ = createFramebuffer(*device_, renderPass_, views, targets.extent);
+    framebuffer_ = vk::createFramebuffer(*device_, renderPass_, views, targets.extent);
     skyFramebuffer_.reset();
-    if (cachesSky() && targets.sky.view)
-        skyFramebuffer_ = createFramebuffer(*device_, skyOnly_,
-                                            {targets.sky.view, targets.depth.view}, targets.extent);
+    if (cachesSky() && targets.sky.view) {
+        const VkImageView skyViews[] = {targets.sky.view, targets.depth.view};
+        skyFramebuffer_ = vk::createFramebuffer(*device_, skyOnly_, skyViews, targets.extent);
+    }
 }
 
 void ScenePass::begin(VkCommandBuffer cmd, VkExtent2D extent, Use use) const {

@@ -12,6 +12,7 @@ crystals_add_layer(vk
     commands.cpp
     sync.cpp
     pipeline.cpp
+    render_pass.cpp
     pipeline_cache.cpp
     sampler.cpp
     swapchain.cpp
