@@ -72,7 +72,9 @@ TEST(ResidentPages, ReadOnlyPagesLeaveAndComeBackUnchanged) {
     const crystals::ReleasedPages released = crystals::releaseLoadedPages();
     EXPECT_GT(released.segments, 0u);
     EXPECT_GE(released.segmentBytes, kBytes);
-    EXPECT_EQ(presentPages(middle, kMiddleBytes), 0u) << "the table's pages are given back";
+    // At most one fault-around window of them may be mapped back by the time we look (seen
+    // once on a loaded machine: 12 of the 64 pages): a fault nearby maps its whole window.
+    EXPECT_LE(presentPages(middle, kMiddleBytes), 16u) << "the table's pages are given back";
 
     EXPECT_EQ(sum(bytes, kBytes), before) << "read again from the file, unchanged";
     EXPECT_EQ(presentPages(middle, kMiddleBytes), kMiddleBytes / kPage);
