@@ -41,9 +41,6 @@ find_package(X11 REQUIRED)  # window/x11_image_present.cpp (libx11-dev)
 if(NOT X11_Xext_FOUND OR NOT X11_XShm_FOUND)  # window/x11_shm_images.cpp: MIT-SHM
   message(FATAL_ERROR "libXext and X11/extensions/XShm.h not found: install libxext-dev")
 endif()
-find_package(tinyobjloader REQUIRED)
-find_package(GTest REQUIRED)
-find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # engine/io/image_decode.cpp (libspng-dev)
 # engine/io (libdeflate-dev): SIMD CRC-32 and Adler-32 for the PNG frames (png_encode, zlib_literals)
@@ -87,5 +84,10 @@ add_subdirectory(engine)
 # After the programs (it installs them), before the tests (tests/package needs HELP2MAN).
 include(cmake/Packaging.cmake)
 if(CRYSTALS_BUILD_TESTS)
+  # What only the tests use (scripts/lib/common.sh's CRYSTALS_TEST_PACKAGES): not needed to
+  # build the demo.
+  find_package(tinyobjloader REQUIRED)
+  find_package(GTest REQUIRED)
+  find_package(ZLIB REQUIRED)
   add_subdirectory(tests)
 endif()
