@@ -17,7 +17,10 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 bin="$build_dir/engine/crystals"
 glfw="$root/build/wayland-glfw/lib"
 [ -x "$bin" ] || { echo "bench-wayland: $bin not found: build the crystals target" >&2; exit 2; }
-[ -e "$glfw/libglfw.so.3" ] || {
+# GLFW 3.4 (Debian 13): the installed libglfw3 has Wayland, nothing unpacked.
+source "$root/scripts/lib/common.sh"
+if crystals_glfw_has_wayland; then glfw=; fi
+[ -z "$glfw" ] || [ -e "$glfw/libglfw.so.3" ] || {
     echo "bench-wayland: no Wayland GLFW in $glfw (scripts/lib/common.sh:" \
         "crystals_fetch_wayland_glfw)" >&2
     exit 2

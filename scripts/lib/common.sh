@@ -127,17 +127,23 @@ crystals_not_installed() {
     echo "${out[*]}"
 }
 
-# tests/wayland and scripts/bench window: GLFW's Wayland build, Debian's libglfw3-wayland of
-# libglfw3-dev's version, unpacked into build/wayland-glfw/ (lib/ holds libglfw.so.3). It is
-# never installed: it conflicts with the libglfw3 the build links. Fetched here, where the
-# packages are, so that the CMake build needs no network; the .deb is kept, so only the first
-# run needs it. Where it cannot be fetched, says why and goes on: the Wayland tests then skip.
+# tests/wayland and scripts/bench window on GLFW 3.3 (Debian 12): GLFW's Wayland build, Debian's
+# libglfw3-wayland of libglfw3-dev's version, unpacked into build/wayland-glfw/ (lib/ holds
+# libglfw.so.3). It is never installed: it conflicts with the libglfw3 the build links. Fetched
+# here, where the packages are, so that the CMake build needs no network; the .deb is kept, so
+# only the first run needs it. Where it cannot be fetched, says why and goes on: the Wayland
+# tests then skip. GLFW 3.4 (Debian 13) has X11 and Wayland in one libglfw3, which the tests
+# use as installed: nothing to fetch (libglfw3-wayland is an empty transitional package there).
 crystals_fetch_wayland_glfw() {
     local dir="$CRYSTALS_ROOT/build/wayland-glfw" version deb lib
     version=$(dpkg-query -W -f='${Version}' libglfw3-dev 2>/dev/null) || {
         echo "crystals: libglfw3-dev is not installed; no Wayland GLFW to fetch" >&2
         return 0
     }
+    if crystals_glfw_has_wayland; then
+        rm -rf "$dir"
+        return 0
+    fi
     [ -e "$dir/lib/libglfw.so.3" ] && [ "$(cat "$dir/version" 2>/dev/null)" = "$version" ] &&
         return 0
     deb="$dir/libglfw3-wayland.deb"
@@ -162,6 +168,13 @@ crystals_fetch_wayland_glfw() {
     lib=$(find "$dir/root" -name libglfw.so.3 -printf '%h\n' | head -n 1)
     [ -n "$lib" ] || { echo "crystals: $deb holds no libglfw.so.3" >&2; return 1; }
     ln -s "${lib#"$dir/"}" "$dir/lib" && echo "$version" >"$dir/version"
+}
+
+# Whether the installed libglfw3-dev is GLFW 3.4 or later, whose libglfw3 has both platforms.
+crystals_glfw_has_wayland() {
+    local version
+    version=$(dpkg-query -W -f='${Version}' libglfw3-dev 2>/dev/null) || return 1
+    dpkg --compare-versions "$version" ge 3.4
 }
 
 # crystals_build PRESET [TARGET...]: configure (once) and build with a CMake preset, the test

@@ -9,6 +9,10 @@ constexpr std::string_view kWindowRun = "crystals --frames 2 --size 64x36 --";
 constexpr std::string_view kHeadlessRun = "crystals --headless --size 64x36";
 
 constexpr Substitution kSubstitutions[] = {
+    {"README.md", "crystals --vsync on", "crystals --frames 2 --size 64x36 --vsync on",
+     "a window closed after 2 frames, 64x36"},
+    {"README.md", "crystals --headless", kHeadlessRun, "64x36 instead of 1280x720"},
+    {"README.md", "--frames 120", "--frames 2", "a video of 2 frames instead of 120"},
     {"docs/effects.md", "crystals --", kWindowRun, "a window closed after 2 frames, 64x36"},
     {"docs/rendering.md", "crystals --headless", kHeadlessRun, "64x36 instead of 1280x720"},
     {"docs/rendering.md", "--frames 150", "--frames 2", "2 frames a piece instead of 150"},
@@ -41,6 +45,7 @@ void main() {
 
 using Source = Fixture::Source;
 constexpr Fixture kFixtures[] = {
+    {"README.md", "my/sepia.frag", Source::text, kSepia},
     {"docs/effects.md", "my/sepia.frag", Source::text, kSepia},
     {"docs/effects.md", "my/tint.frag", Source::text, kTint},
     {"docs/effects.md", "my/dim.frag", Source::text, kTint},
@@ -65,10 +70,10 @@ constexpr NeverRun kNeverRun[] = {
 };
 
 constexpr ExpectedCount kExpectedCounts[] = {
-    {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
-    {"docs/fuzzing.md", 0, 0},    {"docs/performance.md", 0, 3},  {"docs/portability.md", 4, 2},
-    {"docs/rendering.md", 6, 2},  {"docs/res-format.md", 0, 0},   {"docs/sanitizers.md", 0, 0},
-    {"docs/validation.md", 0, 0}, {"docs/wayland.md", 0, 2},
+    {"README.md", 9, 2},         {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
+    {"docs/fuzzing.md", 0, 0},   {"docs/performance.md", 0, 3},  {"docs/portability.md", 4, 2},
+    {"docs/rendering.md", 6, 2}, {"docs/res-format.md", 0, 0},   {"docs/sanitizers.md", 0, 0},
+    {"docs/usage.md", 0, 0},     {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
 };
 
 }  // namespace

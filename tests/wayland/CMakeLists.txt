@@ -1,9 +1,15 @@
-# The window on Wayland: the crystals binary with Debian's Wayland GLFW (libglfw3-wayland,
-# unpacked into the build tree by scripts/lib/common.sh's crystals_fetch_wayland_glfw, never
-# installed: it conflicts with libglfw3) on a headless Weston 10 that each test starts and
-# stops. Release only (label wayland): each test starts a compositor and several programs.
-set(CRYSTALS_WAYLAND_GLFW "${PROJECT_SOURCE_DIR}/build/wayland-glfw/lib" CACHE PATH
-    "Folder holding the Wayland build of libglfw.so.3 for tests/wayland")
+# The window on Wayland: the crystals binary on a headless Weston (10 or 14) that each test
+# starts and stops, with a GLFW that has Wayland: GLFW 3.4's libglfw3 as installed (Debian 13),
+# or on GLFW 3.3 (Debian 12) Debian's Wayland build (libglfw3-wayland, unpacked into the build
+# tree by scripts/lib/common.sh's crystals_fetch_wayland_glfw, never installed: it conflicts
+# with libglfw3). Release only (label wayland): each test starts a compositor and programs.
+if(glfw3_VERSION VERSION_GREATER_EQUAL 3.4)
+  set(wayland_glfw_default "")
+else()
+  set(wayland_glfw_default "${PROJECT_SOURCE_DIR}/build/wayland-glfw/lib")
+endif()
+set(CRYSTALS_WAYLAND_GLFW "${wayland_glfw_default}" CACHE PATH
+    "Folder holding the Wayland build of libglfw.so.3 for tests/wayland (empty: the installed GLFW 3.4)")
 add_executable(wayland_test wayland_test.cpp wayland_rules_test.cpp wayland_fixture.cpp
                             weston_session.cpp screen_search.cpp)
 target_link_libraries(wayland_test PRIVATE crystals_options crystals_test_support

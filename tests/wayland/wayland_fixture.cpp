@@ -5,6 +5,7 @@
 #include <chrono>
 #include <regex>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 namespace fs = std::filesystem;
@@ -24,7 +25,9 @@ bool logShows(const fs::path& log, const std::string& text, size_t count, double
 }
 
 void WaylandTest::startWeston(const WestonConfig& config) {
-    if (!fs::exists(fs::path(CRYSTALS_WAYLAND_GLFW) / "libglfw.so.3"))
+    // Empty: GLFW 3.4, whose installed libglfw3 has the Wayland platform.
+    if (!std::string_view(CRYSTALS_WAYLAND_GLFW).empty() &&
+        !fs::exists(fs::path(CRYSTALS_WAYLAND_GLFW) / "libglfw.so.3"))
         GTEST_SKIP() << "no Wayland GLFW at " << CRYSTALS_WAYLAND_GLFW
                      << " (scripts/test unpacks Debian's libglfw3-wayland there with "
                         "scripts/lib/common.sh's crystals_fetch_wayland_glfw, which says why "

@@ -85,7 +85,8 @@ std::map<std::string, std::optional<std::string>> WestonSession::clientEnv(
     return {{"XDG_RUNTIME_DIR", runtime_.string()},
             {"WAYLAND_DISPLAY", socket_},
             {"DISPLAY", std::nullopt},
-            {"LD_LIBRARY_PATH", glfwDir.string()}};
+            {"LD_LIBRARY_PATH",
+             glfwDir.empty() ? std::nullopt : std::optional<std::string>(glfwDir.string())}};
 }
 
 fs::path WestonSession::screenshot(const fs::path& dir) const {

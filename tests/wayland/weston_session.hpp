@@ -30,7 +30,7 @@ class WestonSession {
     const std::string& skipReason() const { return skipReason_; }
     pid_t pid() const { return pid_; }
     // The environment of a client of this compositor, with the Wayland GLFW of `glfwDir`
-    // first on the library path and no X display.
+    // first on the library path (none when empty: the installed GLFW 3.4) and no X display.
     std::map<std::string, std::optional<std::string>> clientEnv(
         const std::filesystem::path& glfwDir) const;
     // weston-screenshooter's PNG of the whole output, written in a new folder under `dir`;
