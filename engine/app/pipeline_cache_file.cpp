@@ -1,6 +1,7 @@
 #include "app/pipeline_cache_file.hpp"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -35,6 +36,23 @@ std::optional<std::string> makeFolders(const std::filesystem::path& folder) {
     struct stat st {};
     if (::stat(folder.c_str(), &st) != 0) return quoted(folder) + ": " + files::errnoText(errno);
     if (!S_ISDIR(st.st_mode)) return quoted(folder) + ": not a folder";
+    return std::nullopt;
+}
+
+// Why a folder that exists is not to be trusted with files a driver parses: another user can
+// write in it, or owns it (ssh's rule for ~/.ssh). nullopt when it is ours alone or absent.
+std::optional<std::string> untrustedBecause(const std::filesystem::path& folder) {
+    struct stat st {};
+    if (::stat(folder.c_str(), &st) != 0) return std::nullopt;  // made at exit, mode 0700
+    if (st.st_uid != ::geteuid())
+        return "it belongs to user " + std::to_string(st.st_uid) + ", not to this one (" +
+               std::to_string(::geteuid()) + ")";
+    if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+        char mode[8];
+        std::snprintf(mode, sizeof mode, "%04o", unsigned(st.st_mode & 07777));
+        return std::string("other users can write in it (mode ") + mode + "; chmod go-w " +
+               quoted(folder) + " makes it private)";
+    }
     return std::nullopt;
 }
 
@@ -76,6 +94,11 @@ PipelineCacheFile::PipelineCacheFile(bool enabled, const VkPhysicalDevicePropert
             "no folder to keep it in");
         return;
     }
+    if (const auto because = untrustedBecause(*folder)) {
+        log.warning("pipeline cache off: the folder " + quoted(*folder) +
+                    " is not trusted with files the driver parses: " + *because);
+        return;
+    }
     path_ = *folder / pipelineCacheFileName(device);
     std::optional<std::vector<std::byte>> data = read();
     if (!data) return;
@@ -93,11 +116,22 @@ std::string PipelineCacheFile::ignoredText() const {
 
 std::optional<std::vector<std::byte>> PipelineCacheFile::read() const {
     struct stat st {};
-    if (::stat(path_->c_str(), &st) != 0) {
+    if (::lstat(path_->c_str(), &st) != 0) {
         if (errno == ENOENT || errno == ENOTDIR)
             log_->debug("pipeline cache: none yet at " + quoted(*path_));
         else
             log_->warning(ignoredText() + files::errnoText(errno));
+        return std::nullopt;
+    }
+    // A name crystals made up is never followed: whatever a planted link points to is not read,
+    // and the file written at exit replaces the link itself (files::Output::ownFile).
+    if (S_ISLNK(st.st_mode)) {
+        log_->warning(ignoredText() + "a symbolic link, which crystals never makes there");
+        return std::nullopt;
+    }
+    if (S_ISREG(st.st_mode) && st.st_uid != ::geteuid()) {
+        log_->warning(ignoredText() + "it belongs to user " + std::to_string(st.st_uid) +
+                      ", not to this one");
         return std::nullopt;
     }
     if (S_ISREG(st.st_mode) && std::uint64_t(st.st_size) > kPipelineCacheMaxBytes) {
@@ -137,7 +171,7 @@ void PipelineCacheFile::save(const vk::Device& device) const noexcept {
             log_->warning(notWritten + "cannot create the folder " + *problem);
             return;
         }
-        files::Output out = files::Output::replacing(*path_);
+        files::Output out = files::Output::ownFile(*path_);
         out.write(*data);
         out.commit();
         log_->info("pipeline cache: wrote " + quoted(*path_) + " (" + bytes(data->size()) + ")");

@@ -37,6 +37,10 @@ Output Output::replacing(const std::filesystem::path& path) {
     return Output(std::move(destination));
 }
 
+Output Output::ownFile(const std::filesystem::path& path) {
+    return Output(Destination{Destination::Kind::replaced, path.string(), path});
+}
+
 int Output::fd() const {
     if (replacement_) return replacement_->fd();
     if (inPlace_) return inPlace_.get();

@@ -25,6 +25,11 @@ class Output {
     // Only a destination that is replaced (a temporary file that another process may write by
     // name, as ffmpeg does); anything else is refused: "PATH: not a regular file: ...".
     static Output replacing(const std::filesystem::path& path);
+    // A file whose name the program made up (a cache): the name itself is replaced, whatever
+    // is there now. A symbolic link at that name is replaced by the new file, never followed:
+    // the user-named outputs' policy (keep a link, replace its target) would let a planted
+    // link choose which file the program overwrites.
+    static Output ownFile(const std::filesystem::path& path);
 
     Output(Output&&) noexcept = default;
     Output& operator=(Output&&) noexcept = default;

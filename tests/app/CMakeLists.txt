@@ -33,7 +33,7 @@ foreach(module overlay_data overlay_text_runs frame_stats simulation event_playb
 endforeach()
 
 # The pipeline cache between runs, real files in the test's folder (docs/portability.md).
-add_executable(app_pipeline_cache_test pipeline_cache_test.cpp)
+add_executable(app_pipeline_cache_test pipeline_cache_test.cpp pipeline_cache_links_test.cpp)
 target_link_libraries(app_pipeline_cache_test PRIVATE crystals_options crystals_test_process
                                                       crystals_test_support GTest::gtest
                                                       GTest::gtest_main)
