@@ -2,8 +2,10 @@
 
 #include <libdeflate.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "core/error.hpp"
@@ -42,24 +44,70 @@ bool opaque(std::span<const uint8_t> rgba) {
     return alpha == 0xff;
 }
 
-// Each row as PNG stores it: a filter byte, then every byte minus the same channel of the
-// pixel to its left; Channels 3 (the alpha dropped) or 4. A constant channel count lets the
-// compiler unroll the pixel loop: five times faster than a loop over the channels.
+// A row as PNG stores it: a filter byte, then every byte minus the same channel of the pixel
+// to its left; Channels 3 (the alpha dropped) or 4. The differences are taken over whole
+// RGBA words into `diff` (a loop of byte subtractions the compiler vectorises), then the
+// pixels are packed to three bytes each with overlapping 4-byte copies: three times faster
+// than a loop over the channels of each pixel.
 template <size_t Channels>
-std::vector<uint8_t> subFiltered(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
-                                 bool bottomUp) {
-    const size_t srcRow = size_t{width} * 4, dstRow = size_t{width} * Channels;
-    std::vector<uint8_t> rows((dstRow + 1) * height);
-    for (uint32_t y = 0; y < height; ++y) {
-        const uint8_t* src = rowFromTop(rgba, srcRow, height, y, bottomUp).data();
-        uint8_t* dst = rows.data() + size_t{y} * (dstRow + 1);
-        *dst++ = kFilterSub;
-        for (size_t c = 0; c < Channels; ++c) dst[c] = src[c];
-        for (size_t x = 1; x < width; ++x)
-            for (size_t c = 0; c < Channels; ++c)
-                dst[x * Channels + c] = static_cast<uint8_t>(src[x * 4 + c] - src[x * 4 - 4 + c]);
+void subFilteredRow(const uint8_t* src, uint8_t* dst, uint32_t width, uint8_t* diff) {
+    const size_t bytes = size_t{width} * 4;
+    for (size_t i = 0; i < 4; ++i) diff[i] = src[i];
+    for (size_t i = 4; i < bytes; ++i) diff[i] = static_cast<uint8_t>(src[i] - src[i - 4]);
+    *dst++ = kFilterSub;
+    if constexpr (Channels == 4) {
+        std::memcpy(dst, diff, bytes);
+    } else {
+        // Each copy's fourth byte is overwritten by the next pixel; `dst` has room for the
+        // last one's (the caller's buffer ends a byte later).
+        for (size_t x = 0; x < width; ++x) std::memcpy(dst + x * 3, diff + x * 4, 4);
     }
-    return rows;
+}
+
+// Memory a thread encodes into, kept from one call to the next: fresh pages for each frame
+// (a zlib stream's bound is 4 MiB at 1280x720) cost more in page faults than the coding of
+// the bytes written into them. Only the pages written are ever resident.
+class Scratch {
+  public:
+    uint8_t* get(size_t bytes) {
+        if (bytes > size_) {
+            data_.reset(new uint8_t[bytes]);  // left uninitialised: only what is written is read
+            size_ = bytes;
+        }
+        return data_.get();
+    }
+
+  private:
+    std::unique_ptr<uint8_t[]> data_;
+    size_t size_ = 0;
+};
+
+// The zlib stream of the filtered rows, in this thread's scratch memory (valid until its next
+// call). Rows are filtered a block at a time (about 128 KiB, whole rows) into one small
+// buffer and coded from there while it is in the cache, a Huffman code per block: no buffer
+// of the whole filtered image, whose trips to memory cost as much as the coding.
+std::span<const uint8_t> filteredStream(uint32_t width, uint32_t height,
+                                        std::span<const uint8_t> rgba, bool bottomUp, bool rgb) {
+    constexpr size_t kBlockBytes = 128 * 1024;
+    const size_t srcRow = size_t{width} * 4, row = 1 + size_t{width} * (rgb ? 3 : 4);
+    const uint32_t rowsPerBlock = static_cast<uint32_t>(std::max<size_t>(1, kBlockBytes / row));
+    const size_t blocks = (height + rowsPerBlock - 1) / rowsPerBlock;
+    thread_local Scratch stream, rows, diff;
+    uint8_t* const out = stream.get(deflate::ZlibWriter::bound(row * height, blocks));
+    uint8_t* const block = rows.get(row * rowsPerBlock + 1);
+    uint8_t* const differences = diff.get(srcRow);
+    deflate::ZlibWriter writer(out);
+    for (uint32_t y0 = 0; y0 < height; y0 += rowsPerBlock) {
+        const uint32_t n = std::min(rowsPerBlock, height - y0);
+        for (uint32_t y = y0; y < y0 + n; ++y) {
+            const uint8_t* src = rowFromTop(rgba, srcRow, height, y, bottomUp).data();
+            uint8_t* dst = block + size_t{y - y0} * row;
+            rgb ? subFilteredRow<3>(src, dst, width, differences)
+                : subFilteredRow<4>(src, dst, width, differences);
+        }
+        writer.block({block, n * row}, y0 + n == height);
+    }
+    return {out, writer.finish()};
 }
 
 }  // namespace
@@ -77,9 +125,7 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const 
     // An opaque image (every frame of the scene) is stored as RGB: a quarter less to deflate,
     // 2.5 times faster and 16% smaller than RGBA; any other alpha is kept.
     const bool rgb = opaque(rgba);
-    const std::vector<uint8_t> rows = rgb ? subFiltered<3>(width, height, rgba, bottomUp)
-                                          : subFiltered<4>(width, height, rgba, bottomUp);
-    const std::vector<uint8_t> idat = deflate::zlibLiterals(rows);
+    const std::span<const uint8_t> idat = filteredStream(width, height, rgba, bottomUp, rgb);
 
     std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     png.reserve(idat.size() + 64);

@@ -9,3 +9,9 @@ crystals_add_gtest(io_deflate_test SOURCES deflate_test.cpp LIBS crystals_io ZLI
 crystals_add_gtest(io_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_io)
 # --skip-existing's check of a frame on disk, against the encoder's output and libspng.
 crystals_add_gtest(io_png_check_test SOURCES png_check_test.cpp LIBS crystals_io PkgConfig::DEFLATE ASAN)
+# A frame-sized PNG as stb_image, libpng and the ffmpeg program read it; the same bytes on any
+# thread after any other picture.
+find_package(PNG REQUIRED)
+crystals_add_gtest(io_png_readers_test SOURCES png_readers_test.cpp
+                   LIBS crystals_io crystals_test_process stb PNG::PNG)
+target_include_directories(io_png_readers_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

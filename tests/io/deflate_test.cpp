@@ -86,6 +86,32 @@ TEST(ZlibLiterals, ZlibReadsBackEveryKindOfInput) {
         }
 }
 
+// A large block codes from the counts of some of its runs of bytes: a byte value found only
+// between them still gets a code, and the stream reads back.
+TEST(ZlibLiterals, BytesOutsideTheCountedRunsAreCodedToo) {
+    std::vector<uint8_t> data(256 * 1024);
+    for (size_t i = 0; i < data.size(); ++i) data[i] = uint8_t(i % 7);
+    for (size_t at = 5000; at < data.size(); at += 16 * 1024)  // between the counted runs
+        for (unsigned v = 7; v < 256; ++v) data[at + v] = uint8_t(v);
+    for (size_t block : {size_t{64 * 1024}, size_t{128 * 1024}, data.size()})
+        EXPECT_EQ(inflated(zlibLiterals(data, block), data.size()), data) << "blocks of " << block;
+}
+
+// One stream written block by block is what zlibLiterals writes for those blocks.
+TEST(ZlibWriter, BlocksWrittenInPiecesMakeOneStream) {
+    std::mt19937 random(13);
+    std::vector<uint8_t> data(200000);
+    std::geometric_distribution<int> geometric(0.3);
+    for (uint8_t& b : data) b = uint8_t(std::min(geometric(random), 255));
+    std::vector<uint8_t> out(ZlibWriter::bound(data.size(), 4));
+    ZlibWriter writer(out.data());
+    for (size_t at = 0; at < data.size(); at += 50000)
+        writer.block(std::span(data).subspan(at, 50000), at + 50000 == data.size());
+    out.resize(size_t(writer.finish() - out.data()));
+    EXPECT_EQ(out, zlibLiterals(data, 50000));
+    EXPECT_EQ(inflated(out, data.size()), data);
+}
+
 TEST(ZlibLiterals, CompressesSkewedBytesAndBarelyGrowsNoise) {
     std::mt19937 random(11);
     std::vector<uint8_t> skewed(200000), noise(200000);
