@@ -24,6 +24,7 @@
 #include "render/readback.hpp"
 #include "vk/device.hpp"
 #include "vk/instance.hpp"
+#include "window/input.hpp"
 
 namespace crystals {
 namespace {
@@ -53,6 +54,14 @@ const vk::GpuInfo& announceGpu(const Options& o, const std::vector<vk::GpuInfo>&
 
 // The overlay's frame time on the fixed clock.
 constexpr float kFrameMs = float(1000.0 / kFixedFrameRate);
+
+// --turn DX:DY: one frame's turn, as the window turns the camera for a drag of DX:DY pixels
+// in a window of --size (window/input.cpp).
+void turnOnce(const Options& o, Camera& camera) {
+    if (!o.turn) return;
+    turnCamera(camera, -float(o.turn->x) / float(o.width) * kDragTurnRadians,
+               -float(o.turn->y) / float(o.height) * kDragTurnRadians);
+}
 
 // A frame submitted, not yet handed on: its number and its slot.
 struct InFlight {
@@ -129,6 +138,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     SceneState scene = startScene(o);
     // A range starting later: the keys of earlier frames pressed at their own times.
     events.pressBefore(o.firstFrame, scene, fixedFrameTime);
+    for (uint32_t k = 0; k < o.firstFrame && o.turn; ++k) turnOnce(o, scene.camera);
     if (overlay) overlay->recordEarlierFrames(o.firstFrame, kFrameMs);
     // --benchmark: a warm-up frame (first_frame_ms), then --frames timed ones.
     const uint32_t count = o.benchmark ? o.frames + 1 : o.frames;
@@ -158,6 +168,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     uint32_t k = first;
     for (; k < end && interrupts.received() == 0; ++k) {
         events.pressThrough(k, scene, fixedFrameTime(k));
+        if (k > first) turnOnce(o, scene.camera);  // frame k: turned k times
         if (existing.kept(k)) {
             if (overlay) overlay->recordEarlierFrames(1, kFrameMs);
             progress.frameKept(++passed, pending());

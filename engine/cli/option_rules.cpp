@@ -83,6 +83,10 @@ void checkOptionRules(const Options& o) {
         throw UsageError(
             "--out: in the window the frame written is the last of --frames N; add "
             "--frames, or give a pattern such as frame-%04d.png for every frame");
+    if (window && o.turn)
+        throw UsageError(
+            "--turn: for --headless and --benchmark runs (in the window, --script "
+            "drag=DX:DY@K turns the camera)");
     if (o.firstFrameGiven) {
         if (window)
             throw UsageError("--first-frame: for --headless runs (the window starts at frame 0)");

@@ -160,6 +160,13 @@ void parseCamera(Options& o, std::string_view value, const std::string& name) {
     o.camera = CameraPose{*position, *direction};
 }
 
+void parseTurn(Options& o, std::string_view value, const std::string& name) {
+    int dx = 0, dy = 0;
+    if (!toPair(value, ':', -65536, 65536, dx, dy))
+        failExpected(name, "DX:DY, two whole numbers of pixels -65536..65536", value);
+    o.turn = glm::ivec2(dx, dy);
+}
+
 void parseFov(Options& o, std::string_view value, const std::string& name) {
     const auto fov = toFloat(value);
     if (!fov || !(*fov > 0.0f && *fov < 180.0f))

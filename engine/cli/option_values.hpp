@@ -18,6 +18,7 @@ void parseEffects(Options& o, std::string_view value, const std::string& name);
 void parseEffectFile(Options& o, std::string_view value, const std::string& name);
 void parseShaderDir(Options& o, std::string_view value, const std::string& name);
 void parseCamera(Options& o, std::string_view value, const std::string& name);
+void parseTurn(Options& o, std::string_view value, const std::string& name);
 void parseFov(Options& o, std::string_view value, const std::string& name);
 void parseMsaa(Options& o, std::string_view value, const std::string& name);
 void parseGpu(Options& o, std::string_view value, const std::string& name);

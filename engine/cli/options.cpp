@@ -96,6 +96,12 @@ const OptionSpec kOptions[] = {
      parseShaderDir},
     {"camera", 0, "X,Y,Z:DX,DY,DZ",
      "Start the camera at X,Y,Z (at most 9 from the origin) looking along DX,DY,DZ.", parseCamera},
+    {"turn", 0, "DX:DY",
+     "Headless: turn the camera before each frame as a mouse drag of DX:DY pixels in a window "
+     "of --size turns it (the window's --script drag=DX:DY): frame K is turned K times, so "
+     "pieces (--first-frame) match; the sky is then drawn anew every frame, as while a user "
+     "looks around.",
+     parseTurn},
     {"fov", 0, "DEG", "Vertical field of view in degrees, 0 < DEG < 180 (default {fov}).",
      parseFov},
     {"overlay", 0, nullptr,

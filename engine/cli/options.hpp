@@ -66,6 +66,8 @@ struct Options {
     // --progress PERIOD (or CRYSTALS_PROGRESS, applied by main): progress as lines for logs
     std::optional<ProgressPeriod> progress;
     std::vector<KeyEvent> events;  // --events "F@0,G@12"
+    // --turn DX:DY (headless): frame k's camera turned k times by a drag of DX:DY pixels
+    std::optional<glm::ivec2> turn;
     // The post-processing chain in command-line order: --effects names and --effect files.
     // "--effects none" empties the chain built so far.
     std::vector<EffectEntry> chain;

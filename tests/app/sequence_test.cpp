@@ -156,6 +156,34 @@ TEST_F(Sequence, PiecesRunByParallelMatchOneRun) {
     }
 }
 
+// --turn: frame k is turned k times whatever the first frame, so pieces are the same bytes
+// as one run, and the camera does turn (the sky differs from frame to frame).
+TEST_F(Sequence, TurningPiecesMatchOneRun) {
+    fs::create_directories(work() / "one");
+    fs::create_directories(work() / "pieces");
+    const std::vector<std::string> turn = {"--turn", "16:3", "--frames"};
+    auto args = [&](const std::string& dir, const std::string& frames) {
+        std::vector<std::string> a = turn;
+        a.insert(a.end(), {frames, "--out", (work() / dir / "f-%04d.png").string()});
+        return a;
+    };
+    Result r = headless(args("one", "6"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const char* first : {"0", "3"}) {
+        std::vector<std::string> piece = args("pieces", "3");
+        piece.insert(piece.end(), {"--first-frame", first});
+        r = headless(piece);
+        ASSERT_EQ(r.status, 0) << r.output;
+    }
+    for (int k = 0; k < 6; ++k)
+        EXPECT_TRUE(readFile(work() / "one" / pngName(k)) ==
+                    readFile(work() / "pieces" / pngName(k)))
+            << "frame " << k << " differs";
+    const Image first = loadPng(work() / "one" / pngName(0));
+    const Image last = loadPng(work() / "one" / pngName(5));
+    EXPECT_LT(compareImages(last, first, kGoldenTolerance).psnr, 30.0) << "the camera did not turn";
+}
+
 // With --overlay too: its frame-time plot counts the frames before a piece as drawn, so a
 // piece's frames are the same bytes as one run's (640x360: the plot is on screen).
 TEST_F(Sequence, OverlayPieceMatchesOneRun) {

@@ -277,6 +277,16 @@ TEST(Options, EffectNames) {
     EXPECT_STREQ(names[2], "blur");
 }
 
+// --turn DX:DY: a drag's pixels, each frame; headless only.
+TEST(Options, Turn) {
+    EXPECT_FALSE(parse({"--headless"}).turn);
+    EXPECT_EQ(*parse({"--headless", "--turn", "3:1"}).turn, glm::ivec2(3, 1));
+    EXPECT_EQ(*parse({"--benchmark", "--turn=-40:0"}).turn, glm::ivec2(-40, 0));
+    for (const char* bad : {"3", "3:", "a:1", "1:2:3", "70000:0"})
+        EXPECT_CONTAINS(errorOf({"--headless", "--turn", bad}), "--turn: expected DX:DY");
+    EXPECT_CONTAINS(errorOf({"--turn", "3:1"}), "--turn: for --headless and --benchmark runs");
+}
+
 TEST(Options, Camera) {
     const Options o = parse({"--camera", "-1.5,1.3,-0.81:0.7,-0.5,0.5"});
     ASSERT_TRUE(o.camera);
