@@ -2,7 +2,8 @@
 # Benchmark of frame sequences (not a test), 1280x720 with the blur effect and the three
 # animations (F, G, H pressed), in one run:
 #   - 600 frames without output (the last frame only) against 600 to a PNG pattern, interleaved
-#     over ROUNDS rounds: the wall of each and their ratio (target <= 1.25)
+#     over ROUNDS rounds: the wall of each and their ratio (target <= 1.25), with the blur and
+#     then without effects (--effects none: the frame renders fastest, the encoder shows most)
 #   - peak memory (RSS) of the PNG pattern for 600 and for LONG frames (target <= 200 MiB)
 #   - four processes of 150 frames (--first-frame) under GNU parallel against one of 600
 #   - --out anim.mp4 for 600 frames: wall and size
@@ -56,21 +57,30 @@ if [ "${ANIM_ONLY:-}" = resume ]; then
     exit 0
 fi
 
-echo "== $frames frames: no output (last frame only) against a PNG pattern, $rounds rounds"
-sum_none=0 sum_png=0 cpu_none=0 cpu_png=0
-for r in $(seq "$rounds"); do
-    timed "round $r, no output" --frames "$frames" --out "$tmp/last.png"
-    sum_none=$(calc "$sum_none + $wall")
-    cpu_none=$(calc "$cpu_none + $cpu")
-    rm -rf "$tmp/png" && mkdir "$tmp/png"
-    timed "round $r, PNG pattern" --frames "$frames" --out "$tmp/png/f-%04d.png"
-    sum_png=$(calc "$sum_png + $wall")
-    cpu_png=$(calc "$cpu_png + $cpu")
-    echo "  $(du -sm "$tmp/png" | cut -f1) MiB of PNGs"
-done
-echo "ratio PNG pattern / no output: $(calc "$sum_png / $sum_none") wall (target <= 1.25)," \
-    "$(calc "$cpu_png / $cpu_none") CPU"
-rm -rf "$tmp/png"
+# ratio_rounds EFFECTS: no output against a PNG pattern, $rounds interleaved rounds.
+ratio_rounds() {
+    local fx=$1 sum_none=0 sum_png=0 cpu_none=0 cpu_png=0 r
+    echo "== $frames frames, --effects $fx: no output (last frame only) against a PNG pattern," \
+        "$rounds rounds"
+    for r in $(seq "$rounds"); do
+        # --effects none first: the scene's blur is replaced, not doubled.
+        timed "round $r, no output" --frames "$frames" --out "$tmp/last.png" \
+            --effects none --effects "$fx"
+        sum_none=$(calc "$sum_none + $wall")
+        cpu_none=$(calc "$cpu_none + $cpu")
+        rm -rf "$tmp/png" && mkdir "$tmp/png"
+        timed "round $r, PNG pattern" --frames "$frames" --out "$tmp/png/f-%04d.png" \
+            --effects none --effects "$fx"
+        sum_png=$(calc "$sum_png + $wall")
+        cpu_png=$(calc "$cpu_png + $cpu")
+        echo "  $(du -sm "$tmp/png" | cut -f1) MiB of PNGs"
+    done
+    echo "ratio PNG pattern / no output, --effects $fx: $(calc "$sum_png / $sum_none") wall" \
+        "(target <= 1.25), $(calc "$cpu_png / $cpu_none") CPU"
+    rm -rf "$tmp/png"
+}
+ratio_rounds blur
+ratio_rounds none
 
 echo "== peak memory of $long frames to a PNG pattern (files removed as they land)"
 mkdir "$tmp/long"
