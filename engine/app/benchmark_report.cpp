@@ -39,7 +39,10 @@ std::string benchmarkJson(const FrameTimes& times, const Options& o, const Bench
                   stats.total > 0 ? 1000.0 * double(frames) / stats.total : 0.0, times.first(),
                   o.width, o.height, setup.samples, o.msaa, o.overlay ? "true" : "false");
     // Off screen: no presentation; the window's paths are measured by scripts/bench window.
-    return buf + ("\"effects\": " + jsonString(effectsText(o.effects))) +
+    // --turn: the camera turned every frame (the sky drawn anew), else null.
+    const std::string turn =
+        o.turn ? jsonString(std::to_string(o.turn->x) + ":" + std::to_string(o.turn->y)) : "null";
+    return buf + ("\"effects\": " + jsonString(effectsText(o.effects))) + ", \"turn\": " + turn +
            ", \"present\": null, \"device\": " + jsonString(setup.device) +
            ", \"version\": " + jsonString(CRYSTALS_VERSION) + "}";
 }

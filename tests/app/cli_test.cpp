@@ -448,7 +448,7 @@ std::map<std::string, std::string> flatJson(const std::string& text) {
 TEST_F(Cli, BenchmarkPrintsOneJsonObject) {
     const auto r = crystals::test::capture(
         {CRYSTALS_BIN, "--benchmark", "--gpu", "llvmpipe", "--frames", "5", "--size", "64x36",
-         "--effects", "blur", "--msaa", "2", "--overlay", "-l", "3"},
+         "--effects", "blur", "--msaa", "2", "--overlay", "--turn", "4:-2", "-l", "3"},
         {.cwd = work()});
     ASSERT_EQ(r.status, 0) << r.err;
     const auto json = flatJson(r.out);
@@ -463,6 +463,7 @@ TEST_F(Cli, BenchmarkPrintsOneJsonObject) {
     EXPECT_EQ(json.at("msaa"), "4");  // lavapipe offers 1 and 4: 2 rounds up
     EXPECT_EQ(json.at("msaa_requested"), "2");
     EXPECT_EQ(json.at("overlay"), "true");
+    EXPECT_EQ(json.at("turn"), "4:-2");
     EXPECT_EQ(json.at("present"), "null");  // off screen
     EXPECT_NE(json.at("device").find("llvmpipe"), std::string::npos) << r.out;
     const auto version = crystals::test::capture({CRYSTALS_BIN, "--version"}, {.cwd = work()});
