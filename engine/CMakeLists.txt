@@ -10,6 +10,7 @@ add_subdirectory(glsl)    # GL 3.3 GLSL to SPIR-V (glslang), reflection
 add_subdirectory(vk)      # one Vulkan concern per file
 add_subdirectory(scene)   # the scene as data: crystals, animations, camera, OBJ meshes
 add_subdirectory(io)      # PNG files, image decoding, watched files
+add_subdirectory(compare) # pictures judged: the golden tolerance, heat maps, reports
 add_subdirectory(assets)  # where resources come from: the embedded archive, --assets
 add_subdirectory(render)  # the frame: render passes, programs, the post chain, readback
 add_subdirectory(window)  # the desktop window: GLFW, input, presentation to X11

@@ -2,6 +2,7 @@ crystals_add_layer(app
   SOURCES
     benchmark_report.cpp
     camera_motion.cpp
+    compare_command.cpp
     event_playback.cpp
     existing_frames.cpp
     encoder_process.cpp
@@ -22,6 +23,7 @@ crystals_add_layer(app
     presentation_choice.cpp
     progress.cpp
     progress_line.cpp
+    provenance.cpp
     render_setup.cpp
     resident_pages.cpp
     screenshot.cpp
@@ -34,11 +36,11 @@ crystals_add_layer(app
     window_controls.cpp
     window_output.cpp
     window_stats.cpp
-  LAYERS core vk files scene io assets render window cli
+  LAYERS core vk files scene io compare assets render window cli
   PRIVATE_LIBS glfw)
 
 # The version for --version and --benchmark's report.
-set_source_files_properties(benchmark_report.cpp PROPERTIES
+set_source_files_properties(benchmark_report.cpp provenance.cpp PROPERTIES
   COMPILE_DEFINITIONS CRYSTALS_VERSION="${PROJECT_VERSION}")
 
 add_executable(crystals main.cpp)

@@ -1,5 +1,6 @@
 #include "app/frame_output.hpp"
 
+#include "app/provenance.hpp"
 #include "cli/frame_pattern.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
@@ -24,7 +25,8 @@ bool FrameOutput::wants(uint32_t frame) const {
 void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
                         std::span<const uint8_t> rgba, bool bottomUp) const {
     const std::string path = pathOf(frame);
-    writePng(path, width, height, rgba, bottomUp);  // throws before any rename when it fails
+    // Throws before any rename when it fails.
+    writePng(path, width, height, rgba, bottomUp, frameFields(provenance_, frame, width, height));
     if (target_.kind != OutputKind::PngPattern) log_->normal("wrote " + path);
 }
 

@@ -8,7 +8,10 @@
 #include <span>
 #include <string>
 
+#include <vector>
+
 #include "cli/output_target.hpp"
+#include "io/png_text.hpp"
 
 namespace crystals {
 
@@ -23,6 +26,9 @@ class FrameOutput {
     // Fails (crystals::Error naming the path) when the first file, that of `firstFrame` for a
     // pattern, cannot be created, so that a run fails before it renders.
     void checkWritable(uint32_t firstFrame = 0) const;
+    // What drew the frames (app/provenance.hpp), before the first write(): each PNG carries it
+    // with its frame's number and size.
+    void setProvenance(std::vector<PngTextField> fields) { provenance_ = std::move(fields); }
     // Whether frame `frame` is written.
     bool wants(uint32_t frame) const;
     // Frame `frame`'s PNG, renamed into place (and logged) only once it is complete.
@@ -37,6 +43,7 @@ class FrameOutput {
     OutputTarget target_;
     std::optional<uint32_t> frames_;
     const Log* log_;
+    std::vector<PngTextField> provenance_;
 };
 
 }  // namespace crystals

@@ -13,6 +13,7 @@
 #include "app/overlay.hpp"
 #include "app/pipeline_cache_file.hpp"
 #include "app/progress.hpp"
+#include "app/provenance.hpp"
 #include "app/render_setup.hpp"
 #include "app/resident_pages.hpp"
 #include "app/sequence_output.hpp"
@@ -124,6 +125,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     if (o.overlay) overlay.emplace(o, gpu.properties.deviceName, false);
     Renderer renderer = createRenderer(o, extent, device, assets, log,
                                        overlay ? std::optional(overlay->atlas()) : std::nullopt);
+    if (output) output->setProvenance(provenanceFields(o, gpu, renderer.samples()));
     OffscreenFrames frames(device, extent);
     EventPlayback events(o.events);
     SceneState scene = startScene(o);

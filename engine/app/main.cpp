@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "app/compare_command.hpp"
 #include "app/headless.hpp"
 #include "app/window_app.hpp"
 #include "assets/asset_export.hpp"
@@ -51,7 +52,9 @@ int main(int argc, char** argv) {
     vk::ValidationReport report;
     int status = 1;
     try {
-        if (options.exportAssets) {
+        if (options.compare) {
+            status = runCompare(options, log);
+        } else if (options.exportAssets) {
             const size_t count = wordedAs(
                 "--export-assets: ", [&] { return exportEmbeddedAssets(*options.exportAssets); });
             log.normal("exported " + std::to_string(count) + " assets to " + *options.exportAssets);

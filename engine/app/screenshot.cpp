@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/provenance.hpp"
 #include "core/local_time.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
@@ -24,9 +25,11 @@ std::filesystem::path screenshotPath() {
 
 }  // namespace
 
-void saveScreenshot(const Screenshot& shot, const Log& log) {
+void saveScreenshot(const Screenshot& shot, const Log& log,
+                    const std::vector<PngTextField>& provenance, uint32_t frame) {
     const std::filesystem::path path = screenshotPath();
-    writePng(path, shot.width, shot.height, shot.rgba, false);
+    writePng(path, shot.width, shot.height, shot.rgba, false,
+             frameFields(provenance, frame, shot.width, shot.height));
     log.normal("screenshot: wrote " + path.string() + " (" + std::to_string(shot.width) + "x" +
                std::to_string(shot.height) + ")");
 }

@@ -39,6 +39,10 @@ SequenceOutput::SequenceOutput(const Options& o, const Log& log)
 
 SequenceOutput::~SequenceOutput() = default;
 
+void SequenceOutput::setProvenance(std::vector<PngTextField> fields) {
+    if (files_) files_->setProvenance(std::move(fields));
+}
+
 bool SequenceOutput::wants(uint32_t frame) const {
     return video_ || files_->wants(frame);
 }

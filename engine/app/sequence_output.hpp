@@ -25,6 +25,8 @@ class SequenceOutput {
     SequenceOutput(const Options& o, const Log& log);
     ~SequenceOutput();
 
+    // What drew the frames (app/provenance.hpp), before the first take(); a video has none.
+    void setProvenance(std::vector<PngTextField> fields);
     bool wants(uint32_t frame) const;
     // Frame `frame`'s pixels, rows bottom-up; waits while the encoders are behind (a wait that
     // SIGINT or SIGTERM ends drops the frame: the render loop stops on the signal).

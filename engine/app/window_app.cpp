@@ -5,6 +5,7 @@
 #include "app/window_app.hpp"
 
 #include "app/frame_stats.hpp"
+#include "app/provenance.hpp"
 #include "app/render_setup.hpp"
 #include "app/resident_pages.hpp"
 #include "app/screenshot.hpp"
@@ -41,6 +42,8 @@ WindowApp::WindowApp(const Options& o, const Log& log, vk::ValidationReport& rep
     RendererConfig config = rendererConfig(o, output_->extent(), device_, log);
     config.overlayAtlas = overlay_.atlas();
     wordedAsChainOptions([&] { renderer_.emplace(device_, assets_, config); });
+    provenance_ = provenanceFields(o, gpu_, renderer_->samples());
+    if (out_) out_->setProvenance(provenance_);
     forwardInput(window_.handle(), *this);
 }
 
@@ -123,7 +126,7 @@ int WindowApp::run() {
         wayland_.presented(wallClock());
         stale = status == PresentFrames::Status::Stale;
         if (screenshotWanted_) {
-            saveScreenshot(shot, log_);
+            saveScreenshot(shot, log_, provenance_, frame);
             screenshotWanted_ = false;
         }
         if (writeOut) out_->write(frame, shot.width, shot.height, shot.rgba, false);

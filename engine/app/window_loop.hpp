@@ -74,7 +74,8 @@ class WindowApp final : public InputHandler {
 
     SceneState scene_;
     EventPlayback events_;
-    std::optional<FrameOutput> out_;  // --out
+    std::optional<FrameOutput> out_;        // --out
+    std::vector<PngTextField> provenance_;  // what draws the frames, for screenshots
     InputState input_;
     ScriptPlayback script_;
     Gamepads gamepads_;

@@ -3,6 +3,7 @@
 # it like any other layer.
 crystals_add_layer(cli
   SOURCES
+    compare_options.cpp
     crystal_keys.cpp
     frame_pattern.cpp
     option_parser.cpp
@@ -16,4 +17,4 @@ crystals_add_layer(cli
     text_values.cpp
     uniform_option.cpp
     usage_error.cpp
-  LAYERS core files vk scene render)
+  LAYERS core files vk scene render compare)

@@ -37,6 +37,11 @@ std::string synopsis(const OptionSpec& spec) {
     return left;
 }
 
+// "EXPECTED ACTUAL" takes two values.
+size_t valueCount(const OptionSpec& spec) {
+    return split(spec.valueName, ' ').size();
+}
+
 std::string expand(std::string help, std::span<const HelpPlaceholder> placeholders) {
     for (const HelpPlaceholder& p : placeholders)
         for (size_t at = help.find(p.name); at != std::string::npos;
@@ -81,18 +86,21 @@ void parseWithTable(std::span<const OptionSpec> table, std::span<const char* con
             spec->parse(options, {}, name);
             continue;
         }
-        std::string_view value;
+        const size_t count = valueCount(*spec);
+        if (inlineValue && count > 1)
+            throw UsageError(name + ": takes " + spec->valueName + " as separate arguments");
         if (inlineValue) {
-            value = *inlineValue;
-        } else {
+            spec->parse(options, *inlineValue, name);
+            continue;
+        }
+        for (size_t v = 0; v < count; ++v) {
             // A following "--option" means the value was forgotten; "-1,2,3:..." is a value.
             const bool missing = i + 1 >= args.size() || args[i + 1] == nullptr ||
                                  std::string_view(args[i + 1]).substr(0, 2) == "--";
             if (missing)
                 throw UsageError(name + ": missing value (expected " + spec->valueName + ")");
-            value = args[++i];
+            spec->parse(options, args[++i], name);
         }
-        spec->parse(options, value, name);
     }
 }
 

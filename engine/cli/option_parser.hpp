@@ -16,10 +16,11 @@ struct Options;
 using ParseFn = void (*)(Options& options, std::string_view value, const std::string& name);
 
 struct OptionSpec {
-    const char* longName;   // without "--", or nullptr
-    char shortName;         // without "-", or 0
-    const char* valueName;  // nullptr for a flag
-    const char* help;       // may hold {placeholders}, see optionHelp
+    const char* longName;  // without "--", or nullptr
+    char shortName;        // without "-", or 0
+    // nullptr for a flag; "EXPECTED ACTUAL": two values, each handed to `parse` in turn
+    const char* valueName;
+    const char* help;  // may hold {placeholders}, see optionHelp
     ParseFn parse;
 };
 

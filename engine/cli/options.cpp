@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 
+#include "cli/compare_options.hpp"
 #include "cli/crystal_keys.hpp"
 #include "cli/option_parser.hpp"
 #include "cli/option_rules.hpp"
@@ -117,6 +118,36 @@ const OptionSpec kOptions[] = {
      "Window test hook: input by frame, e.g. \"F@10,size=640x360@20,P@40,Escape@41\"; frame "
      "k then runs at k/60 s, as headless.",
      parseScriptOption},
+    {"compare", 0, "EXPECTED ACTUAL",
+     "Compare two PNGs, or two folders of them file by file by name (a file on one side only "
+     "differs), with the golden tests' own check and tolerance: a pair matches when its PSNR "
+     "(R, G, B and A) is at least --min-psnr and at most --max-differing of its pixels have a "
+     "channel that differs by more than --pixel-threshold (default: {tolerance}). Prints each "
+     "pair's figures (PSNR, largest channel difference, pixels over the threshold) and verdict "
+     "and, when the pixels differ, the fields of what drew them that differ; another size, bit "
+     "depth or a file that is not a PNG is a difference, with its reason. Exits 0 when every "
+     "pair matches, 1 when any differs or is missing.",
+     parseCompare},
+    {"diff", 0, "DIR",
+     "With --compare: a heat map DIR/NAME.diff.png of each pair that differs: the expected "
+     "picture dimmed to grey, every pixel that differs coloured by its largest channel "
+     "difference (blue to cyan within --pixel-threshold, yellow to red beyond it), magenta "
+     "where only one picture has pixels.",
+     parseDiffDir},
+    {"report", 0, "DIR",
+     "With --compare: DIR/index.html, one static page that works from file:// without a network "
+     "(each pair's expected, actual and heat map, a flip and a slider between expected and "
+     "actual, the figures, failures first), DIR/results.json and DIR/junit.xml (JUnit XML).",
+     parseReportDir},
+    {"min-psnr", 0, "DB", "--compare's least PSNR in dB (default {min-psnr}).", parseMinPsnr},
+    {"max-differing", 0, "PERCENT",
+     "--compare's largest share of pixels over --pixel-threshold, 0..100 (default "
+     "{max-differing}).",
+     parseMaxDiffering},
+    {"pixel-threshold", 0, "N",
+     "--compare: a pixel differs when one of its channels differs by more than N levels, "
+     "0..255 (default {pixel-threshold}).",
+     parsePixelThreshold},
 };
 
 // The shortest text that reads back as `value` ("58.3").
@@ -133,6 +164,7 @@ Options parseOptions(std::span<const char* const> args) {
     parseWithTable(kOptions, args, options);
     if (options.benchmark && !options.framesGiven) options.frames = kBenchmarkFrames;
     checkOptionRules(options);
+    checkCompareRules(options);
     return options;
 }
 
@@ -143,8 +175,13 @@ std::string usageText() {
         {"{size}", std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight)},
         {"{fov}", shortest(kDefaultFovDegrees)},
         {"{benchmark-frames}", std::to_string(kBenchmarkFrames)},
+        {"{tolerance}", compare::toleranceText(compare::kGoldenTolerance)},
+        {"{min-psnr}", shortest(float(compare::kGoldenTolerance.minPsnr))},
+        {"{max-differing}", shortest(float(100.0 * compare::kGoldenTolerance.maxDifferingShare))},
+        {"{pixel-threshold}", std::to_string(compare::kGoldenTolerance.perPixelThreshold)},
     };
     return "Usage: crystals [OPTIONS]\n"
+           "  or:  crystals --compare EXPECTED ACTUAL [--diff DIR] [--report DIR] [--min-psnr DB]\n"
            "The crystals scene: three animated crystals in a skybox (keys " +
            crystalKeyList() +
            " animate them).\n"

@@ -15,6 +15,7 @@
 #include "cli/progress_option.hpp"
 #include "cli/script_language.hpp"
 #include "cli/usage_error.hpp"
+#include "compare/image_compare.hpp"
 #include "render/effect_entry.hpp"
 #include "render/uniform_setting.hpp"
 #include "scene/camera.hpp"
@@ -44,6 +45,11 @@ enum class Presentation {
     Auto,       // X11 images for a CPU device on an X server without DRI3, else the swapchain
     Swapchain,  // the Vulkan swapchain (VK_KHR_swapchain)
     X11Images,  // read back and put to the X11 window in small requests (window/x11_image_present)
+};
+
+// --compare EXPECTED ACTUAL: two PNG files or two folders of them.
+struct ComparePaths {
+    std::string expected, actual;
 };
 
 struct Options {
@@ -81,6 +87,12 @@ struct Options {
     std::optional<std::string> assets;      // --assets ARCHIVE
     // --export-assets DIR: the built-in assets written there as files
     std::optional<std::string> exportAssets;
+    // --compare EXPECTED ACTUAL (docs/compare.md), with its outputs and tolerance.
+    std::optional<ComparePaths> compare;
+    std::optional<std::string> diffDir;    // --diff DIR: a heat map per pair that differs
+    std::optional<std::string> reportDir;  // --report DIR: index.html, results.json, junit.xml
+    compare::Tolerance tolerance;          // --min-psnr, --max-differing, --pixel-threshold
+    bool toleranceGiven = false;
     // Window mode (desktop demo).
     bool fullscreen = false;                    // -f
     int sensitivity = 100;                      // -s N, 0..100

@@ -58,10 +58,11 @@ void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& b
 }  // namespace
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
-              std::span<const uint8_t> rgba, bool bottomUp) {
+              std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
     std::vector<uint8_t> encoded;
     try {
         encoded = encodePng(width, height, rgba, bottomUp);
+        addTextChunks(encoded, text);
     } catch (const Error& e) {
         fail(path.string(), e.what());
     }

@@ -7,13 +7,16 @@
 #include <filesystem>
 #include <span>
 
+#include "io/png_text.hpp"
+
 namespace crystals {
 
 // rgba: width * height * 4 bytes, rows top to bottom unless `bottomUp` (then the first row in
-// memory is the bottom of the picture, as Vulkan images in GL layout are). Throws crystals::Error
-// naming the path on failure.
+// memory is the bottom of the picture, as Vulkan images in GL layout are). `text`: tEXt chunks
+// (io/png_text.hpp), what drew the picture. Throws crystals::Error naming the path on failure.
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
-              std::span<const uint8_t> rgba, bool bottomUp);
+              std::span<const uint8_t> rgba, bool bottomUp,
+              std::span<const PngTextField> text = {});
 
 // Fails early (crystals::Error naming the path) when `path` cannot be created in its folder.
 void checkWritable(const std::filesystem::path& path);

@@ -6,6 +6,7 @@ crystals_add_layer(vk
     instance.cpp
     validation_allowlist.cpp
     physical_device.cpp
+    driver_identity.cpp
     device.cpp
     memory.cpp
     huge_pages.cpp

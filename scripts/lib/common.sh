@@ -49,6 +49,9 @@ CRYSTALS_TEST_PACKAGES=(
                                              # --first-frame pieces run side by side (GNU parallel)
     munge slurmctld slurmd slurm-client      # tests/farm: a one-node Slurm (munged, slurmctld,
                                              # slurmd, sbatch) runs docs/rendering.md's job array
+    chromium                                 # tests/app/report_browser_test: --compare's
+                                             # report page loaded headless, its DOM and a
+                                             # screenshot checked
     help2man                                 # cmake/Packaging.cmake: man pages from --help
     dpkg-dev file                            # scripts/package: CPack's dpkg-shlibdeps and its
                                              # ELF detection (file) for the .deb's Depends

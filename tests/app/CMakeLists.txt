@@ -45,3 +45,14 @@ set_tests_properties(app_pipeline_cache_test PROPERTIES COST 14 LABELS app WORKI
 
 # The start-up pages given back (no sanitizer: it reads this process's own page map).
 crystals_add_gtest(app_resident_pages_test SOURCES resident_pages_test.cpp LIBS crystals_app)
+
+# crystals --compare on real renders and the goldens; its report in Chromium (report_test).
+add_executable(app_compare_test compare_test.cpp report_browser_test.cpp)
+target_link_libraries(app_compare_test PRIVATE crystals_options crystals_test_process
+                                               crystals_test_support GTest::gtest GTest::gtest_main)
+target_compile_definitions(app_compare_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+  CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens")
+add_dependencies(app_compare_test crystals)
+add_test(NAME app_compare_test COMMAND app_compare_test --gtest_brief=1)
+set_tests_properties(app_compare_test PROPERTIES COST 15 LABELS app WORKING_DIRECTORY
+                                                 ${CMAKE_CURRENT_BINARY_DIR})

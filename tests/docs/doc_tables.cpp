@@ -65,10 +65,10 @@ constexpr NeverRun kNeverRun[] = {
 };
 
 constexpr ExpectedCount kExpectedCounts[] = {
-    {"README.md", 0, 2},          {"docs/architecture.md", 0, 0}, {"docs/effects.md", 7, 0},
-    {"docs/fuzzing.md", 0, 0},    {"docs/performance.md", 0, 3},  {"docs/portability.md", 4, 2},
-    {"docs/rendering.md", 6, 2},  {"docs/res-format.md", 0, 0},   {"docs/sanitizers.md", 0, 0},
-    {"docs/validation.md", 0, 0}, {"docs/wayland.md", 0, 2},
+    {"README.md", 0, 2},           {"docs/architecture.md", 0, 0}, {"docs/compare.md", 15, 0},
+    {"docs/effects.md", 7, 0},     {"docs/fuzzing.md", 0, 0},      {"docs/performance.md", 0, 3},
+    {"docs/portability.md", 4, 2}, {"docs/rendering.md", 6, 2},    {"docs/res-format.md", 0, 0},
+    {"docs/sanitizers.md", 0, 0},  {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
 };
 
 }  // namespace

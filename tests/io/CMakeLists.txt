@@ -9,3 +9,5 @@ crystals_add_gtest(io_deflate_test SOURCES deflate_test.cpp LIBS crystals_io ZLI
 crystals_add_gtest(io_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_io)
 # --skip-existing's check of a frame on disk, against the encoder's output and libspng.
 crystals_add_gtest(io_png_check_test SOURCES png_check_test.cpp LIBS crystals_io PkgConfig::DEFLATE ASAN)
+# The text chunks of what drew a picture (io/png_text), through the encoder and libspng.
+crystals_add_gtest(io_png_text_test SOURCES png_text_test.cpp LIBS crystals_io ASAN)

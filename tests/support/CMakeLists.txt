@@ -3,7 +3,7 @@
 # Linked by name (target names are global), so the folders using them may come before this one.
 add_library(crystals_test_support STATIC image_compare.cpp)
 target_include_directories(crystals_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(crystals_test_support PUBLIC crystals_io PRIVATE crystals_options stb)
+target_link_libraries(crystals_test_support PUBLIC crystals_compare crystals_io PRIVATE crystals_options)
 
 add_library(crystals_test_process STATIC process.cpp)
 target_include_directories(crystals_test_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
