@@ -2,7 +2,9 @@ crystals_add_layer(app
   SOURCES
     benchmark_report.cpp
     camera_motion.cpp
+    child_run.cpp
     compare_command.cpp
+    compare_outputs.cpp
     event_playback.cpp
     existing_frames.cpp
     encoder_process.cpp
@@ -28,6 +30,8 @@ crystals_add_layer(app
     resident_pages.cpp
     screenshot.cpp
     script_playback.cpp
+    self_check.cpp
+    self_check_cases.cpp
     sequence_output.cpp
     simulation.cpp
     video_output.cpp
@@ -36,8 +40,23 @@ crystals_add_layer(app
     window_controls.cpp
     window_output.cpp
     window_stats.cpp
-  LAYERS core vk files scene io compare assets render window cli
+  LAYERS core vk files res scene io compare assets render window cli
   PRIVATE_LIBS glfw)
+
+# --self-check's references: the golden tests' cases and goldens (tests/render), and the
+# references of the stages no other case draws (goldens/stages/), embedded as one RES archive.
+set(reference_dir ${PROJECT_SOURCE_DIR}/tests/render)
+file(STRINGS ${reference_dir}/golden_cases.txt case_lines REGEX "^[A-Za-z0-9_]+:")
+set(reference_files golden_cases.txt)
+foreach(line IN LISTS case_lines)
+  string(REGEX REPLACE ":.*" "" case_name "${line}")
+  list(APPEND reference_files goldens/${case_name}.png)
+endforeach()
+file(GLOB stage_files CONFIGURE_DEPENDS RELATIVE ${reference_dir} ${reference_dir}/goldens/stages/*.png)
+list(APPEND reference_files ${stage_files})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${reference_dir}/golden_cases.txt)
+resgen_add_archive(crystals_app NAME crystals_references BASE_DIR ${reference_dir}
+  FILES ${reference_files})
 
 # The version for --version and --benchmark's report.
 set_source_files_properties(benchmark_report.cpp provenance.cpp PROPERTIES

@@ -7,6 +7,7 @@
 
 #include "app/compare_command.hpp"
 #include "app/headless.hpp"
+#include "app/self_check.hpp"
 #include "app/window_app.hpp"
 #include "assets/asset_export.hpp"
 #include "cli/option_wording.hpp"
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
     try {
         if (options.compare) {
             status = runCompare(options, log);
+        } else if (options.selfCheck) {
+            status = runSelfCheck(options, log);
         } else if (options.exportAssets) {
             const size_t count = wordedAs(
                 "--export-assets: ", [&] { return exportEmbeddedAssets(*options.exportAssets); });

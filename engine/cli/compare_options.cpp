@@ -45,6 +45,11 @@ void parseMaxDiffering(Options& o, std::string_view value, const std::string& na
     o.toleranceGiven = true;
 }
 
+void parseReferences(Options& o, std::string_view value, const std::string& name) {
+    if (value.empty()) failExpected(name, "a folder laid out like tests/render", value);
+    o.referencesDir = std::string(value);
+}
+
 void parsePixelThreshold(Options& o, std::string_view value, const std::string& name) {
     const auto levels = toUnsigned(value, 0, 255);
     if (!levels) failExpected(name, "an integer 0..255", value);
@@ -59,19 +64,37 @@ void checkCompareRules(const Options& o) {
                             : o.listGpus     ? "--list-gpus"
                             : o.outGiven     ? "--out"
                             : o.exportAssets ? "--export-assets"
+                            : o.selfCheck    ? "--self-check"
                                              : nullptr;
         if (other)
             throw UsageError(std::string("--compare compares two PNGs or folders and exits; it "
                                          "does not combine with ") +
                              other);
-        return;
     }
+    if (o.selfCheck) {
+        const char* other = o.headless    ? "--headless"
+                            : o.benchmark ? "--benchmark"
+                            : o.listGpus  ? "--list-gpus"
+                            : o.outGiven  ? "--out"
+                            : !o.chain.empty() || !o.events.empty()
+                                ? "--effects, --effect or --events"
+                                : nullptr;
+        if (other)
+            throw UsageError(std::string("--self-check draws its own cases; it does not combine "
+                                         "with ") +
+                             other);
+    }
+    if (!o.selfCheck && (o.listStages || o.referencesDir))
+        throw UsageError(std::string(o.listStages ? "--list-stages" : "--references") +
+                         ": for --self-check (see --help)");
+    if (o.compare || o.selfCheck) return;
     const char* needs = o.diffDir          ? "--diff"
                         : o.reportDir      ? "--report"
                         : o.toleranceGiven ? "--min-psnr, --max-differing, --pixel-threshold"
                                            : nullptr;
     if (needs)
-        throw UsageError(std::string(needs) + ": for --compare EXPECTED ACTUAL (see --help)");
+        throw UsageError(std::string(needs) +
+                         ": for --compare EXPECTED ACTUAL or --self-check (see --help)");
 }
 
 }  // namespace crystals

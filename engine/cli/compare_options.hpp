@@ -14,6 +14,7 @@ void parseDiffDir(Options& o, std::string_view value, const std::string& name);
 void parseReportDir(Options& o, std::string_view value, const std::string& name);
 void parseMinPsnr(Options& o, std::string_view value, const std::string& name);
 void parseMaxDiffering(Options& o, std::string_view value, const std::string& name);
+void parseReferences(Options& o, std::string_view value, const std::string& name);
 void parsePixelThreshold(Options& o, std::string_view value, const std::string& name);
 
 // Throws UsageError: --compare with a rendering mode, --diff or a tolerance without it.

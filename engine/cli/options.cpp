@@ -139,6 +139,21 @@ const OptionSpec kOptions[] = {
      "(each pair's expected, actual and heat map, a flip and a slider between expected and "
      "actual, the figures, failures first), DIR/results.json and DIR/junit.xml (JUnit XML).",
      parseReportDir},
+    {"self-check", 0, nullptr,
+     "Draw the golden tests' cases on this device (--gpu; the scene, each effect, MSAA, the "
+     "overlay) and compare each with its reference built into the program, with --compare's "
+     "tolerance; a case that differs is drawn again stage by stage (the scene, each effect of "
+     "its chain, the overlay) to name the first stage that differs. One line per case, then a "
+     "verdict; exits 0 when all match, 1 otherwise. --diff and --report work here too.",
+     [](Options& o, std::string_view, const std::string&) { o.selfCheck = true; }},
+    {"references", 0, "DIR",
+     "--self-check: read the cases and references from DIR (laid out like tests/render: "
+     "golden_cases.txt, goldens/NAME.png, goldens/stages/CASE.STAGE.png) instead of the "
+     "built-in ones.",
+     parseReferences},
+    {"list-stages", 0, nullptr,
+     "--self-check: print each case's stages, their references and options, and exit.",
+     [](Options& o, std::string_view, const std::string&) { o.listStages = true; }},
     {"min-psnr", 0, "DB", "--compare's least PSNR in dB (default {min-psnr}).", parseMinPsnr},
     {"max-differing", 0, "PERCENT",
      "--compare's largest share of pixels over --pixel-threshold, 0..100 (default "
@@ -182,6 +197,7 @@ std::string usageText() {
     };
     return "Usage: crystals [OPTIONS]\n"
            "  or:  crystals --compare EXPECTED ACTUAL [--diff DIR] [--report DIR] [--min-psnr DB]\n"
+           "  or:  crystals --self-check [--gpu INDEX|NAME] [--report DIR]\n"
            "The crystals scene: three animated crystals in a skybox (keys " +
            crystalKeyList() +
            " animate them).\n"

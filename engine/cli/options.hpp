@@ -93,6 +93,10 @@ struct Options {
     std::optional<std::string> reportDir;  // --report DIR: index.html, results.json, junit.xml
     compare::Tolerance tolerance;          // --min-psnr, --max-differing, --pixel-threshold
     bool toleranceGiven = false;
+    // --self-check: the reference cases drawn here and compared with the embedded references
+    bool selfCheck = false;
+    bool listStages = false;                   // --list-stages: what --self-check draws
+    std::optional<std::string> referencesDir;  // --references DIR instead of the embedded ones
     // Window mode (desktop demo).
     bool fullscreen = false;                    // -f
     int sensitivity = 100;                      // -s N, 0..100

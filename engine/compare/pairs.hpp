@@ -37,6 +37,7 @@ struct Outcome {
     Verdict verdict = Verdict::Differs;
     CompareResult result;  // measured when both load and have one size
     std::string reason;    // why it differs when not by the figures: a size, a load error
+    std::string note;      // what the caller adds (--self-check: the stage that first differs)
     // When the pixels differ and both files record what drew them (io/png_text.hpp).
     std::vector<FieldDifference> provenance;
     std::optional<PngFile> expected, actual;  // what loaded

@@ -50,6 +50,7 @@ std::string jsonRow(const ReportRow& row) {
            verdictWord(o.verdict) + "\", \"expected\": " + jsonPath(o.pair.expected) +
            ", \"actual\": " + jsonPath(o.pair.actual) + ", " + jsonFigures(o.result) +
            "\"reason\": " + (o.reason.empty() ? "null" : jsonString(o.reason)) +
+           ", \"note\": " + (o.note.empty() ? "null" : jsonString(o.note)) +
            ", \"provenance_differences\": [" + fields +
            "], \"images\": {\"expected\": " + image(row.expectedImage, "expected") +
            ", \"actual\": " + image(row.actualImage, "actual") +
@@ -110,6 +111,7 @@ std::string junitXml(const std::vector<ReportRow>& rows, const ReportInfo& info)
             continue;
         }
         std::string detail = figuresText(o, info.tolerance);
+        if (!o.note.empty()) detail += "\n" + o.note;
         for (const FieldDifference& f : o.provenance)
             detail += "\n" + f.key + ": expected " + f.expected.value_or("(none)") + ", actual " +
                       f.actual.value_or("(none)");

@@ -68,8 +68,9 @@ std::string rowHtml(const ReportRow& row, const Tolerance& t) {
     if (row.expectedImage && row.actualImage) views += flipAndSlide(name);
     return "<section class=\"pair " + rowClass(o.verdict) + "\" data-name=\"" + xmlText(name) +
            "\"><h2><span class=\"verdict\">" + verdictName(o.verdict) + "</span>" + xmlText(name) +
-           "</h2><p class=\"figures\">" + xmlText(figuresText(o, t)) + "</p>" + fieldsTable(o) +
-           "<div class=\"views\">" + views + "</div></section>\n";
+           "</h2><p class=\"figures\">" + xmlText(figuresText(o, t)) + "</p>" +
+           (o.note.empty() ? "" : "<p class=\"note\">" + xmlText(o.note) + "</p>") +
+           fieldsTable(o) + "<div class=\"views\">" + views + "</div></section>\n";
 }
 
 }  // namespace

@@ -46,8 +46,9 @@ set_tests_properties(app_pipeline_cache_test PROPERTIES COST 14 LABELS app WORKI
 # The start-up pages given back (no sanitizer: it reads this process's own page map).
 crystals_add_gtest(app_resident_pages_test SOURCES resident_pages_test.cpp LIBS crystals_app)
 
-# crystals --compare on real renders and the goldens; its report in Chromium (report_test).
-add_executable(app_compare_test compare_test.cpp report_browser_test.cpp)
+# crystals --compare on real renders and the goldens, its report in Chromium
+# (report_browser_test), --self-check with the references built in and altered ones.
+add_executable(app_compare_test compare_test.cpp report_browser_test.cpp self_check_test.cpp)
 target_link_libraries(app_compare_test PRIVATE crystals_options crystals_test_process
                                                crystals_test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(app_compare_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"

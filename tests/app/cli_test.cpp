@@ -246,9 +246,14 @@ TEST_F(Cli, ExportedAssetsPackBackIntoTheSamePicture) {
     ASSERT_EQ(r.status, 0) << r.output;
     r = headless({"--effects", "blur", "--out", (work() / "embedded.png").string()});
     ASSERT_EQ(r.status, 0) << r.output;
-    const std::string embedded = readFile(work() / "embedded.png");
-    EXPECT_FALSE(embedded.empty());
-    EXPECT_TRUE(readFile(work() / "mod.png") == embedded) << "the exported assets draw otherwise";
+    // The same pixels; the files differ only in what drew them (crystals.assets).
+    const crystals::test::Image embedded = crystals::test::loadPng(work() / "embedded.png");
+    EXPECT_FALSE(embedded.rgba.empty());
+    EXPECT_TRUE(crystals::test::loadPng(work() / "mod.png").rgba == embedded.rgba)
+        << "the exported assets draw otherwise";
+    EXPECT_CONTAINS(readFile(work() / "mod.png"), "crystals.assets");
+    EXPECT_CONTAINS(readFile(work() / "mod.png"), "mod.res (fnv1a64 ");
+    EXPECT_CONTAINS(readFile(work() / "embedded.png"), "built-in");
 
     // Again into the same folder: refused before anything is written.
     const auto before = fs::last_write_time(dir / "meshes/emerald.obj");
