@@ -46,6 +46,9 @@ constexpr Fixture kFixtures[] = {
     {"docs/effects.md", "my/dim.frag", Source::text, kTint},
     // The effect of "Writing an effect", so that it is compiled and run as well.
     {"docs/effects.md", "a.frag", Source::documentBlock, "glsl"},
+    // The CI recipe: the user's effect, and the script both CI jobs run (its first sh block).
+    {"docs/ci.md", "effects/glow.frag", Source::documentBlock, "glsl"},
+    {"docs/ci.md", "ci/check-frames.sh", Source::documentBlock, "sh"},
     {"docs/effects.md", "b.frag", Source::documentBlock, "glsl"},
     // `--shader-dir shaders` as from the repository's root, on a copy.
     {"docs/effects.md", "shaders", Source::sourceFolder, "shaders"},
@@ -59,16 +62,18 @@ constexpr NeverRun kNeverRun[] = {
     {"scripts/regen-goldens", "rewrites the golden images in the source tree"},
     {"scripts/readme-animation", "rewrites docs/animation.gif in the source tree"},
     {"scripts/gpu-check", "builds, then runs the render tests and minutes of renders on a GPU"},
+    {"scripts/lavapipe-variance", "minutes of 1280x720 renders under each lavapipe setting"},
     {"fresh-machine", "builds a whole Debian root and runs scripts/test in it"},
     {"sbatch", "needs a Slurm cluster"},
     {"kubectl", "needs a Kubernetes cluster"},
 };
 
 constexpr ExpectedCount kExpectedCounts[] = {
-    {"README.md", 0, 2},           {"docs/architecture.md", 0, 0}, {"docs/compare.md", 15, 0},
-    {"docs/effects.md", 7, 0},     {"docs/fuzzing.md", 0, 0},      {"docs/performance.md", 0, 3},
-    {"docs/portability.md", 4, 2}, {"docs/rendering.md", 6, 2},    {"docs/res-format.md", 0, 0},
-    {"docs/sanitizers.md", 0, 0},  {"docs/validation.md", 0, 0},   {"docs/wayland.md", 0, 2},
+    {"README.md", 0, 2},           {"docs/architecture.md", 0, 0}, {"docs/ci.md", 5, 12},
+    {"docs/compare.md", 16, 1},    {"docs/effects.md", 7, 0},      {"docs/fuzzing.md", 0, 0},
+    {"docs/performance.md", 0, 3}, {"docs/portability.md", 4, 2},  {"docs/rendering.md", 6, 2},
+    {"docs/res-format.md", 0, 0},  {"docs/sanitizers.md", 0, 0},   {"docs/validation.md", 0, 0},
+    {"docs/wayland.md", 0, 2},
 };
 
 }  // namespace
