@@ -129,13 +129,15 @@ const OptionSpec kOptions[] = {
      "pair matches, 1 when any differs or is missing.",
      parseCompare},
     {"diff", 0, "DIR",
-     "With --compare: a heat map DIR/NAME.diff.png of each pair that differs: the expected "
+     "With --compare or --self-check: a heat map DIR/NAME.diff.png of each pair that differs: the "
+     "expected "
      "picture dimmed to grey, every pixel that differs coloured by its largest channel "
      "difference (blue to cyan within --pixel-threshold, yellow to red beyond it), magenta "
      "where only one picture has pixels.",
      parseDiffDir},
     {"report", 0, "DIR",
-     "With --compare: DIR/index.html, one static page that works from file:// without a network "
+     "With --compare or --self-check: DIR/index.html, one static page that works from file:// "
+     "without a network "
      "(each pair's expected, actual and heat map, a flip and a slider between expected and "
      "actual, the figures, failures first), DIR/results.json and DIR/junit.xml (JUnit XML).",
      parseReportDir},
@@ -154,13 +156,14 @@ const OptionSpec kOptions[] = {
     {"list-stages", 0, nullptr,
      "--self-check: print each case's stages, their references and options, and exit.",
      [](Options& o, std::string_view, const std::string&) { o.listStages = true; }},
-    {"min-psnr", 0, "DB", "--compare's least PSNR in dB (default {min-psnr}).", parseMinPsnr},
+    {"min-psnr", 0, "DB",
+     "The least PSNR of --compare and --self-check, in dB (default {min-psnr}).", parseMinPsnr},
     {"max-differing", 0, "PERCENT",
-     "--compare's largest share of pixels over --pixel-threshold, 0..100 (default "
+     "The largest share of pixels over --pixel-threshold, 0..100 (default "
      "{max-differing}).",
      parseMaxDiffering},
     {"pixel-threshold", 0, "N",
-     "--compare: a pixel differs when one of its channels differs by more than N levels, "
+     "A pixel differs when one of its channels differs by more than N levels, "
      "0..255 (default {pixel-threshold}).",
      parsePixelThreshold},
 };
