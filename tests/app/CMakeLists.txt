@@ -55,5 +55,5 @@ target_compile_definitions(app_compare_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:
   CRYSTALS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/goldens")
 add_dependencies(app_compare_test crystals)
 add_test(NAME app_compare_test COMMAND app_compare_test --gtest_brief=1)
-set_tests_properties(app_compare_test PROPERTIES COST 15 LABELS app WORKING_DIRECTORY
+set_tests_properties(app_compare_test PROPERTIES COST 25 LABELS app WORKING_DIRECTORY
                                                  ${CMAKE_CURRENT_BINARY_DIR})
