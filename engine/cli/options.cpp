@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 
+#include "cli/compare_options.hpp"
 #include "cli/crystal_keys.hpp"
 #include "cli/option_parser.hpp"
 #include "cli/option_rules.hpp"
@@ -123,6 +124,54 @@ const OptionSpec kOptions[] = {
      "Window test hook: input by frame, e.g. \"F@10,size=640x360@20,P@40,Escape@41\"; frame "
      "k then runs at k/60 s, as headless.",
      parseScriptOption},
+    {"compare", 0, "EXPECTED ACTUAL",
+     "Compare two PNGs, or two folders of them file by file by name (a file on one side only "
+     "differs), with the golden tests' own check and tolerance: a pair matches when its PSNR "
+     "(R, G, B and A) is at least --min-psnr and at most --max-differing of its pixels have a "
+     "channel that differs by more than --pixel-threshold (default: {tolerance}). Prints each "
+     "pair's figures (PSNR, largest channel difference, pixels over the threshold) and verdict "
+     "and, when the pixels differ, the fields of what drew them that differ; another size, bit "
+     "depth or a file that is not a PNG is a difference, with its reason. Exits 0 when every "
+     "pair matches, 1 when any differs or is missing.",
+     parseCompare},
+    {"diff", 0, "DIR",
+     "With --compare or --self-check: a heat map DIR/NAME.diff.png of each pair that differs: the "
+     "expected "
+     "picture dimmed to grey, every pixel that differs coloured by its largest channel "
+     "difference (blue to cyan within --pixel-threshold, yellow to red beyond it), magenta "
+     "where only one picture has pixels.",
+     parseDiffDir},
+    {"report", 0, "DIR",
+     "With --compare or --self-check: DIR/index.html, one static page that works from file:// "
+     "without a network "
+     "(each pair's expected, actual and heat map, a flip and a slider between expected and "
+     "actual, the figures, failures first), DIR/results.json and DIR/junit.xml (JUnit XML).",
+     parseReportDir},
+    {"self-check", 0, nullptr,
+     "Draw the golden tests' cases on this device (--gpu; the scene, each effect, MSAA, the "
+     "overlay) and compare each with its reference built into the program, with --compare's "
+     "tolerance; a case that differs is drawn again stage by stage (the scene, each effect of "
+     "its chain, the overlay) to name the first stage that differs. One line per case, then a "
+     "verdict; exits 0 when all match, 1 otherwise. --diff and --report work here too.",
+     [](Options& o, std::string_view, const std::string&) { o.selfCheck = true; }},
+    {"references", 0, "DIR",
+     "--self-check: read the cases and references from DIR (laid out like tests/render: "
+     "golden_cases.txt, goldens/NAME.png, goldens/stages/CASE.STAGE.png) instead of the "
+     "built-in ones.",
+     parseReferences},
+    {"list-stages", 0, nullptr,
+     "--self-check: print each case's stages, their references and options, and exit.",
+     [](Options& o, std::string_view, const std::string&) { o.listStages = true; }},
+    {"min-psnr", 0, "DB",
+     "The least PSNR of --compare and --self-check, in dB (default {min-psnr}).", parseMinPsnr},
+    {"max-differing", 0, "PERCENT",
+     "The largest share of pixels over --pixel-threshold, 0..100 (default "
+     "{max-differing}).",
+     parseMaxDiffering},
+    {"pixel-threshold", 0, "N",
+     "A pixel differs when one of its channels differs by more than N levels, "
+     "0..255 (default {pixel-threshold}).",
+     parsePixelThreshold},
 };
 
 // The shortest text that reads back as `value` ("58.3").
@@ -139,6 +188,7 @@ Options parseOptions(std::span<const char* const> args) {
     parseWithTable(kOptions, args, options);
     if (options.benchmark && !options.framesGiven) options.frames = kBenchmarkFrames;
     checkOptionRules(options);
+    checkCompareRules(options);
     return options;
 }
 
@@ -149,8 +199,14 @@ std::string usageText() {
         {"{size}", std::to_string(kDefaultWidth) + "x" + std::to_string(kDefaultHeight)},
         {"{fov}", shortest(kDefaultFovDegrees)},
         {"{benchmark-frames}", std::to_string(kBenchmarkFrames)},
+        {"{tolerance}", compare::toleranceText(compare::kGoldenTolerance)},
+        {"{min-psnr}", shortest(float(compare::kGoldenTolerance.minPsnr))},
+        {"{max-differing}", shortest(float(100.0 * compare::kGoldenTolerance.maxDifferingShare))},
+        {"{pixel-threshold}", std::to_string(compare::kGoldenTolerance.perPixelThreshold)},
     };
     return "Usage: crystals [OPTIONS]\n"
+           "  or:  crystals --compare EXPECTED ACTUAL [--diff DIR] [--report DIR] [--min-psnr DB]\n"
+           "  or:  crystals --self-check [--gpu INDEX|NAME] [--report DIR]\n"
            "The crystals scene: three animated crystals in a skybox (keys " +
            crystalKeyList() +
            " animate them).\n"

@@ -15,3 +15,6 @@ find_package(PNG REQUIRED)
 crystals_add_gtest(io_png_readers_test SOURCES png_readers_test.cpp
                    LIBS crystals_io crystals_test_process stb PNG::PNG)
 target_include_directories(io_png_readers_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The text chunks of what drew a picture (io/png_text), through the encoder and libspng.
+crystals_add_gtest(io_png_text_test SOURCES png_text_test.cpp LIBS crystals_io ASAN)
