@@ -1,8 +1,11 @@
-// Outputs that cannot be completed, with the real program, ffmpeg and kernel: a full disk
-// (stood in for by RLIMIT_FSIZE, which needs no root: with SIGXFSZ ignored, a write past the
-// limit fails with EFBIG as one to a full disk fails with ENOSPC), and an ffmpeg that stops
-// reading (SIGSTOP) while crystals gets SIGINT. Nothing incomplete may be left under the
-// final name or reported as written.
+// Outputs that cannot be completed, with the real program, ffmpeg and kernel: a full disk, and
+// an ffmpeg that stops reading (SIGSTOP) while crystals gets SIGINT. Nothing incomplete may be
+// left under the final name or reported as written. The full disk is what the writer under
+// test sees and nothing else: ffmpeg runs under RLIMIT_FSIZE (with SIGXFSZ ignored, a write
+// past the limit fails with EFBIG as one to a full disk fails with ENOSPC), and crystals' own
+// PNGs go to a 16 KiB tmpfs in a mount namespace of the run's own (as root). A limit on
+// crystals itself would also limit the driver: Mesa 25's lavapipe backs device memory with
+// memfd files, and its first image past the limit is a SIGBUS.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -24,10 +27,12 @@ using namespace crystals::test;
 
 namespace {
 
+using Env = std::map<std::string, std::optional<std::string>>;
+
 #define EXPECT_CONTAINS(haystack, needle) \
     EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
-// Files may grow to 4 KiB: far less than any frame or video below, more than the log.
+// ffmpeg's files may grow to 4 KiB: far less than any video below.
 constexpr const char* kFileLimitBlocks = "8";  // of 512 bytes, as ulimit -f counts
 
 // The bytes in the pipe on standard input of `pid`, read through a new read end of the pipe
@@ -46,19 +51,47 @@ class Video : public testing::Test {
   protected:
     const fs::path& work() const { return dir_.path(); }
 
-    // `argv` under a shell that limits the size of every file it and its children write
-    // (ulimit -f) and ignores SIGXFSZ, so that such writes fail instead of killing them.
-    static std::vector<std::string> onAFullDisk(const std::vector<std::string>& argv) {
+    // A PATH whose ffmpeg is the real one under `ulimit -f` with SIGXFSZ ignored, so that
+    // its writes past the limit fail instead of killing it.
+    Env ffmpegOnAFullDisk() const {
+        const fs::path bin = work() / "bin";
+        fs::create_directories(bin);
+        const std::string real = whichFfmpeg();
+        std::ofstream(bin / "ffmpeg") << "#!/bin/sh\nulimit -f " << kFileLimitBlocks
+                                      << " && trap '' XFSZ && exec " << real << " \"$@\"\n";
+        fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+        const char* path = std::getenv("PATH");
+        return {{"PATH", bin.string() + ":" + (path ? path : "/usr/bin:/bin")}};
+    }
+
+    static std::string whichFfmpeg() {
+        for (const char* dir : {"/usr/bin", "/usr/local/bin", "/bin"})
+            if (fs::exists(fs::path(dir) / "ffmpeg")) return std::string(dir) + "/ffmpeg";
+        return "ffmpeg";
+    }
+
+    // `argv` run in `folder` of a 16 KiB tmpfs, mounted in a mount namespace of its own with an
+    // old one.png in it; the shell then lists the folder and prints one.png, after the run's
+    // own output: "status=N", "names: a b", "one.png: TEXT".
+    static std::vector<std::string> inAFullFolder(const std::vector<std::string>& argv) {
         std::vector<std::string> all = {
-            "/bin/sh", "-c",
-            std::string("ulimit -f ") + kFileLimitBlocks + " && trap '' XFSZ && exec \"$@\"", "sh"};
+            "unshare",
+            "--mount",
+            "--propagation",
+            "private",
+            "/bin/sh",
+            "-c",
+            "mkdir -p full && mount -t tmpfs -o size=16k crystals-full full && cd full && "
+            "echo old > one.png && \"$@\"; s=$?; echo \"status=$s\"; "
+            "echo \"names:\" $(ls -A | sort); echo \"one.png: $(cat one.png)\"",
+            "sh"};
         all.insert(all.end(), argv.begin(), argv.end());
         return all;
     }
 
-    std::pair<int, std::string> run(const std::vector<std::string>& argv) {
+    std::pair<int, std::string> run(const std::vector<std::string>& argv, Env env = {}) {
         const fs::path log = work() / "run.log";
-        const int status = crystals::test::run(argv, {.cwd = work(), .log = log});
+        const int status = crystals::test::run(argv, {.cwd = work(), .log = log, .env = env});
         return {status, readFile(log)};
     }
 
@@ -69,12 +102,12 @@ class Video : public testing::Test {
 };
 
 // ffmpeg 5 reports "Error writing trailer ... File too large" and exits 0 unless told
-// -xerror: the video must not be renamed into place nor reported.
+// -xerror (ffmpeg 7 exits non-zero): the video must not be renamed into place nor reported.
 TEST_F(Video, FullDiskVideoIsAnErrorQuotingFfmpegAndKeepsTheOldFile) {
     for (const std::string name : {"v.mp4", "v.webm", "v.gif"}) {
         writeOld(work() / name);
         const auto [status, log] =
-            run(onAFullDisk(headlessCommand({"--frames", "30", "--out", name})));
+            run(headlessCommand({"--frames", "30", "--out", name}), ffmpegOnAFullDisk());
         EXPECT_EQ(status, 1) << name << "\n" << log;
         EXPECT_CONTAINS(log, "cannot write \"" + name + "\"");
         EXPECT_CONTAINS(log, "ffmpeg said:");
@@ -88,19 +121,21 @@ TEST_F(Video, FullDiskVideoIsAnErrorQuotingFfmpegAndKeepsTheOldFile) {
 // The PNG writers likewise: no frame of a pattern, and no single PNG, is renamed into place
 // or reported when its write failed.
 TEST_F(Video, FullDiskPngsAreErrorsAndLeaveNoFrame) {
-    auto [status, log] = run(onAFullDisk(headlessCommand({"--frames", "3", "--out", "f-%d.png"})));
-    EXPECT_EQ(status, 1) << log;
-    EXPECT_CONTAINS(log, "File too large");
+    if (::geteuid() != 0) GTEST_SKIP() << "needs root: mounts a tmpfs in a namespace of its own";
+    auto [status, log] =
+        run(inAFullFolder(headlessCommand({"--frames", "3", "--out", "f-%d.png"})));
+    EXPECT_EQ(status, 0) << log;  // the shell's, after its report
+    EXPECT_CONTAINS(log, "status=1\n");
+    EXPECT_CONTAINS(log, "No space left on device");
     EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
-    EXPECT_EQ(namesIn(work()), std::set<std::string>{"run.log"});
+    EXPECT_CONTAINS(log, "names: one.png\n");  // no frame, no temporary
 
-    writeOld(work() / "one.png");
-    std::tie(status, log) = run(onAFullDisk(headlessCommand({"--out", "one.png"})));
-    EXPECT_EQ(status, 1) << log;
-    EXPECT_CONTAINS(log, "cannot write \"one.png\": File too large");
+    std::tie(status, log) = run(inAFullFolder(headlessCommand({"--out", "one.png"})));
+    EXPECT_CONTAINS(log, "status=1\n");
+    EXPECT_CONTAINS(log, "cannot write \"one.png\": No space left on device");
     EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
-    EXPECT_EQ(readFile(work() / "one.png"), "old");
-    EXPECT_TRUE(temporariesIn(work()).empty());
+    EXPECT_CONTAINS(log, "names: one.png\n");
+    EXPECT_CONTAINS(log, "one.png: old\n");
 }
 
 // An ffmpeg that stops reading (stopped, here) fills the pipe; SIGINT must still end the run
