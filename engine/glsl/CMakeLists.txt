@@ -7,6 +7,7 @@ set(glsl_sources
   gl_compile_check.cpp
   glslang_process.cpp
   interface_check.cpp
+  io_mapping.cpp
   linked_program.cpp
   preprocessor_tokens.cpp
   reflection.cpp
@@ -14,6 +15,7 @@ set(glsl_sources
   reflection_text.cpp
   spirv_generation.cpp
   spirv_interface.cpp
+  spirv_types.cpp
   spirv_validation.cpp
   std140_layout.cpp)
 crystals_add_layer(glsl

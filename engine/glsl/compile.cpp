@@ -1,7 +1,9 @@
-// compileProgram: glslang's front end, then SPIR-V whose interfaces are checked, and the
-// reflection completed from it.
+// compileProgram: glslang's front end, then SPIR-V given the program's resource layout, its
+// interfaces checked, and the reflection made from both.
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "glsl/compile_log.hpp"
@@ -9,6 +11,7 @@
 #include "glsl/gl_compile_check.hpp"
 #include "glsl/glslang_process.hpp"
 #include "glsl/interface_check.hpp"
+#include "glsl/io_mapping.hpp"
 #include "glsl/linked_program.hpp"
 #include "glsl/program.hpp"
 #include "glsl/reflection.hpp"
@@ -43,6 +46,30 @@ void checkExpansion(const Source& source) {
                            " tokens (nested #defines multiply); refused before compiling");
 }
 
+// The vertex stage's and the fragment stage's SPIR-V, with the resource layout of glsl/program.hpp.
+std::pair<std::vector<uint32_t>, std::vector<uint32_t>> mappedSpirv(
+    const detail::LinkedProgram& linked, const Source& vertex, const Source& fragment,
+    const StagePaths& paths) {
+    std::vector<uint32_t> vs = detail::generateSpirv(linked.program(), EShLangVertex, vertex.path);
+    std::vector<uint32_t> fs =
+        detail::generateSpirv(linked.program(), EShLangFragment, fragment.path);
+    try {
+        std::optional<detail::ExplicitLocations> declared;
+        if (detail::locationsCollide(vs, fs)) {
+            // Qualified and unqualified locations met: which are qualified is known from the
+            // same sources compiled without automatic locations.
+            const auto [qualifiedVs, qualifiedFs] =
+                detail::qualifiedLocationsSpirv(vertex, fragment);
+            declared = detail::explicitLocations(qualifiedVs, qualifiedFs);
+        }
+        detail::mapBindings(vs, fs, linked.usedUniforms(), linked.explicitBindings());
+        detail::mapLocations(vs, fs, declared ? &*declared : nullptr);
+    } catch (const std::runtime_error& e) {
+        throw CompileError(paths.both() + ": internal error: " + e.what());
+    }
+    return {std::move(vs), std::move(fs)};
+}
+
 }  // namespace
 
 Program compileProgram(const Source& vertex, const Source& fragment) {
@@ -55,16 +82,16 @@ Program compileProgram(const Source& vertex, const Source& fragment) {
     const detail::LinkedProgram linked(vertex, fragment, paths, messages);
 
     Program result;
-    result.reflection = detail::reflect(linked.program(), paths);
-    result.vertexSpirv = detail::generateSpirv(linked.program(), EShLangVertex, vertex.path);
-    result.fragmentSpirv = detail::generateSpirv(linked.program(), EShLangFragment, fragment.path);
+    std::tie(result.vertexSpirv, result.fragmentSpirv) =
+        mappedSpirv(linked, vertex, fragment, paths);
+    const detail::ModuleInterface vsInterface = interfaceOf(result.vertexSpirv, paths);
+    const detail::ModuleInterface fsInterface = interfaceOf(result.fragmentSpirv, paths);
+    result.reflection = detail::reflect(linked.program(), vsInterface, fsInterface, paths);
     // What a driver is given must be valid and bounded, whatever the source asked for.
     for (const auto& [spirv, path] : {std::pair{&result.vertexSpirv, &vertex.path},
                                       std::pair{&result.fragmentSpirv, &fragment.path}})
         if (const std::string problem = spirvProblem(*spirv); !problem.empty())
             throw CompileError(*path + ": " + problem);
-    const detail::ModuleInterface vsInterface = interfaceOf(result.vertexSpirv, paths);
-    const detail::ModuleInterface fsInterface = interfaceOf(result.fragmentSpirv, paths);
     detail::checkInterfaces(vsInterface, fsInterface, paths);
     result.reflection.fragmentOutputs = static_cast<uint32_t>(fsInterface.outputs.size());
     detail::applyBlockLayout(vsInterface, fsInterface, paths, result.reflection);

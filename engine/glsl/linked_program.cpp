@@ -1,10 +1,11 @@
 #include "glsl/linked_program.hpp"
 
-#include <glslang/MachineIndependent/iomapper.h>
 #include <glslang/Public/ResourceLimits.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
 
 #include <algorithm>
 
+#include "glsl/reflection.hpp"
 #include "glsl/std140_layout.hpp"
 
 namespace glsl::detail {
@@ -56,22 +57,57 @@ LinkedProgram::LinkedProgram(const Source& vertex, const Source& fragment, const
     const std::string linkLog = program_.getInfoLog();
     collectLog(linkLog, paths.both(), messages);
     throwUnless(linked && messages.errors.empty(), messages, paths.both() + ": link failed");
-    // TGlslIoMapper resolves the program as a whole: varyings are matched by name across the
-    // stages, a sampler used by both stages gets one binding. (The default TIoMapper maps each
-    // stage on its own, by declaration order.)
-    // It needs an explicit resolver (it dereferences it); the settings are the same in both
-    // stages, so the vertex stage's intermediate serves as the reference.
-    glslang::TDefaultGlslIoResolver resolver(*program_.getIntermediate(EShLangVertex));
-    glslang::TGlslIoMapper ioMapper;
-    const bool mapped = program_.mapIO(&resolver, &ioMapper);
+    // Reflected before the mapping, while a binding is still the one a qualifier gave.
+    if (!program_.buildReflection(EShReflectionDefault | EShReflectionAllBlockVariables |
+                                  EShReflectionAllIOVariables))
+        throw CompileError(paths.both() + ": reflection failed");
+    for (int i = 0; i < program_.getNumUniformVariables(); ++i) {
+        const std::string name = reflectedName(program_.getUniform(i).name);
+        usedUniforms_.insert(name);
+        if (program_.getUniform(i).getBinding() >= 0) explicitBindings_.insert(name);
+    }
+    // glslang's default mapper, each stage on its own: bindings in declaration order from the
+    // shifts above, locations in declaration order from 0. (Its whole-program mapper,
+    // TGlslIoMapper, is not public in glslang 12: io_mapping does that part on the SPIR-V.)
+    const bool mapped = program_.mapIO();
     const std::string mapLog = program_.getInfoLog();  // the link's log, then mapIO's
     collectLog(std::string_view(mapLog).substr(std::min(linkLog.size(), mapLog.size())),
                paths.both(), messages);
     throwUnless(mapped && messages.errors.empty(), messages,
                 paths.both() + ": mapping resources failed");
-    if (!program_.buildReflection(EShReflectionDefault | EShReflectionAllBlockVariables |
-                                  EShReflectionAllIOVariables))
-        throw CompileError(paths.both() + ": reflection failed");
+}
+
+}  // namespace glsl::detail
+
+namespace glsl::detail {
+
+std::pair<std::vector<uint32_t>, std::vector<uint32_t>> qualifiedLocationsSpirv(
+    const Source& vertex, const Source& fragment) {
+    // On Vulkan rules glslang requires every location once automatic mapping is off; GL's rules
+    // do not (the SPIR-V is generated all the same).
+    const char* texts[] = {vertex.text.c_str(), fragment.text.c_str()};
+    glslang::TShader shaders[] = {glslang::TShader(EShLangVertex),
+                                  glslang::TShader(EShLangFragment)};
+    glslang::TProgram program;  // declared after the shaders: destroyed first
+    for (int i = 0; i < 2; ++i) {
+        const EShLanguage stage = i == 0 ? EShLangVertex : EShLangFragment;
+        shaders[i].setStrings(&texts[i], 1);
+        shaders[i].setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientNone, 0);
+        shaders[i].setEnvTarget(glslang::EShTargetNone, glslang::EShTargetSpv_1_0);
+        if (!shaders[i].parse(GetDefaultResources(), 330, ECoreProfile, false, false,
+                              EShMsgDefault))
+            return {};
+        program.addShader(&shaders[i]);
+    }
+    if (!program.link(EShMsgDefault)) return {};
+    std::vector<uint32_t> spirv[2];
+    for (int i = 0; i < 2; ++i) {
+        glslang::SpvOptions options;
+        options.disableOptimizer = true;
+        glslang::GlslangToSpv(*program.getIntermediate(i == 0 ? EShLangVertex : EShLangFragment),
+                              spirv[i], &options);
+    }
+    return {std::move(spirv[0]), std::move(spirv[1])};
 }
 
 }  // namespace glsl::detail

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -27,6 +28,8 @@
 
 namespace glsl {
 
+// Every non-opaque type GLSL 3.30 has (matrices named as GLSL does: MatCxR has C columns of R
+// rows, Mat2 is mat2x2).
 enum class UniformType {
     Float,
     Int,
@@ -39,12 +42,26 @@ enum class UniformType {
     IVec3,
     IVec4,
     Mat3,
-    Mat4
+    Mat4,
+    UVec2,
+    UVec3,
+    UVec4,
+    BVec2,
+    BVec3,
+    BVec4,
+    Mat2,
+    Mat2x3,
+    Mat2x4,
+    Mat3x2,
+    Mat3x4,
+    Mat4x2,
+    Mat4x3
 };
 
-// One member of the uniform block, std140. A Bool is stored as a 32-bit unsigned integer (0 or 1).
-// A Mat3 is three columns of 3 floats, each column 16 bytes apart (size 48): it cannot be copied
-// from a tightly packed 3x3 float matrix (glm::mat3). Struct uniforms are rejected.
+// One member of the uniform block, std140. A Bool is stored as a 32-bit unsigned integer (0 or
+// 1), a BVecN as N of them. A matrix is its columns, each 16 bytes apart whatever its rows (a
+// Mat3 is 48 bytes, a Mat2 32): it cannot be copied from a tightly packed float matrix
+// (glm::mat3). Struct uniforms are rejected (the reflection names flat members only).
 struct Uniform {
     std::string name;
     UniformType type;
@@ -105,9 +122,9 @@ class CompileError : public std::runtime_error {
 // Thread-safe (calls are serialised); glslang's process initialisation is handled internally.
 Program compileProgram(const Source& vertex, const Source& fragment);
 
-// A line-oriented text format, version 1 (fields separated by one space, names are identifiers
+// A line-oriented text format, version 2 (fields separated by one space, names are identifiers
 // possibly followed by ".member" or "[N]"):
-//   crystals-reflection 1
+//   crystals-reflection 2
 //   block BINDING SIZE
 //   uniform NAME TYPE OFFSET SIZE ARRAY_COUNT ARRAY_STRIDE      (zero or more, block order)
 //   sampler NAME KIND BINDING                                   (zero or more)
@@ -115,6 +132,7 @@ Program compileProgram(const Source& vertex, const Source& fragment);
 //   outputs COUNT
 //   end
 // TYPE is uniformTypeName's, KIND is "sampler2D" or "samplerCube". Every line ends with '\n'.
+// Version 1 (before the types from UVec2 on) is read as well: its types are version 2's first 12.
 std::string serializeReflection(const Reflection& r);
 // Strict: any deviation from the format above, or an inconsistent value (a uniform outside the
 // block, a duplicate name or binding...), throws std::runtime_error("LABEL:LINE: message").
@@ -151,7 +169,8 @@ inline constexpr uint64_t kMaxSourceBytes = 32 * 1024;
 // input (the interface is only read once the validator accepted the module).
 std::string spirvProblem(const std::vector<uint32_t>& spirv);
 
-std::string_view uniformTypeName(UniformType);  // "float", "vec3", "mat4"...
-std::string_view samplerKindName(SamplerKind);  // "sampler2D", "samplerCube"
+std::string_view uniformTypeName(UniformType);  // "float", "vec3", "mat4", "mat2x3"...
+std::optional<UniformType> uniformTypeNamed(std::string_view name);  // its inverse
+std::string_view samplerKindName(SamplerKind);                       // "sampler2D", "samplerCube"
 
 }  // namespace glsl

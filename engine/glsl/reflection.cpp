@@ -1,12 +1,14 @@
-// A program's Reflection, from glslang's reflection of the linked program.
+// A program's Reflection: glslang's public reflection of the linked program says which uniforms
+// it uses (as GL would report them), the mapped SPIR-V modules what they are and where.
 #include "glsl/reflection.hpp"
 
-#include <glslang/Include/Types.h>
 #include <glslang/Public/ShaderLang.h>
 
 #include <algorithm>
 #include <optional>
+#include <set>
 
+#include "glsl/spirv_types.hpp"
 #include "glsl/std140_layout.hpp"
 
 namespace glsl {
@@ -24,59 +26,18 @@ const Sampler* Reflection::findSampler(std::string_view name) const {
 }
 
 namespace detail {
-namespace {
 
-bool startsWith(std::string_view s, std::string_view prefix) {
-    return s.substr(0, prefix.size()) == prefix;
-}
-
-std::optional<UniformType> valueType(const glslang::TType& t) {
-    using glslang::TBasicType;
-    const TBasicType basic = t.getBasicType();
-    if (t.isMatrix()) {
-        if (basic != glslang::EbtFloat || t.getMatrixCols() != t.getMatrixRows()) return {};
-        if (t.getMatrixCols() == 3) return UniformType::Mat3;
-        if (t.getMatrixCols() == 4) return UniformType::Mat4;
-        return {};
-    }
-    const int n = t.getVectorSize();
-    switch (basic) {
-        case glslang::EbtFloat:
-            if (n == 1) return UniformType::Float;
-            if (n == 2) return UniformType::Vec2;
-            if (n == 3) return UniformType::Vec3;
-            if (n == 4) return UniformType::Vec4;
-            return {};
-        case glslang::EbtInt:
-            if (n == 1) return UniformType::Int;
-            if (n == 2) return UniformType::IVec2;
-            if (n == 3) return UniformType::IVec3;
-            if (n == 4) return UniformType::IVec4;
-            return {};
-        case glslang::EbtUint:
-            return n == 1 ? std::optional(UniformType::UInt) : std::nullopt;
-        case glslang::EbtBool:
-            return n == 1 ? std::optional(UniformType::Bool) : std::nullopt;
-        default:
-            return {};
-    }
-}
-
-// Reflection names arrays "a[0]": the engine looks them up as "a".
-std::string baseName(std::string name) {
+std::string reflectedName(std::string name) {
     if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0)
         name.resize(name.size() - 3);
     return name;
 }
 
-// The GLSL spelling of a type, for messages.
-std::string typeName(const glslang::TType& type) {
-    std::string name = type.getBasicType() == glslang::EbtSampler
-                           ? type.getSampler().getString().c_str()
-                           : type.getCompleteString(true, false, false).c_str();
-    name.erase(0, name.find_first_not_of(' '));
-    return name;
-}
+namespace {
+
+// GL's type enums for bool, bvec2, bvec3, bvec4 (glslang's reflection reports GL types): SPIR-V
+// stores them as uint and uvecN.
+constexpr int kGlBool = 0x8B56, kGlBoolVec4 = 0x8B59;
 
 // The file of the first stage in `stages`.
 const std::string& pathOf(const StagePaths& paths, EShLanguageMask stages) {
@@ -105,107 +66,131 @@ int defaultBlockIndex(const glslang::TProgram& program, const StagePaths& paths,
     return blockIndex;
 }
 
-std::optional<Sampler> samplerOf(const glslang::TObjectReflection& u, const glslang::TType& type,
-                                 const std::string& name, const std::string& path, Errors& errors) {
-    const glslang::TSampler& s = type.getSampler();
-    std::optional<SamplerKind> kind;
-    if (s.isCombined() && !s.isShadow() && !s.isArrayed() && !s.isMultiSample() &&
-        s.getBasicType() == glslang::EbtFloat && !type.isArray()) {
-        if (s.dim == glslang::Esd2D) kind = SamplerKind::Sampler2D;
-        if (s.dim == glslang::EsdCube) kind = SamplerKind::SamplerCube;
-    }
-    if (type.isArray()) {
-        errors.push_back(path + ": sampler '" + name + "': arrays of samplers are not supported");
-        return {};
-    }
-    if (!kind) {
-        errors.push_back(path + ": sampler '" + name + "': type " + typeName(type) +
-                         " is not supported (sampler2D and samplerCube are)");
-        return {};
-    }
-    const int binding = u.getBinding();
-    if (binding < 1) {
-        errors.push_back(path + ": internal error: sampler '" + name + "' got binding " +
-                         std::to_string(binding));
-        return {};
-    }
-    return Sampler{name, *kind, static_cast<uint32_t>(binding)};
+// The member `name` of the uniform block (the link gives every stage that has one the same).
+const BlockMember* blockMember(const ModuleInterface& vs, const ModuleInterface& fs,
+                               const std::string& name) {
+    for (const ModuleInterface* m : {&vs, &fs})
+        for (const UniformBlock& b : m->uniformBlocks)
+            if (b.typeName == kUniformBlockName)
+                for (const BlockMember& member : b.members)
+                    if (member.name == name) return &member;
+    return nullptr;
 }
 
-// A member of the default uniform block.
-std::optional<Uniform> uniformOf(const glslang::TObjectReflection& u, const glslang::TType& type,
-                                 const std::string& name, const std::string& path, Errors& errors) {
+// The GLSL spelling of a member's type, for messages: "mat2x2", "double[3]".
+std::string spelling(const BlockMember& m) {
+    std::string name = glslangSpelling(m.type);
+    if (m.arrayStride == 0) return name;
+    std::string dims(1, '[');
+    dims += std::to_string(m.arrayCount);
+    dims += ']';
+    return name.insert(std::min(name.find('['), name.size()), dims);
+}
+
+// A member of the default uniform block, its type from the SPIR-V: a bool is a uint there.
+std::optional<Uniform> uniformOf(const glslang::TObjectReflection& u, const std::string& name,
+                                 const BlockMember* m, const std::string& path, Errors& errors) {
+    const std::string what = path + ": uniform '" + name + "': ";
     if (name.find('.') != std::string::npos) {
-        errors.push_back(path + ": uniform '" + name + "': struct uniforms are not supported");
+        errors.push_back(what + "struct uniforms are not supported");
         return {};
     }
-    const std::optional<UniformType> vt = valueType(type);
-    if (!vt || type.isArrayOfArrays()) {
-        errors.push_back(path + ": uniform '" + name + "': type " + typeName(type) +
-                         " is not supported");
+    if (!m) {
+        errors.push_back(path + ": internal error: uniform '" + name +
+                         "' is not in the SPIR-V's uniform block");
         return {};
     }
-    Uniform out{name, *vt, static_cast<uint32_t>(u.offset), std140Size(*vt), 1, 0};
-    if (type.isArray()) {
-        if (type.isUnsizedArray()) {
-            errors.push_back(path + ": uniform '" + name + "': unsized arrays are not supported");
-            return {};
-        }
-        // The stride is taken from the SPIR-V (applyBlockLayout): glslang's reflection reports 4
-        // for a float array where std140 (and the module) has 16.
-        out.arrayCount = static_cast<uint32_t>(type.getOuterArraySize());
+    std::optional<UniformType> type = uniformTypeNamed(m->type);
+    if (type && u.glDefineType >= kGlBool && u.glDefineType <= kGlBoolVec4) {
+        static constexpr UniformType kBools[] = {UniformType::Bool, UniformType::BVec2,
+                                                 UniformType::BVec3, UniformType::BVec4};
+        type = kBools[u.glDefineType - kGlBool];
     }
-    return out;
+    if (!type) {
+        errors.push_back(what + "type " + spelling(*m) + " is not supported");
+        return {};
+    }
+    // The stride (and so the size of an array) is the SPIR-V's (applyBlockLayout).
+    const uint32_t count = m->arrayStride != 0 ? m->arrayCount : 1;
+    return Uniform{name, *type, static_cast<uint32_t>(u.offset), std140Size(*type), count, 0};
 }
 
-std::optional<VertexInput> vertexInputOf(const glslang::TObjectReflection& in,
-                                         const glslang::TType& type, const std::string& path,
-                                         Errors& errors) {
-    const std::optional<UniformType> vt = valueType(type);
-    if (!vt || type.isMatrix() || type.isArray() || *vt == UniformType::Bool) {
-        errors.push_back(path + ": vertex input '" + in.name + "': type " + typeName(type) +
-                         " is not supported");
-        return {};
+// The samplers of a module the program uses (as glslang's reflection says: the module also
+// declares those it does not), those of a stage before it (`seen`) left out.
+void addSamplers(const ModuleInterface& m, const std::string& path,
+                 const std::set<std::string>& used, std::set<std::string>& seen, Reflection& r,
+                 Errors& errors) {
+    for (const SamplerVariable& s : m.samplers) {
+        if (!used.count(s.name) || !seen.insert(s.name).second) continue;
+        const std::string what = path + ": sampler '" + s.name + "': ";
+        if (s.isArray) {
+            errors.push_back(what + "arrays of samplers are not supported");
+        } else if (s.kind.empty()) {
+            errors.push_back(what + "type " + s.type +
+                             " is not supported (sampler2D and samplerCube are)");
+        } else if (!s.hasBinding || s.set != 0 || s.binding < 1) {
+            errors.push_back(path + ": internal error: sampler '" + s.name + "' got binding " +
+                             (s.hasBinding ? std::to_string(s.binding) : std::string("none")));
+        } else {
+            const SamplerKind kind =
+                s.kind == "samplerCube" ? SamplerKind::SamplerCube : SamplerKind::Sampler2D;
+            r.samplers.push_back(Sampler{s.name, kind, s.binding});
+        }
     }
-    if (!type.getQualifier().hasLocation()) {
-        errors.push_back(path + ": internal error: vertex input '" + in.name + "' has no location");
-        return {};
+}
+
+bool isVertexInputType(UniformType t) {
+    using T = UniformType;
+    for (const T ok : {T::Float, T::Int, T::UInt, T::Vec2, T::Vec3, T::Vec4, T::IVec2, T::IVec3,
+                       T::IVec4, T::UVec2, T::UVec3, T::UVec4})
+        if (t == ok) return true;
+    return false;
+}
+
+void addVertexInputs(const ModuleInterface& vs, const std::string& path, Reflection& r,
+                     Errors& errors) {
+    for (const InterfaceVariable& in : vs.inputs) {
+        const std::optional<UniformType> type = uniformTypeNamed(in.type);
+        if (!type || !isVertexInputType(*type)) {
+            errors.push_back(path + ": vertex input '" + in.name + "': type " +
+                             glslangSpelling(in.type) + " is not supported");
+        } else if (!in.hasLocation) {
+            errors.push_back(path + ": internal error: vertex input '" + in.name +
+                             "' has no location");
+        } else {
+            r.vertexInputs.push_back(VertexInput{in.name, in.location, *type});
+        }
     }
-    return VertexInput{in.name, type.getQualifier().layoutLocation, *vt};
 }
 
 }  // namespace
 
-Reflection reflect(const glslang::TProgram& program, const StagePaths& paths) {
+Reflection reflect(const glslang::TProgram& program, const ModuleInterface& vs,
+                   const ModuleInterface& fs, const StagePaths& paths) {
     Errors errors;
     Reflection r;
     const int blockIndex = defaultBlockIndex(program, paths, r, errors);
+    std::set<std::string> opaque, used;  // the modules' samplers (reflected from them below)
+    for (const ModuleInterface* m : {&vs, &fs})
+        for (const SamplerVariable& s : m->samplers) opaque.insert(s.name);
 
     for (int i = 0; i < program.getNumUniformVariables(); ++i) {
         const glslang::TObjectReflection& u = program.getUniform(i);
-        const glslang::TType* type = u.getType();
-        if (!type) continue;
-        const std::string name = baseName(u.name);
+        const std::string name = reflectedName(u.name);
         const std::string& path = pathOf(paths, u.stages);
-        if (type->getBasicType() == glslang::EbtSampler) {
-            if (auto s = samplerOf(u, *type, name, path, errors))
-                r.samplers.push_back(std::move(*s));
-        } else if (u.index == blockIndex && blockIndex >= 0) {
-            if (auto m = uniformOf(u, *type, name, path, errors))
+        used.insert(name);
+        if (opaque.count(name)) continue;
+        if (u.index == blockIndex && blockIndex >= 0) {
+            if (auto m = uniformOf(u, name, blockMember(vs, fs, name), path, errors))
                 r.uniforms.push_back(std::move(*m));
         } else if (u.index < 0) {  // a member of a user block was reported with its block
             errors.push_back(path + ": uniform '" + name + "': only loose uniforms are supported");
         }
     }
-
-    for (int i = 0; i < program.getNumPipeInputs(); ++i) {
-        const glslang::TObjectReflection& in = program.getPipeInput(i);
-        const glslang::TType* type = in.getType();
-        if (!type || type->isBuiltIn() || startsWith(in.name, "gl_")) continue;
-        if (auto v = vertexInputOf(in, *type, paths.vertex, errors))
-            r.vertexInputs.push_back(std::move(*v));
-    }
-
+    std::set<std::string> seen;
+    addSamplers(vs, paths.vertex, used, seen, r, errors);
+    addSamplers(fs, paths.fragment, used, seen, r, errors);
+    addVertexInputs(vs, paths.vertex, r, errors);
     if (!errors.empty()) throw CompileError(errors);
 
     std::stable_sort(r.uniforms.begin(), r.uniforms.end(),

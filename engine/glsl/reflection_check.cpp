@@ -17,20 +17,26 @@ std::string str(uint32_t v) {
     return std::to_string(v);
 }
 
-// The std140 size of a member (a scalar, vector, mat3, mat4 or an array), from its SPIR-V type.
+// The std140 size of a member (a scalar, vector, matrix or an array), from its SPIR-V type: a
+// matrix "matC" or "matCxR" is C columns 16 bytes apart.
 uint32_t memberSize(const BlockMember& m) {
     if (m.arrayStride != 0) return m.arrayCount * m.arrayStride;
-    if (m.type == "mat3") return 48;
-    if (m.type == "mat4") return 64;
+    if (m.type.rfind("mat", 0) == 0 && m.type.size() >= 4)
+        return 16u * static_cast<uint32_t>(m.type[3] - '0');
     const size_t vec = m.type.find("vec");
     if (vec != std::string::npos && m.type.size() == vec + 4)
         return 4u * static_cast<uint32_t>(m.type[vec + 3] - '0');
     return 4;
 }
 
-// A Bool uniform is a uint in SPIR-V.
+// A Bool uniform is a uint in SPIR-V, a BVecN a uvecN.
 std::string spirvTypeOf(UniformType t) {
-    return t == UniformType::Bool ? "uint" : std::string(uniformTypeName(t));
+    const std::string name(uniformTypeName(t));
+    if (name == "bool") return "uint";
+    if (name.rfind("bvec", 0) != 0) return name;
+    std::string unsignedName = name;
+    unsignedName[0] = 'u';
+    return unsignedName;
 }
 
 using Blocks = std::vector<const detail::UniformBlock*>;

@@ -1,4 +1,4 @@
-// The "crystals-reflection 1" text format (see glsl/program.hpp).
+// The "crystals-reflection 2" text format (see glsl/program.hpp); version 1 is read too.
 #include <array>
 #include <charconv>
 #include <set>
@@ -9,21 +9,24 @@
 namespace glsl {
 namespace {
 
-constexpr std::string_view kHeader = "crystals-reflection 1";
+constexpr std::string_view kHeader = "crystals-reflection 2";
+constexpr std::string_view kHeaderVersion1 = "crystals-reflection 1";
+constexpr size_t kVersion1Types = 12;  // version 1 knew kTypeNames' first 12
 
-constexpr std::array<std::pair<UniformType, std::string_view>, 12> kTypeNames{{
-    {UniformType::Float, "float"},
-    {UniformType::Int, "int"},
-    {UniformType::UInt, "uint"},
-    {UniformType::Bool, "bool"},
-    {UniformType::Vec2, "vec2"},
-    {UniformType::Vec3, "vec3"},
-    {UniformType::Vec4, "vec4"},
-    {UniformType::IVec2, "ivec2"},
-    {UniformType::IVec3, "ivec3"},
-    {UniformType::IVec4, "ivec4"},
-    {UniformType::Mat3, "mat3"},
-    {UniformType::Mat4, "mat4"},
+constexpr std::array<std::pair<UniformType, std::string_view>, 25> kTypeNames{{
+    {UniformType::Float, "float"},   {UniformType::Int, "int"},
+    {UniformType::UInt, "uint"},     {UniformType::Bool, "bool"},
+    {UniformType::Vec2, "vec2"},     {UniformType::Vec3, "vec3"},
+    {UniformType::Vec4, "vec4"},     {UniformType::IVec2, "ivec2"},
+    {UniformType::IVec3, "ivec3"},   {UniformType::IVec4, "ivec4"},
+    {UniformType::Mat3, "mat3"},     {UniformType::Mat4, "mat4"},
+    {UniformType::UVec2, "uvec2"},   {UniformType::UVec3, "uvec3"},
+    {UniformType::UVec4, "uvec4"},   {UniformType::BVec2, "bvec2"},
+    {UniformType::BVec3, "bvec3"},   {UniformType::BVec4, "bvec4"},
+    {UniformType::Mat2, "mat2"},     {UniformType::Mat2x3, "mat2x3"},
+    {UniformType::Mat2x4, "mat2x4"}, {UniformType::Mat3x2, "mat3x2"},
+    {UniformType::Mat3x4, "mat3x4"}, {UniformType::Mat4x2, "mat4x2"},
+    {UniformType::Mat4x3, "mat4x3"},
 }};
 
 bool isIdentStart(char c) {
@@ -65,7 +68,10 @@ class Parser {
     Reflection run() {
         Reflection r;
         if (!nextLine()) error("empty input, expected '" + std::string(kHeader) + "'");
-        if (line_ != kHeader) error("expected '" + std::string(kHeader) + "'");
+        if (line_ == kHeaderVersion1)
+            knownTypes_ = kVersion1Types;
+        else if (line_ != kHeader)
+            error("expected '" + std::string(kHeader) + "' (or version 1)");
 
         expectLine("block");
         split("block", 3);
@@ -213,9 +219,10 @@ class Parser {
     }
 
     UniformType type(size_t index) const {
-        for (const auto& [t, n] : kTypeNames)
-            if (n == fields_[index]) return t;
-        error("field 'type': unknown type '" + std::string(fields_[index]) + "'");
+        for (size_t i = 0; i < knownTypes_; ++i)
+            if (kTypeNames[i].second == fields_[index]) return kTypeNames[i].first;
+        error("field 'type': unknown type '" + std::string(fields_[index]) + "'" +
+              (knownTypes_ < kTypeNames.size() ? " in version 1" : ""));
     }
 
     std::string name(size_t index, std::set<std::string, std::less<>>& seen) const {
@@ -232,6 +239,7 @@ class Parser {
     size_t lineNo_ = 0;
     std::string_view line_;
     std::vector<std::string_view> fields_;
+    size_t knownTypes_ = kTypeNames.size();
 };
 
 }  // namespace
@@ -240,6 +248,12 @@ std::string_view uniformTypeName(UniformType type) {
     for (const auto& [t, n] : kTypeNames)
         if (t == type) return n;
     return "?";
+}
+
+std::optional<UniformType> uniformTypeNamed(std::string_view name) {
+    for (const auto& [t, n] : kTypeNames)
+        if (n == name) return t;
+    return std::nullopt;
 }
 
 std::string_view samplerKindName(SamplerKind kind) {

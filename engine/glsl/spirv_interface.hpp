@@ -11,14 +11,14 @@ struct InterfaceVariable {
     std::string name;  // OpName; empty when the module carries none
     bool hasLocation = false;
     uint32_t location = 0;
-    std::string type;  // "float", "vec2", "ivec3"...; "" for any other type
+    std::string type;  // "float", "vec2", "mat3", "float[2]"... (spirv_types); "" for a struct
 };
 
 struct BlockMember {
     std::string name;
     uint32_t offset = 0;
     uint32_t arrayStride = 0;  // 0 when the member is not an array
-    std::string type;          // "float", "uint", "vec3", "mat4"...; "" for any other type
+    std::string type;          // of an element: "float", "uint", "mat2x3"... (spirv_types)
     uint32_t arrayCount = 1;   // 1 when the member is not an array
     bool operator==(const BlockMember&) const = default;
 };
@@ -30,12 +30,15 @@ struct UniformBlock {
     std::vector<BlockMember> members;  // in member order
 };
 
-// A UniformConstant variable of a sampled-image type.
+// A UniformConstant variable of an image type: a sampler (sampled image), a storage image, or an
+// array of either.
 struct SamplerVariable {
     std::string name;
     bool hasBinding = false;
     uint32_t set = 0, binding = 0;
-    std::string kind;  // "sampler2D", "samplerCube"; "" for another dimension
+    std::string kind;  // "sampler2D", "samplerCube"; "" for any other type
+    std::string type;  // the element type as GLSL spells it: "sampler2DShadow", "image2D"...
+    bool isArray = false;
 };
 
 struct ModuleInterface {

@@ -13,16 +13,31 @@ uint32_t std140Size(UniformType t) {
             return 4;
         case UniformType::Vec2:
         case UniformType::IVec2:
+        case UniformType::UVec2:
+        case UniformType::BVec2:
             return 8;
         case UniformType::Vec3:
         case UniformType::IVec3:
+        case UniformType::UVec3:
+        case UniformType::BVec3:
             return 12;
         case UniformType::Vec4:
         case UniformType::IVec4:
+        case UniformType::UVec4:
+        case UniformType::BVec4:
             return 16;
+        // A column-major matrix is an array of its columns, each rounded up to a vec4.
+        case UniformType::Mat2:
+        case UniformType::Mat2x3:
+        case UniformType::Mat2x4:
+            return 32;
         case UniformType::Mat3:
+        case UniformType::Mat3x2:
+        case UniformType::Mat3x4:
             return 48;
         case UniformType::Mat4:
+        case UniformType::Mat4x2:
+        case UniformType::Mat4x3:
             return 64;
     }
     return 0;

@@ -24,7 +24,7 @@ constexpr std::string_view kUsage =
     "usage: glslbake --name NAME --vert FILE --frag FILE --out-dir DIR\n"
     "\n"
     "Compiles an OpenGL 3.3 core vertex + fragment shader pair to Vulkan 1.1 SPIR-V and writes\n"
-    "  DIR/NAME.vert.spv  DIR/NAME.frag.spv  DIR/NAME.reflect (crystals-reflection 1 text)\n"
+    "  DIR/NAME.vert.spv  DIR/NAME.frag.spv  DIR/NAME.reflect (crystals-reflection 2 text)\n"
     "Exit status: 0 on success, 1 on a compile or I/O error, 2 on a usage error.\n";
 
 struct IoError {

@@ -11,6 +11,6 @@ target_compile_definitions(glsl_test_support PUBLIC
     CRYSTALS_SHADER_SOURCE_DIR="${CRYSTALS_SHADER_SOURCE_DIR}"
     SPIRV_VAL_EXECUTABLE="${SPIRV_VAL_EXECUTABLE}" SPIRV_DIS_EXECUTABLE="${SPIRV_DIS_EXECUTABLE}")
 
-foreach(module compile reflection_text reflection_check)
+foreach(module compile layout reflection_text reflection_check)
   crystals_add_gtest(glsl_${module}_test SOURCES ${module}_test.cpp LIBS glsl_test_support ASAN)
 endforeach()

@@ -368,8 +368,6 @@ TEST(Errors, UnsupportedDeclarationsNameTheFile) {
          "test/a.frag: sampler 't': arrays of samplers are not supported"},
         {"uniform sampler2DShadow s;\nvoid main() { c = vec4(texture(s, vec3(0.0))); }\n",
          "test/a.frag: sampler 's': type sampler2DShadow is not supported"},
-        {"uniform mat2 m;\nvoid main() { c = vec4(m[0], 0.0, 1.0); }\n",
-         "test/a.frag: uniform 'm': type mat2x2 is not supported"},
     };
     for (const auto& [body, expected] : cases) {
         const std::string frag = std::string("#version 330 core\nout vec4 c;\n") + body;

@@ -1,4 +1,4 @@
-// The "crystals-reflection 1" text format: round trips and strict rejection.
+// The "crystals-reflection 2" text format: round trips, version 1 read, strict rejection.
 #include <gtest/gtest.h>
 
 #include "glsl/program.hpp"
@@ -30,7 +30,7 @@ glsl::Reflection sample() {
 TEST(ReflectionText, DocumentedFormat) {
     const std::string text = glsl::serializeReflection(sample());
     EXPECT_EQ(text,
-              "crystals-reflection 1\n"
+              "crystals-reflection 2\n"
               "block 0 160\n"
               "uniform model mat4 0 64 1 0\n"
               "uniform normalMatrix mat3 64 48 1 0\n"
@@ -69,21 +69,43 @@ TEST(ReflectionText, RoundTripOfTheBuiltinPrograms) {
 }
 
 TEST(ReflectionText, TypeNames) {
+    using T = UniformType;
     const std::pair<UniformType, const char*> names[] = {
-        {UniformType::Float, "float"}, {UniformType::Int, "int"},     {UniformType::UInt, "uint"},
-        {UniformType::Bool, "bool"},   {UniformType::Vec2, "vec2"},   {UniformType::Vec3, "vec3"},
-        {UniformType::Vec4, "vec4"},   {UniformType::IVec2, "ivec2"}, {UniformType::IVec3, "ivec3"},
-        {UniformType::IVec4, "ivec4"}, {UniformType::Mat3, "mat3"},   {UniformType::Mat4, "mat4"},
+        {T::Float, "float"},   {T::Int, "int"},       {T::UInt, "uint"},     {T::Bool, "bool"},
+        {T::Vec2, "vec2"},     {T::Vec3, "vec3"},     {T::Vec4, "vec4"},     {T::IVec2, "ivec2"},
+        {T::IVec3, "ivec3"},   {T::IVec4, "ivec4"},   {T::Mat3, "mat3"},     {T::Mat4, "mat4"},
+        {T::UVec2, "uvec2"},   {T::UVec3, "uvec3"},   {T::UVec4, "uvec4"},   {T::BVec2, "bvec2"},
+        {T::BVec3, "bvec3"},   {T::BVec4, "bvec4"},   {T::Mat2, "mat2"},     {T::Mat2x3, "mat2x3"},
+        {T::Mat2x4, "mat2x4"}, {T::Mat3x2, "mat3x2"}, {T::Mat3x4, "mat3x4"}, {T::Mat4x2, "mat4x2"},
+        {T::Mat4x3, "mat4x3"},
     };
     for (const auto& [type, name] : names) {
         EXPECT_EQ(glsl::uniformTypeName(type), name);
+        EXPECT_EQ(glsl::uniformTypeNamed(name), type);
         glsl::Reflection r;
         r.uniformBlockSize = 64;
         r.uniforms = {{"u", type, 0, 4, 1, 0}};
         EXPECT_EQ(glsl::parseReflection(glsl::serializeReflection(r), "t").uniforms[0].type, type);
     }
+    EXPECT_EQ(glsl::uniformTypeNamed("mat2x2"), std::nullopt);  // GLSL's other name: not ours
     EXPECT_EQ(glsl::samplerKindName(SamplerKind::Sampler2D), "sampler2D");
     EXPECT_EQ(glsl::samplerKindName(SamplerKind::SamplerCube), "samplerCube");
+}
+
+// Archives baked before version 2 still load: version 1 is version 2 with the first 12 types.
+TEST(ReflectionText, Version1IsReadWithItsOwnTypes) {
+    std::string v1 = glsl::serializeReflection(sample());
+    v1.replace(0, std::string("crystals-reflection 2").size(), "crystals-reflection 1");
+    EXPECT_EQ(glsl::parseReflection(v1, "old.reflect"), sample());
+    const size_t at = v1.find("uniform normalMatrix mat3");
+    v1.replace(at, std::string("uniform normalMatrix mat3").size(), "uniform normalMatrix mat2");
+    try {
+        glsl::parseReflection(v1, "old.reflect");
+        ADD_FAILURE() << "a version 2 type accepted in version 1";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "old.reflect:4: field 'type': unknown type 'mat2' in version 1");
+    }
 }
 
 struct Malformed {
@@ -112,7 +134,7 @@ std::string withLine(int line, const std::string& replacement) {
 TEST(ReflectionText, RejectsMalformedInputNamingLabelAndLine) {
     const Malformed cases[] = {
         {"empty", "", 1, "empty"},
-        {"wrong header", withLine(1, "crystals-reflection 2\n"), 1, "crystals-reflection 1"},
+        {"wrong header", withLine(1, "crystals-reflection 3\n"), 1, "crystals-reflection 2"},
         {"missing block", withLine(2, ""), 2, "block"},
         {"block field count", withLine(2, "block 0\n"), 2, "fields"},
         {"block size not a number", withLine(2, "block 0 big\n"), 2, "size"},
@@ -120,7 +142,7 @@ TEST(ReflectionText, RejectsMalformedInputNamingLabelAndLine) {
         {"negative number", withLine(3, "uniform model mat4 -1 64 1 0\n"), 3, "offset"},
         {"leading zero", withLine(3, "uniform model mat4 00 64 1 0\n"), 3, "offset"},
         {"number overflow", withLine(3, "uniform model mat4 99999999999 64 1 0\n"), 3, "offset"},
-        {"unknown type", withLine(4, "uniform normalMatrix mat2 64 48 1 0\n"), 4, "type"},
+        {"unknown type", withLine(4, "uniform normalMatrix dmat3 64 48 1 0\n"), 4, "type"},
         {"extra field", withLine(3, "uniform model mat4 0 64 1 0 7\n"), 3, "fields"},
         {"double space", withLine(3, "uniform model  mat4 0 64 1 0\n"), 3, "field"},
         {"trailing space", withLine(3, "uniform model mat4 0 64 1 0 \n"), 3, "field"},

@@ -29,7 +29,7 @@ TEST(Glslbake, WritesTheThreeFiles) {
         EXPECT_EQ(shader_test::validateSpirv(spirv), "") << stage;
     }
     const std::string text = shader_test::readText(out / "crystal.reflect");
-    EXPECT_EQ(text.rfind("crystals-reflection 1\n", 0), 0u);
+    EXPECT_EQ(text.rfind("crystals-reflection 2\n", 0), 0u);
     const glsl::Reflection reflection = glsl::parseReflection(text, "crystal.reflect");
     EXPECT_NE(reflection.findUniform("normalMatrix"), nullptr);
     EXPECT_NE(reflection.findSampler("skybox"), nullptr);
