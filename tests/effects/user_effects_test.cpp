@@ -185,6 +185,22 @@ TEST_F(UserEffects, UnknownUniformsReadZeroAndAreListedOnce) {
     expectMatch(loadPng(workDir() / "unknown.png"), plain(), "unknown");
 }
 
+// Issue 34: a mat2 refused the whole effect. Every non-opaque type loads and reads zero, from a
+// run-time compile and from resgen bake's archive.
+TEST_F(UserEffects, UniformsOfEveryTypeReadZero) {
+    const RunResult loaded = runCrystals("every_type", {"--effect", effect("every_type.frag")});
+    ASSERT_EQ(loaded.status, 0) << loaded.log;
+    expectMatch(loadPng(workDir() / "every_type.png"), plain(), "every_type");
+    const fs::path archive = workDir() / "every_type.res";
+    const int baked = run({RESGEN_BIN, "bake", "--name", "every_type", "--frag",
+                           effect("every_type.frag"), "-o", archive.string()},
+                          {.cwd = workDir(), .log = workDir() / "every_type_bake.log"});
+    ASSERT_EQ(baked, 0) << readFile(workDir() / "every_type_bake.log");
+    expectMatch(
+        render("every_type_baked", {"--assets", archive.string(), "--effects", "every_type"}),
+        plain(), "every_type_baked");
+}
+
 TEST_F(UserEffects, UnusedUniformsAreAllowed) {
     const RunResult run = runCrystals("unused", {"--effect", effect("unused_uniform.frag")});
     ASSERT_EQ(run.status, 0) << run.log;
