@@ -57,10 +57,13 @@ std::pair<std::vector<uint32_t>, std::vector<uint32_t>> mappedSpirv(
         std::optional<detail::ExplicitLocations> declared;
         if (detail::locationsCollide(vs, fs)) {
             // Qualified and unqualified locations met: which are qualified is known from the
-            // same sources compiled without automatic locations.
+            // same sources compiled without automatic locations (if glslang refuses that, all
+            // are allocated as unqualified ones: the stages still agree).
             const auto [qualifiedVs, qualifiedFs] =
                 detail::qualifiedLocationsSpirv(vertex, fragment);
-            declared = detail::explicitLocations(qualifiedVs, qualifiedFs);
+            declared = qualifiedVs.empty() || qualifiedFs.empty()
+                           ? detail::ExplicitLocations{}
+                           : detail::explicitLocations(qualifiedVs, qualifiedFs);
         }
         detail::mapBindings(vs, fs, linked.usedUniforms(), linked.explicitBindings());
         detail::mapLocations(vs, fs, declared ? &*declared : nullptr);
