@@ -143,10 +143,10 @@ Reflection parseReflection(std::string_view text, std::string_view label);
 // empty when they agree. Checked both ways (everything a module uses is declared, everything
 // declared is in a module): the uniform block (present or absent, its set, binding and size,
 // each member's name, offset, type, array count and stride), each sampler's name, set, binding
-// and kind, the vertex inputs' names, locations and types, the number of fragment outputs; and
-// the stages' own interface: each fragment input written by a vertex output at its location
-// with its type, the fragment output at location 0. Throws std::runtime_error on a malformed
-// module.
+// and kind (of those a module samples: glslang declares unused ones too, outside the layout), the
+// vertex inputs' names, locations and types, the number of fragment outputs; and the stages' own
+// interface: each fragment input written by a vertex output at its location with its type, the
+// fragment output at location 0. Throws std::runtime_error on a malformed module.
 std::vector<std::string> reflectionMismatches(const Reflection& r,
                                               const std::vector<uint32_t>& vertexSpirv,
                                               const std::vector<uint32_t>& fragmentSpirv);

@@ -130,6 +130,7 @@ void checkSamplers(const Reflection& r, const ModuleInterface& vs, const ModuleI
     std::map<std::string, const SamplerVariable*> declared;
     for (const ModuleInterface* m : {&vs, &fs})
         for (const SamplerVariable& s : m->samplers) {
+            if (!s.used) continue;  // declared, never sampled: no descriptor is read for it
             const auto [at, added] = declared.emplace(s.name, &s);
             if (!added && (at->second->binding != s.binding || at->second->set != s.set))
                 out.push_back("sampler '" + s.name + "': binding " + str(at->second->binding) +

@@ -13,7 +13,11 @@ namespace {
 constexpr uint32_t kMagic = 0x07230203;
 constexpr uint32_t kOpName = 5;
 constexpr uint32_t kOpMemberName = 6;
+constexpr uint32_t kOpFunctionCall = 57;
 constexpr uint32_t kOpVariable = 59;
+constexpr uint32_t kOpLoad = 61;
+constexpr uint32_t kOpAccessChain = 65;
+constexpr uint32_t kOpInBoundsAccessChain = 66;
 constexpr uint32_t kOpDecorate = 71;
 constexpr uint32_t kOpMemberDecorate = 72;
 constexpr uint32_t kDecorationBlock = 2;
@@ -44,6 +48,7 @@ struct ModuleFacts {
     std::map<std::pair<uint32_t, uint32_t>, std::string> memberNames;  // (struct, index)
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> memberOffsets;   // (struct, index)
     std::vector<Variable> variables;
+    std::set<uint32_t> referenced;  // ids a function's code loads, indexes or passes on
     SpirvTypes types;
 
     void decorate(const uint32_t* op, uint32_t wordCount) {
@@ -77,6 +82,14 @@ struct ModuleFacts {
                 break;
             case kOpTypePointer:
                 if (wordCount >= 4) pointee[op[1]] = op[3];
+                break;
+            case kOpLoad:
+            case kOpAccessChain:
+            case kOpInBoundsAccessChain:
+                if (wordCount >= 4) referenced.insert(op[3]);
+                break;
+            case kOpFunctionCall:
+                for (uint32_t i = 4; i < wordCount; ++i) referenced.insert(op[i]);
                 break;
             case kOpVariable:
                 if (wordCount >= 4) variables.push_back({op[2], op[1], op[3]});
@@ -150,6 +163,7 @@ std::vector<SamplerVariable> samplers(ModuleFacts& f) {
         }
         if (const auto d = f.sets.find(v.id); d != f.sets.end()) sv.set = d->second;
         if (!sv.isArray && (sv.type == "sampler2D" || sv.type == "samplerCube")) sv.kind = sv.type;
+        sv.used = f.referenced.count(v.id) != 0;
         out.push_back(std::move(sv));
     }
     return out;

@@ -39,6 +39,9 @@ struct SamplerVariable {
     std::string kind;  // "sampler2D", "samplerCube"; "" for any other type
     std::string type;  // the element type as GLSL spells it: "sampler2DShadow", "image2D"...
     bool isArray = false;
+    // Whether the module's code uses it: glslang also declares the samplers a stage declares
+    // and never uses (at binding 0, outside the program's layout).
+    bool used = false;
 };
 
 struct ModuleInterface {

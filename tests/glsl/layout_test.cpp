@@ -228,6 +228,11 @@ void main() { c = texture(cube, vec3(uv, 1.0)) + texture(later, uv) + texture(ea
     EXPECT_EQ(fs.at("later"), 2u);
     EXPECT_EQ(fs.at("early"), 3u);
     EXPECT_EQ(fs.at("cube"), 4u);
+    // `unused` is declared in the fragment SPIR-V (glslang keeps it, at binding 0) and sampled by
+    // nothing: neither the reflection nor its check counts it.
+    for (const std::string& m :
+         glsl::reflectionMismatches(p.reflection, p.vertexSpirv, p.fragmentSpirv))
+        ADD_FAILURE() << m;
     EXPECT_EQ(validateSpirv(p.vertexSpirv), "");
     EXPECT_EQ(validateSpirv(p.fragmentSpirv), "");
 }
