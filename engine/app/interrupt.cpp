@@ -5,22 +5,22 @@
 namespace crystals {
 namespace {
 
-// A signal handler can only reach static storage; one render loop per process watches it.
-volatile sig_atomic_t gReceived = 0;
+// One render loop per process watches the signals.
 struct sigaction gPreviousInt, gPreviousTerm;
 
 void record(int signal) {
-    gReceived = signal;
+    recordInterrupt(signal);
 }
 
 }  // namespace
 
 InterruptWatch::InterruptWatch() {
-    gReceived = 0;
+    clearInterrupt();
     struct sigaction action {};
     action.sa_handler = record;
     sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESTART;  // the loop's waits and writes go on; it checks after each frame
+    // The loop's calls go on; it checks after each frame, and each wait that could last polls.
+    action.sa_flags = SA_RESTART;
     sigaction(SIGINT, &action, &gPreviousInt);
     sigaction(SIGTERM, &action, &gPreviousTerm);
 }
@@ -31,11 +31,7 @@ InterruptWatch::~InterruptWatch() {
 }
 
 int InterruptWatch::received() const {
-    return gReceived;
-}
-
-int interruptReceived() {
-    return gReceived;
+    return interruptReceived();
 }
 
 }  // namespace crystals

@@ -19,7 +19,8 @@ namespace files {
 
 class Output {
   public:
-    // Opens the destination (a FIFO waits here for its reader); throws files::Error.
+    // Opens the destination (a FIFO waits here for its reader); throws files::Error, or
+    // crystals::Interrupted when a signal (core/interrupt_flag.hpp) ends that wait.
     explicit Output(const std::filesystem::path& path);
     explicit Output(Destination destination);
     // Only a destination that is replaced (a temporary file that another process may write by
@@ -37,7 +38,9 @@ class Output {
     std::filesystem::path temporary() const;
     bool isTerminal() const;
 
-    // All of `bytes`, retried on EINTR: "LABEL: write failed: ...".
+    // All of `bytes`, retried on EINTR: "LABEL: write failed: ...". To anything but a regular
+    // file (a pipe, a FIFO, a device), each write waits for room polling the interrupt flag:
+    // crystals::Interrupted when a signal came.
     void write(std::span<const std::byte> bytes);
     // Replaced: fsync, close, rename; in place: close, checked; a descriptor stays open.
     void commit();
@@ -46,6 +49,7 @@ class Output {
     Destination destination_;
     std::unique_ptr<Replacement> replacement_;  // Kind::replaced
     FileDescriptor inPlace_;                    // Kind::inPlace
+    bool mayBlock_ = false;                     // not a regular file: write() polls
 };
 
 }  // namespace files

@@ -11,8 +11,10 @@ set_tests_properties(app_cli_test PROPERTIES COST 17 LABELS app WORKING_DIRECTOR
 
 # Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
 # (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
-# disk through sh's ulimit -f, an ffmpeg that stops reading).
-add_executable(app_sequence_test sequence_test.cpp video_test.cpp progress_log_test.cpp resume_test.cpp)
+# disk through sh's ulimit -f, an ffmpeg that stops reading), outputs that block (FIFOs, pipes)
+# until a real signal ends the run.
+add_executable(app_sequence_test sequence_test.cpp video_test.cpp progress_log_test.cpp resume_test.cpp
+                                 blocking_output_test.cpp)
 target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
                                                 crystals_test_support GTest::gtest GTest::gtest_main)
 # resume_test counts vkQueueSubmit with the fault layer (tests/fault_layer).
