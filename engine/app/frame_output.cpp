@@ -6,6 +6,10 @@
 
 namespace crystals {
 
+std::string frameCount(uint32_t frames) {
+    return std::to_string(frames) + (frames == 1 ? " frame" : " frames");
+}
+
 FrameOutput::FrameOutput(OutputTarget target, std::optional<uint32_t> frames, const Log& log)
     : target_(std::move(target)), frames_(frames), log_(&log) {}
 
@@ -30,7 +34,7 @@ void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
 
 void FrameOutput::finish(uint32_t framesDrawn) const {
     if (target_.kind == OutputKind::PngPattern && framesDrawn > 0)
-        log_->normal("wrote " + std::to_string(framesDrawn) + " frames as " + target_.path);
+        log_->normal("wrote " + frameCount(framesDrawn) + " as " + target_.path);
 }
 
 }  // namespace crystals

@@ -14,6 +14,9 @@ namespace crystals {
 
 class Log;
 
+// "1 frame", "N frames": the count the lines that report outputs give.
+std::string frameCount(uint32_t frames);
+
 class FrameOutput {
   public:
     // `target`: a PNG kind (not a video). `frames`: how many frames the run draws, if known;

@@ -72,11 +72,17 @@ FrameState frameStateAt(const Options& o, const SceneState& scene, uint32_t k,
     return state;
 }
 
-// All frames drawn: the encoders' count down to none and the closing progress line, then the
-// output's last waits; false when a signal ended those.
+// All frames drawn: the encoders' count down to none, the output's last waits, then the
+// closing progress line and the output's report; false when a signal ended those waits. An
+// output's error goes through (the progress closes "failed").
 bool drain(Progress& progress, uint32_t count, SequenceOutput* output, uint32_t drawn) {
-    progress.end(count, output);
-    return !output || output->finish(drawn);
+    if (output) {
+        progress.countDown(count, *output);
+        if (!output->complete()) return false;
+    }
+    progress.end(count);
+    if (output) output->report(drawn);
+    return true;
 }
 
 // How far into its range a run was stopped: frames submitted, and those handed on or kept.
@@ -130,9 +136,11 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     // A range starting later: the keys of earlier frames pressed at their own times.
     events.pressBefore(o.firstFrame, scene, fixedFrameTime);
     if (overlay) overlay->recordEarlierFrames(o.firstFrame, kFrameMs);
-    // --benchmark: a warm-up frame (first_frame_ms), then --frames timed ones.
-    const uint32_t count = o.benchmark ? o.frames + 1 : o.frames;
-    Progress progress(count, o.progress);  // frames of the range passed, kept ones included
+    // --benchmark: a warm-up frame (first_frame_ms), then --frames timed ones, which alone
+    // the progress counts (as the range's frames, kept ones included).
+    const uint32_t warmUp = o.benchmark ? 1 : 0, count = o.frames + warmUp;
+    const uint32_t first = o.firstFrame, end = o.firstFrame + count;
+    Progress progress(o.frames, o.progress);
     const auto start = Clock::now();
     // ms since start; the intervals only for --benchmark's exact percentiles.
     FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
@@ -146,14 +154,13 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
         auto pixels = frames.wait(f.slot);
         times.frameDone(msSince(start, Clock::now()));
         if (wanted(f.frame)) output->take(f.frame, pixels);
-        ++drawn;
-        progress.update(++passed, pending());
-        if (drawn == 1 && passed < count) releaseStartUpPages(log, StartUpMoment::FirstFrameDone);
+        if (++drawn > warmUp) progress.update(++passed, pending());
+        if (drawn == 1 && f.frame + 1 < end)
+            releaseStartUpPages(log, StartUpMoment::FirstFrameDone);
     };
 
     // Frames first .. end - 1; a signal stops the loop after the frame in hand. A frame kept
     // still advances the scene (its events) and the overlay's history, as if it were drawn.
-    const uint32_t first = o.firstFrame, end = o.firstFrame + count;
     std::optional<InFlight> previous;
     uint32_t k = first;
     for (; k < end && interrupts.received() == 0; ++k) {
@@ -170,9 +177,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
         previous = now;
     }
     if (previous) finish(*previous);
-    // Then the encoders' last waits, which a signal ends too (finish() returns false).
+    // Then the encoders' last waits, which a signal ends too (complete() returns false).
     const bool finished =
-        interrupts.received() == 0 && drain(progress, count, output ? &*output : nullptr, drawn);
+        interrupts.received() == 0 && drain(progress, o.frames, output ? &*output : nullptr, drawn);
     if (const int signal = finished ? 0 : interrupts.received())
         return stopped(signal, {k - first, passed}, progress, output ? &*output : nullptr, log);
     if (o.benchmark)

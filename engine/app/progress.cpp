@@ -30,6 +30,10 @@ Progress::Progress(uint32_t total, std::optional<ProgressPeriod> period)
     if (period) schedule_.emplace(*period);
 }
 
+Progress::~Progress() {
+    if (mode_ != Mode::Off && !closed_) close(done_, encoding_, ProgressState::Failed);
+}
+
 ProgressCounts Progress::counts(uint32_t done, size_t encoding) const {
     const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     return {.done = done,
@@ -40,6 +44,8 @@ ProgressCounts Progress::counts(uint32_t done, size_t encoding) const {
 }
 
 void Progress::update(uint32_t done, size_t encoding) {
+    done_ = done;
+    encoding_ = encoding;
     if (mode_ == Mode::Off) return;
     const ProgressCounts c = counts(done, encoding);
     if (mode_ == Mode::Terminal)
@@ -62,12 +68,16 @@ void Progress::drawTerminal(const ProgressCounts& c) {
     std::fprintf(stderr, "\r%-*s", width, line.c_str());
 }
 
-void Progress::end(uint32_t done, const SequenceOutput* output) {
+void Progress::countDown(uint32_t done, const SequenceOutput& output) {
     if (mode_ == Mode::Off) return;
-    while (output && output->pending() > 0) {
-        update(done, output->pending());
+    while (output.pending() > 0) {
+        update(done, output.pending());
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
+}
+
+void Progress::end(uint32_t done) {
+    if (mode_ == Mode::Off || closed_) return;
     close(done, 0, ProgressState::Done);
 }
 

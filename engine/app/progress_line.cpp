@@ -14,6 +14,8 @@ const char* stateName(ProgressState state) {
             return "done";
         case ProgressState::Stopped:
             return "stopped";
+        case ProgressState::Failed:
+            return "failed";
     }
     return "?";
 }

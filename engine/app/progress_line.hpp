@@ -21,7 +21,9 @@ struct ProgressCounts {
     double elapsedSeconds = 0.0;
 };
 
-enum class ProgressState { Running, Done, Stopped };
+// How the run stands: running, then one of how it ended (the range done, a signal stopped it,
+// an error ended it).
+enum class ProgressState { Running, Done, Stopped, Failed };
 
 // Frames drawn per second so far; 0 before any.
 double framesPerSecond(const ProgressCounts& c);

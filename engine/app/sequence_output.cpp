@@ -58,18 +58,21 @@ size_t SequenceOutput::pending() const {
     return queue_ ? queue_->pending() : 0;
 }
 
-bool SequenceOutput::finish(uint32_t framesDrawn) {
+bool SequenceOutput::complete() {
     try {
         if (queue_) queue_->drain();
         if (video_) video_->finish();
     } catch (const Interrupted&) {
         return false;
     }
+    return true;
+}
+
+void SequenceOutput::report(uint32_t framesDrawn) const {
     if (video_)
-        log_->normal("wrote " + std::to_string(framesDrawn) + " frames to " + path_);
+        log_->normal("wrote " + frameCount(framesDrawn) + " to " + path_);
     else
         files_->finish(framesDrawn);
-    return true;
 }
 
 void SequenceOutput::interrupt() {
@@ -78,7 +81,12 @@ void SequenceOutput::interrupt() {
         video_.reset();
         return;
     }
-    if (queue_) queue_->drain();
+    try {
+        if (queue_) queue_->drain();
+    } catch (const Interrupted&) {
+        // A writer waiting for a reader (a FIFO) or for room (a pipe) saw the signal: its
+        // frame and those behind it are dropped.
+    }
 }
 
 }  // namespace crystals

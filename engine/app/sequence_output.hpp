@@ -34,8 +34,11 @@ class SequenceOutput {
     // Every frame taken is written; a video is complete and renamed into place. Throws
     // crystals::Error when a writer failed (nothing incomplete is left or logged); false when
     // a signal ended the wait (then interrupt()).
-    bool finish(uint32_t framesDrawn);
-    // After a signal: the PNGs already taken are written; a video is discarded (no file).
+    bool complete();
+    // After complete(): the line that names what was written ("wrote N frames ...").
+    void report(uint32_t framesDrawn) const;
+    // After a signal: the PNGs already taken are written, but for those that would wait for a
+    // reader or for room (a FIFO, a pipe); a video is discarded (no file).
     void interrupt();
 
   private:

@@ -38,7 +38,8 @@ struct ProgressLine {
 std::vector<ProgressLine> progressLines(const std::string& log) {
     static const std::regex format(
         "progress frames=(\\d+)/(\\d+) fps=(\\d+\\.\\d\\d) elapsed_s=(\\d+\\.\\d) "
-        "left_s=(\\d+\\.\\d|unknown) encoding=(\\d+) kept=(\\d+) state=(running|done|stopped)");
+        "left_s=(\\d+\\.\\d|unknown) encoding=(\\d+) kept=(\\d+) "
+        "state=(running|done|stopped|failed)");
     std::vector<ProgressLine> lines;
     std::istringstream in(log);
     std::string line;
@@ -184,6 +185,30 @@ TEST_F(ProgressLog, ASignalEndsWithAStoppedLine) {
     EXPECT_NE(log.find("stopped after " + std::to_string(lines.back().done) + " frame(s)"),
               std::string::npos)
         << log;
+}
+
+// An error part way (a dangling link where frame 3 goes): the lines, then exactly one closing
+// line that says failed, before the error.
+TEST_F(ProgressLog, AnErrorEndsWithAFailedLine) {
+    fs::create_symlink("missing.png", dir_.path() / "f-0003.png");
+    const std::string log =
+        run({"--frames", "6", "--progress", "1f", "--out", "f-%04d.png"}, unset(), 1);
+    const auto lines = progressLines(log);
+    ASSERT_FALSE(lines.empty()) << log;
+    expectOrdered(lines, 6);
+    for (size_t i = 0; i + 1 < lines.size(); ++i) EXPECT_EQ(lines[i].state, "running") << log;
+    EXPECT_EQ(lines.back().state, "failed") << log;
+    EXPECT_LT(log.find("state=failed"), log.find("a symbolic link to a missing file")) << log;
+}
+
+// --benchmark's warm-up frame is not one of its --frames: the lines count the timed ones.
+TEST_F(ProgressLog, TheBenchmarkCountsItsTimedFrames) {
+    const std::string log = run({"--benchmark", "--frames", "3", "--progress", "1f"}, unset());
+    const auto lines = progressLines(log);
+    EXPECT_EQ(doneCounts(lines), (std::vector<uint32_t>{1, 2, 3})) << log;
+    expectOrdered(lines, 3);
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines.back().state, "done");
 }
 
 // Asked on a terminal: the same lines, each a line of its own (the pty writes \r\n), instead
