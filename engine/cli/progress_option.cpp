@@ -29,8 +29,13 @@ void parseProgress(Options& o, std::string_view value, const std::string& name) 
     o.progress = parseProgressPeriod(value, name);
 }
 
+bool progressVariableApplies(const Options& o) {
+    return (o.headless || o.benchmark) && !o.exportAssets && !o.listGpus && !o.help && !o.version &&
+           !o.progress;
+}
+
 void applyProgressVariable(Options& o, const char* value) {
-    if (o.progress || value == nullptr || *value == '\0') return;
+    if (!progressVariableApplies(o) || value == nullptr || *value == '\0') return;
     o.progress = parseProgressPeriod(value, kProgressVariable);
 }
 

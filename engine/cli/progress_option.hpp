@@ -29,8 +29,14 @@ ProgressPeriod parseProgressPeriod(std::string_view value, const std::string& na
 // The option table's parse function of --progress.
 void parseProgress(Options& o, std::string_view value, const std::string& name);
 
-// The variable's `value` (nullptr or empty: unset) for a run whose command line has no
-// --progress; the option wins. A bad value throws a UsageError naming the variable.
+// Whether the variable is read for the run `o` asks for: a headless or --benchmark run (not
+// --export-assets, --list-gpus, --help, --version, which go first) whose command line has no
+// --progress (the option wins). The window shows its own frames/s and ignores it.
+bool progressVariableApplies(const Options& o);
+
+// The variable's `value` (nullptr or empty: unset) for a run it applies to (above); any other
+// run does not look at it, a bad value included. A bad value throws a UsageError naming the
+// variable.
 void applyProgressVariable(Options& o, const char* value);
 
 }  // namespace crystals

@@ -1,6 +1,6 @@
 // --progress PERIOD and CRYSTALS_PROGRESS (cli/progress_option.hpp): seconds or frames, every
 // other value refused naming the option or the variable and what it expected; the option wins
-// over the variable; the window refuses the option.
+// over the variable, which only headless runs read; the window refuses the option.
 #include <gtest/gtest.h>
 
 #include <initializer_list>
@@ -90,6 +90,23 @@ TEST(ProgressVariable, TheOptionWins) {
     EXPECT_EQ(o.progress->frames, 3u);
     applyProgressVariable(o, "bad");  // not read at all: the command line decides
     EXPECT_EQ(o.progress->frames, 3u);
+}
+
+// Judged only by the runs it applies to: the window, --export-assets and --list-gpus do not
+// read it, so a bad value does not refuse them.
+TEST(ProgressVariable, OnlyHeadlessRunsReadIt) {
+    using Args = std::vector<const char*>;
+    for (const Args& args : {Args{}, Args{"--export-assets", "out"}, Args{"--list-gpus"}}) {
+        Options o = parseOptions(args);
+        EXPECT_FALSE(progressVariableApplies(o)) << (args.empty() ? "window" : args.front());
+        EXPECT_NO_THROW(applyProgressVariable(o, "bogus"));
+        EXPECT_FALSE(o.progress);
+    }
+    for (const Args& args : {Args{"--headless"}, Args{"--benchmark"}}) {
+        Options o = parseOptions(args);
+        EXPECT_TRUE(progressVariableApplies(o)) << args.front();
+        EXPECT_THROW(applyProgressVariable(o, "bogus"), UsageError) << args.front();
+    }
 }
 
 TEST(ProgressVariable, ABadValueNamesTheVariable) {
