@@ -57,38 +57,26 @@ void checkEffectStages(const ProgramBinary& effect, const std::string& vertexWhe
 
 }  // namespace
 
-void checkEffectInterface(const ProgramBinary& effect, const Log& log) {
+void checkEffectInterface(const ProgramBinary& effect) {
     const glsl::Reflection& r = effect.reflection;
-    std::vector<std::string> unknown;
     for (const glsl::Uniform& u : r.uniforms) {
         const auto known = std::find_if(std::begin(kEngineUniforms), std::end(kEngineUniforms),
                                         [&](const EngineUniform& e) { return u.name == e.name; });
-        if (known == std::end(kEngineUniforms)) {
-            unknown.push_back(std::string(glsl::uniformTypeName(u.type)) + " " + u.name);
-        } else if (known->type != u.type || u.arrayCount != 1) {
+        if (known != std::end(kEngineUniforms) && (known->type != u.type || u.arrayCount != 1))
             throw Error("effect " + effect.name + ": uniform " + u.name + " is declared as " +
                         std::string(glsl::uniformTypeName(u.type)) +
                         (u.arrayCount != 1 ? "[" + std::to_string(u.arrayCount) + "]" : "") +
                         "; the engine fills it as a " +
                         std::string(glsl::uniformTypeName(known->type)));
-        }
     }
     for (const glsl::Sampler& s : r.samplers) {
         const bool known = std::any_of(std::begin(kEngineSamplers), std::end(kEngineSamplers),
                                        [&](const char* e) { return s.name == e; });
-        if (!known) {
-            unknown.push_back(std::string(glsl::samplerKindName(s.kind)) + " " + s.name);
-        } else if (s.kind != glsl::SamplerKind::Sampler2D) {
+        if (known && s.kind != glsl::SamplerKind::Sampler2D)
             throw Error("effect " + effect.name + ": " + s.name + " is declared as a " +
                         std::string(glsl::samplerKindName(s.kind)) +
                         "; the engine binds a sampler2D");
-        }
     }
-    if (!unknown.empty())
-        log.warning("effect " + effect.name + ": the engine does not fill " + joined(unknown) +
-                    " (uniforms stay zero unless --uniform sets them, samplers read black); it "
-                    "fills float time, int frame, "
-                    "vec2 resolution, vec2 mouse, sampler2D screenTexture and depthTexture");
 }
 
 ProgramLoader::ProgramLoader(const AssetSource& assets, std::optional<std::string> shaderDir,
@@ -120,7 +108,7 @@ ProgramBinary ProgramLoader::compile(const WatchedProgram& watched) const {
                          watched.fragment.path};
     if (watched.effect) {
         checkEffectStages(binary, watched.vertex.path, watched.fragment.path);
-        checkEffectInterface(binary, *log_);
+        checkEffectInterface(binary);
     }
     return binary;
 }
@@ -172,7 +160,7 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
             checkEffectStages(loaded.binary,
                               assets_->origin(base + ".vert.spv") + ": " + base + ".vert.spv",
                               assets_->origin(base + ".frag.spv") + ": " + base + ".frag.spv");
-            checkEffectInterface(loaded.binary, *log_);
+            checkEffectInterface(loaded.binary);
         }
         return loaded;
     }
@@ -196,7 +184,7 @@ LoadedProgram ProgramLoader::loadEffect(const EffectEntry& entry) {
                     " fragment outputs; exactly one is supported");
     const std::string base = extra->label() + ": programs/" + entry.value;
     checkEffectStages(binary, base + ".vert.spv", base + ".frag.spv");
-    checkEffectInterface(binary, *log_);
+    checkEffectInterface(binary);
     return {std::move(binary), -1};
 }
 
@@ -233,7 +221,7 @@ std::optional<ProgramLoader::Reload> ProgramLoader::finishReload(
                              std::move(result.program->reflection), watched.fragment.path};
         if (watched.effect) {
             checkEffectStages(binary, watched.vertex.path, watched.fragment.path);
-            checkEffectInterface(binary, *log_);
+            checkEffectInterface(binary);
         }
         return Reload{static_cast<int>(i), std::move(binary), result.compileMs};
     } catch (const std::exception& e) {

@@ -43,9 +43,9 @@ struct LoadedProgram {
 inline constexpr std::string_view kFullscreenVertexEntry = "sources/post/fullscreen.vert";
 
 // Throws crystals::Error when an effect declares an engine uniform or sampler with another
-// type; logs once, at warning level, the uniforms and samplers the engine does not fill
-// (they stay zero; unknown samplers read a black texture).
-void checkEffectInterface(const ProgramBinary& effect, const Log& log);
+// type. (Those the engine does not fill stay zero, or read a black texture: the chain reports
+// them once the --uniform values are known, render/effect_uniforms.hpp's unfilledOf.)
+void checkEffectInterface(const ProgramBinary& effect);
 
 class ProgramLoader {
   public:

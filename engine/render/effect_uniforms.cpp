@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/error.hpp"
 #include "render/engine_uniforms.hpp"
 
 namespace crystals {
@@ -25,7 +26,8 @@ uint32_t floatComponents(glsl::UniformType type) {
 
 std::string typeOf(const glsl::Uniform& u) {
     std::string t(glsl::uniformTypeName(u.type));
-    if (u.arrayCount != 1) t += "[" + std::to_string(u.arrayCount) + "]";
+    // appended piecewise: GCC 12 warns falsely on chained + (-Wrestrict)
+    if (u.arrayCount != 1) t.append("[").append(std::to_string(u.arrayCount)).append("]");
     return t;
 }
 
@@ -47,6 +49,9 @@ std::vector<const EffectUniforms*> targetsOf(const UniformSetting& s,
     std::vector<const EffectUniforms*> named, declaring;
     for (const EffectUniforms& e : effects)
         if (s.effect.empty() || *e.label == s.effect) named.push_back(&e);
+    if (effects.empty())
+        throw UniformSettingError(s.text + ": the chain has no effect to set it in (--effects " +
+                                  "none); --uniform sets an effect's own uniforms");
     if (named.empty()) {
         std::string labels;
         for (const EffectUniforms& e : effects) labels += (labels.empty() ? "" : ", ") + *e.label;
@@ -78,6 +83,31 @@ std::vector<const EffectUniforms*> targetsOf(const UniformSetting& s,
     return declaring;
 }
 
+// "float", "vec3": the type of a settable uniform of `components`.
+std::string settableType(uint32_t components) {
+    if (components == 1) return "float";
+    std::string type = "vec";  // appended: GCC 12 warns falsely on "vec" + (-Wrestrict)
+    return type.append(std::to_string(components));
+}
+
+// What a reload would do to a --uniform value `u`: nothing (empty), or why it would drop it.
+std::string droppedSetting(const OwnUniform& u, const glsl::Reflection& reflection) {
+    const glsl::Uniform* now = reflection.findUniform(u.name);
+    const uint32_t n = now && now->arrayCount == 1 ? floatComponents(now->type) : 0;
+    if (n == u.components) return {};
+    std::string why = "--uniform ";
+    why.append(u.setting).append(" sets a ").append(settableType(u.components));
+    if (now)
+        why.append(", and the reloaded program declares ").append(typeOf(*now)).append(" ");
+    else
+        why.append(", and the reloaded program no longer declares ");
+    why.append(u.name);
+    if (!now) why.append(" (or it is unused and compiled out)");
+    return why.append(
+        ": a reload keeps every --uniform value, so this one is refused (restart with a "
+        "--uniform that fits the new program)");
+}
+
 }  // namespace
 
 std::vector<OwnUniform> ownUniformsOf(const glsl::Reflection& reflection) {
@@ -91,6 +121,10 @@ std::vector<OwnUniform> ownUniformsOf(const glsl::Reflection& reflection) {
 
 std::vector<OwnUniform> carryOver(const std::vector<OwnUniform>& old,
                                   const glsl::Reflection& reflection) {
+    for (const OwnUniform& u : old)
+        if (u.given)
+            if (const std::string why = droppedSetting(u, reflection); !why.empty())
+                throw Error(why);
     std::vector<OwnUniform> now = ownUniformsOf(reflection);
     for (OwnUniform& u : now) {
         const auto was = std::find_if(old.begin(), old.end(), [&](const OwnUniform& o) {
@@ -99,6 +133,33 @@ std::vector<OwnUniform> carryOver(const std::vector<OwnUniform>& old,
         if (was != old.end()) u = *was;
     }
     return now;
+}
+
+std::string unfilledOf(const glsl::Reflection& reflection, const std::vector<OwnUniform>& own,
+                       const glsl::Reflection* before) {
+    std::string list;
+    const auto add = [&](const std::string& item) { list += (list.empty() ? "" : ", ") + item; };
+    for (const glsl::Uniform& u : reflection.uniforms) {
+        const bool set = std::any_of(own.begin(), own.end(), [&](const OwnUniform& o) {
+            return o.name == u.name && o.given;
+        });
+        const glsl::Uniform* was = before ? before->findUniform(u.name) : nullptr;
+        const bool reported = was && was->type == u.type && was->arrayCount == u.arrayCount;
+        if (!isEngineName(u.name) && !set && !reported) add(typeOf(u) + " " + u.name);
+    }
+    for (const glsl::Sampler& s : reflection.samplers) {
+        const glsl::Sampler* was = before ? before->findSampler(s.name) : nullptr;
+        if (!isEngineName(s.name) && !(was && was->kind == s.kind))
+            add(std::string(glsl::samplerKindName(s.kind)) + " " + s.name);
+    }
+    return list;
+}
+
+std::string unfilledWarning(const std::string& label, const std::string& unfilled) {
+    return "effect " + label + ": the engine does not fill " + unfilled +
+           " (uniforms stay zero unless --uniform sets them, samplers read black); it fills "
+           "float time, int frame, vec2 resolution, vec2 mouse, sampler2D screenTexture and "
+           "depthTexture";
 }
 
 void writeOwnUniforms(const std::vector<OwnUniform>& own, UniformBlock& block) {
@@ -123,6 +184,7 @@ void applyUniformSettings(std::span<const UniformSetting> settings,
                               u.value.begin());
                     u.initial = u.value;
                     u.given = true;
+                    u.setting = settings[i].text;
                 }
 }
 

@@ -21,15 +21,27 @@ struct OwnUniform {
     std::array<float, 4> value{};    // what the effect reads now
     std::array<float, 4> initial{};  // the --uniform value; zeros when none was given
     bool given = false;              // a --uniform set it
+    std::string setting;             // that --uniform as given ("tint=1,0.5,0.2"); else empty
     bool operator==(const OwnUniform&) const = default;
 };
 
 // The settable own uniforms of a program, in block order, all zero.
 std::vector<OwnUniform> ownUniformsOf(const glsl::Reflection& reflection);
 // A reloaded program's own uniforms: one still declared with as many components keeps its
-// value (and --uniform value) from `old`; a new one starts at zero.
+// value (and --uniform value) from `old`; a new one starts at zero. A reload keeps every
+// --uniform value: one that it would drop (the uniform no longer declared, or now of another
+// type) throws crystals::Error naming the setting, the old type and what the program declares
+// now, so that the caller keeps the last good version.
 std::vector<OwnUniform> carryOver(const std::vector<OwnUniform>& old,
                                   const glsl::Reflection& reflection);
+// The uniforms and samplers of `reflection` that nothing fills: not the engine
+// (render/engine_uniforms.hpp), not a --uniform of `own`; "float gain, sampler2D noise", empty
+// when none. Those that `before` (the version a reload replaces) declared alike are left out,
+// so that each is reported once.
+std::string unfilledOf(const glsl::Reflection& reflection, const std::vector<OwnUniform>& own,
+                       const glsl::Reflection* before = nullptr);
+// The warning for effect `label` whose `unfilled` (above) stay zero or read black.
+std::string unfilledWarning(const std::string& label, const std::string& unfilled);
 // Copies every value into the effect's block.
 void writeOwnUniforms(const std::vector<OwnUniform>& own, UniformBlock& block);
 

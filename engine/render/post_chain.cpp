@@ -71,13 +71,22 @@ std::optional<size_t> PostChain::withReloadKey(int reloadKey) const {
     return static_cast<size_t>(at - effects_.begin());
 }
 
-void PostChain::replaceProgram(size_t index, ProgramBinary program) {
+std::string PostChain::replaceProgram(size_t index, ProgramBinary program) {
     Effect& old = effects_.at(index);
+    // Before any pipeline: a reload that would drop a --uniform value is refused.
+    std::vector<OwnUniform> own = carryOver(old.own, program.reflection);
+    const std::string unfilled = unfilledOf(program.reflection, own, &old.program->reflection());
     Effect effect = makeEffect({std::move(program), old.label, old.reloadKey});
     effect.enabled = old.enabled;
-    effect.own = carryOver(old.own, effect.program->reflection());
+    effect.own = std::move(own);
     writeOwnUniforms(effect.own, effect.uniforms);
     old = std::move(effect);  // the old set goes back to the pool
+    return unfilled;
+}
+
+std::string PostChain::unfilled(size_t index) const {
+    const Effect& e = effects_.at(index);
+    return unfilledOf(e.program->reflection(), e.own);
 }
 
 void PostChain::setUniforms(std::span<const UniformSetting> settings) {

@@ -51,8 +51,13 @@ class PostChain {
     // The effect whose hot reloads come with `reloadKey` (>= 0), if any.
     std::optional<size_t> withReloadKey(int reloadKey) const;
     // Hot reload: replaces effect `index`'s program and pipeline, its label, key and state kept
-    // (the device must be idle); bindTargets must run again before recording.
-    void replaceProgram(size_t index, ProgramBinary program);
+    // (the device must be idle); bindTargets must run again before recording. Throws
+    // crystals::Error, nothing changed, when it would drop a --uniform value (carryOver).
+    // Returns what nothing fills in the new program that the old one did not declare alike
+    // (unfilledOf), empty when none.
+    std::string replaceProgram(size_t index, ProgramBinary program);
+    // What nothing fills in effect `index` (unfilledOf), once setUniforms ran; empty when none.
+    std::string unfilled(size_t index) const;
     // An overlay edit that chainEditRefusal accepts: a move or removal here, `appended` (the
     // built-in) added last for an Append. The device must be idle; bindTargets must run again
     // before recording.

@@ -118,6 +118,9 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
     chain_.clear();
     scene_.clear();
     post_.setUniforms(config.uniforms);
+    for (size_t i = 0; i < post_.size(); ++i)
+        if (const std::string unfilled = post_.unfilled(i); !unfilled.empty())
+            log_->warning(unfilledWarning(post_.label(i), unfilled));
     // Always the archive's program: --shader-dir covers the scene and the effects.
     if (config.overlayAtlas)
         overlay_.emplace(device, loadProgram(assets, "overlay"), *config.overlayAtlas, uploadPool_,
@@ -243,8 +246,9 @@ void Renderer::reloadChangedShaders() {
             continue;
         }
         const auto t0 = std::chrono::steady_clock::now();
+        std::string unfilled;
         try {
-            post_.replaceProgram(*effect, std::move(r.binary));
+            unfilled = post_.replaceProgram(*effect, std::move(r.binary));
         } catch (const std::exception& e) {
             log_->error("effect " + name + ": " + e.what() +
                         "; the last good version keeps running");
@@ -252,6 +256,7 @@ void Renderer::reloadChangedShaders() {
         }
         rebind = true;
         log_->info("reloaded " + name + figures(r.compileMs, msSince(t0)));
+        if (!unfilled.empty()) log_->warning(unfilledWarning(post_.label(*effect), unfilled));
     }
     if (rebind) post_.bindTargets(targets_, ring_);
 }

@@ -587,17 +587,16 @@ TEST_P(Window, UniformSliderChangesTheNextFrames) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     xdotool({"key", "--window", id, "p"});
     EXPECT_TRUE(logShows(dir / "log.txt", "screenshot: wrote", 2)) << t::readFile(dir / "log.txt");
-    // Clean but for the load's one warning that the engine does not fill tint and gain.
+    // Clean but for the load's one warning that nothing fills gain (--uniform sets tint).
     xdotool({"key", "--window", id, "Escape"});
     const auto [status, seconds] = exitAfter(pid);
     const std::string log = t::readFile(dir / "log.txt");
     EXPECT_EQ(status.value_or(-1), 0) << log;
     EXPECT_EQ(log.find("[error]"), std::string::npos) << log;
     const size_t warning = log.find("[warning]");
-    EXPECT_EQ(log.find("[warning] effect " + fx.string() +
-                       ": the engine does not fill vec3 tint, "
-                       "float gain"),
-              warning)
+    EXPECT_EQ(
+        log.find("[warning] effect " + fx.string() + ": the engine does not fill float gain ("),
+        warning)
         << log;
     EXPECT_EQ(log.find("[warning]", warning + 1), std::string::npos) << log;
     const auto paths = screenshotsIn(dir, log);
