@@ -25,6 +25,7 @@ using Args = std::span<const std::string_view>;
 struct Command {
     std::string_view name;      // first argument selecting it; empty for packing
     std::string_view synopsis;  // "resgen list ARCHIVE"
+    std::string_view summary;   // a line for the command list of resgen --help ("lists ...")
     std::string_view help;      // what it does, its options
     int (*run)(Args args);      // args after the command name
 };

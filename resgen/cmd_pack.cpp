@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "cli.hpp"
+#include "res/entry_name.hpp"
 #include "res/writer.hpp"
 
 namespace resgen {
@@ -17,6 +18,21 @@ std::string entryName(std::string_view file) {
         while (file.starts_with('/')) file.remove_prefix(1);
     }
     return std::string(file);
+}
+
+// A FILE whose entry name breaks the archives' one rule (res/entry_name.hpp): refused as a
+// usage error before anything is read, with the -C form that names it well.
+void checkEntryName(const std::string& name, std::string_view file) {
+    const std::string problem = res::entryNameProblem(name);
+    if (problem.empty()) return;
+    const std::filesystem::path path(file);
+    const std::string hint =
+        path.is_absolute() && path.has_filename()
+            ? "resgen -C " + path.parent_path().string() + " " + path.filename().string()
+            : "resgen -C DIR FILE...";
+    throw UsageError(std::string(file) + ": it would be the entry \"" + name + "\", " + problem +
+                     ", which resgen unpack refuses: name FILEs relative to a folder with -C (" +
+                     hint + ")");
 }
 
 }  // namespace
@@ -58,6 +74,7 @@ int runPack(Args args) {
             if (in.name.empty())
                 throw UsageError(a.empty() ? std::string("empty FILE argument")
                                            : std::string(a) + ": a FILE names no entry");
+            checkEntryName(in.name, a);
             if (dir) {
                 if (in.path.is_absolute())
                     throw UsageError(in.name + ": an absolute FILE after -C " + dir->string() +

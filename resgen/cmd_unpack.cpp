@@ -6,23 +6,11 @@
 #include "cli.hpp"
 #include "entry_copy.hpp"
 #include "res/archive.hpp"
+#include "res/entry_name.hpp"
 #include "unpack_tree.hpp"
 
 namespace resgen {
 namespace {
-
-// Why `name` cannot be written under a folder, or an empty string if it can.
-std::string unsafeReason(std::string_view name) {
-    if (name.front() == '/') return "an absolute name";
-    if (name.back() == '/') return "a name ending in '/' (a folder, not a file)";
-    for (std::size_t begin = 0; begin <= name.size();) {
-        std::size_t end = name.find('/', begin);
-        if (end == std::string_view::npos) end = name.size();
-        if (name.substr(begin, end - begin) == "..") return "a name with a \"..\" component";
-        begin = end + 1;
-    }
-    return {};
-}
 
 std::string quoted(std::string_view name) {
     return "\"" + std::string(name) + "\"";
@@ -67,7 +55,7 @@ int runUnpack(Args args) {
             ": refusing to unpack " + quoted(name) + ": " + why);
     };
     for (std::size_t i = 0; i < a.entries().size(); ++i)
-        if (const std::string why = unsafeReason(a.entries()[i].name); !why.empty())
+        if (const std::string why = res::entryNameProblem(a.entries()[i].name); !why.empty())
             throw refuse(i, why);
     {
         UnpackTree existing(dir, false);

@@ -19,6 +19,7 @@ namespace {
 
 constexpr Command packCommand{
     "", "resgen [--replace] [--no-checksums] [--allow-empty] [-o OUT] [-C DIR] FILE...",
+    "packs FILEs into an archive",
     "Packs the FILEs into a RES v1 archive, written to standard output or, with -o, to OUT\n"
     "(atomically: a temporary file in OUT's folder, renamed over OUT when complete).\n"
     "-o - is standard output; an OUT that exists and is not a regular file (a device, a\n"
@@ -31,20 +32,24 @@ constexpr Command packCommand{
     "16-byte boundary; a reserved .res-checksums entry holds CRC-32C checksums unless\n"
     "--no-checksums. The same inputs always give the same bytes. Without any FILE nothing\n"
     "is written (exit status 2) unless --allow-empty asks for an empty archive. A leading\n"
-    "./ of a FILE is not part of its name (what $(find . -type f) gives packs as named).",
+    "./ of a FILE is not part of its name (what $(find . -type f) gives packs as named).\n"
+    "Names follow the one rule resgen unpack writes by: relative, without a \"..\"\n"
+    "component, not ending in '/'. A FILE that would name an entry otherwise (../a.txt,\n"
+    "/tmp/a.txt) is a usage error, nothing written: name it relative to a folder with -C\n"
+    "(resgen -C /tmp a.txt); such a name in an archive merged is an error (exit status 1).",
     runPack};
 
 constexpr Command table[] = {
-    {"list", "resgen list ARCHIVE",
+    {"list", "resgen list ARCHIVE", "lists the entries",
      "Prints one line per entry: name, size and data offset, separated by tabs.\n"
      "The reserved .res-checksums entry is not listed.",
      runList},
-    {"extract", "resgen extract ARCHIVE NAME [-o FILE]",
+    {"extract", "resgen extract ARCHIVE NAME [-o FILE]", "writes one entry's bytes",
      "Writes the entry NAME's bytes to standard output, or to FILE as packing's -o does\n"
      "(atomically; devices and FIFOs in place; - is standard output).\n"
      "Its checksum is checked when the archive has one.",
      runExtract},
-    {"unpack", "resgen unpack ARCHIVE [-C DIR]",
+    {"unpack", "resgen unpack ARCHIVE [-C DIR]", "writes every entry as a file",
      "Writes every entry as a file under DIR (default: the current folder), creating\n"
      "folders. Absolute names and names with \"..\" components are refused before anything\n"
      "is written, and so is a name whose folder in DIR is a symbolic link (no link below\n"
@@ -53,11 +58,12 @@ constexpr Command table[] = {
      "entry that fails (a checksum mismatch) leaves the old file untouched. On failure the\n"
      "message says which entries were already unpacked.",
      runUnpack},
-    {"verify", "resgen verify ARCHIVE",
+    {"verify", "resgen verify ARCHIVE", "checks the structure and the checksums",
      "Checks the archive's structure and, when it has them, every checksum.\n"
      "Exit status 0 when valid, 1 otherwise.",
      runVerify},
     {"bake", "resgen bake --name NAME --frag FILE [--vert FILE] [-o OUT]",
+     "compiles a GL program into an archive",
      "Compiles a GL 3.3 program (the vertex stage defaults to the engine's full-screen\n"
      "post/fullscreen.vert, embedded in resgen) to Vulkan SPIR-V and packs it as the engine's\n"
      "programs are: programs/NAME.vert.spv, programs/NAME.frag.spv, programs/NAME.reflect.\n"
@@ -66,7 +72,7 @@ constexpr Command table[] = {
      runBake},
 };
 
-constexpr Command resreadCommand{"resread", "resread ARCHIVE NAME",
+constexpr Command resreadCommand{"resread", "resread ARCHIVE NAME", "writes one entry's bytes",
                                  "Writes the entry NAME's bytes to standard output (the 2014 "
                                  "tool's extract mode).",
                                  runResread};
@@ -109,10 +115,13 @@ std::span<const Command> commands() {
 void printHelp(const Command& c) {
     std::printf("usage: %s\n\n%s\n", std::string(c.synopsis).c_str(), std::string(c.help).c_str());
     if (!c.name.empty()) return;
+    // One line each, the synopsis and its summary two spaces apart at least: help2man makes
+    // each such line an entry of its own in the man page.
     std::printf("\nCommands (resgen COMMAND --help explains one):\n");
     for (const Command& other : commands())
-        std::printf("  %s\n", std::string(other.synopsis).c_str());
-    std::printf("  resgen --version\n");
+        std::printf("  %-38s  %s\n", std::string(other.synopsis).c_str(),
+                    std::string(other.summary).c_str());
+    std::printf("  %-38s  %s\n", "resgen --version", "prints the version");
 }
 
 bool wantsHelp(Args args) {

@@ -15,6 +15,7 @@
 #include "res/bytes.hpp"
 #include "res/checksummer.hpp"
 #include "res/crc32c.hpp"
+#include "res/entry_name.hpp"
 #include "res/format.hpp"
 #include "res/output_sink.hpp"
 
@@ -41,6 +42,9 @@ void Writer::add(std::string name, Source source) {
         throw Error(source.origin + ": entry name " + detail::quoted(name) + " holds a NUL byte");
     if (name.size() > format::maxOffset)
         throw Error(source.origin + ": entry name longer than 4 GiB");
+    if (const std::string problem = entryNameProblem(name); !problem.empty())
+        throw Error(source.origin + ": the entry name " + detail::quoted(name) + " is " + problem +
+                    ", which no archive holds (resgen unpack could not write it under a folder)");
     if (name == format::checksumEntryName)
         throw Error(source.origin + ": the entry name " + detail::quoted(name) +
                     " is reserved for checksums");

@@ -12,6 +12,7 @@
 #include "golden.hpp"
 #include "res/archive.hpp"
 #include "res/crc32c.hpp"
+#include "res/entry_name.hpp"
 #include "res/writer.hpp"
 #include "support.hpp"
 
@@ -117,9 +118,11 @@ std::string randomName(std::mt19937& rng, std::size_t maxLength) {
     static const std::vector<std::string> pieces = {"a", "Z", "0", "_",    "-",  ".",    "/",
                                                     " ", "é", "ß", "日本", "語", "🙂", "x"};
     const std::size_t length = 1 + rng() % maxLength;
-    std::string s;
-    while (s.size() < length) s += pieces[rng() % pieces.size()];
-    return s;
+    for (;;) {  // only names an archive may hold (res/entry_name.hpp)
+        std::string s;
+        while (s.size() < length) s += pieces[rng() % pieces.size()];
+        if (res::entryNameProblem(s).empty()) return s;
+    }
 }
 
 TEST(Writer, RoundTripsRandomSets) {
@@ -246,6 +249,18 @@ TEST(Writer, RefusesBadNamesAndInputs) {
     EXPECT_THROW(w.addBytes("", {}, "x"), res::Error);
     EXPECT_THROW(w.addBytes(std::string("a\0b", 3), {}, "x"), res::Error);
     EXPECT_THROW(w.addBytes(".res-checksums", {}, "x"), res::Error);
+    // The one rule resgen unpack also applies: nothing is packed that it would refuse.
+    for (const char* bad : {"/etc/evil", "../a.txt", "x/../../evil", "..", "ok/..", "dir/"}) {
+        try {
+            w.addBytes(bad, {}, "x");
+            ADD_FAILURE() << "packed " << bad;
+        } catch (const res::Error& e) {
+            EXPECT_NE(std::string(e.what()).find(res::entryNameProblem(bad)), std::string::npos)
+                << e.what();
+        }
+    }
+    for (const char* good : {"a..b", "..a/b", "a/...", "x/.hidden"})
+        EXPECT_NO_THROW(w.addBytes(good, {}, "x")) << good;
     EXPECT_THROW(w.addFile("m", dir / "missing"), res::Error);
     EXPECT_THROW(w.addFile("d", dir.path()), res::Error);
     restest::writeFile(dir / "bad.res", "RES\x01\xFF\xFF\xFF\xFF");

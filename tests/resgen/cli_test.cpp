@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <array>
 #include <cstring>
 
 #include "golden.hpp"
@@ -146,6 +147,40 @@ TEST_F(Fixture, UnpackRefusesUnsafeNamesBeforeWriting) {
     }
 }
 
+// One rule for names, that of unpack (res/entry_name.hpp), checked when packing: a FILE that
+// would name an absolute entry or one with ".." is a usage error (exit 2) naming the -C form,
+// nothing written; and so is, as a data error (exit 1), such a name in an archive merged.
+TEST_F(Fixture, PackingRefusesNamesUnpackRefuses) {
+    const std::string abs = (dir / "in/a.txt").string();
+    for (const auto& [file, why, hint] : std::vector<std::array<std::string, 3>>{
+             {"../a.txt", "a name with a \"..\" component", "resgen -C DIR FILE..."},
+             {"in/../in/a.txt", "a name with a \"..\" component", "resgen -C DIR FILE..."},
+             {abs, "an absolute name", "resgen -C " + (dir / "in").string() + " a.txt"}}) {
+        const auto r = run({resgen, "-o", "up.res", file}, dir / "in");
+        EXPECT_EQ(r.exitCode, 2) << file;
+        EXPECT_TRUE(contains(r.err, file + ": it would be the entry \"" + file + "\", " + why +
+                                        ", which resgen unpack refuses"))
+            << r.err;
+        EXPECT_TRUE(contains(r.err, "(" + hint + ")")) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir / "in/up.res")) << file;
+    }
+    // The archive's own entry table, as unpack's test writes it: one entry named "../evil".
+    std::vector<std::byte> b = restest::hexBytes({0x52, 0x45, 0x53, 0x01, 0, 0, 0, 1});
+    const std::string bad = "../evil";
+    for (int i = 0; i < 4; ++i) b.push_back(std::byte(bad.size() >> (24 - 8 * i)));
+    for (char c : bad) b.push_back(std::byte(c));
+    for (int i = 0; i < 4; ++i) b.push_back(std::byte{0});                         // size 0
+    for (const int byte : {0, 0, 0, 8 + 4 + 7 + 8}) b.push_back(std::byte(byte));  // at the end
+    writeFile(dir / "bad.res", b);
+    const auto merged = run({resgen, "-o", "m.res", "bad.res"}, dir.path());
+    EXPECT_EQ(merged.exitCode, 1);
+    EXPECT_TRUE(contains(merged.err,
+                         "the entry name \"../evil\" is a name with a \"..\" "
+                         "component, which no archive holds"))
+        << merged.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "m.res"));
+}
+
 TEST_F(Fixture, VerifyReportsChecksums) {
     ASSERT_EQ(pack({"-o", "c.res", "-C", "in", "a.txt", "sub/b.bin"}).exitCode, 0);
     auto r = run({resgen, "verify", (dir / "c.res").string()});
@@ -240,9 +275,17 @@ TEST_F(Fixture, HelpForEachCommand) {
 TEST_F(Fixture, HelpListsEveryCommandAndVersionPrintsIt) {
     const auto help = run({resgen, "--help"});
     EXPECT_EQ(help.exitCode, 0);
+    // Each on a line of its own, "  SYNOPSIS  summary": the form help2man makes an entry of in
+    // the man page (a list run into one paragraph otherwise).
     for (const char* command : {"resgen list", "resgen extract", "resgen unpack", "resgen verify",
-                                "resgen bake", "resgen --version"})
-        EXPECT_TRUE(contains(help.out, command)) << command << " missing from:\n" << help.out;
+                                "resgen bake", "resgen --version"}) {
+        const size_t at = help.out.find(std::string("\n  ") + command);
+        ASSERT_NE(at, std::string::npos) << command << " missing from:\n" << help.out;
+        const std::string line = help.out.substr(at + 1, help.out.find('\n', at + 1) - at - 1);
+        const size_t gap = line.find("  ", 2);
+        EXPECT_TRUE(gap != std::string::npos && line.find_first_not_of(' ', gap) < line.size())
+            << "no summary two spaces after the synopsis: \"" << line << "\"";
+    }
     const auto version = run({resgen, "--version"});
     EXPECT_EQ(version.exitCode, 0) << version.err;
     EXPECT_TRUE(version.out.starts_with("resgen ")) << version.out;
@@ -321,13 +364,13 @@ TEST_F(Fixture, InputsThatAreNotRegularFilesAreRefused) {
     for (const auto& args : std::vector<std::vector<std::string>>{
              {resgen, "list", fifo},
              {resgen, "verify", fifo},
-             {resgen, "-o", "x.res", fifo},
+             {resgen, "-o", "x.res", "-C", dir.path().string(), "fifo"},
              {resgen, "bake", "--name", "x", "--frag", fifo, "-o", "x.res"}}) {
         const auto r = run(args, dir.path());
         EXPECT_EQ(r.exitCode, 1) << args[1];
         EXPECT_TRUE(contains(r.err, fifo + ": not a regular file (a FIFO)")) << r.err;
     }
-    const auto zero = run({resgen, "-o", "x.res", "/dev/zero"}, dir.path());
+    const auto zero = run({resgen, "-o", "x.res", "-C", "/dev", "zero"}, dir.path());
     EXPECT_EQ(zero.exitCode, 1);
     EXPECT_TRUE(contains(zero.err, "/dev/zero: not a regular file (a character device)"))
         << zero.err;
