@@ -1,6 +1,7 @@
 #include "app/frame_output.hpp"
 
 #include "cli/frame_pattern.hpp"
+#include "cli/option_wording.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
 
@@ -18,7 +19,9 @@ std::string FrameOutput::pathOf(uint32_t frame) const {
 }
 
 void FrameOutput::checkWritable(uint32_t firstFrame) const {
-    crystals::checkWritable(pathOf(firstFrame));
+    // A terminal is refused as resgen refuses one: a usage error (exit 2), nothing drawn.
+    wordedAs<TerminalRefused, UsageError>("--out: ",
+                                          [&] { crystals::checkWritable(pathOf(firstFrame)); });
 }
 
 bool FrameOutput::wants(uint32_t frame) const {

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
             }
             status = runWindow(options, log, report);
         }
-    } catch (const UsageError& e) {  // an option the loaded programs refuse (--uniform)
+    } catch (const UsageError& e) {  // what exists refuses a value (--uniform, --effects, --gpu)
         std::fprintf(stderr, "crystals: %s\nTry 'crystals --help'.\n", e.what());
         return 2;
     } catch (const NoWindowError& e) {

@@ -44,7 +44,7 @@ AssetSource openAssets(const Options& o) {
 }
 
 void checkSize(const Options& o, const vk::Device& device) {
-    wordedAs("--size ", [&] { checkExtent(device, {o.width, o.height}); });
+    wordedAs<Error, UsageError>("--size ", [&] { checkExtent(device, {o.width, o.height}); });
 }
 
 }  // namespace crystals

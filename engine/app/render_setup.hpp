@@ -17,12 +17,12 @@ class Log;
 RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Device& device,
                               const Log& log);
 
-// Runs `f`, which makes a Renderer: its unknown --effects names are worded as that option (an
-// Error), its --uniform settings that fit no effect as a usage error (exit status 2).
+// Runs `f`, which makes a Renderer: its unknown --effects names are worded as that option, and
+// its --uniform settings that fit no effect, as usage errors (exit status 2).
 template <class F>
 decltype(auto) wordedAsChainOptions(F&& f) {
     try {
-        return wordedAs<UnknownEffect>("--effects: ", f);
+        return wordedAs<UnknownEffect, UsageError>("--effects: ", f);
     } catch (const UniformSettingError& e) {
         throw UsageError(std::string("--uniform ") + e.what());
     }

@@ -12,10 +12,16 @@ namespace crystals {
 namespace fs = std::filesystem;
 namespace {
 
-// DIR must be new or an empty folder: exporting over a mod in progress would mix the two.
+// DIR must be new or an empty folder, or a symbolic link to one (written through it):
+// exporting over a mod in progress would mix the two.
 void checkTarget(const fs::path& dir) {
     std::error_code error;
-    const fs::file_status status = fs::symlink_status(dir, error);
+    const bool link = fs::is_symlink(fs::symlink_status(dir, error));
+    const fs::file_status status = fs::status(dir, error);
+    if (status.type() == fs::file_type::not_found && link)
+        throw Error(dir.string() +
+                    ": a symbolic link to a missing folder; --export-assets writes into a new "
+                    "or empty folder (create the link's target, or name a new folder)");
     if (status.type() == fs::file_type::not_found) return;
     if (error) throw Error(dir.string() + ": " + error.message());
     if (!fs::is_directory(status))

@@ -2,6 +2,7 @@
 
 #include "cli/crystal_keys.hpp"
 #include "cli/options.hpp"
+#include "cli/output_target.hpp"
 #include "cli/usage_error.hpp"
 
 #include <cstdint>
@@ -47,6 +48,15 @@ void checkSkipExisting(const Options& o, bool window) {
         throw UsageError("--skip-existing: " + outputDescription(o) +
                          "; keeping the frames that exist needs a pattern such as "
                          "frame-%04d.png");
+}
+
+// mp4 and webm (4:2:0) need an even width and height: refused before any device is made.
+void checkVideoSize(const Options& o) {
+    if (o.out.kind != OutputKind::Video || o.out.container == VideoContainer::Gif) return;
+    if (o.width % 2 == 0 && o.height % 2 == 0) return;
+    throw UsageError("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                     " with --out " + o.out.path + ": " + containerName(o.out.container) +
+                     " video needs an even width and height");
 }
 
 }  // namespace
@@ -96,6 +106,7 @@ void checkOptionRules(const Options& o) {
                              std::to_string(std::numeric_limits<uint32_t>::max()));
     }
     checkSkipExisting(o, window);
+    checkVideoSize(o);
 }
 
 }  // namespace crystals

@@ -9,20 +9,23 @@
 #include <vector>
 
 #include "cli/options.hpp"
+#include "cli/usage_error.hpp"
 #include "core/error.hpp"
 #include "vk/instance.hpp"
 #include "vk/physical_device.hpp"
 
 namespace crystals {
 
-// Runs `f`; a `Fact` it throws states the fact behind an option, and is thrown again as an
-// Error of `prefix` (the option as the user wrote it, e.g. "--assets: ") and the fact.
-template <class Fact = Error, class F>
+// Runs `f`; a `Fact` it throws states the fact behind an option, and is thrown again as a
+// `Thrown` of `prefix` (the option as the user wrote it, e.g. "--assets: ") and the fact: an
+// Error (exit 1) for what the files or the device refuse, a UsageError (exit 2) for a value
+// out of range of what exists (an effect's name, a device's index, its largest size).
+template <class Fact = Error, class Thrown = Error, class F>
 decltype(auto) wordedAs(std::string_view prefix, F&& f) {
     try {
         return f();
     } catch (const Fact& e) {
-        throw Error(std::string(prefix) + e.what());
+        throw Thrown(std::string(prefix) + e.what());
     }
 }
 
@@ -43,11 +46,13 @@ inline const vk::GpuInfo& chooseGpuFor(const Options& o, const std::vector<vk::G
     } catch (const vk::GpuRequestError& e) {
         const std::string option = "--gpu " + *o.gpu + ": ";
         using Reason = vk::GpuRequestError::Reason;
+        // A value out of range of the devices there are: a usage error (exit 2).
         if (e.reason == Reason::NoSuchIndex)
-            throw Error(option + "no device has that index (there are " +
-                        std::to_string(gpus.size()) + "; see --list-gpus)");
+            throw UsageError(option + "no device has that index (there are " +
+                             std::to_string(gpus.size()) + "; see --list-gpus)");
         if (e.reason == Reason::NoSuchName)
-            throw Error(option + "no device name contains it; devices:\n" + vk::describeGpus(gpus));
+            throw UsageError(option + "no device name contains it; devices:\n" +
+                             vk::describeGpus(gpus));
         throw Error(option + e.what());  // Reason::Unusable: the device's name and what it lacks
     }
 }

@@ -85,10 +85,11 @@ const OptionSpec kOptions[] = {
      "Append a GL 3.3 fragment shader (in vec2 TexCoords; uniform sampler2D screenTexture) to "
      "the chain, compiled at run time and reloaded when the file changes. Repeatable.",
      parseEffectFile},
-    {"uniform", 0, "NAME=VALUE",
+    {"uniform", 0, "[EFFECT:]NAME=VALUE",
      "Set an effect's own uniform: VALUE is a float or a vector, 1.5 or 0.2,0.4,1 (float, vec2 "
-     "to vec4); every effect declaring NAME gets it, or only EFFECT's as EFFECT:NAME=VALUE (a "
-     "--effects name or --effect path). Repeatable; the overlay shows them as sliders.",
+     "to vec4); every effect declaring NAME gets it, or with EFFECT: (a --effects name or "
+     "--effect path) only that one. Int, bool, matrices and arrays are not set this way (they "
+     "stay zero). Repeatable; the overlay shows them as sliders.",
      parseUniform},
     {"shader-dir", 0, "DIR",
      "Compile the engine's shaders from DIR (laid out like shaders/) instead of the built-in "

@@ -42,13 +42,16 @@ OutputTarget patternTarget(const std::string& value, const std::string& option) 
 }  // namespace
 
 OutputTarget parseOutputTarget(std::string_view given, const std::string& option) {
-    const std::string value(given);
-    if (!isValidOutput(value))
+    const std::string text(given);
+    if (!isValidOutput(text))
         failExpected(option,
                      "a PNG path, or a pattern with exactly one integer conversion such as "
                      "frame-%04d.png (%% for a literal %)",
-                     value);
-    if (isFramePattern(value)) return patternTarget(value, option);
+                     text);
+    if (isFramePattern(text)) return patternTarget(text, option);
+    // Not a pattern: the name with each %% as the one % it stands for, as a pattern's files
+    // have it ("f-%%.png" writes f-%.png).
+    const std::string value = framePath(text, 0);
     if (const auto fd = files::namedDescriptor(value))
         return {value == "-" ? OutputKind::StandardOutput : OutputKind::Descriptor, value,
                 VideoContainer::Mp4, *fd};
@@ -60,7 +63,7 @@ OutputTarget parseOutputTarget(std::string_view given, const std::string& option
     failExpected(option,
                  "a name ending in .png (one PNG), .mp4, .webm or .gif (a video), in any case; "
                  "- for standard output; or an existing FIFO or device",
-                 value);
+                 text);
 }
 
 const char* containerName(VideoContainer container) {

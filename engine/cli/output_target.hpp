@@ -20,7 +20,8 @@ enum class VideoContainer { Mp4, Webm, Gif };
 
 struct OutputTarget {
     OutputKind kind = OutputKind::PngFile;
-    std::string path = "crystals.png";  // as given: the file, pattern, video or descriptor name
+    // The pattern as given; the file, video or descriptor name with each %% as its one %.
+    std::string path = "crystals.png";
     VideoContainer container = VideoContainer::Mp4;  // Video only
     int descriptor = -1;                             // StandardOutput and Descriptor only
 

@@ -37,9 +37,11 @@ std::filesystem::path folderOf(const std::filesystem::path& path) {
 // A PNG is binary: never written to a terminal.
 void refuseTerminal(const files::Destination& destination, int fd) {
     if (destination.kind == files::Destination::Kind::replaced || !::isatty(fd)) return;
+    const std::string message =
+        "cannot write \"" + destination.label + "\": refusing to write a PNG to a terminal";
     if (destination.kind == files::Destination::Kind::descriptor)
-        fail(destination.label, "refusing to write a PNG to a terminal: redirect it to a file");
-    fail(destination.label, "refusing to write a PNG to a terminal");
+        throw TerminalRefused(message + ": redirect it to a file");
+    throw TerminalRefused(message);
 }
 
 void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {

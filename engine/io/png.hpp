@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <span>
 
+#include "core/error.hpp"
+
 namespace crystals {
 
 // rgba: width * height * 4 bytes, rows top to bottom unless `bottomUp` (then the first row in
@@ -15,7 +17,15 @@ namespace crystals {
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp);
 
-// Fails early (crystals::Error naming the path) when `path` cannot be created in its folder.
+// A PNG refused because its destination is a terminal: how the output was named, not what the
+// files allow (the app words it as a usage error).
+class TerminalRefused : public Error {
+  public:
+    using Error::Error;
+};
+
+// Fails early (crystals::Error naming the path) when `path` cannot be created in its folder;
+// TerminalRefused when it leads to a terminal.
 void checkWritable(const std::filesystem::path& path);
 
 }  // namespace crystals

@@ -1,5 +1,5 @@
 # The crystals program on the command line: bad inputs, exit codes, outputs.
-add_executable(app_cli_test cli_test.cpp)
+add_executable(app_cli_test cli_test.cpp contract_test.cpp)
 target_link_libraries(app_cli_test PRIVATE crystals_options crystals_test_process
                                            crystals_test_support ZLIB::ZLIB GTest::gtest
                                            GTest::gtest_main ${CMAKE_DL_LIBS})

@@ -104,9 +104,11 @@ TEST_F(Cli, UnknownOptionIsAUsageError) {
     EXPECT_CONTAINS(r.output, "--bogus");
 }
 
+// A value out of range of what exists (an effect's name, a device's index or largest size) is
+// a usage error, exit 2, as the man page gives it.
 TEST_F(Cli, UnknownEffectListsTheValidOnes) {
     auto r = headless({"--effects", "sepia"});
-    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "sepia");
     EXPECT_CONTAINS(r.output, "invert");
     EXPECT_CONTAINS(r.output, "blur");
@@ -120,7 +122,7 @@ TEST_F(Cli, ZeroSizeIsAUsageError) {
 
 TEST_F(Cli, SizeBeyondTheDeviceLimitNamesIt) {
     auto r = headless({"--size", "40000x40000", "--out", (work() / "huge.png").string()});
-    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "--size 40000x40000");
     EXPECT_CONTAINS(r.output, "up to");
 }
@@ -346,7 +348,7 @@ TEST_F(Cli, WindowOptionsOffScreenAreNamedAsIgnored) {
 
 TEST_F(Cli, UnknownGpuIndexIsNamed) {
     auto r = run({"--headless", "--gpu", "99", "--out", (work() / "g.png").string()});
-    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "--gpu 99");
 }
 

@@ -123,10 +123,22 @@ TEST(Options, Frames) {
     EXPECT_CONTAINS(errorOf({"--frames="}), "--frames: expected an integer >= 1, got \"\"");
 }
 
+// mp4 and webm need an even size: a usage error at once, naming both options.
+TEST(Options, AnOddSizeForAVideo) {
+    EXPECT_EQ(errorOf({"--headless", "--size", "321x180", "--out", "odd.mp4"}),
+              "--size 321x180 with --out odd.mp4: mp4 video needs an even width and height");
+    EXPECT_EQ(errorOf({"--headless", "--size", "320x181", "--out", "odd.webm"}),
+              "--size 320x181 with --out odd.webm: webm video needs an even width and height");
+    EXPECT_EQ(parse({"--headless", "--size", "321x181", "--out", "odd.gif"}).width, 321u);
+}
+
 TEST(Options, Out) {
     EXPECT_EQ(parse({"--headless", "--out", "shot.png"}).out.path, "shot.png");
     EXPECT_EQ(parse({"--out=frames/frame-%04d.png"}).out.path, "frames/frame-%04d.png");
     EXPECT_EQ(parse({"--out", "100%%-%d.png"}).out.path, "100%%-%d.png");
+    // Not a pattern: %% is the literal % it stands for, in the file written as in a pattern's.
+    EXPECT_EQ(parse({"--headless", "--out", "f-%%.png"}).out.path, "f-%.png");
+    EXPECT_EQ(parse({"--headless", "--out", "100%%.mp4"}).out.path, "100%.mp4");
     for (const char* bad : {"a%s.png", "%d-%d.png", "frame%.png", "x%", "%ld.png", "%f.png", ""}) {
         const std::string e = errorOf({"--out", bad});
         EXPECT_CONTAINS(e, "--out: expected a PNG path, or a pattern with exactly one integer");

@@ -8,7 +8,8 @@ target_include_directories(crystals_doc_examples PUBLIC ${CMAKE_CURRENT_SOURCE_D
 crystals_add_gtest(docs_extractor_test SOURCES extractor_test.cpp LIBS crystals_doc_examples
                    LABELS docs ASAN)
 
-add_executable(docs_examples_test examples_test.cpp
+# readme_assets_test: the README's --assets table against what --export-assets writes.
+add_executable(docs_examples_test examples_test.cpp readme_assets_test.cpp
                                   ${PROJECT_SOURCE_DIR}/tests/window/test_display.cpp)
 target_include_directories(docs_examples_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/window)
 target_link_libraries(docs_examples_test PRIVATE crystals_options crystals_doc_examples
