@@ -86,9 +86,9 @@ void frameSection(const FramePanel& frame) {
         std::max(34.0f, frame.history.empty()
                             ? 0.0f
                             : 1.2f * *std::max_element(frame.history.begin(), frame.history.end()));
-    framePlot(frame.history, top,
+    framePlot(frame.history, kFrameHistory, top,
               ImVec2(ImGui::GetContentRegionAvail().x, 40.0f * ImGui::GetIO().FontGlobalScale),
-              "last 240 frames (ms)");
+              "the last 240 frames, ms each");
 }
 
 // One row per effect: up, down, remove, and its checkbox.

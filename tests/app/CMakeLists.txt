@@ -29,7 +29,7 @@ crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS cr
 
 # The app's modules without a GPU: the overlay's data and text runs, frame statistics, the scene
 # over time, --events.
-foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms
+foreach(module overlay_data overlay_text_runs overlay_plot frame_stats simulation event_playback overlay_uniforms
         progress_line)
   crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
 endforeach()
