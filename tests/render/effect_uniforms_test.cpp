@@ -3,6 +3,7 @@
 // expected, and changes nothing), and their values carried over a hot reload.
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "render/effect_uniforms.hpp"
 
 namespace crystals {
@@ -60,9 +61,10 @@ TEST(EffectUniforms, ANameSetsEveryEffectDeclaringIt) {
     const std::vector<UniformSetting> settings{{"", "gain", {2.0f}, "gain=2"},
                                                {"fx.frag", "tint", {0.1f, 0.2f, 0.3f}, "t"}};
     applyUniformSettings(settings, chain.effects());
-    EXPECT_EQ(chain.fx[0], (OwnUniform{"gain", 1, {2.0f}, {2.0f}, true}));
-    EXPECT_EQ(chain.other[0], (OwnUniform{"gain", 1, {2.0f}, {2.0f}, true}));
-    EXPECT_EQ(chain.fx[1], (OwnUniform{"tint", 3, {0.1f, 0.2f, 0.3f}, {0.1f, 0.2f, 0.3f}, true}));
+    EXPECT_EQ(chain.fx[0], (OwnUniform{"gain", 1, {2.0f}, {2.0f}, true, "gain=2"}));
+    EXPECT_EQ(chain.other[0], (OwnUniform{"gain", 1, {2.0f}, {2.0f}, true, "gain=2"}));
+    EXPECT_EQ(chain.fx[1],
+              (OwnUniform{"tint", 3, {0.1f, 0.2f, 0.3f}, {0.1f, 0.2f, 0.3f}, true, "t"}));
 }
 
 TEST(EffectUniforms, EffectPicksOne) {
@@ -108,8 +110,8 @@ TEST(EffectUniforms, NothingChangesWhenALaterSettingIsRefused) {
 
 TEST(EffectUniforms, AReloadKeepsTheValuesOfUniformsStillDeclared) {
     std::vector<OwnUniform> old = ownUniformsOf(kFx);
-    old[0] = {"gain", 1, {2.5f}, {2.0f}, true};
-    old[1] = {"tint", 3, {1, 2, 3}, {1, 2, 3}, true};
+    old[0] = {"gain", 1, {2.5f}, {2.0f}, true, "gain=2"};
+    old[1] = {"tint", 3, {1, 2, 3}};  // moved by a slider, not set by --uniform
     const glsl::Reflection reloaded = program({{"gain", UniformType::Float, 0, 4, 1, 0},
                                                {"tint", UniformType::Vec4, 16, 16, 1, 0},
                                                {"bias", UniformType::Float, 32, 4, 1, 0}});
@@ -118,6 +120,54 @@ TEST(EffectUniforms, AReloadKeepsTheValuesOfUniformsStillDeclared) {
     EXPECT_EQ(now[0], old[0]);
     EXPECT_EQ(now[1], (OwnUniform{"tint", 4}));  // now a vec4: another uniform, from zero
     EXPECT_EQ(now[2], (OwnUniform{"bias", 1}));
+}
+
+// A reload never drops a --uniform value: one whose uniform is now of another type, or gone,
+// is refused naming the setting, its type and what the new program declares.
+TEST(EffectUniforms, AReloadThatWouldDropAValueIsRefused) {
+    std::vector<OwnUniform> old = ownUniformsOf(kFx);
+    old[1] = {"tint", 3, {1, 0, 0}, {1, 0, 0}, true, "tint=1,0,0"};
+    const auto refusal = [&](const glsl::Reflection& reloaded) -> std::string {
+        try {
+            carryOver(old, reloaded);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "accepted";
+    };
+    const std::string kept =
+        ": a reload keeps every --uniform value, so this one is refused (restart with a "
+        "--uniform that fits the new program)";
+    EXPECT_EQ(
+        refusal(program({{"tint", UniformType::Vec2, 0, 8, 1, 0}})),
+        "--uniform tint=1,0,0 sets a vec3, and the reloaded program declares vec2 tint" + kept);
+    EXPECT_EQ(
+        refusal(program({{"tint", UniformType::Vec3, 0, 48, 3, 16}})),
+        "--uniform tint=1,0,0 sets a vec3, and the reloaded program declares vec3[3] tint" + kept);
+    EXPECT_EQ(refusal(program({{"gain", UniformType::Float, 0, 4, 1, 0}})),
+              "--uniform tint=1,0,0 sets a vec3, and the reloaded program no longer declares "
+              "tint (or it is unused and compiled out)" +
+                  kept);
+    EXPECT_EQ(carryOver(old, kFx)[1], old[1]);
+}
+
+// What nothing fills: neither the engine (time) nor a --uniform (gain); once per reload only
+// what the reload adds or changes.
+TEST(EffectUniforms, UnfilledAreWhatNothingFills) {
+    std::vector<OwnUniform> own = ownUniformsOf(kFx);
+    glsl::Reflection fx = kFx;
+    fx.samplers = {{"screenTexture", glsl::SamplerKind::Sampler2D, 1},
+                   {"noise", glsl::SamplerKind::Sampler2D, 2}};
+    EXPECT_EQ(unfilledOf(fx, own),
+              "float gain, int steps, vec3 tint, float[2] weights, sampler2D noise");
+    own[0].given = true;
+    own[1].given = true;
+    EXPECT_EQ(unfilledOf(fx, own), "int steps, float[2] weights, sampler2D noise");
+    EXPECT_EQ(unfilledOf(fx, own, &fx), "");
+    glsl::Reflection reloaded = fx;
+    reloaded.uniforms[2].type = UniformType::Vec2;  // steps, now a vec2
+    reloaded.uniforms.push_back({"bias", UniformType::Float, 48, 4, 1, 0});
+    EXPECT_EQ(unfilledOf(reloaded, own, &fx), "vec2 steps, float bias");
 }
 
 }  // namespace
