@@ -227,9 +227,10 @@ TEST_F(Sequence, VideoWithoutFfmpegFailsAtOnceNamingThePackage) {
     EXPECT_EQ(namesIn(work()), std::set<std::string>{"run0.log"});
 }
 
+// Options that do not go together: a usage error (exit 2).
 TEST_F(Sequence, OddSizeMp4IsRefusedBeforeRendering) {
     const Result r = run(command({"--out", "anim.mp4"}, "161x90"));
-    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.status, 2);
     EXPECT_CONTAINS(r.output, "even width and height");
     EXPECT_FALSE(fs::exists(work() / "anim.mp4"));
 }
