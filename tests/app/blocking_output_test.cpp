@@ -1,8 +1,9 @@
 // Outputs that can block, from the real program (lavapipe, validation on): a FIFO that no one
 // reads where a single PNG goes, where a frame of a pattern goes (also with --skip-existing),
-// and a pipe on standard output that no one reads. Each time the run waits on it for good; a
-// real SIGINT or SIGTERM then ends the run within seconds with 130 or 143 (docs/rendering.md,
-// "Interrupting"), the FIFO left a FIFO and no temporary behind. Every wait is bounded.
+// and a pipe on standard output that no one reads; a video, which needs a file, refuses one. Each
+// time the run waits on it for good; a real SIGINT or SIGTERM then ends the run within seconds with
+// 130 or 143 (docs/rendering.md, "Interrupting"), the FIFO left a FIFO and no temporary behind.
+// Every wait is bounded.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -110,6 +111,19 @@ TEST_F(BlockingOutput, StandardOutputToAPipeNoOneReads) {
     ASSERT_GE(reader, 0) << std::strerror(errno);
     expectSignalEndsTheWait({"--out", "-"}, SIGTERM, "320x180", work() / "pipe");
     ::close(reader);
+}
+
+// A video is written by ffmpeg into a temporary file renamed over its name: a FIFO there is
+// refused at once, before any rendering, instead of waiting for a reader (its pipe to ffmpeg
+// is polled with the signal, Sequence.SigtermLeavesNoHalfVideo).
+TEST_F(BlockingOutput, AVideoToAFifoIsRefusedAtOnce) {
+    makeFifo("anim.webm");
+    const fs::path log = work() / "video.log";
+    const int status = run(headlessCommand({"--frames", "3", "--out", "anim.webm"}, "64x36"),
+                           {.cwd = work(), .log = log}, 60);
+    EXPECT_EQ(status, 1) << readFile(log);
+    EXPECT_NE(readFile(log).find("not a regular file"), std::string::npos) << readFile(log);
+    EXPECT_TRUE(isFifo("anim.webm"));
 }
 
 }  // namespace
