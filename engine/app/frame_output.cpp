@@ -2,10 +2,15 @@
 
 #include "app/provenance.hpp"
 #include "cli/frame_pattern.hpp"
+#include "cli/option_wording.hpp"
 #include "core/log.hpp"
 #include "io/png.hpp"
 
 namespace crystals {
+
+std::string frameCount(uint32_t frames) {
+    return std::to_string(frames) + (frames == 1 ? " frame" : " frames");
+}
 
 FrameOutput::FrameOutput(OutputTarget target, std::optional<uint32_t> frames, const Log& log)
     : target_(std::move(target)), frames_(frames), log_(&log) {}
@@ -15,7 +20,9 @@ std::string FrameOutput::pathOf(uint32_t frame) const {
 }
 
 void FrameOutput::checkWritable(uint32_t firstFrame) const {
-    crystals::checkWritable(pathOf(firstFrame));
+    // A terminal is refused as resgen refuses one: a usage error (exit 2), nothing drawn.
+    wordedAs<TerminalRefused, UsageError>("--out: ",
+                                          [&] { crystals::checkWritable(pathOf(firstFrame)); });
 }
 
 bool FrameOutput::wants(uint32_t frame) const {
@@ -32,7 +39,7 @@ void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
 
 void FrameOutput::finish(uint32_t framesDrawn) const {
     if (target_.kind == OutputKind::PngPattern && framesDrawn > 0)
-        log_->normal("wrote " + std::to_string(framesDrawn) + " frames as " + target_.path);
+        log_->normal("wrote " + frameCount(framesDrawn) + " as " + target_.path);
 }
 
 }  // namespace crystals

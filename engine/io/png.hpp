@@ -8,6 +8,7 @@
 #include <span>
 
 #include "io/png_text.hpp"
+#include "core/error.hpp"
 
 namespace crystals {
 
@@ -18,7 +19,15 @@ void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height
               std::span<const uint8_t> rgba, bool bottomUp,
               std::span<const PngTextField> text = {});
 
-// Fails early (crystals::Error naming the path) when `path` cannot be created in its folder.
+// A PNG refused because its destination is a terminal: how the output was named, not what the
+// files allow (the app words it as a usage error).
+class TerminalRefused : public Error {
+  public:
+    using Error::Error;
+};
+
+// Fails early (crystals::Error naming the path) when `path` cannot be created in its folder;
+// TerminalRefused when it leads to a terminal.
 void checkWritable(const std::filesystem::path& path);
 
 }  // namespace crystals

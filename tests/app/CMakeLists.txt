@@ -1,5 +1,5 @@
 # The crystals program on the command line: bad inputs, exit codes, outputs.
-add_executable(app_cli_test cli_test.cpp)
+add_executable(app_cli_test cli_test.cpp contract_test.cpp)
 target_link_libraries(app_cli_test PRIVATE crystals_options crystals_test_process
                                            crystals_test_support ZLIB::ZLIB GTest::gtest
                                            GTest::gtest_main ${CMAKE_DL_LIBS})
@@ -11,8 +11,10 @@ set_tests_properties(app_cli_test PROPERTIES COST 17 LABELS app WORKING_DIRECTOR
 
 # Frame sequences: PNG patterns, --first-frame pieces under GNU parallel, videos through ffmpeg
 # (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
-# disk through sh's ulimit -f, an ffmpeg that stops reading).
-add_executable(app_sequence_test sequence_test.cpp video_test.cpp progress_log_test.cpp resume_test.cpp)
+# disk through sh's ulimit -f, an ffmpeg that stops reading), outputs that block (FIFOs, pipes)
+# until a real signal ends the run.
+add_executable(app_sequence_test sequence_test.cpp video_test.cpp progress_log_test.cpp resume_test.cpp
+                                 blocking_output_test.cpp)
 target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
                                                 crystals_test_support GTest::gtest GTest::gtest_main)
 # resume_test counts vkQueueSubmit with the fault layer (tests/fault_layer).
@@ -27,7 +29,7 @@ crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS cr
 
 # The app's modules without a GPU: the overlay's data and text runs, frame statistics, the scene
 # over time, --events.
-foreach(module overlay_data overlay_text_runs frame_stats simulation event_playback overlay_uniforms
+foreach(module overlay_data overlay_text_runs overlay_plot frame_stats simulation event_playback overlay_uniforms
         progress_line)
   crystals_add_gtest(app_${module}_test SOURCES ${module}_test.cpp LIBS crystals_app ASAN)
 endforeach()
