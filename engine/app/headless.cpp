@@ -137,7 +137,10 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
 
     AssetSource assets = openAssets(o);
     std::optional<Overlay> overlay;  // --overlay
-    if (o.overlay) overlay.emplace(o, gpu.properties.deviceName, false);
+    // Not the device's name: a headless frame is to be the same picture on every driver
+    // (goldens, --self-check), and the name carries the driver's version ("LLVM 15.0.6"). The
+    // PNG's crystals.device text names it.
+    if (o.overlay) overlay.emplace(o, "device: named in the PNG's text", false);
     Renderer renderer = createRenderer(o, extent, device, assets, log,
                                        overlay ? std::optional(overlay->atlas()) : std::nullopt);
     if (output) output->setProvenance(provenanceFields(o, gpu, renderer.samples()));

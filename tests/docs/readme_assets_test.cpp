@@ -1,6 +1,7 @@
-// docs/usage.md's --assets table (the reference moved there from the README) against what --export-assets writes: every exported file is an
-// entry the table names (a mesh or the vertex source by its path, a skybox face in its
-// braces, a program by its NAME), so that a new built-in asset cannot be left out of it.
+// docs/usage.md's --assets table (the reference moved there from the README) against what
+// --export-assets writes: every exported file is an entry the table names (a mesh or the vertex
+// source by its path, a skybox face in its braces, a program by its NAME), so that a new built-in
+// asset cannot be left out of it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
