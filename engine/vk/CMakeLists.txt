@@ -7,6 +7,8 @@ crystals_add_layer(vk
     validation_allowlist.cpp
     physical_device.cpp
     device.cpp
+    memory_block.cpp
+    allocator.cpp
     memory.cpp
     huge_pages.cpp
     commands.cpp

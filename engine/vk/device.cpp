@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "vk/check.hpp"
+#include "vk/huge_pages.hpp"
 
 namespace crystals::vk {
 
@@ -60,6 +61,8 @@ Device::Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log,
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
     vkGetDeviceQueue(device_, presentFamily_, 0, &presentQueue_);
     if (pipelineCache) cache_.emplace(device_.get(), *pipelineCache);
+    allocator_ = std::make_unique<Allocator>(device_.get(), memory_, properties_.limits,
+                                             memoryIsProcessMemory(*this));
 }
 
 std::optional<std::vector<std::byte>> Device::pipelineCacheData() const {

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "vk/allocator.hpp"
 #include "vk/handle.hpp"
 #include "vk/physical_device.hpp"
 #include "vk/pipeline_cache.hpp"
@@ -40,6 +42,9 @@ class Device {
     VkQueue presentQueue() const { return presentQueue_; }
     uint32_t presentFamily() const { return presentFamily_; }
 
+    // Where buffers' and images' memory comes from (vk/memory.hpp). It changes as resources
+    // come and go, the device itself does not: a const device hands it out.
+    Allocator& allocator() const { return *allocator_; }
     // A memory type allowed by `typeBits` with all of `required`; throws when there is none.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
     // Sample counts usable for both colour and depth framebuffer attachments.
@@ -65,7 +70,8 @@ class Device {
     VkQueue queue_ = VK_NULL_HANDLE;
     VkQueue presentQueue_ = VK_NULL_HANDLE;
     bool depthResolve_ = false;
-    std::optional<PipelineCache> cache_;  // after device_: destroyed before it
+    std::optional<PipelineCache> cache_;    // after device_: destroyed before it
+    std::unique_ptr<Allocator> allocator_;  // after device_: its blocks freed before it
 };
 
 }  // namespace crystals::vk

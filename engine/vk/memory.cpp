@@ -4,7 +4,6 @@
 
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
-#include "vk/huge_pages.hpp"
 
 namespace crystals::vk {
 
@@ -42,15 +41,6 @@ uint32_t imageMemoryType(const Device& device, uint32_t typeBits, VkImageUsageFl
     return device.memoryType(typeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
 }
 
-UniqueMemory allocate(const Device& device, const VkMemoryRequirements& req, uint32_t type) {
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = type;
-    VkDeviceMemory memory;
-    VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-    return UniqueMemory(device, memory);
-}
-
 }  // namespace
 
 Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
@@ -67,13 +57,11 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
 
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(device, buffer, &req);
-    out.memory = allocate(device, req, hostMemoryType(device, req.memoryTypeBits, host));
-    VkDeviceMemory memory = out.memory;
-    VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
-    if (host != HostAccess::None) {
-        VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &out.mapped));
-        if (memoryIsProcessMemory(device)) adviseHugePages(out.mapped, size);
-    }
+    out.memory = device.allocator().allocate(req, hostMemoryType(device, req.memoryTypeBits, host),
+                                             ResourceKind::Buffer);
+    VK_CHECK(vkBindBufferMemory(device, buffer, out.memory.memory(), out.memory.offset()));
+    // Host-visible memory is mapped by its block for as long as the block lives.
+    if (host != HostAccess::None) out.mapped = out.memory.mapped();
     return out;
 }
 
@@ -99,18 +87,9 @@ Image createImage(const Device& device, const ImageDesc& desc) {
 
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, image, &req);
-    const uint32_t type = imageMemoryType(device, req.memoryTypeBits, desc.usage);
-    out.memory = allocate(device, req, type);
-    VkDeviceMemory memory = out.memory;
-    VK_CHECK(vkBindImageMemory(device, image, memory, 0));
-    // A CPU device's image memory is host-visible process memory: mapped once to advise it.
-    if (memoryIsProcessMemory(device) &&
-        (device.memory().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)) {
-        void* data = nullptr;
-        VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &data));
-        adviseHugePages(data, req.size);
-        vkUnmapMemory(device, memory);
-    }
+    out.memory = device.allocator().allocate(
+        req, imageMemoryType(device, req.memoryTypeBits, desc.usage), ResourceKind::Image);
+    VK_CHECK(vkBindImageMemory(device, image, out.memory.memory(), out.memory.offset()));
 
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image;

@@ -1,23 +1,24 @@
-// Buffers and images with their own dedicated allocations (plenty at this scale: a few dozen
-// objects), and the staging upload used at start-up.
+// Buffers and images, their memory placed by the device's allocator (vk/allocator.hpp), and
+// the staging upload used at start-up.
 #pragma once
 
 #include <span>
 #include <utility>
 
+#include "vk/allocator.hpp"
 #include "vk/device.hpp"
 #include "vk/handle.hpp"
 
 namespace crystals::vk {
 
 // Move assignment replaces the handles in reverse order too: the old buffer or image is
-// destroyed before its memory is freed (members assigned in order freed the memory first,
-// which validation reports).
+// destroyed before its memory is given back (members assigned in order gave the memory back
+// first, which validation reports once the range is bound again).
 struct Buffer {
-    UniqueMemory memory;  // declared first: freed after the buffer is destroyed
+    Allocation memory;  // declared first: given back after the buffer is destroyed
     UniqueBuffer buffer;
     VkDeviceSize size = 0;
-    void* mapped = nullptr;  // host-visible buffers stay mapped; freeing the memory unmaps
+    void* mapped = nullptr;  // host-visible buffers stay mapped as long as they live
 
     Buffer() = default;
     Buffer(Buffer&&) = default;
@@ -47,7 +48,7 @@ struct ImageDesc {
 };
 
 struct Image {
-    UniqueMemory memory;
+    Allocation memory;
     UniqueImage image;
     UniqueImageView view;
     ImageDesc desc{};
