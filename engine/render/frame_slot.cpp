@@ -4,8 +4,12 @@
 
 namespace crystals {
 
-FrameSlot::FrameSlot(const vk::Device& device, vk::CommandPool& pool)
-    : device_(&device), cmd_(pool.allocate()), done_(vk::createFence(device, true)) {}
+// TRANSIENT: the buffer is recorded anew for every frame.
+FrameSlot::FrameSlot(const vk::Device& device)
+    : device_(&device),
+      pool_(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT),
+      cmd_(pool_.allocate()),
+      done_(vk::createFence(device, true)) {}
 
 void FrameSlot::wait() const {
     VkFence fence = done_;
@@ -16,7 +20,7 @@ VkCommandBuffer FrameSlot::begin() {
     wait();
     VkFence fence = done_;
     VK_CHECK(vkResetFences(*device_, 1, &fence));
-    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+    VK_CHECK(vkResetCommandPool(*device_, pool_.get(), 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));

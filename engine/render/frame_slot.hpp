@@ -1,6 +1,8 @@
 // One frame in flight, as every output stage runs it (render/present, render/readback and so
-// window/x11_frames): a command buffer and the fence its last submission signals. A frame
-// waits for the slot's previous one, resets the fence and the buffer, records, and submits.
+// window/x11_frames): a command pool of its own with one command buffer, and the fence its last
+// submission signals. A frame waits for the slot's previous one, resets the fence and the whole
+// pool (cheaper for a driver than resetting buffers one by one, as the best-practices layer
+// advises), records, and submits.
 #pragma once
 
 #include "vk/commands.hpp"
@@ -17,14 +19,13 @@ struct SubmitSemaphores {
 
 class FrameSlot {
   public:
-    // The command buffer comes from `pool`, which must allow resetting it
-    // (VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT). The fence starts signalled: nothing runs.
-    FrameSlot(const vk::Device& device, vk::CommandPool& pool);
+    // The fence starts signalled: nothing runs.
+    explicit FrameSlot(const vk::Device& device);
 
     // Waits until the GPU is done with the slot's last submission.
     void wait() const;
-    // Waits, then resets the fence and the command buffer and begins recording a one-time
-    // submission into it.
+    // Waits, then resets the fence and the pool and begins recording a one-time submission
+    // into the command buffer.
     VkCommandBuffer begin();
 
     // Ends recording and submits to the device's queue; the fence is signalled when it is done.
@@ -32,6 +33,7 @@ class FrameSlot {
 
   private:
     const vk::Device* device_;
+    vk::CommandPool pool_;  // before the buffer it holds
     VkCommandBuffer cmd_;
     vk::UniqueFence done_;
 };

@@ -6,11 +6,9 @@
 namespace crystals {
 
 PresentFrames::PresentFrames(const vk::Device& device, vk::Swapchain& swapchain)
-    : device_(&device),
-      swapchain_(&swapchain),
-      pool_(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT) {
+    : device_(&device), swapchain_(&swapchain) {
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
-        slots_.push_back({FrameSlot(device, pool_), vk::createSemaphore(device)});
+        slots_.push_back({FrameSlot(device), vk::createSemaphore(device)});
     makeRenderedSemaphores();
 }
 

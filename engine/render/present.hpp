@@ -58,7 +58,6 @@ class PresentFrames {
 
     const vk::Device* device_;
     vk::Swapchain* swapchain_;
-    vk::CommandPool pool_;
     std::vector<Slot> slots_;                    // kFramesInFlight
     std::vector<vk::UniqueSemaphore> rendered_;  // per swapchain image
     vk::Buffer readback_;                        // grown on demand, for screenshots

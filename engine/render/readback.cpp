@@ -1,18 +1,20 @@
 #include "render/readback.hpp"
 
+#include "vk/commands.hpp"
+
 namespace crystals {
 
 OffscreenFrames::OffscreenFrames(const vk::Device& device, VkExtent2D extent)
-    : extent_(extent), pool_(device, VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT) {
+    : device_(&device), extent_(extent) {
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
         slots_.push_back(
-            {FrameSlot(device, pool_),
+            {FrameSlot(device),
              vk::createBuffer(device, VkDeviceSize(extent.width) * extent.height * 4,
                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read)});
 }
 
 OffscreenFrames::~OffscreenFrames() {
-    waitIdleLogged(pool_.device());
+    waitIdleLogged(*device_);
 }
 
 void OffscreenFrames::submit(uint32_t slot, Renderer& renderer, const FrameState& state,

@@ -9,7 +9,6 @@
 #include "render/frame_slot.hpp"
 #include "render/frame_state.hpp"
 #include "render/renderer.hpp"
-#include "vk/commands.hpp"
 #include "vk/memory.hpp"
 
 namespace crystals {
@@ -32,8 +31,8 @@ class OffscreenFrames {
         FrameSlot frame;
         vk::Buffer pixels;
     };
+    const vk::Device* device_;
     VkExtent2D extent_;
-    vk::CommandPool pool_;
     std::vector<Slot> slots_;  // kFramesInFlight
 };
 
