@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -79,7 +80,27 @@ struct InstanceRequest {
     std::vector<const char*> extensions;
     std::vector<const char*> layers;
     VkInstanceCreateFlags flags = 0;
+    bool layerSettings = false;  // validation configured by VK_EXT_layer_settings
 };
+
+// How the layer is told what to check: VK_EXT_layer_settings where it offers it (1.3.261 on;
+// VK_EXT_validation_features is deprecated by it), else VK_EXT_validation_features (the
+// 1.3.239 layer of Debian 12). Headers older than the extension know only the second.
+void requestValidationSettings(InstanceRequest& request) {
+    const auto offered = instanceExtensions(kValidationLayer);
+#ifdef VK_EXT_layer_settings
+    if (contains(offered, VK_EXT_LAYER_SETTINGS_EXTENSION_NAME)) {
+        request.extensions.push_back(VK_EXT_LAYER_SETTINGS_EXTENSION_NAME);
+        request.layerSettings = true;
+        return;
+    }
+#endif
+    if (!contains(offered, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME))
+        throw ValidationUnavailable(
+            "the Khronos validation layer lacks " VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME
+            " (synchronization validation and best practices)");
+    request.extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+}
 
 void requestValidation(const std::vector<VkExtensionProperties>& available,
                        InstanceRequest& request) {
@@ -89,14 +110,50 @@ void requestValidation(const std::vector<VkExtensionProperties>& available,
             "vulkan-validationlayers)");
     if (!contains(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
         throw ValidationUnavailable("the loader lacks " VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-    if (!contains(instanceExtensions(kValidationLayer), VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME))
-        throw ValidationUnavailable(
-            "the Khronos validation layer lacks " VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME
-            " (synchronization validation and best practices)");
     request.layers.push_back(kValidationLayer);
     request.extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-    request.extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+    requestValidationSettings(request);
 }
+
+// Validation at its strictest, chained into VkInstanceCreateInfo: core checks plus
+// synchronization validation (hazards between commands) and best practices (docs/validation.md
+// lists the warnings allowed, and why), then the messenger, so that instance creation and
+// destruction are validated too. Filled in place: the chain points into it.
+struct ValidationChain {
+    VkDebugUtilsMessengerCreateInfoEXT messenger;
+    VkValidationFeatureEnableEXT enables[2] = {
+        VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT,
+        VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT};
+    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+#ifdef VK_EXT_layer_settings
+    VkBool32 on = VK_TRUE;
+    VkLayerSettingEXT settings[2] = {
+        {kValidationLayer, "validate_sync", VK_LAYER_SETTING_TYPE_BOOL32_EXT, 1, &on},
+        {kValidationLayer, "validate_best_practices", VK_LAYER_SETTING_TYPE_BOOL32_EXT, 1, &on}};
+    VkLayerSettingsCreateInfoEXT layerSettings{VK_STRUCTURE_TYPE_LAYER_SETTINGS_CREATE_INFO_EXT};
+#endif
+
+    explicit ValidationChain(const VkDebugUtilsMessengerCreateInfoEXT& info) : messenger(info) {}
+    ValidationChain(const ValidationChain&) = delete;
+    ValidationChain& operator=(const ValidationChain&) = delete;
+
+    // The chain's head for `request`.
+    const void* head(const InstanceRequest& request) {
+#ifdef VK_EXT_layer_settings
+        if (request.layerSettings) {
+            layerSettings.settingCount = static_cast<uint32_t>(std::size(settings));
+            layerSettings.pSettings = settings;
+            layerSettings.pNext = &messenger;
+            return &layerSettings;
+        }
+#endif
+        (void)request;
+        features.enabledValidationFeatureCount = static_cast<uint32_t>(std::size(enables));
+        features.pEnabledValidationFeatures = enables;
+        features.pNext = &messenger;
+        return &features;
+    }
+};
 
 InstanceRequest instanceRequest(const InstanceConfig& config) {
     const auto available = instanceExtensions();
@@ -143,19 +200,10 @@ Instance::Instance(const InstanceConfig& config, const Log& log, ValidationRepor
     app.pEngineName = "crystals";
     app.apiVersion = VK_API_VERSION_1_1;
 
-    // Validation at its strictest: core checks plus synchronization validation (hazards between
-    // commands) and best practices (docs/validation.md lists the warnings allowed, and why).
-    const VkValidationFeatureEnableEXT enables[] = {
-        VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT,
-        VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT};
-    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
-    features.enabledValidationFeatureCount = static_cast<uint32_t>(std::size(enables));
-    features.pEnabledValidationFeatures = enables;
-    features.pNext = &messengerInfo;
+    ValidationChain chain(messengerInfo);
 
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-    // The messenger chained so that instance creation and destruction are validated too.
-    info.pNext = config.validation ? &features : nullptr;
+    info.pNext = config.validation ? chain.head(request) : nullptr;
     info.flags = request.flags;
     info.pApplicationInfo = &app;
     info.enabledLayerCount = static_cast<uint32_t>(request.layers.size());
