@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <utility>
 
 #include "vk/huge_pages.hpp"
@@ -79,8 +80,6 @@ Allocator::Block& Allocator::newBlock(VkDeviceSize minimum, uint32_t type, Resou
     const bool visible =
         (memory_.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) != 0;
     auto block = std::make_unique<MemoryBlock>(device_, type, size, visible);
-    // The whole block at once: its resources' first writes then fault 2 MiB at a time.
-    if (visible && processMemory_) adviseHugePages(block->mapped(), size);
     return blocks_.emplace_back(Block{std::move(block), kind, own});
 }
 
@@ -94,19 +93,33 @@ Allocation Allocator::allocate(const VkMemoryRequirements& requirements, uint32_
     const VkDeviceSize size = visible ? alignUp(requirements.size, atom_) : requirements.size;
 
     const std::lock_guard lock(mutex_);
+    MemoryBlock* block = nullptr;
+    std::optional<VkDeviceSize> offset;
     for (Block& b : blocks_) {
         if (b.own || b.kind != kind || b.memory->type() != type) continue;
-        if (auto offset = b.memory->take(size, alignment))
-            return Allocation(this, b.memory.get(), *offset, size);
+        offset = b.memory->take(size, alignment);
+        if (offset) {
+            block = b.memory.get();
+            break;
+        }
     }
-    Block& b = newBlock(size, type, kind);
-    const auto offset = b.memory->take(size, alignment);  // a fresh block starts aligned
-    return Allocation(this, b.memory.get(), *offset, size);
+    if (!block) {
+        block = newBlock(size, type, kind).memory.get();
+        offset = block->take(size, alignment);  // a fresh block starts aligned
+    }
+    // The resource's range, as its own allocation was before: its first writes fault 2 MiB at
+    // a time, and a small resource's neighbours are not made huge for it.
+    if (processMemory_ && block->mapped())
+        adviseHugePages(static_cast<std::byte*>(block->mapped()) + *offset, size);
+    return Allocation(this, block, *offset, size);
 }
 
 void Allocator::release(MemoryBlock* block, VkDeviceSize offset, VkDeviceSize size) noexcept {
     const std::lock_guard lock(mutex_);
-    block->give(offset, size);
+    const MemoryBlock::Range free = block->give(offset, size);
+    // A CPU device's block that stays: the pages no resource uses go back to the kernel.
+    if (processMemory_ && block->mapped())
+        givePagesBack(static_cast<std::byte*>(block->mapped()) + free.offset, free.size);
     if (!block->empty()) return;
     const auto found = std::find_if(blocks_.begin(), blocks_.end(),
                                     [&](const Block& b) { return b.memory.get() == block; });

@@ -4,7 +4,8 @@
 // A resource larger than half a block gets a block of its own. Buffers and images never share
 // a block, so bufferImageGranularity never lies between neighbours. Blocks of host-visible
 // types are mapped once, for as long as they live; on a CPU device (lavapipe) their pages are
-// the process's own and advised to be huge (vk/huge_pages.hpp).
+// the process's own: advised to be huge for each resource, given back to the kernel when its
+// range is (vk/huge_pages.hpp).
 #pragma once
 
 #include <memory>

@@ -34,7 +34,7 @@ std::optional<VkDeviceSize> MemoryBlock::take(VkDeviceSize size, VkDeviceSize al
     return std::nullopt;
 }
 
-void MemoryBlock::give(VkDeviceSize offset, VkDeviceSize size) {
+MemoryBlock::Range MemoryBlock::give(VkDeviceSize offset, VkDeviceSize size) {
     used_ -= size;
     auto next = free_.lower_bound(offset);
     // Merged with the free range that ends where it starts and the one that starts where it
@@ -52,6 +52,7 @@ void MemoryBlock::give(VkDeviceSize offset, VkDeviceSize size) {
         free_.erase(next);
     }
     free_.emplace(offset, size);
+    return {offset, size};
 }
 
 }  // namespace crystals::vk

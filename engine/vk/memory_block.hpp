@@ -21,8 +21,11 @@ class MemoryBlock {
     // The offset of `size` free bytes aligned to `alignment` (a power of two), now taken;
     // nullopt when no free range holds them.
     std::optional<VkDeviceSize> take(VkDeviceSize size, VkDeviceSize alignment);
-    // Returns what take() gave at `offset`.
-    void give(VkDeviceSize offset, VkDeviceSize size);
+    struct Range {
+        VkDeviceSize offset, size;
+    };
+    // Returns what take() gave at `offset`; the free range it is now part of.
+    Range give(VkDeviceSize offset, VkDeviceSize size);
 
     bool empty() const { return used_ == 0; }
     VkDeviceSize size() const { return size_; }

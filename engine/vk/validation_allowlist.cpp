@@ -6,18 +6,14 @@
 namespace crystals::vk {
 namespace {
 
+// The same deliberate use, as each layer names it: 1.3.239 (Debian 12) and 1.4.309 (Debian 13).
 constexpr AllowedMessage kAllowed[] = {
     {"UNASSIGNED-BestPractices-vkCreateInstance-specialuse-extension-debugging",
      "VK_EXT_debug_utils and VK_EXT_validation_features are what --validate itself needs; "
      "they are enabled with --validate only"},
-    {"UNASSIGNED-BestPractices-vkAllocateMemory-small-allocation",
-     "one allocation per long-lived image or buffer, a few dozen made at start and on resize, "
-     "far below maxMemoryAllocationCount; a sub-allocator would gain nothing measurable"},
-    {"UNASSIGNED-BestPractices-vkBindMemory-small-dedicated-allocation",
-     "the same one-allocation-per-resource design as small-allocation"},
-    {"UNASSIGNED-BestPractices-vkCreateCommandPool-command-buffer-reset",
-     "each frame in flight re-records its own command buffer from one pool; a pool per frame "
-     "in flight would only move the reset"},
+    {"BestPractices-specialuse-extension",
+     "VK_EXT_debug_utils is what --validate itself needs (the layers' messages come through "
+     "it); it is enabled with --validate only"},
 };
 
 }  // namespace
