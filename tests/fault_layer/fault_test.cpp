@@ -94,7 +94,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Fault{"vkWaitForFences", "VK_ERROR_DEVICE_LOST", 4},
                     Fault{"vkWaitForFences", "VK_ERROR_DEVICE_LOST", 13, true},
                     Fault{"vkAllocateMemory", "VK_ERROR_OUT_OF_DEVICE_MEMORY", 0},
-                    Fault{"vkAllocateMemory", "VK_ERROR_OUT_OF_DEVICE_MEMORY", 6},
+                    // The third of three blocks at this size (buffers, the cube map, images).
+                    Fault{"vkAllocateMemory", "VK_ERROR_OUT_OF_DEVICE_MEMORY", 2},
                     Fault{"vkQueueSubmit", "VK_ERROR_OUT_OF_DEVICE_MEMORY", 3}));
 
 struct WindowFault {
