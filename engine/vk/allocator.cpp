@@ -95,7 +95,11 @@ Allocation Allocator::allocate(const VkMemoryRequirements& requirements, uint32_
     const std::lock_guard lock(mutex_);
     MemoryBlock* block = nullptr;
     std::optional<VkDeviceSize> offset;
+    // A large resource never goes into a shared block, even where one has room for it: it
+    // would hold the block's memory once its neighbours are gone.
+    const bool large = size > blockSize(type) / 2;
     for (Block& b : blocks_) {
+        if (large) break;
         if (b.own || b.kind != kind || b.memory->type() != type) continue;
         offset = b.memory->take(size, alignment);
         if (offset) {

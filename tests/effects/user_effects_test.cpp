@@ -4,6 +4,7 @@
 // error messages, and baked effects (resgen bake + --assets).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "effects_support.hpp"

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "res/archive.hpp"
 #include "tool_support.hpp"
 
