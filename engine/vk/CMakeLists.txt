@@ -8,6 +8,8 @@ crystals_add_layer(vk
     physical_device.cpp
     driver_identity.cpp
     device.cpp
+    memory_block.cpp
+    allocator.cpp
     memory.cpp
     huge_pages.cpp
     commands.cpp
