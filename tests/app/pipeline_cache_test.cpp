@@ -121,7 +121,10 @@ TEST_F(PipelineCache, WithoutAnAbsoluteXdgCacheHomeItIsUnderHome) {
         const auto files = filesIn(home / ".cache/crystals");
         ASSERT_EQ(files.size(), 1u) << r.log;
         expectValid(files[0]);
-        EXPECT_FALSE(fs::exists(dir_ / "relative")) << "a relative XDG_CACHE_HOME is not used";
+        // Only crystals' own folder is judged: Mesa 25's shader cache and the 1.4.309 layer
+        // write their own caches under a relative XDG_CACHE_HOME, as they choose.
+        EXPECT_FALSE(fs::exists(dir_ / "relative/cache/crystals"))
+            << "a relative XDG_CACHE_HOME is not used";
     }
 }
 

@@ -44,3 +44,17 @@ add_dependencies(device_profiles_pipeline_cache_test crystals VkLayer_crystals_d
 add_test(NAME device_profiles_pipeline_cache_test
          COMMAND device_profiles_pipeline_cache_test --gtest_brief=1)
 set_tests_properties(device_profiles_pipeline_cache_test PROPERTIES LABELS "render")
+
+# More samplers than the emulated Vulkan 1.1 minimum allows (16 per stage): refused.
+add_executable(device_profiles_sampler_limit_test sampler_limit_test.cpp)
+target_link_libraries(device_profiles_sampler_limit_test PRIVATE crystals_test_process
+                                                                 crystals_test_support
+                                                                 GTest::gtest GTest::gtest_main)
+target_compile_definitions(device_profiles_sampler_limit_test PRIVATE
+  CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+  CRYSTALS_PROFILES="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
+  CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
+add_dependencies(device_profiles_sampler_limit_test crystals VkLayer_crystals_device_profile)
+add_test(NAME device_profiles_sampler_limit_test
+         COMMAND device_profiles_sampler_limit_test --gtest_brief=1)
+set_tests_properties(device_profiles_sampler_limit_test PROPERTIES LABELS "render")

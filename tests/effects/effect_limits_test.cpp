@@ -1,6 +1,6 @@
 // User effects and inputs that once ran away are refused with a message and exit status 1,
-// quickly: too many samplers for the device (lavapipe: 32 per stage; 100 took minutes, 5000
-// crashed), a source past the size limit, a macro bomb, an array past the element limit (arrays
+// quickly (too many samplers for the device: tests/device_profiles/sampler_limit_test): a source
+// past the size limit, a macro bomb, an array past the element limit (arrays
 // inside structs and arrays of structs counted whole), and --effect or
 // --assets naming a FIFO (read forever before), /dev/zero or a folder. Each hostile input is
 // made in the test's own folder.
@@ -41,18 +41,6 @@ class EffectLimits : public EffectsTest {
         return path;
     }
 };
-
-TEST_F(EffectLimits, MoreSamplersThanTheDeviceAllowsAreRefused) {
-    std::string declarations, body;
-    for (int i = 0; i < 64; ++i) {
-        declarations += "uniform sampler2D s" + std::to_string(i) + ";\n";
-        body += "    c += texture(s" + std::to_string(i) + ", TexCoords);\n";
-    }
-    const fs::path path = write("samplers.frag", declarations, body);
-    const std::string log = refused({"--effect", path.string()});
-    EXPECT_CONTAINS(log, path.string() + ": 64 samplers, beyond the device's limit of ");
-    EXPECT_CONTAINS(log, "(maxPerStageDescriptorSamplers)");
-}
 
 TEST_F(EffectLimits, SourcePastTheSizeLimitIsRefused) {
     std::string body;

@@ -11,7 +11,7 @@ target_compile_definitions(render_golden_test PRIVATE
   CRYSTALS_GOLDEN_CASES="${CMAKE_CURRENT_SOURCE_DIR}/golden_cases.txt"
   CRYSTALS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens")
 add_dependencies(render_golden_test crystals)
-gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST
+gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 crystals_run_under_sanitizers(render_golden_test DISCOVERED render)
 

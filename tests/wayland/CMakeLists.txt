@@ -21,7 +21,7 @@ add_dependencies(wayland_test crystals)
 # other and beside the other tests.
 if(NOT CRYSTALS_SANITIZE)
   include(GoogleTest)
-  gtest_discover_tests(wayland_test DISCOVERY_MODE PRE_TEST TEST_PREFIX wayland_test.
+  gtest_discover_tests(wayland_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 TEST_PREFIX wayland_test.
                        EXTRA_ARGS --gtest_brief=1
                        PROPERTIES LABELS wayland TIMEOUT 300
                                   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

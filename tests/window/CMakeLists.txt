@@ -36,7 +36,7 @@ set(window_test_filter *)
 if(CRYSTALS_SANITIZE)
   set(window_test_filter -*/x11)
 endif()
-gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST TEST_PREFIX window_test.
+gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 TEST_PREFIX window_test.
                      TEST_FILTER ${window_test_filter} EXTRA_ARGS --gtest_brief=1
                      PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION DISPLAY=unset:
                                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
