@@ -13,6 +13,7 @@ Overlay::Overlay(const Options& o, std::string device, bool window) : shown_(o.o
     data_.frame.fixedClock = !window || !o.script.empty();
     data_.vsync = o.vsync;
     if (!window) data_.vsyncLocked = "headless: vsync is the window's (--vsync)";
+    data_.scrollBars = window;
     for (const char* name : builtinEffectNames()) data_.builtins.emplace_back(name);
 }
 

@@ -64,6 +64,10 @@ struct OverlayData {
     std::vector<uint32_t> sampleCounts;  // the choices: what the device renders with
     bool vsync = true;
     std::string vsyncLocked;  // why vsync cannot be switched here; empty when it can
+    // Headless: no mouse can scroll the panels, so they draw no scroll bar (whose look also
+    // changed between Dear ImGui 1.86 and 1.90, and a headless frame is to be the same
+    // picture whichever Debian built it).
+    bool scrollBars = true;
 };
 
 // The crystals' and the camera's part, from the scene and the frame about to be recorded.

@@ -241,9 +241,9 @@ void OverlayPanel::layOut(const OverlayData& data, const OverlayInput& input,
     ImGui::NewFrame();
 
     // The mathematics at the left, the frame and the controls at the top right.
-    constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                        ImGuiWindowFlags_NoCollapse |
-                                        ImGuiWindowFlags_NoSavedSettings;
+    const ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                    (data.scrollBars ? 0 : ImGuiWindowFlags_NoScrollbar);
     const float width = std::min(250.0f * scale_, 0.5f * input.displaySize.x);
     ImGui::SetNextWindowPos({0.0f, 0.0f}, ImGuiCond_Always);
     // Only as tall as its contents, at most the frame (a scroll bar when they need more).
