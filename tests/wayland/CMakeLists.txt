@@ -14,6 +14,12 @@ add_executable(wayland_test wayland_test.cpp wayland_rules_test.cpp wayland_fixt
                             weston_session.cpp screen_search.cpp)
 target_link_libraries(wayland_test PRIVATE crystals_options crystals_test_support
                                            crystals_test_process GTest::gtest_main)
+# GLFW 3.4 needs a compositor with a seat (weston_session.cpp): Weston's x11 back end on Xvfb.
+if(glfw3_VERSION VERSION_GREATER_EQUAL 3.4)
+  target_compile_definitions(wayland_test PRIVATE CRYSTALS_WAYLAND_NEEDS_A_SEAT=1)
+else()
+  target_compile_definitions(wayland_test PRIVATE CRYSTALS_WAYLAND_NEEDS_A_SEAT=0)
+endif()
 target_compile_definitions(wayland_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
                                                 CRYSTALS_WAYLAND_GLFW="${CRYSTALS_WAYLAND_GLFW}")
 add_dependencies(wayland_test crystals)

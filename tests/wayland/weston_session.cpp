@@ -24,6 +24,31 @@ std::string tail(const std::string& text, int lines) {
     return at == std::string::npos ? text : text.substr(at + 1);
 }
 
+// GLFW 3.4 crashes in glfwInit on a compositor without a wl_seat (GLFW issue 2517), and
+// Weston's headless back end has none: there Weston runs its x11 back end, in a window of a
+// private Xvfb, whose X input is its seat. GLFW 3.3 keeps the headless back end.
+bool needsASeat() {
+    return CRYSTALS_WAYLAND_NEEDS_A_SEAT != 0;
+}
+
+// A private Xvfb on the first free display from :140, waited for; pid 0 when none started.
+XServer startXvfb(const fs::path& dir) {
+    for (int n = 140; n < 200; ++n) {
+        const std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
+        if (fs::exists(socket) || fs::exists("/tmp/.X" + std::to_string(n) + "-lock")) continue;
+        const std::string display = ":" + std::to_string(n);
+        const pid_t pid =
+            spawn({"Xvfb", display, "-screen", "0", "1920x1200x24", "-nolisten", "tcp", "-noreset"},
+                  {.cwd = dir, .log = dir / ("xvfb" + display.substr(1) + ".log")});
+        for (int i = 0; i < 100 && waitFor(pid, 0.0) == std::nullopt; ++i) {
+            if (fs::exists(socket)) return {pid, display};
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        stop(pid);  // another run took that display first: the next one
+    }
+    return {};
+}
+
 }  // namespace
 
 WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
@@ -38,20 +63,31 @@ WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
     const fs::path ini = dir / "weston.ini";
     std::ofstream(ini) << "[shell]\nstartup-animation=none\nanimation=none\n"
                           "close-animation=none\nfocus-animation=none\n";
-    std::vector<std::string> argv = {"weston",
-                                     "--backend=headless-backend.so",
-                                     "--use-pixman",
-                                     "--width=" + std::to_string(config.width),
-                                     "--height=" + std::to_string(config.height),
-                                     "--scale=" + std::to_string(config.scale),
-                                     "--socket=" + socket_,
-                                     "--debug",  // weston-screenshooter needs it
-                                     "--config=" + ini.string(),
-                                     "--idle-time=0"};
-    if (!config.outputs) argv.push_back("--no-outputs");
+    const bool x11 = needsASeat();
+    std::vector<std::string> argv = {
+        "weston",
+        x11 ? "--backend=x11-backend.so" : "--backend=headless-backend.so",
+        "--use-pixman",
+        "--width=" + std::to_string(config.width),
+        "--height=" + std::to_string(config.height),
+        "--scale=" + std::to_string(config.scale),
+        "--socket=" + socket_,
+        "--debug",  // weston-screenshooter needs it
+        "--config=" + ini.string(),
+        "--idle-time=0"};
+    if (!config.outputs) argv.push_back(x11 ? "--output-count=0" : "--no-outputs");
+    std::map<std::string, std::optional<std::string>> env = {
+        {"XDG_RUNTIME_DIR", runtime_.string()}};
+    if (x11) {
+        xvfb_ = startXvfb(dir);
+        if (xvfb_.pid <= 0) {
+            skipReason_ = "the X server for Weston's x11 back end did not start";
+            return;
+        }
+        env["DISPLAY"] = xvfb_.display;
+    }
     try {
-        pid_ =
-            spawn(argv, {.cwd = dir, .log = log_, .env = {{"XDG_RUNTIME_DIR", runtime_.string()}}});
+        pid_ = spawn(argv, {.cwd = dir, .log = log_, .env = env});
     } catch (const std::exception& e) {
         skipReason_ = std::string("weston did not start: ") + e.what();
         return;
@@ -78,6 +114,7 @@ WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
 
 WestonSession::~WestonSession() {
     if (pid_ > 0) stop(pid_);
+    if (xvfb_.pid > 0) stop(xvfb_.pid);
 }
 
 std::map<std::string, std::optional<std::string>> WestonSession::clientEnv(
@@ -108,6 +145,8 @@ void WestonSession::kill(int signal) {
     ::kill(pid_, signal);
     if (!waitFor(pid_, 10.0)) test::kill(pid_);
     pid_ = -1;
+    if (xvfb_.pid > 0) stop(xvfb_.pid);
+    xvfb_ = {};
 }
 
 }  // namespace crystals::test

@@ -19,6 +19,12 @@ struct WestonConfig {
     bool outputs = true;  // false: no output at all, so no surface gets frame callbacks
 };
 
+// An X server started for Weston's x11 back end.
+struct XServer {
+    pid_t pid = 0;
+    std::string display;  // ":N"
+};
+
 class WestonSession {
   public:
     WestonSession(const std::filesystem::path& dir, const WestonConfig& config = {});
@@ -43,6 +49,7 @@ class WestonSession {
     std::filesystem::path runtime_, log_;
     std::string socket_;
     pid_t pid_ = -1;
+    XServer xvfb_;  // GLFW 3.4 only (weston_session.cpp, backend)
     std::string skipReason_;
 };
 
