@@ -31,30 +31,22 @@ foreach(profile nvidia_rtx_4070 amd_rx_580_radv intel_arc_a380_anv apple_m1_molt
     ENVIRONMENT "CRYSTALS_DEVICE_PROFILE=${CMAKE_CURRENT_SOURCE_DIR}/profiles/${profile}.profile")
 endforeach()
 
-# The pipeline cache under two emulated devices with different pipelineCacheUUIDs.
-add_executable(device_profiles_pipeline_cache_test pipeline_cache_test.cpp)
-target_link_libraries(device_profiles_pipeline_cache_test PRIVATE crystals_test_process
-                                                                  crystals_test_support
-                                                                  GTest::gtest GTest::gtest_main)
-target_compile_definitions(device_profiles_pipeline_cache_test PRIVATE
-  CRYSTALS_BIN="$<TARGET_FILE:crystals>"
-  CRYSTALS_PROFILES="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
-  CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
-add_dependencies(device_profiles_pipeline_cache_test crystals VkLayer_crystals_device_profile)
-add_test(NAME device_profiles_pipeline_cache_test
-         COMMAND device_profiles_pipeline_cache_test --gtest_brief=1)
-set_tests_properties(device_profiles_pipeline_cache_test PROPERTIES LABELS "render")
+# device_profile_program(NAME SOURCE): a test program that runs crystals under profiles of its
+# choosing (CRYSTALS_PROFILES), as ctest test NAME, label render.
+function(device_profile_program name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE crystals_test_process crystals_test_support GTest::gtest
+                                        GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    CRYSTALS_BIN="$<TARGET_FILE:crystals>"
+    CRYSTALS_PROFILES="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
+    CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
+  add_dependencies(${name} crystals VkLayer_crystals_device_profile)
+  add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
+  set_tests_properties(${name} PROPERTIES LABELS "render")
+endfunction()
 
+# The pipeline cache under two emulated devices with different pipelineCacheUUIDs.
+device_profile_program(device_profiles_pipeline_cache_test pipeline_cache_test.cpp)
 # More samplers than the emulated Vulkan 1.1 minimum allows (16 per stage): refused.
-add_executable(device_profiles_sampler_limit_test sampler_limit_test.cpp)
-target_link_libraries(device_profiles_sampler_limit_test PRIVATE crystals_test_process
-                                                                 crystals_test_support
-                                                                 GTest::gtest GTest::gtest_main)
-target_compile_definitions(device_profiles_sampler_limit_test PRIVATE
-  CRYSTALS_BIN="$<TARGET_FILE:crystals>"
-  CRYSTALS_PROFILES="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
-  CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
-add_dependencies(device_profiles_sampler_limit_test crystals VkLayer_crystals_device_profile)
-add_test(NAME device_profiles_sampler_limit_test
-         COMMAND device_profiles_sampler_limit_test --gtest_brief=1)
-set_tests_properties(device_profiles_sampler_limit_test PROPERTIES LABELS "render")
+device_profile_program(device_profiles_sampler_limit_test sampler_limit_test.cpp)
