@@ -11,7 +11,8 @@ endif()
 set(CRYSTALS_WAYLAND_GLFW "${wayland_glfw_default}" CACHE PATH
     "Folder holding the Wayland build of libglfw.so.3 for tests/wayland (empty: the installed GLFW 3.4)")
 add_executable(wayland_test wayland_test.cpp wayland_rules_test.cpp wayland_fixture.cpp
-                            weston_session.cpp screen_search.cpp)
+                            weston_session.cpp screen_search.cpp
+                            ../window/test_display.cpp)
 target_link_libraries(wayland_test PRIVATE crystals_options crystals_test_support
                                            crystals_test_process GTest::gtest_main)
 # GLFW 3.4 needs a compositor with a seat (weston_session.cpp): Weston's x11 back end on Xvfb.

@@ -31,24 +31,6 @@ bool needsASeat() {
     return CRYSTALS_WAYLAND_NEEDS_A_SEAT != 0;
 }
 
-// A private Xvfb on the first free display from :140, waited for; pid 0 when none started.
-XServer startXvfb(const fs::path& dir) {
-    for (int n = 140; n < 200; ++n) {
-        const std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
-        if (fs::exists(socket) || fs::exists("/tmp/.X" + std::to_string(n) + "-lock")) continue;
-        const std::string display = ":" + std::to_string(n);
-        const pid_t pid =
-            spawn({"Xvfb", display, "-screen", "0", "1920x1200x24", "-nolisten", "tcp", "-noreset"},
-                  {.cwd = dir, .log = dir / ("xvfb" + display.substr(1) + ".log")});
-        for (int i = 0; i < 100 && waitFor(pid, 0.0) == std::nullopt; ++i) {
-            if (fs::exists(socket)) return {pid, display};
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        }
-        stop(pid);  // another run took that display first: the next one
-    }
-    return {};
-}
-
 }  // namespace
 
 WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
@@ -79,12 +61,13 @@ WestonSession::WestonSession(const fs::path& dir, const WestonConfig& config)
     std::map<std::string, std::optional<std::string>> env = {
         {"XDG_RUNTIME_DIR", runtime_.string()}};
     if (x11) {
-        xvfb_ = startXvfb(dir);
-        if (xvfb_.pid <= 0) {
-            skipReason_ = "the X server for Weston's x11 back end did not start";
+        try {
+            xvfb_ = startXvfb();
+        } catch (const std::exception& e) {
+            skipReason_ = std::string("no X server for Weston's x11 back end: ") + e.what();
             return;
         }
-        env["DISPLAY"] = xvfb_.display;
+        env["DISPLAY"] = xvfb_.name;
     }
     try {
         pid_ = spawn(argv, {.cwd = dir, .log = log_, .env = env});

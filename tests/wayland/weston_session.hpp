@@ -11,18 +11,14 @@
 #include <optional>
 #include <string>
 
+#include "window/test_display.hpp"
+
 namespace crystals::test {
 
 struct WestonConfig {
     int width = 1280, height = 720;
     int scale = 1;        // the output's scale (HiDPI: 2)
     bool outputs = true;  // false: no output at all, so no surface gets frame callbacks
-};
-
-// An X server started for Weston's x11 back end.
-struct XServer {
-    pid_t pid = 0;
-    std::string display;  // ":N"
 };
 
 class WestonSession {
@@ -49,7 +45,7 @@ class WestonSession {
     std::filesystem::path runtime_, log_;
     std::string socket_;
     pid_t pid_ = -1;
-    XServer xvfb_;  // GLFW 3.4 only (weston_session.cpp, backend)
+    PrivateXvfb xvfb_{"", 0};  // GLFW 3.4 only (weston_session.cpp, needsASeat)
     std::string skipReason_;
 };
 
