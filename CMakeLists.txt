@@ -37,17 +37,17 @@ find_package(glslang REQUIRED)
 find_package(SPIRV-Tools REQUIRED)  # glsl_compiler's spirvProblem (spirv-tools)
 find_package(glm REQUIRED)
 find_package(glfw3 REQUIRED)
-find_package(X11 REQUIRED)  # window/x11_image_present.cpp (libx11-dev)
-if(NOT X11_Xext_FOUND OR NOT X11_XShm_FOUND)  # window/x11_shm_images.cpp: MIT-SHM
+find_package(X11 REQUIRED)  # present/x11_image_present.cpp (libx11-dev)
+if(NOT X11_Xext_FOUND OR NOT X11_XShm_FOUND)  # present/x11_shm_images.cpp: MIT-SHM
   message(FATAL_ERROR "libXext and X11/extensions/XShm.h not found: install libxext-dev")
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # engine/io/image_decode.cpp (libspng-dev)
 # engine/io (libdeflate-dev): SIMD CRC-32 and Adler-32 for the PNG frames (png_encode, zlib_literals)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-# engine/window/wayland_frames.cpp (libwayland-dev): frame callbacks of a Wayland window
+# engine/present/wayland_frames.cpp (libwayland-dev): frame callbacks of a Wayland window
 pkg_check_modules(WAYLAND_CLIENT REQUIRED IMPORTED_TARGET wayland-client)
-# Dear ImGui (libimgui-dev): the overlay (render/overlay_pass, app/overlay_panel). Its headers
+# Dear ImGui (libimgui-dev): the overlay (render/passes/overlay_pass, app/overlay/overlay_panel). Its headers
 # are third-party: SYSTEM, so that our warnings do not apply to them.
 pkg_check_modules(IMGUI REQUIRED imgui)
 add_library(imgui INTERFACE)
@@ -69,6 +69,7 @@ target_include_directories(volk SYSTEM PUBLIC ${VOLK_INCLUDE_DIR})
 target_compile_definitions(volk PUBLIC VK_NO_PROTOTYPES)
 target_link_libraries(volk PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS})
 
+include(cmake/EngineLayers.cmake)
 include(cmake/ResgenArchive.cmake)
 include(cmake/Testing.cmake)
 enable_testing()

@@ -8,13 +8,14 @@ add_executable(resgen
   unpack_tree.cpp
   entry_copy.cpp
   output.cpp)
-target_link_libraries(resgen PRIVATE crystals_res crystals_options)
+crystals_use_layers(resgen LAYERS core files res)
+target_link_libraries(resgen PRIVATE crystals_options)
 target_compile_definitions(resgen PRIVATE CRYSTALS_VERSION="${PROJECT_VERSION}")
 
 # resgen bake compiles GL programs (the GLSL compiler, engine/glsl/), with the engine's
 # full-screen vertex stage embedded as its default --vert.
 target_sources(resgen PRIVATE cmd_bake.cpp)
-target_link_libraries(resgen PRIVATE crystals_glsl)
+crystals_use_layers(resgen LAYERS glsl)
 set(fullscreen_vert ${CMAKE_SOURCE_DIR}/shaders/post/fullscreen.vert)
 file(READ ${fullscreen_vert} CRYSTALS_FULLSCREEN_VERT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fullscreen_vert})

@@ -4,7 +4,8 @@
 
 # glslbake, the build's tool: one GL program to SPIR-V and its reflection (engine/glsl/).
 add_executable(glslbake glslbake/main.cpp)
-target_link_libraries(glslbake PRIVATE crystals_options crystals_glsl crystals_files)
+crystals_use_layers(glslbake LAYERS core files glsl)
+target_link_libraries(glslbake PRIVATE crystals_options)
 
 # crystals_program(NAME VERT FRAG): one baked program; sources relative to this directory.
 # glslbake runs from the top source directory, so messages read "shaders/scene/crystal.frag:12: ...".
@@ -31,10 +32,10 @@ endfunction()
 
 crystals_program(crystal scene/crystal.vert scene/crystal.frag)
 crystals_program(skybox scene/skybox.vert scene/skybox.frag)
-# The overlay's draw lists (render/overlay_pass): 2D triangles textured by the font atlas.
+# The overlay's draw lists (render/passes/overlay_pass): 2D triangles textured by the font atlas.
 crystals_program(overlay overlay/overlay.vert overlay/overlay.frag)
 # The built-in post-processing effects, in the order --help lists them: the one list that names
-# them (the engine's render/builtin_effects.cpp is generated from it).
+# them (the engine's render/programs/builtin_effects.cpp is generated from it).
 set(CRYSTALS_BUILTIN_EFFECTS copy invert blur)
 foreach(effect IN LISTS CRYSTALS_BUILTIN_EFFECTS)
   crystals_program(${effect} post/fullscreen.vert post/${effect}.frag)

@@ -1,46 +1,19 @@
 crystals_add_layer(app
   SOURCES
-    benchmark_report.cpp
-    camera_motion.cpp
-    child_run.cpp
-    compare_command.cpp
-    compare_outputs.cpp
-    event_playback.cpp
-    existing_frames.cpp
-    encoder_process.cpp
-    encoder_queue.cpp
-    frame_output.cpp
-    frame_stats.cpp
-    glfw_callbacks.cpp
-    headless.cpp
-    interrupt.cpp
-    overlay.cpp
-    overlay_data.cpp
-    overlay_uniforms.cpp
-    overlay_font.cpp
-    overlay_panel.cpp
-    overlay_plot.cpp
-    overlay_text_runs.cpp
-    pipeline_cache_file.cpp
-    presentation_choice.cpp
-    progress.cpp
-    progress_line.cpp
-    provenance.cpp
-    render_setup.cpp
-    resident_pages.cpp
-    screenshot.cpp
-    script_playback.cpp
-    self_check.cpp
-    self_check_cases.cpp
-    sequence_output.cpp
-    simulation.cpp
-    video_output.cpp
-    window_app.cpp
-    window_input.cpp
-    window_controls.cpp
-    window_output.cpp
-    window_stats.cpp
-  LAYERS core vk files res scene io compare assets render window cli
+    shared/benchmark_report.cpp shared/event_playback.cpp shared/frame_stats.cpp
+    shared/interrupt.cpp shared/pipeline_cache_file.cpp shared/provenance.cpp
+    shared/render_setup.cpp shared/resident_pages.cpp shared/simulation.cpp
+    headless/encoder_process.cpp headless/encoder_queue.cpp headless/existing_frames.cpp
+    headless/frame_output.cpp headless/headless.cpp headless/progress.cpp headless/progress_line.cpp
+    headless/sequence_output.cpp headless/video_output.cpp
+    window/screenshot.cpp window/window_app.cpp window/window_controls.cpp window/window_stats.cpp
+    input/camera_motion.cpp input/glfw_callbacks.cpp input/input.cpp input/script_playback.cpp
+    input/window_input.cpp
+    overlay/overlay.cpp overlay/overlay_data.cpp overlay/overlay_font.cpp overlay/overlay_panel.cpp
+    overlay/overlay_plot.cpp overlay/overlay_text_runs.cpp overlay/overlay_uniforms.cpp
+    checks/child_run.cpp checks/compare_command.cpp checks/compare_outputs.cpp checks/self_check.cpp
+    checks/self_check_cases.cpp
+  LAYERS core vk files res glsl scene io compare assets render window cli present
   PRIVATE_LIBS glfw)
 
 # --self-check's references: the golden tests' cases and goldens (tests/render), and the
@@ -59,7 +32,7 @@ resgen_add_archive(crystals_app NAME crystals_references BASE_DIR ${reference_di
   FILES ${reference_files})
 
 # The version for --version and --benchmark's report.
-set_source_files_properties(benchmark_report.cpp provenance.cpp PROPERTIES
+set_source_files_properties(shared/benchmark_report.cpp shared/provenance.cpp PROPERTIES
   COMPILE_DEFINITIONS CRYSTALS_VERSION="${PROJECT_VERSION}")
 
 add_executable(crystals main.cpp)

@@ -5,10 +5,10 @@
 #include <iostream>
 #include <string>
 
-#include "app/compare_command.hpp"
-#include "app/headless.hpp"
-#include "app/self_check.hpp"
-#include "app/window_app.hpp"
+#include "app/checks/compare_command.hpp"
+#include "app/headless/headless.hpp"
+#include "app/checks/self_check.hpp"
+#include "app/window/run_window.hpp"
 #include "assets/asset_export.hpp"
 #include "cli/option_wording.hpp"
 #include "cli/options.hpp"

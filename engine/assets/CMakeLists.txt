@@ -1,4 +1,4 @@
-crystals_add_layer(assets SOURCES asset_source.cpp asset_names.cpp asset_export.cpp LAYERS core res)
+crystals_add_layer(assets SOURCES asset_source.cpp asset_names.cpp asset_export.cpp LAYERS core files res)
 # The embedded archive: the generated meshes and sky, the baked programs, the effects' vertex
 # stage source.
 resgen_add_archive(crystals_assets NAME crystals_assets BASE_DIR ${CMAKE_BINARY_DIR}/archive

@@ -17,4 +17,4 @@ crystals_add_layer(cli
     text_values.cpp
     uniform_option.cpp
     usage_error.cpp
-  LAYERS core files vk scene render compare)
+  LAYERS core files glsl vk scene render compare)

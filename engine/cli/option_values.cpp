@@ -9,7 +9,7 @@
 #include "cli/options.hpp"
 #include "cli/text_values.hpp"
 #include "cli/usage_error.hpp"
-#include "render/builtin_effects.hpp"
+#include "render/programs/builtin_effects.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 

@@ -16,8 +16,8 @@
 #include "cli/script_language.hpp"
 #include "cli/usage_error.hpp"
 #include "compare/image_compare.hpp"
-#include "render/effect_entry.hpp"
-#include "render/uniform_setting.hpp"
+#include "render/programs/effect_entry.hpp"
+#include "render/programs/uniform_setting.hpp"
 #include "scene/camera.hpp"
 
 namespace crystals {
@@ -44,7 +44,7 @@ struct CameraPose {
 enum class Presentation {
     Auto,       // X11 images for a CPU device on an X server without DRI3, else the swapchain
     Swapchain,  // the Vulkan swapchain (VK_KHR_swapchain)
-    X11Images,  // read back and put to the X11 window in small requests (window/x11_image_present)
+    X11Images,  // read back and put to the X11 window in small requests (present/x11_image_present)
 };
 
 // --compare EXPECTED ACTUAL: two PNG files or two folders of them.

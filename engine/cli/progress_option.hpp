@@ -1,6 +1,6 @@
 // --progress PERIOD, and the CRYSTALS_PROGRESS variable that asks for the same from a job
 // script without changing its command line: progress as lines for logs, one per PERIOD of
-// seconds ("10s", "0.5s") or of frames ("50f"). app/progress.hpp writes them.
+// seconds ("10s", "0.5s") or of frames ("50f"). app/headless/progress.hpp writes them.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The key names of the window's --script language (window/input.hpp maps them to GLFW keys).
+// The key names of the window's --script language (app/input/input.hpp maps them to GLFW keys).
 #pragma once
 
 #include <span>

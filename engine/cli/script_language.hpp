@@ -1,5 +1,5 @@
 // The --script language: the window's test input by frame, "F@10,size=640x360@20,Escape@41".
-// Each item is ACTION@FRAME; the window plays the steps back (app/script_playback.hpp).
+// Each item is ACTION@FRAME; the window plays the steps back (app/input/script_playback.hpp).
 #pragma once
 
 #include <cstdint>

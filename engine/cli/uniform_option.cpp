@@ -4,7 +4,7 @@
 
 #include "cli/options.hpp"
 #include "cli/text_values.hpp"
-#include "render/engine_uniforms.hpp"
+#include "render/programs/engine_uniforms.hpp"
 
 namespace crystals {
 namespace {

@@ -1,7 +1,7 @@
 // --uniform [EFFECT:]NAME=VALUE: a value for an effect's own uniform, VALUE one to four finite
 // numbers separated by commas (a float, a vec2, vec3 or vec4). The syntax, the number of
 // components and the engine's own names are checked here; whether an effect of the chain
-// declares NAME with that type, once the programs are loaded (render/effect_uniforms.hpp).
+// declares NAME with that type, once the programs are loaded (render/programs/effect_uniforms.hpp).
 #pragma once
 
 #include <string>

@@ -6,22 +6,10 @@
 
 #include "glsl/spirv_interface.hpp"
 #include "glsl/spirv_types.hpp"
+#include "glsl/spirv_words.hpp"
 
 namespace glsl::detail {
 namespace {
-
-constexpr uint32_t kMagic = 0x07230203;
-constexpr uint32_t kOpName = 5;
-constexpr uint32_t kOpVariable = 59;
-constexpr uint32_t kOpDecorate = 71;
-constexpr uint32_t kOpMemberDecorate = 72;
-constexpr uint32_t kDecorationBuiltIn = 11;
-constexpr uint32_t kDecorationLocation = 30;
-constexpr uint32_t kDecorationBinding = 33;
-constexpr uint32_t kDecorationDescriptorSet = 34;
-constexpr uint32_t kStorageUniformConstant = 0;
-constexpr uint32_t kStorageInput = 1;
-constexpr uint32_t kStorageOutput = 3;
 
 // A module-level variable and where its decorations' values are (word indices; 0 for none).
 struct Variable {
@@ -70,16 +58,11 @@ void record(Facts& f, Module& m, size_t at, uint32_t opcode, uint32_t count) {
 }
 
 Module parse(std::vector<uint32_t>& words) {
-    if (words.size() < 5 || words[0] != kMagic) throw std::runtime_error("SPIR-V: bad header");
     Module m{&words, {}, {}, 0};
     Facts f;
-    for (size_t at = 5; at < words.size();) {
-        const uint32_t count = words[at] >> 16, opcode = words[at] & 0xffffu;
-        if (count == 0 || at + count > words.size())
-            throw std::runtime_error("SPIR-V: truncated instruction");
+    forEachInstruction(words, [&](size_t at, uint32_t opcode, const uint32_t*, uint32_t count) {
         record(f, m, at, opcode, count);
-        at += count;
-    }
+    });
     if (m.firstType == 0) throw std::runtime_error("SPIR-V: no type declarations");
     for (const auto& [id, pointer, storage] : f.variables) {
         Variable v{id, storage, f.pointee.count(pointer) ? f.pointee[pointer] : 0};

@@ -1,6 +1,7 @@
 #include "glsl/spirv_interface.hpp"
 
 #include "glsl/spirv_types.hpp"
+#include "glsl/spirv_words.hpp"
 
 #include <algorithm>
 #include <map>
@@ -9,28 +10,6 @@
 
 namespace glsl::detail {
 namespace {
-
-constexpr uint32_t kMagic = 0x07230203;
-constexpr uint32_t kOpName = 5;
-constexpr uint32_t kOpMemberName = 6;
-constexpr uint32_t kOpFunctionCall = 57;
-constexpr uint32_t kOpVariable = 59;
-constexpr uint32_t kOpLoad = 61;
-constexpr uint32_t kOpAccessChain = 65;
-constexpr uint32_t kOpInBoundsAccessChain = 66;
-constexpr uint32_t kOpDecorate = 71;
-constexpr uint32_t kOpMemberDecorate = 72;
-constexpr uint32_t kDecorationBlock = 2;
-constexpr uint32_t kDecorationArrayStride = 6;
-constexpr uint32_t kDecorationBuiltIn = 11;
-constexpr uint32_t kDecorationBinding = 33;
-constexpr uint32_t kDecorationDescriptorSet = 34;
-constexpr uint32_t kDecorationOffset = 35;
-constexpr uint32_t kDecorationLocation = 30;
-constexpr uint32_t kStorageUniformConstant = 0;
-constexpr uint32_t kStorageInput = 1;
-constexpr uint32_t kStorageUniform = 2;
-constexpr uint32_t kStorageOutput = 3;
 
 struct Variable {
     uint32_t id, pointerType, storage;
@@ -190,16 +169,10 @@ void stageVariables(ModuleFacts& f, ModuleInterface& result) {
 }  // namespace
 
 ModuleInterface readInterface(const std::vector<uint32_t>& spirv) {
-    if (spirv.size() < 5 || spirv[0] != kMagic) throw std::runtime_error("SPIR-V: bad header");
     ModuleFacts facts;
-    for (size_t at = 5; at < spirv.size();) {
-        const uint32_t wordCount = spirv[at] >> 16;
-        const uint32_t opcode = spirv[at] & 0xffffu;
-        if (wordCount == 0 || at + wordCount > spirv.size())
-            throw std::runtime_error("SPIR-V: truncated instruction");
-        facts.record(opcode, &spirv[at], wordCount);
-        at += wordCount;
-    }
+    forEachInstruction(spirv, [&](size_t, uint32_t opcode, const uint32_t* op, uint32_t wordCount) {
+        facts.record(opcode, op, wordCount);
+    });
     ModuleInterface result;
     result.largestArray = facts.types.largestArray;
     result.largestStruct = facts.types.largestStruct;

@@ -7,21 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace glsl::detail {
+#include "glsl/spirv_words.hpp"
 
-inline constexpr uint32_t kOpTypeVoid = 19;
-inline constexpr uint32_t kOpTypeBool = 20;
-inline constexpr uint32_t kOpTypeInt = 21;
-inline constexpr uint32_t kOpTypeFloat = 22;
-inline constexpr uint32_t kOpTypeVector = 23;
-inline constexpr uint32_t kOpTypeMatrix = 24;
-inline constexpr uint32_t kOpTypeImage = 25;
-inline constexpr uint32_t kOpTypeSampledImage = 27;
-inline constexpr uint32_t kOpTypeArray = 28;
-inline constexpr uint32_t kOpTypeStruct = 30;
-inline constexpr uint32_t kOpTypePointer = 32;
-inline constexpr uint32_t kOpTypeForwardPointer = 39;
-inline constexpr uint32_t kOpConstant = 43;
+namespace glsl::detail {
 
 struct SpirvTypes {
     static constexpr uint64_t kCap = uint64_t{1} << 40;  // element counts saturate here

@@ -1,31 +1,30 @@
 crystals_add_layer(render
   SOURCES
-    builtin_effects.cpp
-    chain_edit.cpp
-    program.cpp
-    program_limits.cpp
-    uniforms.cpp
-    effect_uniforms.cpp
+    programs/builtin_effects.cpp
+    programs/chain_edit.cpp
+    programs/gpu_program.cpp
+    programs/program_limits.cpp
+    programs/uniforms.cpp
+    programs/effect_uniforms.cpp
     uniform_ring.cpp
     descriptors.cpp
     mesh_buffers.cpp
     cubemap.cpp
     targets.cpp
-    scene_pass.cpp
-    sky_cache.cpp
+    passes/scene_pass.cpp
+    passes/sky_cache.cpp
     device_limits.cpp
-    scene_draws.cpp
-    post_chain.cpp
-    overlay_pass.cpp
-    color_pass.cpp
-    background_compile.cpp
-    effect_loader.cpp
+    passes/scene_draws.cpp
+    passes/post_chain.cpp
+    passes/overlay_pass.cpp
+    passes/color_pass.cpp
+    programs/background_compile.cpp
+    programs/program_loader.cpp
     renderer.cpp
     frame_slot.cpp
     screenshot_pixels.cpp
-    readback.cpp
-    present.cpp
-  LAYERS core glsl vk scene io assets
+    offscreen_frames.cpp
+  LAYERS core files res glsl vk scene io assets
   PUBLIC_LIBS imgui)
 
 # The built-in effects' names, from the one list that bakes them (shaders/CMakeLists.txt).

@@ -5,7 +5,7 @@
 #include <span>
 #include <string_view>
 
-#include "render/program.hpp"
+#include "render/programs/gpu_program.hpp"
 #include "vk/handle.hpp"
 
 namespace crystals {

@@ -1,5 +1,5 @@
-// One frame in flight, as every output stage runs it (render/present, render/readback and so
-// window/x11_frames): a command pool of its own with one command buffer, and the fence its last
+// One frame in flight, as every output stage runs it (present/present_frames, render/offscreen_frames and so
+// present/x11_frames): a command pool of its own with one command buffer, and the fence its last
 // submission signals. A frame waits for the slot's previous one, resets the fence and the whole
 // pool (cheaper for a driver than resetting buffers one by one, as the best-practices layer
 // advises), records, and submits.

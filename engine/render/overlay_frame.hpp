@@ -1,5 +1,5 @@
 // What the overlay hands the renderer each frame: ImGui's draw lists, and the texels it
-// changed in its atlas (the text runs composed for that frame, app/overlay_text_runs).
+// changed in its atlas (the text runs composed for that frame, app/overlay/overlay_text_runs).
 #pragma once
 
 #include <cstdint>

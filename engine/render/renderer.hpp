@@ -11,13 +11,13 @@
 #include "render/cubemap.hpp"
 #include "render/descriptors.hpp"
 #include "render/device_limits.hpp"
-#include "render/effect_loader.hpp"
+#include "render/programs/program_loader.hpp"
 #include "render/mesh_buffers.hpp"
-#include "render/overlay_pass.hpp"
-#include "render/post_chain.hpp"
-#include "render/scene_draws.hpp"
-#include "render/scene_pass.hpp"
-#include "render/sky_cache.hpp"
+#include "render/passes/overlay_pass.hpp"
+#include "render/passes/post_chain.hpp"
+#include "render/passes/scene_draws.hpp"
+#include "render/passes/scene_pass.hpp"
+#include "render/passes/sky_cache.hpp"
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
 
@@ -62,7 +62,7 @@ class Renderer {
     // Entry `index`'s label: its --effects name or --effect path (RendererConfig::effects), the
     // name of a built-in appended on the overlay, else "effect N".
     const std::string& effectLabel(size_t index) const { return post_.label(index); }
-    // An overlay edit of the chain (render/chain_edit): moves and removals reorder what is
+    // An overlay edit of the chain (render/programs/chain_edit): moves and removals reorder what is
     // loaded; an appended built-in is loaded and its pipeline made (waits for the frames in
     // flight). Throws crystals::Error, the chain unchanged, when the edit cannot apply.
     void editChain(const ChainEdit& edit);
@@ -83,7 +83,7 @@ class Renderer {
     void reloadChangedShaders();
 
   private:
-    // The scene pass, or the cached sky's copy and the crystals over it (render/sky_cache).
+    // The scene pass, or the cached sky's copy and the crystals over it (render/passes/sky_cache).
     void recordScene(VkCommandBuffer cmd, const FrameState& state);
     // The renderer's one wait: for the frames in flight, before what they use changes.
     void waitForFramesInFlight() const;

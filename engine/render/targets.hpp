@@ -24,7 +24,7 @@ struct RenderTargets {
         return depthResolved.view ? VkImageView(depthResolved.view) : VkImageView(depth.view);
     }
     vk::Image scene;  // single-sample scene colour: the resolve target under MSAA
-    vk::Image sky;    // without MSAA: the sky cache (render/sky_cache), copied into scene
+    vk::Image sky;    // without MSAA: the sky cache (render/passes/sky_cache), copied into scene
     std::array<vk::Image, 2> post;
 };
 

@@ -1,5 +1,5 @@
 // Who drives a device, in its own words (VkPhysicalDeviceDriverProperties): what a picture's
-// provenance names (app/provenance) beside the device's name and driver version.
+// provenance names (app/shared/provenance) beside the device's name and driver version.
 #pragma once
 
 #include <string>

@@ -16,15 +16,15 @@ CRYSTALS_RUN_PACKAGES=(
     libglm-dev                               # scene maths (engine/scene)
     libglfw3-dev                             # engine/window: GLFW/glfw3.h
     libx11-dev libxrandr-dev                 # engine/window: Xlib, and glfw3native.h's Xrandr.h
-    libxext-dev                              # engine/window/x11_shm_images: MIT-SHM (XShm.h)
+    libxext-dev                              # engine/present/x11_shm_images: MIT-SHM (XShm.h)
     libstb-dev                               # assets/crystals-assetgen: stb_image_write; tests:
                                              # stb_image, a second PNG decoder
     libdeflate-dev                           # engine/io/png_encode.cpp: the PNG frames' checksums
     libspng-dev                              # engine/io/image_decode.cpp: PNG decoding that
                                              # checks chunk CRCs and the zlib Adler-32
-    libimgui-dev                             # render/overlay_pass, app/overlay_panel: the
+    libimgui-dev                             # render/passes/overlay_pass, app/overlay/overlay_panel: the
                                              # overlay (Dear ImGui builds its draw lists)
-    libwayland-dev                           # engine/window/wayland_frames: frame callbacks
+    libwayland-dev                           # engine/present/wayland_frames: frame callbacks
     ffmpeg                                   # crystals --out NAME.mp4|webm|gif (the ffmpeg
                                              # program, run at that moment); ffprobe in tests/app
 )

@@ -1,7 +1,7 @@
 // The bounded queue between the render loop and the encoder threads: order with one thread,
 // every frame encoded with several, push waiting while the queue is full, and the first
 // encoder error rethrown by push and drain, after which nothing more is encoded.
-#include "app/encoder_queue.hpp"
+#include "app/headless/encoder_queue.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "app/event_playback.hpp"
+#include "app/shared/event_playback.hpp"
 
 namespace crystals {
 namespace {

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "app/frame_stats.hpp"
+#include "app/shared/frame_stats.hpp"
 
 namespace crystals {
 namespace {

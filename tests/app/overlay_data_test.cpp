@@ -1,4 +1,4 @@
-// The overlay's data source (app/overlay_data): the matrices it shows are those of the
+// The overlay's data source (app/overlay/overlay_data): the matrices it shows are those of the
 // FrameState the frame is recorded with (makeFrameState, what headless and the window hand
 // the renderer), its parameters are the animations' values, and the highlighted entries are
 // exactly the ones the running transformation moves.
@@ -6,7 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/overlay_data.hpp"
+#include "app/overlay/overlay_data.hpp"
 #include "scene/animation.hpp"
 
 namespace crystals {

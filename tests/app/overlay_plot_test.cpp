@@ -1,4 +1,4 @@
-// The overlay's frame-time plot (app/overlay_plot) in ImGui's draw data, without a GPU: a
+// The overlay's frame-time plot (app/overlay/overlay_plot) in ImGui's draw data, without a GPU: a
 // steady line (the fixed clock's 16.7 ms) lies well inside the plot, never along a border,
 // and grows from the right edge as the history fills; its value is written beside it.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "app/overlay_plot.hpp"
+#include "app/overlay/overlay_plot.hpp"
 
 namespace crystals {
 namespace {

@@ -1,4 +1,4 @@
-// The overlay's text runs (app/overlay_text_runs): text drawn as one quad per run must put the
+// The overlay's text runs (app/overlay/overlay_text_runs): text drawn as one quad per run must put the
 // same pixels on screen as ImGui's quad per glyph. Both are drawn here by a reference that
 // samples the atlas as the overlay's pipeline does (nearest texel, tinted, "over").
 #include <gtest/gtest.h>
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "app/overlay_font.hpp"
-#include "app/overlay_text_runs.hpp"
+#include "app/overlay/overlay_font.hpp"
+#include "app/overlay/overlay_text_runs.hpp"
 
 namespace crystals {
 namespace {

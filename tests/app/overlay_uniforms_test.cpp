@@ -1,9 +1,9 @@
-// The overlay's sliders of an effect's own uniforms (app/overlay_uniforms): one per float
+// The overlay's sliders of an effect's own uniforms (app/overlay/overlay_uniforms): one per float
 // component, with the documented range: [0, 2v] around a --uniform value v > 0, [2v, 0]
 // around v < 0, [0, 1] when none was given or it was 0; the range stays while the value moves.
 #include <gtest/gtest.h>
 
-#include "app/overlay_uniforms.hpp"
+#include "app/overlay/overlay_uniforms.hpp"
 
 namespace crystals {
 namespace {

@@ -1,11 +1,11 @@
-// The pure side of progress (app/progress_line.hpp): the text of the lines for logs and of the
+// The pure side of progress (app/headless/progress_line.hpp): the text of the lines for logs and of the
 // terminal's line, the rate and time left (kept frames excluded), and when a line is due, by
 // frames and by seconds into the run, fed as values (no clock).
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "app/progress_line.hpp"
+#include "app/headless/progress_line.hpp"
 
 namespace crystals {
 namespace {

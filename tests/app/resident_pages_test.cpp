@@ -1,7 +1,7 @@
-// app/resident_pages: the read-only pages of the loaded objects leave the process's resident
+// app/shared/resident_pages: the read-only pages of the loaded objects leave the process's resident
 // set and come back unchanged on the next read; writable data and relocated pointers (RELRO)
 // are left as they are; the heap still works after its free pages are returned.
-#include "app/resident_pages.hpp"
+#include "app/shared/resident_pages.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

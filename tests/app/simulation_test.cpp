@@ -6,7 +6,7 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "app/simulation.hpp"
+#include "app/shared/simulation.hpp"
 
 namespace crystals {
 namespace {

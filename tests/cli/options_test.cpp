@@ -9,7 +9,7 @@
 
 #include "cli/frame_pattern.hpp"
 #include "cli/options.hpp"
-#include "render/builtin_effects.hpp"
+#include "render/programs/builtin_effects.hpp"
 
 namespace crystals {
 namespace {

@@ -1,5 +1,5 @@
 // Fuzz target: a user effect (--effect FILE) compiled as the engine does: the fragment shader is
-// the input, the vertex stage post/fullscreen.vert (render/effect_loader.cpp's steps).
+// the input, the vertex stage post/fullscreen.vert (render/programs/program_loader.cpp's steps).
 #include <cstddef>
 #include <cstdint>
 #include <fstream>

@@ -1,12 +1,12 @@
-// The overlay's edits of the post chain (render/chain_edit): which ones apply to a chain, and
+// The overlay's edits of the post chain (render/programs/chain_edit): which ones apply to a chain, and
 // what a move or a removal does to the entries kept per effect.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "render/builtin_effects.hpp"
-#include "render/chain_edit.hpp"
+#include "render/programs/builtin_effects.hpp"
+#include "render/programs/chain_edit.hpp"
 
 namespace crystals {
 namespace {

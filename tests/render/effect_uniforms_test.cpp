@@ -1,10 +1,10 @@
-// An effect's own uniforms (render/effect_uniforms): which uniforms they are, --uniform
+// An effect's own uniforms (render/programs/effect_uniforms): which uniforms they are, --uniform
 // settings checked against the programs (each refusal names the setting and what was
 // expected, and changes nothing), and their values carried over a hot reload.
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "render/effect_uniforms.hpp"
+#include "render/programs/effect_uniforms.hpp"
 
 namespace crystals {
 namespace {

@@ -7,7 +7,7 @@ crystals_add_gtest(window_script_options_test SOURCES script_options_test.cpp LI
 # The X11 presenter without Vulkan: a GLFW window on Xvfb, read back from the server.
 crystals_add_gtest(window_x11_present_test
                    SOURCES x11_present_test.cpp test_display.cpp
-                   LIBS crystals_window crystals_test_process glfw X11::X11 LABELS window ASAN)
+                   LIBS crystals_present crystals_test_process glfw X11::X11 LABELS window ASAN)
 
 add_executable(x11_close x11_close.cpp)
 target_link_libraries(x11_close PRIVATE crystals_options X11::X11)
@@ -29,8 +29,8 @@ add_dependencies(window_test crystals x11_close x11_grab)
 # one), so that they run beside each other and beside the other tests: on the shared display
 # they had to run alone, one program of 40 cases (xdotool's keys and pointer, the focus). Under
 # the sanitizers, the swapchain's cases only (the suite's 15 minutes): the X11 presenter
-# (window/x11_image_present) is sanitized by window_x11_present_test, but the frames in flight
-# of that path (window/x11_frames) only in release.
+# (present/x11_image_present) is sanitized by window_x11_present_test, but the frames in flight
+# of that path (present/x11_frames) only in release.
 include(GoogleTest)
 set(window_test_filter *)
 if(CRYSTALS_SANITIZE)

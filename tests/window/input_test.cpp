@@ -7,7 +7,7 @@
 #include <GLFW/glfw3.h>
 
 #include "cli/script_keys.hpp"
-#include "window/input.hpp"
+#include "app/input/input.hpp"
 
 namespace {
 

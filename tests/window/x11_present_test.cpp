@@ -21,7 +21,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "test_display.hpp"
-#include "window/x11_image_present.hpp"
+#include "present/x11_image_present.hpp"
 
 namespace {
 

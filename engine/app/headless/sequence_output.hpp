@@ -1,0 +1,55 @@
+// Where a headless run's frames go (--out): one PNG written in the render loop (the last
+// frame), a PNG pattern encoded by a pool of threads, or a video streamed to ffmpeg by one
+// thread; both through a bounded EncoderQueue, so that writing overlaps rendering.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "app/headless/encoder_queue.hpp"
+#include "app/headless/frame_output.hpp"
+#include "app/headless/video_output.hpp"
+
+namespace crystals {
+
+class Log;
+struct Options;
+
+class SequenceOutput {
+  public:
+    // Fails (crystals::Error) before any rendering when the output cannot be written or
+    // ffmpeg is missing.
+    SequenceOutput(const Options& o, const Log& log);
+    ~SequenceOutput();
+
+    // What drew the frames (app/shared/provenance.hpp), before the first take(); a video has none.
+    void setProvenance(std::vector<PngTextField> fields);
+    bool wants(uint32_t frame) const;
+    // Frame `frame`'s pixels, rows bottom-up; waits while the encoders are behind (a wait that
+    // SIGINT or SIGTERM ends drops the frame: the render loop stops on the signal).
+    void take(uint32_t frame, std::span<const uint8_t> rgba);
+    // Frames taken and not yet on disk (or in ffmpeg).
+    size_t pending() const;
+    // Every frame taken is written; a video is complete and renamed into place. Throws
+    // crystals::Error when a writer failed (nothing incomplete is left or logged); false when
+    // a signal ended the wait (then interrupt()).
+    bool complete();
+    // After complete(): the line that names what was written ("wrote N frames ...").
+    void report(uint32_t framesDrawn) const;
+    // After a signal: the PNGs already taken are written, but for those that would wait for a
+    // reader or for room (a FIFO, a pipe); a video is discarded (no file).
+    void interrupt();
+
+  private:
+    const Log* log_;
+    std::string path_;
+    uint32_t width_, height_;
+    std::optional<FrameOutput> files_;  // the PNG kinds
+    std::unique_ptr<VideoOutput> video_;
+    std::optional<EncoderQueue> queue_;  // destroyed before video_, which its thread writes
+};
+
+}  // namespace crystals

@@ -1,0 +1,61 @@
+// X11 images in MIT-SHM shared memory (present/x11_image_present.hpp's fast path): the server
+// copies each frame from a segment both processes map, instead of reading 3.6 MB (1280x720)
+// from the socket. Two segments, so that the next frame is converted into one while the
+// server may still read the other; a segment is written again only after the server's
+// ShmCompletion event for its last put. The puts go through a connection of this class's own,
+// so that GLFW's event loop (which drains its connection's queue) never takes those events.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+struct _XDisplay;
+struct _XGC;
+
+namespace crystals {
+
+class X11ShmImages {
+  public:
+    struct Target {
+        const char* displayName;  // DisplayString of the window's connection
+        unsigned long window;
+        unsigned long visualId;
+        int depth;
+        bool redFirst;  // the visual's red is the lowest byte
+    };
+    // Shared-memory images for `target`, or null with `whyNot` saying why not: no MIT-SHM, a
+    // display not reached through a local socket, shmget, shmat or XShmAttach failing (a
+    // one-pixel segment is attached and dropped to find out).
+    static std::unique_ptr<X11ShmImages> open(const Target& target, std::string& whyNot);
+    ~X11ShmImages();
+    X11ShmImages(const X11ShmImages&) = delete;
+    X11ShmImages& operator=(const X11ShmImages&) = delete;
+
+    // Converts and puts one frame (present/x11_pixels.hpp). False, with `whyNot`, when new
+    // segments for a new size cannot be made (none is then held).
+    bool put(std::span<const uint8_t> rgba, uint32_t width, uint32_t height, std::string& whyNot);
+    // Waits until the server has finished every put.
+    void finish();
+
+  private:
+    struct DisplayCloser {
+        void operator()(_XDisplay* display) const;
+    };
+    class Segment;
+    X11ShmImages(_XDisplay* display, const Target& target, void* visual, int completionEvent);
+    bool makeSegments(uint32_t width, uint32_t height, std::string& whyNot);
+    void waitFor(const Segment& segment);
+
+    std::unique_ptr<_XDisplay, DisplayCloser> display_;  // before the segments: outlives them
+    Target target_;
+    void* visual_;  // our connection's Visual of target_.visualId
+    _XGC* gc_ = nullptr;
+    int completionEvent_;
+    std::array<std::unique_ptr<Segment>, 2> segments_;
+    uint32_t next_ = 0;
+};
+
+}  // namespace crystals
