@@ -20,8 +20,7 @@ Archive::~Archive() = default;
 
 Archive Archive::open(const std::filesystem::path& path, Check check) {
     Archive a;
-    a.mapping_ = std::make_unique<MappedFile>(path);
-    a.bytes_ = a.mapping_->bytes();
+    a.bytes_ = a.storage_.emplace<Mapped>(std::make_unique<MappedFile>(path)).file->bytes();
     a.fileSize_ = a.bytes_.size();
     a.label_ = path.string();
     a.parse(check);
@@ -30,8 +29,7 @@ Archive Archive::open(const std::filesystem::path& path, Check check) {
 
 Archive Archive::read(const std::filesystem::path& path, std::uint64_t maxBytes, Check check) {
     Archive a;
-    a.copy_ = files::readRegularFile(path, maxBytes);
-    a.bytes_ = a.copy_;
+    a.bytes_ = a.storage_.emplace<Copied>(files::readRegularFile(path, maxBytes)).bytes;
     a.fileSize_ = a.bytes_.size();
     a.label_ = path.string();
     a.parse(check);
@@ -42,12 +40,12 @@ Archive Archive::openTable(const std::filesystem::path& path, std::uint64_t tabl
                            Check check) {
     Archive a;
     std::uint64_t size = 0;
-    a.file_ = std::make_unique<files::FileDescriptor>(
-        files::openRegularFile(path, std::numeric_limits<std::uint64_t>::max(), size));
+    TableOnly& stored = a.storage_.emplace<TableOnly>(std::make_unique<files::FileDescriptor>(
+        files::openRegularFile(path, std::numeric_limits<std::uint64_t>::max(), size)));
     a.label_ = path.string();
     a.fileSize_ = size;
-    a.copy_ = detail::readTable(a.file_->get(), a.label_, size, tableLimit);
-    a.bytes_ = a.copy_;
+    stored.table = detail::readTable(stored.file->get(), a.label_, size, tableLimit);
+    a.bytes_ = stored.table;
     a.parse(check);
     return a;
 }
@@ -76,7 +74,7 @@ void Archive::parse(Check check) {
 // The user entries in table order, their places and name order; the checksum entry apart.
 void Archive::takeEntries(const detail::EntryTable& table,
                           const std::vector<std::uint32_t>& byName) {
-    const bool tableOnly = file_ != nullptr;
+    const bool tableOnly = std::holds_alternative<TableOnly>(storage_);
     const std::uint32_t count = static_cast<std::uint32_t>(table.entries.size());
     entries_.reserve(count);
     std::vector<std::uint32_t> userIndex(count, 0);
@@ -102,14 +100,14 @@ void Archive::takeEntries(const detail::EntryTable& table,
 void Archive::takeChecksums(const detail::ArchiveBytes& archive, const detail::EntryTable& table) {
     const detail::TableEntry& entry = table.entries[checksumTableIndex_];
     const detail::ChecksumRecordPlace place{entry.offset, entry.size, checksumTableIndex_};
-    if (file_) {
+    std::span<const std::byte> record = checksumEntry_->data;
+    if (auto* stored = std::get_if<TableOnly>(&storage_)) {
         const std::uint64_t most = format::checksumHeaderSize + 4ull * entries_.size();
-        checksumRecord_.resize(std::min(place.size, most));
-        detail::readAt(file_->get(), label_, checksumRecord_.data(), place.at,
-                       checksumRecord_.size(), fileSize_);
+        stored->checksumRecord.resize(std::min(place.size, most));
+        detail::readAt(stored->file->get(), label_, stored->checksumRecord.data(), place.at,
+                       stored->checksumRecord.size(), fileSize_);
+        record = stored->checksumRecord;
     }
-    const std::span<const std::byte> record =
-        file_ ? std::span<const std::byte>(checksumRecord_) : checksumEntry_->data;
     crcs_ = detail::checkChecksumRecord(archive, record, place, entries_.size(), table.end);
 }
 
@@ -127,7 +125,9 @@ std::optional<std::uint32_t> Archive::recordedCrc(std::size_t i) const {
 }
 
 int Archive::fd() const {
-    return mapping_ ? mapping_->fd() : file_ ? file_->get() : -1;
+    if (const auto* mapped = std::get_if<Mapped>(&storage_)) return mapped->file->fd();
+    if (const auto* stored = std::get_if<TableOnly>(&storage_)) return stored->file->get();
+    return -1;
 }
 
 }  // namespace res

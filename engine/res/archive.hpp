@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "core/error.hpp"
@@ -105,11 +106,20 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
         std::uint32_t tableIndex, offset, size;
     };
 
-    std::unique_ptr<MappedFile> mapping_;
-    std::unique_ptr<files::FileDescriptor> file_;  // openTable()'s
-    std::vector<std::byte> copy_;                  // read()'s bytes, openTable()'s table
-    std::vector<std::byte> checksumRecord_;        // openTable()'s
-    std::span<const std::byte> bytes_;             // openTable(): the table only
+    // What bytes_ lies in: one kind per way of opening.
+    struct Borrowed {};  // view(): the caller's memory
+    struct Mapped {      // open()
+        std::unique_ptr<MappedFile> file;
+    };
+    struct Copied {  // read()
+        std::vector<std::byte> bytes;
+    };
+    struct TableOnly {  // openTable(): the data stays in the file
+        std::unique_ptr<files::FileDescriptor> file;
+        std::vector<std::byte> table, checksumRecord;
+    };
+    std::variant<Borrowed, Mapped, Copied, TableOnly> storage_;
+    std::span<const std::byte> bytes_;  // openTable(): the table only
     std::uint64_t fileSize_ = 0;
     std::string label_;
     std::vector<EntryView> entries_;
