@@ -3,99 +3,212 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <optional>
+
 #include "app/presentation_choice.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/targets.hpp"
+#include "window/x11_frames.hpp"
+#include "window/x11_image_present.hpp"
 
 namespace crystals {
 
-WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::Device& device,
-                           const Surface& surface, const Window& window, const Log& log)
-    : device_(&device), window_(&window), log_(&log), surface_(&surface) {
-    const bool x11 = presentsX11Images(o.present, gpu, window.handle());
-    if (x11) {
-        const std::string plainBecause = x11PlainBecause();
-        try {
-            x11_.emplace(window.handle(), log, plainBecause);
-        } catch (const Error& e) {  // the window layer states the fact; this is the option's
-            throw Error("--present x11: " + std::string(e.what()) + " (use --present swapchain)");
-        }
-        vsyncLocked_ = "vsync: off, X11 images do not wait for it (--present swapchain)";
-    } else {
+class WindowOutput::Kind {
+  public:
+    explicit Kind(std::string vsyncLocked) : vsyncLocked_(std::move(vsyncLocked)) {}
+    virtual ~Kind() = default;
+    virtual VkExtent2D extent() const = 0;
+    virtual void recreate(Renderer& renderer) = 0;
+    virtual PresentFrames::Status draw(Renderer& renderer, const FrameState& state,
+                                       Screenshot* shot) = 0;
+    virtual std::string describe() const = 0;
+    virtual bool vsync() const = 0;
+    virtual void setVsync(bool on) = 0;
+    const std::string& vsyncLocked() const { return vsyncLocked_; }
+
+  private:
+    std::string vsyncLocked_;
+};
+
+namespace {
+
+bool differs(VkExtent2D a, VkExtent2D b) {
+    return a.width != b.width || a.height != b.height;
+}
+
+std::string sizeText(VkExtent2D extent) {
+    return std::to_string(extent.width) + "x" + std::to_string(extent.height);
+}
+
+// Why the present mode cannot be switched: a surface that offers only FIFO.
+std::string swapchainVsyncLock(const vk::Device& device, const Surface& surface) {
+    const vk::Swapchain unsynced(device, surface, false, kColorFormat);  // creates nothing
+    return unsynced.presentModeFallback().empty() ? ""
+                                                  : "vsync: on, " + unsynced.presentModeFallback();
+}
+
+// The swapchain and its frames in flight; made again with the other present mode for vsync.
+class SwapchainOutput final : public WindowOutput::Kind {
+  public:
+    // `presentation`: the line that says how frames are shown, logged once the swapchain is
+    // chosen and before the wait for a window that starts minimised.
+    SwapchainOutput(const Options& o, const vk::Device& device, const Surface& surface,
+                    const Window& window, const Log& log, const std::string& presentation)
+        : Kind(swapchainVsyncLock(device, surface)),
+          device_(&device),
+          window_(&window),
+          log_(&log),
+          surface_(&surface) {
         makeSwapchain(o.vsync);
         if (!swapchain_->presentModeFallback().empty())
             log.warning("--vsync off: " + swapchain_->presentModeFallback());
-        const vk::Swapchain unsynced(device, surface, false, kColorFormat);  // creates nothing
-        if (!unsynced.presentModeFallback().empty())
-            vsyncLocked_ = "vsync: on, " + unsynced.presentModeFallback();
+        log.info(presentation);
+        while (!swapchain_->recreate(window.framebufferExtent()))
+            glfwWaitEvents();  // minimised from the start
+        frames_.emplace(device, *swapchain_);
     }
-    log.info(presentationText(o.present, x11));
+
+    VkExtent2D extent() const override { return swapchain_->extent(); }
+    void recreate(Renderer& renderer) override {
+        if (!frames_->recreate(window_->framebufferExtent())) return;  // minimised
+        const VkExtent2D extent = swapchain_->extent();
+        if (differs(extent, renderer.extent())) renderer.resize(extent);
+        log_->info("swapchain: " + sizeText(extent));
+    }
+    PresentFrames::Status draw(Renderer& renderer, const FrameState& state,
+                               Screenshot* shot) override {
+        return frames_->draw(renderer, state, shot);
+    }
+    std::string describe() const override {
+        return std::string("present mode ") + vk::presentModeName(swapchain_->presentMode());
+    }
+    bool vsync() const override { return swapchain_->presentMode() == VK_PRESENT_MODE_FIFO_KHR; }
+    void setVsync(bool on) override {
+        if (!vsyncLocked().empty() || on == vsync()) return;
+        // One swapchain per surface: the frames and the old swapchain go before the new one.
+        frames_.reset();  // waits for the device to be idle
+        swapchain_.reset();
+        makeSwapchain(on);
+        while (!swapchain_->recreate(window_->framebufferExtent()))
+            glfwWaitEvents();  // minimised since the click
+        frames_.emplace(*device_, *swapchain_);
+    }
+
+  private:
+    void makeSwapchain(bool vsync) {
+        swapchain_.emplace(*device_, *surface_, vsync, kColorFormat);
+        log_->info("swapchain: " + swapchain_->describe());
+    }
+
+    const vk::Device* device_;
+    const Window* window_;
+    const Log* log_;
+    const Surface* surface_;
+    // Both remade by setVsync(), the frames (which wait for the device) first.
+    std::optional<vk::Swapchain> swapchain_;
+    std::optional<PresentFrames> frames_;
+};
+
+X11ImagePresenter presenterFor(const Window& window, const Log& log) {
+    try {
+        return X11ImagePresenter(window.handle(), log, x11PlainBecause());
+    } catch (const Error& e) {  // the window layer states the fact; this is the option's
+        throw Error("--present x11: " + std::string(e.what()) + " (use --present swapchain)");
+    }
+}
+
+// `presentation` logged, then the framebuffer's size once the window is not minimised.
+VkExtent2D shownExtent(const Window& window, const Log& log, const std::string& presentation) {
+    log.info(presentation);
     VkExtent2D extent = window.framebufferExtent();
-    while (swapchain_ ? !swapchain_->recreate(extent) : extent.width == 0 || extent.height == 0) {
+    while (extent.width == 0 || extent.height == 0) {
         glfwWaitEvents();  // minimised from the start
         extent = window.framebufferExtent();
     }
-    if (swapchain_) {
-        frames_.emplace(device, *swapchain_);
-    } else {
-        x11Extent_ = extent;
-        images_.emplace(device, *x11_, extent);
+    return extent;
+}
+
+// Frames put to the window as X11 images: no swapchain, no vertical blank.
+class X11Output final : public WindowOutput::Kind {
+  public:
+    X11Output(const vk::Device& device, const Window& window, const Log& log,
+              const std::string& presentation)
+        : Kind("vsync: off, X11 images do not wait for it (--present swapchain)"),
+          window_(&window),
+          log_(&log),
+          presenter_(presenterFor(window, log)),
+          extent_(shownExtent(window, log, presentation)),
+          images_(device, presenter_, extent_) {}
+
+    VkExtent2D extent() const override { return extent_; }
+    void recreate(Renderer& renderer) override {
+        const VkExtent2D extent = window_->framebufferExtent();
+        if (differs(extent, renderer.extent())) {
+            renderer.resize(extent);
+            images_.resize(extent);
+            extent_ = extent;
+        }
+        log_->info("X11 images: " + sizeText(extent));
     }
+    PresentFrames::Status draw(Renderer& renderer, const FrameState& state,
+                               Screenshot* shot) override {
+        images_.draw(renderer, state, shot);
+        return PresentFrames::Status::Presented;
+    }
+    std::string describe() const override { return "X11 images"; }
+    bool vsync() const override { return false; }
+    void setVsync(bool) override {}  // locked
+
+  private:
+    const Window* window_;
+    const Log* log_;
+    X11ImagePresenter presenter_;
+    VkExtent2D extent_;
+    X11Frames images_;  // after what it presents to: destroyed first (waits for the device)
+};
+
+}  // namespace
+
+WindowOutput::WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::Device& device,
+                           const Surface& surface, const Window& window, const Log& log) {
+    const bool x11 = presentsX11Images(o.present, gpu, window.handle());
+    const std::string presentation = presentationText(o.present, x11);
+    if (x11)
+        kind_ = std::make_unique<X11Output>(device, window, log, presentation);
+    else
+        kind_ = std::make_unique<SwapchainOutput>(o, device, surface, window, log, presentation);
 }
 
-void WindowOutput::makeSwapchain(bool vsync) {
-    swapchain_.emplace(*device_, *surface_, vsync, kColorFormat);
-    log_->info("swapchain: " + swapchain_->describe());
-}
-
-void WindowOutput::setVsync(bool on) {
-    if (!vsyncLocked_.empty() || on == vsync()) return;
-    // One swapchain per surface: the frames and the old swapchain go before the new one.
-    frames_.reset();  // waits for the device to be idle
-    swapchain_.reset();
-    makeSwapchain(on);
-    while (!swapchain_->recreate(window_->framebufferExtent()))
-        glfwWaitEvents();  // minimised since the click
-    frames_.emplace(*device_, *swapchain_);
-}
-
-bool WindowOutput::vsync() const {
-    return swapchain_ && swapchain_->presentMode() == VK_PRESENT_MODE_FIFO_KHR;
-}
+WindowOutput::~WindowOutput() = default;
 
 VkExtent2D WindowOutput::extent() const {
-    return swapchain_ ? swapchain_->extent() : x11Extent_;
+    return kind_->extent();
 }
 
 void WindowOutput::recreate(Renderer& renderer) {
-    VkExtent2D extent = window_->framebufferExtent();
-    if (swapchain_) {
-        if (!frames_->recreate(extent)) return;  // minimised
-        extent = swapchain_->extent();
-    }
-    if (extent.width != renderer.extent().width || extent.height != renderer.extent().height) {
-        renderer.resize(extent);
-        if (images_) {
-            images_->resize(extent);
-            x11Extent_ = extent;
-        }
-    }
-    log_->info(std::string(swapchain_ ? "swapchain: " : "X11 images: ") +
-               std::to_string(extent.width) + "x" + std::to_string(extent.height));
+    kind_->recreate(renderer);
 }
 
 PresentFrames::Status WindowOutput::draw(Renderer& renderer, const FrameState& state,
                                          Screenshot* shot) {
-    if (frames_) return frames_->draw(renderer, state, shot);
-    images_->draw(renderer, state, shot);
-    return PresentFrames::Status::Presented;
+    return kind_->draw(renderer, state, shot);
 }
 
 std::string WindowOutput::describe() const {
-    return swapchain_
-               ? std::string("present mode ") + vk::presentModeName(swapchain_->presentMode())
-               : "X11 images";
+    return kind_->describe();
+}
+
+bool WindowOutput::vsync() const {
+    return kind_->vsync();
+}
+
+const std::string& WindowOutput::vsyncLocked() const {
+    return kind_->vsyncLocked();
+}
+
+void WindowOutput::setVsync(bool on) {
+    kind_->setVsync(on);
 }
 
 }  // namespace crystals

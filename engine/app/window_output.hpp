@@ -1,17 +1,16 @@
 // The window's output stage: the swapchain and its frames, or X11 images
-// (app/presentation_choice.hpp). Made for the framebuffer's size, waiting while the window
-// starts minimised; recreated when that size changes or presentation reports it stale.
+// (app/presentation_choice.hpp), one class each behind WindowOutput::Kind (window_output.cpp).
+// Made for the framebuffer's size, waiting while the window starts minimised; recreated when
+// that size changes or presentation reports it stale.
 #pragma once
 
-#include <optional>
+#include <memory>
 #include <string>
 
 #include "cli/options.hpp"
 #include "render/present.hpp"
 #include "vk/swapchain.hpp"
 #include "window/window.hpp"
-#include "window/x11_frames.hpp"
-#include "window/x11_image_present.hpp"
 
 namespace crystals {
 
@@ -21,6 +20,7 @@ class WindowOutput {
   public:
     WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::Device& device,
                  const Surface& surface, const Window& window, const Log& log);
+    ~WindowOutput();
     WindowOutput(const WindowOutput&) = delete;
     WindowOutput& operator=(const WindowOutput&) = delete;
 
@@ -37,24 +37,15 @@ class WindowOutput {
     bool vsync() const;
     // Why vsync cannot be switched (X11 images, or a surface that offers only FIFO); empty
     // when it can.
-    const std::string& vsyncLocked() const { return vsyncLocked_; }
+    const std::string& vsyncLocked() const;
     // The overlay's vsync box: the swapchain made again with the other present mode (waits
     // for the device to be idle). Only when vsyncLocked() is empty.
     void setVsync(bool on);
 
+    class Kind;  // the operations above, one implementation per kind of output
+
   private:
-    const vk::Device* device_;
-    const Window* window_;
-    const Log* log_;
-    const Surface* surface_;
-    std::string vsyncLocked_;
-    std::optional<vk::Swapchain> swapchain_;  // or, presenting X11 images:
-    std::optional<X11ImagePresenter> x11_;
-    void makeSwapchain(bool vsync);
-    VkExtent2D x11Extent_{};
-    // After what they present to: destroyed first (they wait for the device to be idle).
-    std::optional<PresentFrames> frames_;  // swapchain
-    std::optional<X11Frames> images_;      // X11 images
+    std::unique_ptr<Kind> kind_;
 };
 
 }  // namespace crystals
