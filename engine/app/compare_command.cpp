@@ -16,10 +16,10 @@ int runCompare(const Options& o, const Log& log) {
         throw UsageError(std::string("--compare: ") + e.what());
     }
     CompareOutputs outputs(o, o.compare->expected, o.compare->actual);
-    for (const compare::Pair& pair : pairs) outputs.add(compare::comparePair(pair, o.tolerance));
+    for (const compare::Pair& pair : pairs) outputs.add(compare::comparePair(pair, o.judgedBy()));
     outputs.finish(log);
     std::printf("%zu of %zu differ or are missing (tolerance: %s)\n", outputs.failed(),
-                outputs.count(), compare::toleranceText(o.tolerance).c_str());
+                outputs.count(), compare::toleranceText(o.judgedBy()).c_str());
     return outputs.failed() == 0 ? 0 : 1;
 }
 

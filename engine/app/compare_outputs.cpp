@@ -83,8 +83,8 @@ CompareOutputs::CompareOutputs(const Options& o, std::string expectedLabel, std:
 }
 
 void CompareOutputs::add(Outcome outcome) {
-    const int threshold = o_->tolerance.perPixelThreshold;
-    print(outcome, o_->tolerance);
+    const int threshold = o_->judgedBy().perPixelThreshold;
+    print(outcome, o_->judgedBy());
     ++count_;
     if (outcome.verdict != Verdict::Match) ++failed_;
     if (o_->diffDir && outcome.verdict == Verdict::Differs && drawable(outcome.expected) &&
@@ -98,7 +98,7 @@ void CompareOutputs::add(Outcome outcome) {
 void CompareOutputs::finish(const Log& log) {
     if (!o_->reportDir) return;
     compare::writeReport(*o_->reportDir, std::move(rows_),
-                         {softwareName(), expected_, actual_, o_->tolerance});
+                         {softwareName(), expected_, actual_, o_->judgedBy()});
     rows_.clear();
     log.normal("wrote the report " + (fs::path(*o_->reportDir) / "index.html").string());
 }

@@ -45,11 +45,12 @@ Verdict checkFrame(const std::string& path, uint32_t width, uint32_t height) {
 
 // The verdicts of frames first .. first + count - 1, checked by `threads` threads.
 std::vector<Verdict> checkRange(const Options& o, unsigned threads) {
-    std::vector<Verdict> verdicts(o.frames);
+    std::vector<Verdict> verdicts(o.frameCount());
     std::atomic<uint32_t> next{0};
     const auto work = [&] {
-        for (uint32_t i; (i = next++) < o.frames;)
-            verdicts[i] = checkFrame(framePath(o.out.path, o.firstFrame + i), o.width, o.height);
+        for (uint32_t i; (i = next++) < o.frameCount();)
+            verdicts[i] =
+                checkFrame(framePath(o.output().path, o.firstFrameNumber() + i), o.width, o.height);
     };
     std::vector<std::thread> pool;
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -60,8 +61,8 @@ std::vector<Verdict> checkRange(const Options& o, unsigned threads) {
 
 void removeStaleTemporaries(const Options& o, const Log& log) {
     std::vector<std::filesystem::path> destinations;
-    for (uint32_t i = 0; i < o.frames; ++i)
-        destinations.emplace_back(framePath(o.out.path, o.firstFrame + i));
+    for (uint32_t i = 0; i < o.frameCount(); ++i)
+        destinations.emplace_back(framePath(o.output().path, o.firstFrameNumber() + i));
     const files::TemporarySweep sweep = files::sweepTemporaries(destinations);
     if (sweep.removed > 0)
         log.info("--skip-existing: removed " + std::to_string(sweep.removed) +
@@ -75,24 +76,24 @@ void removeStaleTemporaries(const Options& o, const Log& log) {
 
 }  // namespace
 
-ExistingFrames::ExistingFrames(const Options& o, const Log& log) : first_(o.firstFrame) {
+ExistingFrames::ExistingFrames(const Options& o, const Log& log) : first_(o.firstFrameNumber()) {
     if (!o.skipExisting) return;
     removeStaleTemporaries(o, log);
     const std::vector<Verdict> verdicts =
-        checkRange(o, std::min<unsigned>(encoderThreads(), o.frames));
-    kept_.resize(o.frames);
-    for (uint32_t i = 0; i < o.frames; ++i) {
+        checkRange(o, std::min<unsigned>(encoderThreads(), o.frameCount()));
+    kept_.resize(o.frameCount());
+    for (uint32_t i = 0; i < o.frameCount(); ++i) {
         const Verdict& v = verdicts[i];
         kept_[i] = v.exists && !v.problem;
         count_ += kept_[i] ? 1 : 0;
         if (v.problem)
-            log.warning(framePath(o.out.path, o.firstFrame + i) + " is not a complete frame (" +
-                        *v.problem + "): rendering it again");
+            log.warning(framePath(o.output().path, o.firstFrameNumber() + i) +
+                        " is not a complete frame (" + *v.problem + "): rendering it again");
     }
     log.normal("--skip-existing: kept " + std::to_string(count_) + " of " +
-               std::to_string(o.frames) + " frames (complete " + std::to_string(o.width) + "x" +
-               std::to_string(o.height) + " PNGs on disk); rendering " +
-               std::to_string(o.frames - count_));
+               std::to_string(o.frameCount()) + " frames (complete " + std::to_string(o.width) +
+               "x" + std::to_string(o.height) + " PNGs on disk); rendering " +
+               std::to_string(o.frameCount() - count_));
 }
 
 }  // namespace crystals

@@ -148,17 +148,18 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     EventPlayback events(o.events);
     SceneState scene = startScene(o);
     // A range starting later: the keys of earlier frames pressed at their own times.
-    events.pressBefore(o.firstFrame, scene, fixedFrameTime);
-    for (uint32_t k = 0; k < o.firstFrame && o.turn; ++k) turnOnce(o, scene.camera);
-    if (overlay) overlay->recordEarlierFrames(o.firstFrame, kFrameMs);
+    const uint32_t first = o.firstFrameNumber();
+    events.pressBefore(first, scene, fixedFrameTime);
+    for (uint32_t k = 0; k < first && o.turn; ++k) turnOnce(o, scene.camera);
+    if (overlay) overlay->recordEarlierFrames(first, kFrameMs);
     // --benchmark: a warm-up frame (first_frame_ms), then --frames timed ones, which alone
     // the progress counts (as the range's frames, kept ones included).
-    const uint32_t warmUp = o.benchmark ? 1 : 0, count = o.frames + warmUp;
-    const uint32_t first = o.firstFrame, end = o.firstFrame + count;
-    Progress progress(o.frames, o.progress);
+    const uint32_t warmUp = o.benchmark ? 1 : 0, count = o.frameCount() + warmUp;
+    const uint32_t end = first + count;
+    Progress progress(o.frameCount(), o.progress);
     const auto start = Clock::now();
     // ms since start; the intervals only for --benchmark's exact percentiles.
-    FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
+    FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frameCount() : 0);
     const auto wanted = [&](uint32_t k) { return output && output->wants(k); };
 
     // Hands a frame to the output (or times it) once the GPU is done with it. Slots go round in
@@ -194,8 +195,8 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     }
     if (previous) finish(*previous);
     // Then the encoders' last waits, which a signal ends too (complete() returns false).
-    const bool finished =
-        interrupts.received() == 0 && drain(progress, o.frames, output ? &*output : nullptr, drawn);
+    const bool finished = interrupts.received() == 0 &&
+                          drain(progress, o.frameCount(), output ? &*output : nullptr, drawn);
     if (const int signal = finished ? 0 : interrupts.received())
         return stopped(signal, {k - first, passed}, progress, output ? &*output : nullptr, log);
     if (o.benchmark)

@@ -114,7 +114,7 @@ std::string firstDifferingStage(const Check& k, const ReferenceCase& c) {
         if (auto failed = render(k.o, s.args, actual, k.scratch.path() / "logs" / (file + ".log")))
             return "stage " + s.name + ": " + *failed;
         const compare::Pair pair{file, k.scratch.path() / "expected" / file, actual};
-        if (compare::comparePair(pair, k.o.tolerance).verdict != compare::Verdict::Match)
+        if (compare::comparePair(pair, k.o.judgedBy()).verdict != compare::Verdict::Match)
             return "first differing stage: " + s.name + " (" + order + ")";
     }
     return {};
@@ -136,7 +136,7 @@ compare::Outcome checkCase(const Check& k, const ReferenceCase& c) {
         out.pair.actual.reset();
         return out;
     }
-    compare::Outcome out = compare::comparePair(pair, k.o.tolerance);
+    compare::Outcome out = compare::comparePair(pair, k.o.judgedBy());
     if (out.verdict == compare::Verdict::Differs) out.note = firstDifferingStage(k, c);
     return out;
 }
@@ -181,7 +181,7 @@ int runSelfCheck(const Options& o, const Log& log) {
     const bool passed = outputs.failed() == 0;
     std::printf("self-check: %zu of %zu cases differ on %s (tolerance: %s): %s\n", outputs.failed(),
                 outputs.count(), device.empty() ? "the device" : device.c_str(),
-                compare::toleranceText(o.tolerance).c_str(), passed ? "PASSED" : "FAILED");
+                compare::toleranceText(o.judgedBy()).c_str(), passed ? "PASSED" : "FAILED");
     return passed ? 0 : 1;
 }
 

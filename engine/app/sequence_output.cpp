@@ -8,17 +8,18 @@
 namespace crystals {
 
 SequenceOutput::SequenceOutput(const Options& o, const Log& log)
-    : log_(&log), path_(o.out.path), width_(o.width), height_(o.height) {
+    : log_(&log), path_(o.output().path), width_(o.width), height_(o.height) {
     const size_t frameBytes = size_t{o.width} * o.height * 4;
-    switch (o.out.kind) {
+    switch (o.output().kind) {
         case OutputKind::Video:
-            video_ = std::make_unique<VideoOutput>(o.out.path, o.out.container, o.width, o.height);
+            video_ = std::make_unique<VideoOutput>(o.output().path, o.output().container, o.width,
+                                                   o.height);
             queue_.emplace(1, queueCapacity(frameBytes, 1),
                            [this](const QueuedFrame& f) { video_->write(f.rgba); });
             return;
         case OutputKind::PngPattern: {
-            files_.emplace(o.out, o.firstFrame + o.frames, log);
-            files_->checkWritable(o.firstFrame);
+            files_.emplace(o.output(), o.firstFrameNumber() + o.frameCount(), log);
+            files_->checkWritable(o.firstFrameNumber());
             const unsigned threads = encoderThreads();
             queue_.emplace(
                 threads, queueCapacity(frameBytes, threads),
@@ -31,7 +32,8 @@ SequenceOutput::SequenceOutput(const Options& o, const Log& log)
         case OutputKind::PngFile:
         case OutputKind::StandardOutput:
         case OutputKind::Descriptor:
-            files_.emplace(o.out, o.firstFrame + o.frames, log);  // written in the render loop
+            files_.emplace(o.output(), o.firstFrameNumber() + o.frameCount(),
+                           log);  // written in the render loop
             files_->checkWritable();
             return;
     }

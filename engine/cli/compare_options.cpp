@@ -30,19 +30,26 @@ void parseReportDir(Options& o, std::string_view value, const std::string& name)
     o.reportDir = std::string(value);
 }
 
+namespace {
+
+// The tolerance with the options given so far over the defaults.
+compare::Tolerance& given(Options& o) {
+    return o.tolerance ? *o.tolerance : o.tolerance.emplace();
+}
+
+}  // namespace
+
 void parseMinPsnr(Options& o, std::string_view value, const std::string& name) {
     const auto db = toFloat(value);
     if (!db || *db < 0.0f) failExpected(name, "a PSNR in dB >= 0, such as 45", value);
-    o.tolerance.minPsnr = *db;
-    o.toleranceGiven = true;
+    given(o).minPsnr = *db;
 }
 
 void parseMaxDiffering(Options& o, std::string_view value, const std::string& name) {
     const auto percent = toFloat(value);
     if (!percent || *percent < 0.0f || *percent > 100.0f)
         failExpected(name, "a percentage 0..100, such as 0.1", value);
-    o.tolerance.maxDifferingShare = *percent / 100.0;
-    o.toleranceGiven = true;
+    given(o).maxDifferingShare = *percent / 100.0;
 }
 
 void parseReferences(Options& o, std::string_view value, const std::string& name) {
@@ -53,8 +60,7 @@ void parseReferences(Options& o, std::string_view value, const std::string& name
 void parsePixelThreshold(Options& o, std::string_view value, const std::string& name) {
     const auto levels = toUnsigned(value, 0, 255);
     if (!levels) failExpected(name, "an integer 0..255", value);
-    o.tolerance.perPixelThreshold = static_cast<int>(*levels);
-    o.toleranceGiven = true;
+    given(o).perPixelThreshold = static_cast<int>(*levels);
 }
 
 void checkCompareRules(const Options& o) {
@@ -62,7 +68,7 @@ void checkCompareRules(const Options& o) {
         const char* other = o.headless       ? "--headless"
                             : o.benchmark    ? "--benchmark"
                             : o.listGpus     ? "--list-gpus"
-                            : o.outGiven     ? "--out"
+                            : o.out          ? "--out"
                             : o.exportAssets ? "--export-assets"
                             : o.selfCheck    ? "--self-check"
                                              : nullptr;
@@ -75,7 +81,7 @@ void checkCompareRules(const Options& o) {
         const char* other = o.headless    ? "--headless"
                             : o.benchmark ? "--benchmark"
                             : o.listGpus  ? "--list-gpus"
-                            : o.outGiven  ? "--out"
+                            : o.out       ? "--out"
                             : !o.chain.empty() || !o.events.empty()
                                 ? "--effects, --effect or --events"
                                 : nullptr;
@@ -88,10 +94,10 @@ void checkCompareRules(const Options& o) {
         throw UsageError(std::string(o.listStages ? "--list-stages" : "--references") +
                          ": for --self-check (see --help)");
     if (o.compare || o.selfCheck) return;
-    const char* needs = o.diffDir          ? "--diff"
-                        : o.reportDir      ? "--report"
-                        : o.toleranceGiven ? "--min-psnr, --max-differing, --pixel-threshold"
-                                           : nullptr;
+    const char* needs = o.diffDir     ? "--diff"
+                        : o.reportDir ? "--report"
+                        : o.tolerance ? "--min-psnr, --max-differing, --pixel-threshold"
+                                      : nullptr;
     if (needs)
         throw UsageError(std::string(needs) +
                          ": for --compare EXPECTED ACTUAL or --self-check (see --help)");

@@ -14,9 +14,9 @@ namespace {
 
 // What --out is when it is not a pattern, for --skip-existing's refusal.
 std::string outputDescription(const Options& o) {
-    if (!o.outGiven) return "without --out the run writes one PNG (" + o.out.path + ")";
-    const std::string out = "--out \"" + o.out.path + "\" is ";
-    switch (o.out.kind) {
+    if (!o.out) return "without --out the run writes one PNG (" + o.output().path + ")";
+    const std::string out = "--out \"" + o.output().path + "\" is ";
+    switch (o.output().kind) {
         case OutputKind::Video:
             return out + "a video, written whole";
         case OutputKind::StandardOutput:
@@ -44,7 +44,7 @@ void checkSkipExisting(const Options& o, bool window) {
             "--skip-existing: the window draws every frame; keeping the frames that "
             "exist needs " +
             needs);
-    if (o.out.kind != OutputKind::PngPattern)
+    if (o.output().kind != OutputKind::PngPattern)
         throw UsageError("--skip-existing: " + outputDescription(o) +
                          "; keeping the frames that exist needs a pattern such as "
                          "frame-%04d.png");
@@ -52,10 +52,10 @@ void checkSkipExisting(const Options& o, bool window) {
 
 // mp4 and webm (4:2:0) need an even width and height: refused before any device is made.
 void checkVideoSize(const Options& o) {
-    if (o.out.kind != OutputKind::Video || o.out.container == VideoContainer::Gif) return;
+    if (o.output().kind != OutputKind::Video || o.output().container == VideoContainer::Gif) return;
     if (o.width % 2 == 0 && o.height % 2 == 0) return;
     throw UsageError("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-                     " with --out " + o.out.path + ": " + containerName(o.out.container) +
+                     " with --out " + o.output().path + ": " + containerName(o.output().container) +
                      " video needs an even width and height");
 }
 
@@ -66,7 +66,7 @@ void checkOptionRules(const Options& o) {
         const char* other = o.headless    ? "--headless"
                             : o.benchmark ? "--benchmark"
                             : o.listGpus  ? "--list-gpus"
-                            : o.outGiven  ? "--out"
+                            : o.out       ? "--out"
                             : o.assets    ? "--assets"
                                           : nullptr;
         if (other)
@@ -82,14 +82,14 @@ void checkOptionRules(const Options& o) {
         throw UsageError(
             "--progress: for --headless and --benchmark runs (the window shows "
             "frames/s in its title and overlay)");
-    if (o.benchmark && o.outGiven)
-        throw UsageError("--out " + o.out.path +
+    if (o.benchmark && o.out)
+        throw UsageError("--out " + o.out->path +
                          ": --benchmark takes no --out (it writes no file; it prints its frame "
                          "times on standard output)");
-    if (window && o.outGiven && o.out.kind == OutputKind::Video)
-        throw UsageError("--out " + o.out.path +
+    if (window && o.out && o.out->kind == OutputKind::Video)
+        throw UsageError("--out " + o.out->path +
                          ": videos are written by --headless runs; the window writes PNGs");
-    if (window && o.outGiven && !o.framesGiven && o.out.kind != OutputKind::PngPattern)
+    if (window && o.out && !o.frames && o.out->kind != OutputKind::PngPattern)
         throw UsageError(
             "--out: in the window the frame written is the last of --frames N; add "
             "--frames, or give a pattern such as frame-%04d.png for every frame");
@@ -97,16 +97,17 @@ void checkOptionRules(const Options& o) {
         throw UsageError(
             "--turn: for --headless and --benchmark runs (in the window, --script "
             "drag=DX:DY@K turns the camera)");
-    if (o.firstFrameGiven) {
+    if (o.firstFrame) {
         if (window)
             throw UsageError("--first-frame: for --headless runs (the window starts at frame 0)");
-        if (!o.benchmark && o.out.onePng())
-            throw UsageError("--first-frame: --out \"" + o.out.path +
+        if (!o.benchmark && o.output().onePng())
+            throw UsageError("--first-frame: --out \"" + o.output().path +
                              "\" is one PNG; a piece of a sequence needs a pattern such as "
                              "frame-%04d.png (or a video)");
-        if (uint64_t{o.firstFrame} + o.frames - 1 > std::numeric_limits<uint32_t>::max())
-            throw UsageError("--first-frame " + std::to_string(o.firstFrame) + " with --frames " +
-                             std::to_string(o.frames) + ": the last frame number would exceed " +
+        if (uint64_t{*o.firstFrame} + o.frameCount() - 1 > std::numeric_limits<uint32_t>::max())
+            throw UsageError("--first-frame " + std::to_string(*o.firstFrame) + " with --frames " +
+                             std::to_string(o.frameCount()) +
+                             ": the last frame number would exceed " +
                              std::to_string(std::numeric_limits<uint32_t>::max()));
     }
     checkSkipExisting(o, window);

@@ -63,18 +63,15 @@ void parseSize(Options& o, std::string_view value, const std::string& name) {
 void parseFrames(Options& o, std::string_view value, const std::string& name) {
     o.frames =
         static_cast<uint32_t>(parseInteger(value, name, 1, std::numeric_limits<uint32_t>::max()));
-    o.framesGiven = true;
 }
 
 void parseFirstFrame(Options& o, std::string_view value, const std::string& name) {
     o.firstFrame =
         static_cast<uint32_t>(parseInteger(value, name, 0, std::numeric_limits<uint32_t>::max()));
-    o.firstFrameGiven = true;
 }
 
 void parseOut(Options& o, std::string_view value, const std::string& name) {
     o.out = parseOutputTarget(value, name);
-    o.outGiven = true;
 }
 
 void parseEvents(Options& o, std::string_view value, const std::string& name) {

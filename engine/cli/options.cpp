@@ -184,10 +184,14 @@ std::string shortest(float value) {
 
 }  // namespace
 
+const OutputTarget& Options::output() const {
+    static const OutputTarget onePng{};
+    return out ? *out : onePng;
+}
+
 Options parseOptions(std::span<const char* const> args) {
     Options options;
     parseWithTable(kOptions, args, options);
-    if (options.benchmark && !options.framesGiven) options.frames = kBenchmarkFrames;
     checkOptionRules(options);
     checkCompareRules(options);
     return options;

@@ -61,14 +61,13 @@ struct Options {
     bool benchmark = false;
     int logLevel = 1;                                         // -l N, 0..5
     uint32_t width = kDefaultWidth, height = kDefaultHeight;  // --size WxH, each >= 1
-    uint32_t frames = 1;      // --frames N, >= 1; --benchmark: kBenchmarkFrames unless given
-    uint32_t firstFrame = 0;  // --first-frame K: the frames drawn are K .. K + frames - 1
-    bool firstFrameGiven = false;
+    // Each option below is empty when not given; frameCount(), firstFrameNumber(), output()
+    // and judgedBy() give what a run uses then. The window stops after --frames and writes --out.
+    std::optional<uint32_t> frames;      // --frames N, >= 1
+    std::optional<uint32_t> firstFrame;  // --first-frame K: frames K .. K + frameCount() - 1
     // --skip-existing: frames of the --out pattern already complete on disk are not drawn again
     bool skipExisting = false;
-    OutputTarget out;  // --out PATH: one PNG (default crystals.png), a %d pattern, a video
-    // Given on the command line: the window then stops after --frames and writes --out.
-    bool framesGiven = false, outGiven = false;
+    std::optional<OutputTarget> out;  // --out PATH: one PNG, a %d pattern, a video
     // --progress PERIOD (or CRYSTALS_PROGRESS, applied by main): progress as lines for logs
     std::optional<ProgressPeriod> progress;
     std::vector<KeyEvent> events;  // --events "F@0,G@12"
@@ -93,8 +92,8 @@ struct Options {
     std::optional<ComparePaths> compare;
     std::optional<std::string> diffDir;    // --diff DIR: a heat map per pair that differs
     std::optional<std::string> reportDir;  // --report DIR: index.html, results.json, junit.xml
-    compare::Tolerance tolerance;          // --min-psnr, --max-differing, --pixel-threshold
-    bool toleranceGiven = false;
+    // --min-psnr, --max-differing, --pixel-threshold: those given over the defaults
+    std::optional<compare::Tolerance> tolerance;
     // --self-check: the reference cases drawn here and compared with the embedded references
     bool selfCheck = false;
     bool listStages = false;                   // --list-stages: what --self-check draws
@@ -107,6 +106,13 @@ struct Options {
     std::vector<ScriptStep> script;             // --script "F@10,P@40,Escape@41", in frame order
     // The window's own options given (-f, -s, --vsync, --present): headless says it ignores them.
     std::vector<std::string> windowOnly;
+
+    // --frames, else kBenchmarkFrames for --benchmark, else 1.
+    uint32_t frameCount() const { return frames.value_or(benchmark ? kBenchmarkFrames : 1); }
+    uint32_t firstFrameNumber() const { return firstFrame.value_or(0); }
+    // --out, else one PNG: crystals.png.
+    const OutputTarget& output() const;
+    compare::Tolerance judgedBy() const { return tolerance.value_or(compare::Tolerance{}); }
 };
 
 // args excludes argv[0]. Throws UsageError, for a bad value or a combination

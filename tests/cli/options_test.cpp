@@ -40,8 +40,8 @@ TEST(Options, Defaults) {
     EXPECT_FALSE(o.help || o.version || o.listGpus || o.validate || o.headless || o.benchmark);
     EXPECT_EQ(o.width, 1280u);
     EXPECT_EQ(o.height, 720u);
-    EXPECT_EQ(o.frames, 1u);
-    EXPECT_EQ(o.out.path, "crystals.png");
+    EXPECT_EQ(o.frameCount(), 1u);
+    EXPECT_EQ(o.output().path, "crystals.png");
     EXPECT_TRUE(o.events.empty());
     EXPECT_TRUE(o.effects.empty());
     EXPECT_FALSE(o.camera);
@@ -133,12 +133,12 @@ TEST(Options, AnOddSizeForAVideo) {
 }
 
 TEST(Options, Out) {
-    EXPECT_EQ(parse({"--headless", "--out", "shot.png"}).out.path, "shot.png");
-    EXPECT_EQ(parse({"--out=frames/frame-%04d.png"}).out.path, "frames/frame-%04d.png");
-    EXPECT_EQ(parse({"--out", "100%%-%d.png"}).out.path, "100%%-%d.png");
+    EXPECT_EQ(parse({"--headless", "--out", "shot.png"}).out->path, "shot.png");
+    EXPECT_EQ(parse({"--out=frames/frame-%04d.png"}).out->path, "frames/frame-%04d.png");
+    EXPECT_EQ(parse({"--out", "100%%-%d.png"}).out->path, "100%%-%d.png");
     // Not a pattern: %% is the literal % it stands for, in the file written as in a pattern's.
-    EXPECT_EQ(parse({"--headless", "--out", "f-%%.png"}).out.path, "f-%.png");
-    EXPECT_EQ(parse({"--headless", "--out", "100%%.mp4"}).out.path, "100%.mp4");
+    EXPECT_EQ(parse({"--headless", "--out", "f-%%.png"}).out->path, "f-%.png");
+    EXPECT_EQ(parse({"--headless", "--out", "100%%.mp4"}).out->path, "100%.mp4");
     for (const char* bad : {"a%s.png", "%d-%d.png", "frame%.png", "x%", "%ld.png", "%f.png", ""}) {
         const std::string e = errorOf({"--out", bad});
         EXPECT_CONTAINS(e, "--out: expected a PNG path, or a pattern with exactly one integer");
@@ -148,20 +148,20 @@ TEST(Options, Out) {
 
 // --out is parsed once into the kind of output every user switches on.
 TEST(Options, OutTarget) {
-    EXPECT_EQ(parse({}).out.kind, OutputKind::PngFile);
-    EXPECT_EQ(parse({"--headless", "--out", "a.Png"}).out.kind, OutputKind::PngFile);
-    EXPECT_EQ(parse({"--out", "f-%04d.PNG"}).out.kind, OutputKind::PngPattern);
+    EXPECT_EQ(parse({}).output().kind, OutputKind::PngFile);
+    EXPECT_EQ(parse({"--headless", "--out", "a.Png"}).out->kind, OutputKind::PngFile);
+    EXPECT_EQ(parse({"--out", "f-%04d.PNG"}).out->kind, OutputKind::PngPattern);
     const Options video = parse({"--headless", "--out", "anim.WebM"});
-    EXPECT_EQ(video.out.kind, OutputKind::Video);
-    EXPECT_EQ(video.out.container, VideoContainer::Webm);
-    EXPECT_EQ(parse({"--headless", "--out", "a.gif"}).out.container, VideoContainer::Gif);
+    EXPECT_EQ(video.out->kind, OutputKind::Video);
+    EXPECT_EQ(video.out->container, VideoContainer::Webm);
+    EXPECT_EQ(parse({"--headless", "--out", "a.gif"}).out->container, VideoContainer::Gif);
     const Options dash = parse({"--headless", "--out", "-"});
-    EXPECT_EQ(dash.out.kind, OutputKind::StandardOutput);
-    EXPECT_EQ(dash.out.descriptor, 1);
+    EXPECT_EQ(dash.out->kind, OutputKind::StandardOutput);
+    EXPECT_EQ(dash.out->descriptor, 1);
     const Options fd = parse({"--headless", "--out", "/dev/fd/3"});
-    EXPECT_EQ(fd.out.kind, OutputKind::Descriptor);
-    EXPECT_EQ(fd.out.descriptor, 3);
-    EXPECT_EQ(parse({"--headless", "--out", "/dev/null"}).out.kind, OutputKind::PngFile);
+    EXPECT_EQ(fd.out->kind, OutputKind::Descriptor);
+    EXPECT_EQ(fd.out->descriptor, 3);
+    EXPECT_EQ(parse({"--headless", "--out", "/dev/null"}).out->kind, OutputKind::PngFile);
     EXPECT_CONTAINS(errorOf({"--headless", "--out", "a.jpg"}), "got \"a.jpg\"");
     EXPECT_CONTAINS(errorOf({"--headless", "--out", "f-%d.gif"}), "a pattern ending in .png");
     EXPECT_CONTAINS(errorOf({"--benchmark", "--out", "b.png"}), "--benchmark takes no --out");
@@ -170,13 +170,13 @@ TEST(Options, OutTarget) {
 // The window writes --out only with the frame it names: the last of --frames, or every frame of
 // a pattern; headless renders one frame by default.
 TEST(Options, OutAndFramesInTheWindow) {
-    EXPECT_FALSE(parse({}).outGiven);
-    EXPECT_FALSE(parse({}).framesGiven);
+    EXPECT_FALSE(parse({}).out);
+    EXPECT_FALSE(parse({}).frames);
     const Options o = parse({"--frames", "60", "--out", "last.png"});
-    EXPECT_TRUE(o.outGiven);
-    EXPECT_TRUE(o.framesGiven);
-    EXPECT_TRUE(parse({"--out", "f-%03d.png"}).outGiven);
-    EXPECT_EQ(parse({"--headless", "--out", "a.png"}).frames, 1u);
+    EXPECT_EQ(o.out->path, "last.png");
+    EXPECT_EQ(o.frames, 60u);
+    EXPECT_TRUE(parse({"--out", "f-%03d.png"}).out);
+    EXPECT_EQ(parse({"--headless", "--out", "a.png"}).frameCount(), 1u);
     EXPECT_CONTAINS(errorOf({"--out", "last.png"}), "--out: in the window the frame written is");
     EXPECT_CONTAINS(errorOf({"-f", "--out", "last.png"}), "add --frames");
 }
@@ -363,10 +363,10 @@ TEST(Options, Gpu) {
 }
 
 TEST(Options, BenchmarkDefaultsToManyFrames) {
-    EXPECT_EQ(parse({"--benchmark"}).frames, crystals::kBenchmarkFrames);
+    EXPECT_EQ(parse({"--benchmark"}).frameCount(), crystals::kBenchmarkFrames);
     EXPECT_EQ(crystals::kBenchmarkFrames, 300u);
-    EXPECT_EQ(parse({"--benchmark", "--frames", "7"}).frames, 7u);
-    EXPECT_EQ(parse({"--headless"}).frames, 1u);
+    EXPECT_EQ(parse({"--benchmark", "--frames", "7"}).frameCount(), 7u);
+    EXPECT_EQ(parse({"--headless"}).frameCount(), 1u);
 }
 
 TEST(Options, ExportAssetsStandsAlone) {
