@@ -52,9 +52,8 @@ OutputTarget parseOutputTarget(std::string_view given, const std::string& option
     // Not a pattern: the name with each %% as the one % it stands for, as a pattern's files
     // have it ("f-%%.png" writes f-%.png).
     const std::string value = framePath(text, 0);
-    if (const auto fd = files::namedDescriptor(value))
-        return {value == "-" ? OutputKind::StandardOutput : OutputKind::Descriptor, value,
-                VideoContainer::Mp4, *fd};
+    if (files::namedDescriptor(value))
+        return {value == "-" ? OutputKind::StandardOutput : OutputKind::Descriptor, value};
     const std::string extension = outputExtension(value);
     if (extension == "png") return {OutputKind::PngFile, value};
     if (const auto container = containerOf(extension))

@@ -13,7 +13,7 @@ enum class OutputKind {
     PngPattern,      // one PNG per frame, named by a printf-style pattern (frame-%04d.png)
     Video,           // one video encoded by ffmpeg, in `container`
     StandardOutput,  // "-": one PNG on standard output
-    Descriptor,      // /dev/stdout, /dev/fd/N, /proc/self/fd/N: one PNG through `descriptor`
+    Descriptor,      // /dev/stdout, /dev/fd/N, /proc/self/fd/N: one PNG through that descriptor
 };
 
 enum class VideoContainer { Mp4, Webm, Gif };
@@ -23,7 +23,6 @@ struct OutputTarget {
     // The pattern as given; the file, video or descriptor name with each %% as its one %.
     std::string path = "crystals.png";
     VideoContainer container = VideoContainer::Mp4;  // Video only
-    int descriptor = -1;                             // StandardOutput and Descriptor only
 
     // One PNG, the last frame (a file, standard output or a descriptor).
     bool onePng() const {

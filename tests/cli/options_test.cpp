@@ -157,10 +157,8 @@ TEST(Options, OutTarget) {
     EXPECT_EQ(parse({"--headless", "--out", "a.gif"}).out->container, VideoContainer::Gif);
     const Options dash = parse({"--headless", "--out", "-"});
     EXPECT_EQ(dash.out->kind, OutputKind::StandardOutput);
-    EXPECT_EQ(dash.out->descriptor, 1);
     const Options fd = parse({"--headless", "--out", "/dev/fd/3"});
     EXPECT_EQ(fd.out->kind, OutputKind::Descriptor);
-    EXPECT_EQ(fd.out->descriptor, 3);
     EXPECT_EQ(parse({"--headless", "--out", "/dev/null"}).out->kind, OutputKind::PngFile);
     EXPECT_CONTAINS(errorOf({"--headless", "--out", "a.jpg"}), "got \"a.jpg\"");
     EXPECT_CONTAINS(errorOf({"--headless", "--out", "f-%d.gif"}), "a pattern ending in .png");
