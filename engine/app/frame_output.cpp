@@ -7,39 +7,51 @@
 #include "io/png.hpp"
 
 namespace crystals {
+namespace {
+
+// A terminal is refused as resgen refuses one: a usage error (exit 2), nothing drawn.
+files::Destination checkedFirst(const std::string& path) {
+    return wordedAs<TerminalRefused, UsageError>("--out: ",
+                                                 [&] { return crystals::checkWritable(path); });
+}
+
+}  // namespace
 
 std::string frameCount(uint32_t frames) {
     return std::to_string(frames) + (frames == 1 ? " frame" : " frames");
 }
 
-FrameOutput::FrameOutput(OutputTarget target, std::optional<uint32_t> frames, const Log& log)
-    : target_(std::move(target)), frames_(frames), log_(&log) {}
-
-std::string FrameOutput::pathOf(uint32_t frame) const {
-    return target_.kind == OutputKind::PngPattern ? framePath(target_.path, frame) : target_.path;
-}
-
-void FrameOutput::checkWritable(uint32_t firstFrame) const {
-    // A terminal is refused as resgen refuses one: a usage error (exit 2), nothing drawn.
-    wordedAs<TerminalRefused, UsageError>("--out: ",
-                                          [&] { crystals::checkWritable(pathOf(firstFrame)); });
+FrameOutput::FrameOutput(const OutputTarget& target, std::optional<uint32_t> frames, const Log& log,
+                         uint32_t firstFrame)
+    : files_(target.kind == OutputKind::PngPattern
+                 ? decltype(files_)(EveryFrame{target.path})
+                 : decltype(files_)(LastFrame{target.path, checkedFirst(target.path), frames})),
+      log_(&log) {
+    if (const auto* every = std::get_if<EveryFrame>(&files_))
+        checkedFirst(framePath(every->pattern, firstFrame));
 }
 
 bool FrameOutput::wants(uint32_t frame) const {
-    return target_.kind == OutputKind::PngPattern || (frames_ && frame + 1 == *frames_);
+    const auto* last = std::get_if<LastFrame>(&files_);
+    return !last || (last->frames && frame + 1 == *last->frames);
 }
 
 void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
                         std::span<const uint8_t> rgba, bool bottomUp) const {
-    const std::string path = pathOf(frame);
+    const std::vector<PngTextField> text = frameFields(provenance_, frame, width, height);
     // Throws before any rename when it fails.
-    writePng(path, width, height, rgba, bottomUp, frameFields(provenance_, frame, width, height));
-    if (target_.kind != OutputKind::PngPattern) log_->normal("wrote " + path);
+    if (const auto* last = std::get_if<LastFrame>(&files_)) {
+        writePng(last->destination, width, height, rgba, bottomUp, text);
+        log_->normal("wrote " + last->path);
+    } else {
+        writePng(framePath(std::get<EveryFrame>(files_).pattern, frame), width, height, rgba,
+                 bottomUp, text);
+    }
 }
 
 void FrameOutput::finish(uint32_t framesDrawn) const {
-    if (target_.kind == OutputKind::PngPattern && framesDrawn > 0)
-        log_->normal("wrote " + frameCount(framesDrawn) + " as " + target_.path);
+    if (const auto* every = std::get_if<EveryFrame>(&files_); every && framesDrawn > 0)
+        log_->normal("wrote " + frameCount(framesDrawn) + " as " + every->pattern);
 }
 
 }  // namespace crystals

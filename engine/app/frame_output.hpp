@@ -1,16 +1,18 @@
 // --out as PNG: every frame of a pattern (frame-%04d.png), else the last one (a file, standard
 // output or a descriptor), each named in the log or, for a pattern, all of them in one line at
-// the end.
+// the end. One PNG's destination is resolved once, before any frame; each file of a pattern is
+// resolved when it is written (a new name each frame: files/destination.hpp's policy per file).
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
-
+#include <variant>
 #include <vector>
 
 #include "cli/output_target.hpp"
+#include "files/destination.hpp"
 #include "io/png_text.hpp"
 
 namespace crystals {
@@ -23,12 +25,12 @@ std::string frameCount(uint32_t frames);
 class FrameOutput {
   public:
     // `target`: a PNG kind (not a video). `frames`: how many frames the run draws, if known;
-    // one file is the last of them (none written when unknown).
-    FrameOutput(OutputTarget target, std::optional<uint32_t> frames, const Log& log);
+    // one file is the last of them (none written when unknown). Fails (crystals::Error naming
+    // the path) when the first file, that of `firstFrame` for a pattern, cannot be created, so
+    // that a run fails before it renders.
+    FrameOutput(const OutputTarget& target, std::optional<uint32_t> frames, const Log& log,
+                uint32_t firstFrame = 0);
 
-    // Fails (crystals::Error naming the path) when the first file, that of `firstFrame` for a
-    // pattern, cannot be created, so that a run fails before it renders.
-    void checkWritable(uint32_t firstFrame = 0) const;
     // What drew the frames (app/provenance.hpp), before the first write(): each PNG carries it
     // with its frame's number and size.
     void setProvenance(std::vector<PngTextField> fields) { provenance_ = std::move(fields); }
@@ -41,10 +43,18 @@ class FrameOutput {
     void finish(uint32_t framesDrawn) const;
 
   private:
-    std::string pathOf(uint32_t frame) const;
+    // The last frame, to a destination resolved when the output was made.
+    struct LastFrame {
+        std::string path;  // as the log names it
+        files::Destination destination;
+        std::optional<uint32_t> frames;
+    };
+    // Every frame, to a file of its own.
+    struct EveryFrame {
+        std::string pattern;
+    };
 
-    OutputTarget target_;
-    std::optional<uint32_t> frames_;
+    std::variant<LastFrame, EveryFrame> files_;
     const Log* log_;
     std::vector<PngTextField> provenance_;
 };

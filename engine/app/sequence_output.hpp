@@ -1,17 +1,15 @@
 // Where a headless run's frames go (--out): one PNG written in the render loop (the last
 // frame), a PNG pattern encoded by a pool of threads, or a video streamed to ffmpeg by one
-// thread; both through a bounded EncoderQueue, so that writing overlaps rendering.
+// thread; both through a bounded EncoderQueue, so that writing overlaps rendering. One class
+// per kind, behind SequenceOutput::Kind (sequence_output.cpp).
 #pragma once
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <span>
-#include <string>
+#include <vector>
 
-#include "app/encoder_queue.hpp"
-#include "app/frame_output.hpp"
-#include "app/video_output.hpp"
+#include "io/png_text.hpp"
 
 namespace crystals {
 
@@ -24,6 +22,8 @@ class SequenceOutput {
     // ffmpeg is missing.
     SequenceOutput(const Options& o, const Log& log);
     ~SequenceOutput();
+    SequenceOutput(const SequenceOutput&) = delete;
+    SequenceOutput& operator=(const SequenceOutput&) = delete;
 
     // What drew the frames (app/provenance.hpp), before the first take(); a video has none.
     void setProvenance(std::vector<PngTextField> fields);
@@ -43,13 +43,10 @@ class SequenceOutput {
     // reader or for room (a FIFO, a pipe); a video is discarded (no file).
     void interrupt();
 
+    class Kind;  // the operations above, one implementation per kind of output
+
   private:
-    const Log* log_;
-    std::string path_;
-    uint32_t width_, height_;
-    std::optional<FrameOutput> files_;  // the PNG kinds
-    std::unique_ptr<VideoOutput> video_;
-    std::optional<EncoderQueue> queue_;  // destroyed before video_, which its thread writes
+    std::unique_ptr<Kind> kind_;
 };
 
 }  // namespace crystals

@@ -33,10 +33,7 @@ WindowApp::WindowApp(const Options& o, const Log& log, vk::ValidationReport& rep
       title_(window_) {
     log.info(std::string("device: ") + gpu_.properties.deviceName);
     releaseStartUpPages(log, StartUpMoment::DeviceMade);
-    if (o.out) {
-        out_.emplace(*o.out, o.frames, log);
-        out_->checkWritable();  // before any frame, as headless
-    }
+    if (o.out) out_.emplace(*o.out, o.frames, log);  // checked before any frame, as headless
     output_.emplace(o, gpu_, device_, surface_, window_, log);
     overlay_.setVsync(output_->vsync(), output_->vsyncLocked());
     RendererConfig config = rendererConfig(o, output_->extent(), device_, log);
@@ -135,8 +132,7 @@ int WindowApp::run() {
         lastFrame = wall;
         times.frameDone(wall);
         if (++frame == 1) releaseStartUpPages(log_, StartUpMoment::FirstFrameDone);
-        if (o_.frames && frame >= *o_.frames)
-            glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+        if (o_.frames && frame >= *o_.frames) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
         title_.frameDrawn(wall, *renderer_);
     }
 

@@ -20,11 +20,6 @@ std::filesystem::path linkTarget(const std::filesystem::path& link, const std::s
     return target.get();
 }
 
-bool isLink(const std::filesystem::path& path) {
-    struct stat st {};
-    return ::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
-}
-
 }  // namespace
 
 Destination resolveDestination(const std::filesystem::path& path) {
@@ -33,20 +28,24 @@ Destination resolveDestination(const std::filesystem::path& path) {
         checkWritableDescriptor(*fd, label);
         return {Destination::Kind::descriptor, label, path, *fd};
     }
+    // The name itself first: only a link needs a second look, at what it leads to.
     struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) {
+    if (::lstat(path.c_str(), &st) != 0) {
         const int err = errno;
         if (err != ENOENT) fail(label, "cannot stat", err);
-        if (isLink(path)) {
-            const std::string cause =
-                "a symbolic link to a missing file: refusing to create a file through it "
-                "(remove the link, or name its target)";
-            throw Error(label + ": " + cause, cause);
-        }
         return {Destination::Kind::replaced, label, path};
     }
+    const bool link = S_ISLNK(st.st_mode);
+    if (link && ::stat(path.c_str(), &st) != 0) {
+        const int err = errno;
+        if (err != ENOENT) fail(label, "cannot stat", err);
+        const std::string cause =
+            "a symbolic link to a missing file: refusing to create a file through it "
+            "(remove the link, or name its target)";
+        throw Error(label + ": " + cause, cause);
+    }
     if (S_ISREG(st.st_mode))
-        return {Destination::Kind::replaced, label, isLink(path) ? linkTarget(path, label) : path};
+        return {Destination::Kind::replaced, label, link ? linkTarget(path, label) : path};
     if (S_ISDIR(st.st_mode))
         throw Error(label + ": a folder: expected a file name", "it is a folder");
     return {Destination::Kind::inPlace, label, path};

@@ -44,16 +44,35 @@ void refuseTerminal(const files::Destination& destination, int fd) {
     throw TerminalRefused(message);
 }
 
-void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
-    const std::string label = files::outputLabel(path.string());
+// `label`: what a failure names, the path as given.
+std::vector<uint8_t> encoded(const std::string& label, uint32_t width, uint32_t height,
+                             std::span<const uint8_t> rgba, bool bottomUp,
+                             std::span<const PngTextField> text) {
     try {
-        const files::Destination destination = files::resolveDestination(path);
+        std::vector<uint8_t> bytes = encodePng(width, height, rgba, bottomUp);
+        addTextChunks(bytes, text);
+        return bytes;
+    } catch (const Error& e) {
+        fail(label, e.what());
+    }
+}
+
+files::Destination resolved(const std::filesystem::path& path) {
+    try {
+        return files::resolveDestination(path);
+    } catch (const files::Error& e) {
+        fail(files::outputLabel(path.string()), e.cause());
+    }
+}
+
+void writeBytes(const files::Destination& destination, const std::vector<uint8_t>& bytes) {
+    try {
         files::Output out(destination);
         refuseTerminal(destination, out.fd());
         out.write(std::as_bytes(std::span(bytes)));
         out.commit();
     } catch (const files::Error& e) {
-        fail(label, e.cause());
+        fail(destination.label, e.cause());
     }
 }
 
@@ -61,27 +80,28 @@ void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& b
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
-    std::vector<uint8_t> encoded;
-    try {
-        encoded = encodePng(width, height, rgba, bottomUp);
-        addTextChunks(encoded, text);
-    } catch (const Error& e) {
-        fail(path.string(), e.what());
-    }
-    writeBytes(path, encoded);
+    const std::vector<uint8_t> bytes = encoded(path.string(), width, height, rgba, bottomUp, text);
+    writeBytes(resolved(path), bytes);
+}
+
+void writePng(const files::Destination& destination, uint32_t width, uint32_t height,
+              std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
+    writeBytes(destination, encoded(destination.label, width, height, rgba, bottomUp, text));
 }
 
 // The destination resolved as writePng will; a replaced file's folder must take a new file
 // (one is created and removed).
-void checkWritable(const std::filesystem::path& path) {
-    const std::string label = files::outputLabel(path.string());
+files::Destination checkWritable(const std::filesystem::path& path) {
+    files::Destination destination = resolved(path);
+    const std::string& label = destination.label;
     try {
-        const files::Destination destination = files::resolveDestination(path);
-        if (destination.kind == files::Destination::Kind::descriptor)
-            return refuseTerminal(destination, destination.fd);
+        if (destination.kind == files::Destination::Kind::descriptor) {
+            refuseTerminal(destination, destination.fd);
+            return destination;
+        }
         if (destination.kind == files::Destination::Kind::inPlace) {
             if (::access(path.c_str(), W_OK) != 0) fail(label, errnoText(errno));
-            return;  // written in place: nothing is created beside it
+            return destination;  // written in place: nothing is created beside it
         }
         const std::filesystem::path folder = folderOf(destination.path);
         std::error_code ec;
@@ -91,6 +111,7 @@ void checkWritable(const std::filesystem::path& path) {
     } catch (const files::Error& e) {
         fail(label, e.cause());
     }
+    return destination;
 }
 
 }  // namespace crystals

@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <span>
 
-#include "io/png_text.hpp"
 #include "core/error.hpp"
+#include "files/destination.hpp"
+#include "io/png_text.hpp"
 
 namespace crystals {
 
@@ -16,6 +17,11 @@ namespace crystals {
 // memory is the bottom of the picture, as Vulkan images in GL layout are). `text`: tEXt chunks
 // (io/png_text.hpp), what drew the picture. Throws crystals::Error naming the path on failure.
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+              std::span<const uint8_t> rgba, bool bottomUp,
+              std::span<const PngTextField> text = {});
+// The same to a destination resolved before (checkWritable() below), named by its label: an
+// output written more than once is not resolved again for each write.
+void writePng(const files::Destination& destination, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp,
               std::span<const PngTextField> text = {});
 
@@ -27,7 +33,7 @@ class TerminalRefused : public Error {
 };
 
 // Fails early (crystals::Error naming the path) when `path` cannot be created in its folder;
-// TerminalRefused when it leads to a terminal.
-void checkWritable(const std::filesystem::path& path);
+// TerminalRefused when it leads to a terminal. Returns the destination it resolved.
+files::Destination checkWritable(const std::filesystem::path& path);
 
 }  // namespace crystals

@@ -26,6 +26,9 @@ set_tests_properties(app_sequence_test PROPERTIES COST 40 LABELS app TIMEOUT 600
                                                   ${CMAKE_CURRENT_BINARY_DIR})
 
 crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS crystals_app ASAN)
+# --out as PNG on real files: one destination resolved once, a pattern's files each in turn.
+crystals_add_gtest(app_frame_output_test SOURCES frame_output_test.cpp LIBS crystals_app
+                   crystals_test_support ASAN)
 
 # The app's modules without a GPU: the overlay's data and text runs, frame statistics, the scene
 # over time, --events.
