@@ -23,12 +23,14 @@ std::string frameCount(uint32_t frames) {
 
 FrameOutput::FrameOutput(const OutputTarget& target, std::optional<uint32_t> frames, const Log& log,
                          uint32_t firstFrame)
-    : files_(target.kind == OutputKind::PngPattern
-                 ? decltype(files_)(EveryFrame{target.path})
-                 : decltype(files_)(LastFrame{target.path, checkedFirst(target.path), frames})),
-      log_(&log) {
-    if (const auto* every = std::get_if<EveryFrame>(&files_))
-        checkedFirst(framePath(every->pattern, firstFrame));
+    : files_(filesFor(target, frames, firstFrame)), log_(&log) {}
+
+FrameOutput::Files FrameOutput::filesFor(const OutputTarget& target, std::optional<uint32_t> frames,
+                                         uint32_t firstFrame) {
+    if (target.kind != OutputKind::PngPattern)
+        return LastFrame{target.path, checkedFirst(target.path), frames};
+    checkedFirst(framePath(target.path, firstFrame));  // the others when they are written
+    return EveryFrame{target.path};
 }
 
 bool FrameOutput::wants(uint32_t frame) const {

@@ -54,7 +54,11 @@ class FrameOutput {
         std::string pattern;
     };
 
-    std::variant<LastFrame, EveryFrame> files_;
+    using Files = std::variant<LastFrame, EveryFrame>;
+    static Files filesFor(const OutputTarget& target, std::optional<uint32_t> frames,
+                          uint32_t firstFrame);
+
+    Files files_;
     const Log* log_;
     std::vector<PngTextField> provenance_;
 };
