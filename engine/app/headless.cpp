@@ -20,6 +20,7 @@
 #include "app/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "cli/option_wording.hpp"
+#include "core/elapsed.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"
 #include "render/readback.hpp"
@@ -31,10 +32,6 @@ namespace crystals {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0, Clock::time_point t1) {
-    return std::chrono::duration<double, std::milli>(t1 - t0).count();
-}
 
 // Window-only options given to a headless run: said once, not an error.
 void warnWindowOnly(const Options& o, const Log& log) {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/errno_text.hpp"
 #include "files/error.hpp"
 #include "files/output.hpp"
 #include "files/read.hpp"
@@ -31,10 +32,10 @@ std::optional<std::string> makeFolders(const std::filesystem::path& folder) {
     for (const auto& part : folder) {
         prefix /= part;
         if (::mkdir(prefix.c_str(), 0700) == 0 || errno == EEXIST) continue;
-        return quoted(prefix) + ": " + files::errnoText(errno);
+        return quoted(prefix) + ": " + crystals::errnoText(errno);
     }
     struct stat st {};
-    if (::stat(folder.c_str(), &st) != 0) return quoted(folder) + ": " + files::errnoText(errno);
+    if (::stat(folder.c_str(), &st) != 0) return quoted(folder) + ": " + crystals::errnoText(errno);
     if (!S_ISDIR(st.st_mode)) return quoted(folder) + ": not a folder";
     return std::nullopt;
 }
@@ -120,7 +121,7 @@ std::optional<std::vector<std::byte>> PipelineCacheFile::read() const {
         if (errno == ENOENT || errno == ENOTDIR)
             log_->debug("pipeline cache: none yet at " + quoted(*path_));
         else
-            log_->warning(ignoredText() + files::errnoText(errno));
+            log_->warning(ignoredText() + crystals::errnoText(errno));
         return std::nullopt;
     }
     // A name crystals made up is never followed: whatever a planted link points to is not read,

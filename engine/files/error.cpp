@@ -1,15 +1,11 @@
 #include "files/error.hpp"
 
-#include <cstring>
+#include "core/errno_text.hpp"
 
 namespace files {
 
-std::string errnoText(int err) {
-    return std::strerror(err);
-}
-
 void fail(const std::string& subject, const std::string& step, int err) {
-    std::string cause = errnoText(err);
+    std::string cause = crystals::errnoText(err);
     throw Error(subject + ": " + step + ": " + cause, cause);
 }
 

@@ -21,9 +21,6 @@ class Error : public crystals::Error {
     std::string cause_;
 };
 
-// strerror's text for `err`.
-std::string errnoText(int err);
-
 // Throws "SUBJECT: STEP: <errno text>", its cause the errno text.
 [[noreturn]] void fail(const std::string& subject, const std::string& step, int err);
 

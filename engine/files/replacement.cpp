@@ -31,12 +31,12 @@ bool stillNamed(int fd, int folder, const std::filesystem::path& name) {
            held.st_dev == named.st_dev && held.st_ino == named.st_ino;
 }
 
-std::string folderOf(const std::string& label) {
-    const std::filesystem::path parent = std::filesystem::path(label).parent_path();
-    return parent.empty() ? std::string(".") : parent.string();
-}
-
 }  // namespace
+
+std::filesystem::path folderOf(const std::filesystem::path& path) {
+    const std::filesystem::path parent = path.parent_path();
+    return parent.empty() ? std::filesystem::path(".") : parent;
+}
 
 std::string temporaryPrefix(const std::filesystem::path& destination) {
     std::string prefix = ".";  // the name cut to 200 bytes: NAME_MAX is 255
@@ -67,7 +67,7 @@ Replacement::Replacement(const std::filesystem::path& destination, std::string l
             errno = EEXIST;
         }
         if (errno != EEXIST || attempt == 100)  // EEXIST: left by a process of the same pid
-            fail(label_, "cannot create a temporary file in " + folderOf(label_), errno);
+            fail(label_, "cannot create a temporary file in " + folderOf(label_).string(), errno);
     }
 }
 

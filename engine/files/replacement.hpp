@@ -18,6 +18,9 @@ namespace files {
 // ".NAME.tmp-" for a destination named NAME: how its temporaries' names start.
 std::string temporaryPrefix(const std::filesystem::path& destination);
 
+// The folder a path names its file in, "." for a bare name: where its replacement is made.
+std::filesystem::path folderOf(const std::filesystem::path& path);
+
 class Replacement {
   public:
     // `destination` is relative to the folder open as `folder` (AT_FDCWD: the working folder),

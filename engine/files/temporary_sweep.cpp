@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "core/errno_text.hpp"
 #include "files/descriptor.hpp"
 #include "files/error.hpp"
 #include "files/replacement.hpp"
@@ -47,7 +48,8 @@ void sweepOne(const std::filesystem::path& path, TemporarySweep& sweep) {
         if (errno == EWOULDBLOCK)
             ++sweep.held;
         else
-            sweep.untested.push_back(path.string() + ": cannot lock it: " + errnoText(errno));
+            sweep.untested.push_back(path.string() +
+                                     ": cannot lock it: " + crystals::errnoText(errno));
         return;
     }
     if (::lstat(path.c_str(), &named) != 0 || named.st_ino != held.st_ino ||

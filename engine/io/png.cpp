@@ -9,37 +9,29 @@
 
 #include <cerrno>
 #include <string>
-#include <system_error>
 #include <vector>
 
+#include "core/errno_text.hpp"
 #include "core/error.hpp"
 #include "files/descriptor_name.hpp"
 #include "files/error.hpp"
 #include "files/output.hpp"
+#include "files/replacement.hpp"
 #include "io/png_encode.hpp"
 
 namespace crystals {
 namespace {
 
-std::string errnoText(int error) {
-    return std::generic_category().message(error);
-}
-
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
     throw Error("cannot write \"" + path + "\": " + why);
 }
 
-std::filesystem::path folderOf(const std::filesystem::path& path) {
-    const std::filesystem::path parent = path.parent_path();
-    return parent.empty() ? std::filesystem::path(".") : parent;
-}
-
 // A PNG is binary: never written to a terminal.
-void refuseTerminal(const files::Destination& destination, int fd) {
-    if (destination.kind == files::Destination::Kind::replaced || !::isatty(fd)) return;
+void refuseTerminal(const files::Output& out) {
+    if (out.kind() == files::Destination::Kind::replaced || !out.isTerminal()) return;
     const std::string message =
-        "cannot write \"" + destination.label + "\": refusing to write a PNG to a terminal";
-    if (destination.kind == files::Destination::Kind::descriptor)
+        "cannot write \"" + out.label() + "\": refusing to write a PNG to a terminal";
+    if (out.kind() == files::Destination::Kind::descriptor)
         throw TerminalRefused(message + ": redirect it to a file");
     throw TerminalRefused(message);
 }
@@ -49,7 +41,7 @@ void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& b
     try {
         const files::Destination destination = files::resolveDestination(path);
         files::Output out(destination);
-        refuseTerminal(destination, out.fd());
+        refuseTerminal(out);
         out.write(std::as_bytes(std::span(bytes)));
         out.commit();
     } catch (const files::Error& e) {
@@ -78,12 +70,12 @@ void checkWritable(const std::filesystem::path& path) {
     try {
         const files::Destination destination = files::resolveDestination(path);
         if (destination.kind == files::Destination::Kind::descriptor)
-            return refuseTerminal(destination, destination.fd);
+            return refuseTerminal(files::Output(destination));  // opens nothing
         if (destination.kind == files::Destination::Kind::inPlace) {
             if (::access(path.c_str(), W_OK) != 0) fail(label, errnoText(errno));
             return;  // written in place: nothing is created beside it
         }
-        const std::filesystem::path folder = folderOf(destination.path);
+        const std::filesystem::path folder = files::folderOf(destination.path);
         std::error_code ec;
         if (!std::filesystem::is_directory(folder, ec))
             fail(label, "folder \"" + folder.string() + "\" does not exist");

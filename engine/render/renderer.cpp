@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "assets/asset_source.hpp"
+#include "core/elapsed.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "scene/scene.hpp"
@@ -89,10 +90,6 @@ std::vector<int> reloadKeysOf(const std::vector<LoadedProgram>& programs) {
     std::vector<int> keys;
     for (const LoadedProgram& p : programs) keys.push_back(p.reloadKey);
     return keys;
-}
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace

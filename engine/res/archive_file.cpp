@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 
+#include "core/errno_text.hpp"
 #include "res/archive.hpp"
 #include "res/archive_table.hpp"
 #include "res/bytes.hpp"
@@ -27,7 +28,7 @@ void readAt(int fd, const std::string& label, std::byte* out, std::uint64_t from
         if (n < 0 && errno == EINTR) continue;
         if (n < 0)
             throw Error(label + ": read failed at byte " + std::to_string(from + done) + ": " +
-                        errnoText(errno));
+                        crystals::errnoText(errno));
         if (n == 0)
             throw Error(label + ": file ended at byte " + std::to_string(from + done) + " of " +
                         std::to_string(fileSize) + " (did it change while read?)");
@@ -79,7 +80,7 @@ void Archive::verify() const {
                     throw Error(label_ + ": entry " + std::to_string(tableIndex(i)) + ", byte " +
                                 std::to_string(begin + done) +
                                 (n == 0 ? ": file ended (did it change while read?)"
-                                        : ": read failed: " + detail::errnoText(errno)));
+                                        : ": read failed: " + crystals::errnoText(errno)));
                 crc = crc32c({buffer.data(), static_cast<std::size_t>(n)}, crc);
                 done += static_cast<std::uint64_t>(n);
             }

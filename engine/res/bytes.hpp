@@ -29,7 +29,4 @@ inline std::uint64_t alignUp(std::uint64_t v, std::uint64_t a) {
 // A name quoted for messages, control bytes escaped.
 std::string quoted(std::string_view s);
 
-// strerror(errno) text, for I/O messages.
-std::string errnoText(int err);
-
 }  // namespace res::detail

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 
+#include "core/errno_text.hpp"
 #include "files/read.hpp"
 #include "res/archive.hpp"
 #include "res/bytes.hpp"
@@ -25,7 +26,7 @@ void Checksummer::run(std::stop_token stop) {
                 const ssize_t n =
                     ::pread(in.get(), chunk.data(), want, static_cast<off_t>(job.offset + done));
                 if (n < 0 && errno == EINTR) continue;
-                if (n < 0) throw Error(job.origin + ": read failed: " + detail::errnoText(errno));
+                if (n < 0) throw Error(job.origin + ": read failed: " + crystals::errnoText(errno));
                 if (n == 0) throw Error(job.origin + ": changed size while being packed");
                 crc = crc32c({chunk.data(), static_cast<std::size_t>(n)}, crc);
                 done += static_cast<std::uint64_t>(n);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "core/errno_text.hpp"
 #include "files/read.hpp"
 #include "res/archive.hpp"
 #include "res/bytes.hpp"
@@ -19,12 +20,12 @@ MappedFile::MappedFile(const std::filesystem::path& path) {
     const files::FileDescriptor& fd = fd_;
     struct stat st {};
     if (::fstat(fd.get(), &st) != 0)
-        throw Error(path.string() + ": cannot stat: " + detail::errnoText(errno));
+        throw Error(path.string() + ": cannot stat: " + crystals::errnoText(errno));
     if (!S_ISREG(st.st_mode)) throw Error(files::notRegularFile(path, st.st_mode));
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ == 0) return;  // mmap refuses length 0
     void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd.get(), 0);
-    if (p == MAP_FAILED) throw Error(path.string() + ": cannot map: " + detail::errnoText(errno));
+    if (p == MAP_FAILED) throw Error(path.string() + ": cannot map: " + crystals::errnoText(errno));
     data_ = static_cast<const std::byte*>(p);
 }
 

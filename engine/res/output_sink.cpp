@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "core/errno_text.hpp"
 #include "res/archive.hpp"
 #include "res/bytes.hpp"
 #include "res/crc32c.hpp"
@@ -28,7 +29,7 @@ void OutputSink::writeAll(std::span<const std::byte> bytes) {
         const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
         if (n < 0) {
             if (errno == EINTR) continue;
-            throw Error(label_ + ": write failed: " + detail::errnoText(errno));
+            throw Error(label_ + ": write failed: " + crystals::errnoText(errno));
         }
         if (n == 0) throw Error(label_ + ": write failed: no progress");
         bytes = bytes.subspan(static_cast<std::size_t>(n));
@@ -90,7 +91,7 @@ std::uint32_t OutputSink::crcOfWritten(std::uint64_t position, std::size_t size,
         const ssize_t n = ::pread(fd_, readBack_.data(), std::min(readBack_.size(), size - done),
                                   static_cast<off_t>(position + done));
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) throw Error(label_ + ": cannot read back: " + detail::errnoText(errno));
+        if (n < 0) throw Error(label_ + ": cannot read back: " + crystals::errnoText(errno));
         if (n == 0) throw Error(label_ + ": cannot read back: the file is shorter");
         crc = crc32c({readBack_.data(), static_cast<std::size_t>(n)}, crc);
         done += static_cast<std::size_t>(n);
@@ -104,7 +105,7 @@ std::uint32_t OutputSink::copyFrom(int in, const std::string& inLabel, std::uint
     std::uint32_t crc = 0;
     while (size > 0 && kernelCopyUsable()) {
         const off_t position = ::lseek(fd_, 0, SEEK_CUR);
-        if (position < 0) throw Error(label_ + ": cannot seek: " + detail::errnoText(errno));
+        if (position < 0) throw Error(label_ + ": cannot seek: " + crystals::errnoText(errno));
         const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(size, window));
         std::size_t done = 0;
         while (done < want) {
@@ -119,7 +120,7 @@ std::uint32_t OutputSink::copyFrom(int in, const std::string& inLabel, std::uint
             }
             if (n < 0)
                 throw Error(label_ + ": write failed (copying " + inLabel +
-                            "): " + detail::errnoText(errno));
+                            "): " + crystals::errnoText(errno));
             if (n == 0)
                 throw Error(inLabel + ": file ended at byte " + std::to_string(offset + done) +
                             ", " + std::to_string(size - done) +
@@ -147,7 +148,7 @@ std::uint32_t OutputSink::copyThroughBuffer(int in, const std::string& inLabel,
         if (n < 0) {
             if (errno == EINTR) continue;
             throw Error(inLabel + ": read failed at byte " + std::to_string(offset) + ": " +
-                        detail::errnoText(errno));
+                        crystals::errnoText(errno));
         }
         if (n == 0)
             throw Error(inLabel + ": file ended at byte " + std::to_string(offset) + ", " +

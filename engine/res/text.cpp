@@ -1,6 +1,4 @@
 // Message text helpers.
-#include <cstring>
-
 #include "res/bytes.hpp"
 
 namespace res::detail {
@@ -22,10 +20,6 @@ std::string quoted(std::string_view s) {
         }
     }
     return out + '"';
-}
-
-std::string errnoText(int err) {
-    return std::strerror(err);
 }
 
 }  // namespace res::detail

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/errno_text.hpp"
 #include "files/read.hpp"
 #include "res/archive.hpp"
 #include "res/bytes.hpp"
@@ -67,7 +68,7 @@ void Writer::addFile(std::string name, const std::filesystem::path& file, std::s
     if (origin.empty()) origin = file.string();
     struct stat st {};
     if (::stat(file.c_str(), &st) != 0)
-        throw Error(origin + ": cannot stat: " + detail::errnoText(errno));
+        throw Error(origin + ": cannot stat: " + crystals::errnoText(errno));
     if (!S_ISREG(st.st_mode)) throw Error(notRegularFile(origin, st.st_mode));
     Source s;
     s.origin = std::move(origin);

@@ -9,8 +9,8 @@
 
 #include <bit>
 #include <cerrno>
-#include <cstring>
 
+#include "core/errno_text.hpp"
 #include "window/x11_pixels.hpp"
 
 namespace crystals {
@@ -56,10 +56,6 @@ class ErrorTrap {
     static inline XErrorHandler previous_ = nullptr;
 };
 
-std::string errnoText(const std::string& call) {
-    return call + " failed: " + std::strerror(errno);
-}
-
 }  // namespace
 
 // One shared-memory image, attached by the server. Removed (IPC_RMID) as soon as the server
@@ -71,13 +67,13 @@ class X11ShmImages::Segment {
         const size_t bytes = size_t(width) * height * 4;
         const int id = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
         if (id < 0) {
-            whyNot = errnoText("shmget of " + std::to_string(bytes) + " bytes");
+            whyNot = "shmget of " + std::to_string(bytes) + " bytes failed: " + errnoText(errno);
             return nullptr;
         }
         auto segment = std::unique_ptr<Segment>(new Segment(display));
         void* address = shmat(id, nullptr, 0);
         if (address == reinterpret_cast<void*>(-1)) {
-            whyNot = errnoText("shmat");
+            whyNot = "shmat failed: " + errnoText(errno);
             shmctl(id, IPC_RMID, nullptr);
             return nullptr;
         }
