@@ -7,6 +7,7 @@ add_subdirectory(core)    # errors and the log
 add_subdirectory(files)   # POSIX files: checked reads, descriptor names, the one output policy
 add_subdirectory(res)     # the RES archive format
 add_subdirectory(glsl)    # GL 3.3 GLSL to SPIR-V (glslang), reflection
+add_subdirectory(bake)    # one GL program read, compiled and named: glslbake's and resgen bake's
 add_subdirectory(vk)      # one Vulkan concern per file
 add_subdirectory(scene)   # the scene as data: crystals, animations, camera, OBJ meshes
 add_subdirectory(io)      # PNG files, image decoding, watched files

@@ -11,10 +11,10 @@ add_executable(resgen
 target_link_libraries(resgen PRIVATE crystals_res crystals_options)
 target_compile_definitions(resgen PRIVATE CRYSTALS_VERSION="${PROJECT_VERSION}")
 
-# resgen bake compiles GL programs (the GLSL compiler, engine/glsl/), with the engine's
+# resgen bake compiles GL programs (the baker, engine/bake/, glslbake's too), with the engine's
 # full-screen vertex stage embedded as its default --vert.
 target_sources(resgen PRIVATE cmd_bake.cpp)
-target_link_libraries(resgen PRIVATE crystals_glsl)
+target_link_libraries(resgen PRIVATE crystals_bake)
 set(fullscreen_vert ${CMAKE_SOURCE_DIR}/shaders/post/fullscreen.vert)
 file(READ ${fullscreen_vert} CRYSTALS_FULLSCREEN_VERT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fullscreen_vert})

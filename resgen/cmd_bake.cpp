@@ -5,8 +5,8 @@
 // resgen at build time; --vert replaces it.
 #include <optional>
 
+#include "bake/baked_program.hpp"
 #include "cli.hpp"
-#include "files/read.hpp"
 #include "fullscreen_vert.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "glsl/program.hpp"
@@ -14,29 +14,6 @@
 #include "res/writer.hpp"
 
 namespace resgen {
-namespace {
-
-// A regular file within the engine's limit on shader sources (a FIFO would block, /dev/zero
-// never end).
-std::string readSource(const std::filesystem::path& path) {
-    const std::vector<std::byte> bytes = files::readRegularFile(path, glsl::kMaxSourceBytes);
-    return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
-}
-
-bool validName(std::string_view name) {
-    if (name.empty()) return false;
-    for (char c : name)
-        if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-              c == '_' || c == '-' || c == '.'))
-            return false;
-    return true;
-}
-
-std::span<const std::byte> bytesOf(const std::vector<uint32_t>& words) {
-    return std::as_bytes(std::span<const uint32_t>(words));
-}
-
-}  // namespace
 
 int runBake(Args args) {
     std::optional<std::string> name, frag, vert;
@@ -59,35 +36,31 @@ int runBake(Args args) {
             throw UsageError("unexpected argument " + std::string(a));
     }
     if (!name || !frag) throw UsageError("--name and --frag are required");
-    if (!validName(*name))
-        throw UsageError("--name: expected letters, digits, '_', '-' or '.', got \"" + *name +
-                         "\"");
+    if (const std::string problem = bake::nameProblem(*name); !problem.empty())
+        throw UsageError("--name: " + problem);
 
-    const std::string fragText = readSource(*frag);
+    const std::string fragText = bake::readSource(*frag);
     glsl::Source vertex{std::string(kFullscreenVertPath),
                         glsl::fullscreenVertexFor(std::string(kFullscreenVertSource), fragText)};
-    if (vert) vertex = {*vert, readSource(*vert)};
-    glsl::Program program;
+    if (vert) vertex = {*vert, bake::readSource(*vert)};
+    std::optional<bake::BakedProgram> baked;
     try {
         if (!vert) glsl::checkGlOnlyFeatures(fragText, *frag);
-        program = glsl::compileProgram(vertex, {*frag, fragText});
+        baked = bake::bakeProgram(*name, vertex, {*frag, fragText});
     } catch (const glsl::CompileError& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return exitData;
     }
-    for (const std::string& w : program.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-    if (const std::string problem = glsl::effectVertexInputProblem(program.reflection, vertex.path);
+    for (const std::string& w : baked->program.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (const std::string problem =
+            glsl::effectVertexInputProblem(baked->program.reflection, vertex.path);
         !problem.empty()) {
         std::fprintf(stderr, "%s\n", problem.c_str());
         return exitData;
     }
-    const std::string reflection = glsl::serializeReflection(program.reflection);
-
-    const std::string base = "programs/" + *name;
     res::Writer writer;
-    writer.addBytes(base + ".vert.spv", bytesOf(program.vertexSpirv), vertex.path);
-    writer.addBytes(base + ".frag.spv", bytesOf(program.fragmentSpirv), *frag);
-    writer.addBytes(base + ".reflect", std::as_bytes(std::span(reflection)), *frag);
+    for (const bake::BakedFile& file : baked->files)
+        writer.addBytes("programs/" + file.name, file.bytes, file.origin);
     writer.archiveSize();
     writeOutput(out, [&](int fd, const std::string& label) { writer.write(fd, label); });
     return 0;

@@ -4,7 +4,7 @@
 
 # glslbake, the build's tool: one GL program to SPIR-V and its reflection (engine/glsl/).
 add_executable(glslbake glslbake/main.cpp)
-target_link_libraries(glslbake PRIVATE crystals_options crystals_glsl crystals_files)
+target_link_libraries(glslbake PRIVATE crystals_options crystals_bake)
 
 # crystals_program(NAME VERT FRAG): one baked program; sources relative to this directory.
 # glslbake runs from the top source directory, so messages read "shaders/scene/crystal.frag:12: ...".

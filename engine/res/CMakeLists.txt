@@ -5,5 +5,5 @@
 crystals_add_layer(res
   SOURCES archive.cpp archive_file.cpp archive_table.cpp checksummer.cpp crc32c.cpp entry_name.cpp
           mapped_file.cpp output_sink.cpp text.cpp writer.cpp
-  LAYERS files
+  LAYERS core files
   PUBLIC_LIBS Threads::Threads)

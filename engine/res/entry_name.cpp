@@ -15,4 +15,15 @@ std::string entryNameProblem(std::string_view name) {
     return {};
 }
 
+std::string programNameProblem(std::string_view name) {
+    const auto allowed = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+               c == '_' || c == '-' || c == '.';
+    };
+    bool valid = !name.empty();
+    for (char c : name) valid = valid && allowed(c);
+    if (valid) return {};
+    return "expected letters, digits, '_', '-' or '.', got \"" + std::string(name) + '"';
+}
+
 }  // namespace res

@@ -13,4 +13,10 @@ namespace res {
 // which the writer refuses on its own).
 std::string entryNameProblem(std::string_view name);
 
+// Why `name` cannot name a program ("expected letters, digits, ..., got \"a/b\""): empty when
+// it is letters, digits, '_', '-' and '.', so that its entries (programs/NAME.vert.spv,
+// programs/NAME.frag.spv, programs/NAME.reflect) keep the rule above and its files stay in one
+// folder. The one rule of resgen bake and glslbake.
+std::string programNameProblem(std::string_view name);
+
 }  // namespace res
