@@ -2,16 +2,12 @@
 // user spelled it and what it expected.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
-namespace crystals {
+#include "core/command_line.hpp"  // UsageError, every program's
 
-class UsageError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
+namespace crystals {
 
 // Throws `OPTION: expected EXPECTED, got "GOT"`.
 [[noreturn]] void failExpected(const std::string& option, std::string_view expected,

@@ -1,113 +1,124 @@
 // glslbake: compiles one GLSL program (vertex + fragment) to SPIR-V and its reflection.
 //   glslbake --name NAME --vert FILE --frag FILE --out-dir DIR
-// writes DIR/NAME.vert.spv, DIR/NAME.frag.spv and DIR/NAME.reflect, each atomically.
+// writes DIR/NAME.vert.spv, DIR/NAME.frag.spv and DIR/NAME.reflect, each atomically. The baker
+// is resgen bake's (engine/bake), the option table and its parser every program's
+// (core/command_line.hpp).
 // Exit status: 0 success, 1 compile or I/O error (messages "file:line: message" on stderr),
 // 2 usage error.
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
 
+#include "bake/baked_program.hpp"
+#include "core/command_line.hpp"
 #include "files/error.hpp"
 #include "files/output.hpp"
-#include "glsl/program.hpp"
 
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: glslbake --name NAME --vert FILE --frag FILE --out-dir DIR\n"
-    "\n"
-    "Compiles an OpenGL 3.3 core vertex + fragment shader pair to Vulkan 1.1 SPIR-V and writes\n"
-    "  DIR/NAME.vert.spv  DIR/NAME.frag.spv  DIR/NAME.reflect (crystals-reflection 2 text)\n"
-    "Exit status: 0 on success, 1 on a compile or I/O error, 2 on a usage error.\n";
+using crystals::OptionRow;
+using crystals::UsageError;
+
+struct Arguments {
+    std::string name, vert, frag, outDir;
+};
+
+// Each option once, with a value that is not empty.
+void store(std::string& field, std::string_view value, const std::string& option) {
+    if (!field.empty()) throw UsageError(option + " given twice");
+    if (value.empty()) throw UsageError(option + " needs a non-empty value");
+    field = value;
+}
+
+const OptionRow<Arguments> kOptions[] = {
+    {"name", 0, "NAME",
+     "The program's name: letters, digits, '_', '-' or '.' (resgen bake's rule).",
+     [](Arguments& a, std::string_view v, const std::string& n) { store(a.name, v, n); }},
+    {"vert", 0, "FILE", "The vertex shader's source.",
+     [](Arguments& a, std::string_view v, const std::string& n) { store(a.vert, v, n); }},
+    {"frag", 0, "FILE", "The fragment shader's source.",
+     [](Arguments& a, std::string_view v, const std::string& n) { store(a.frag, v, n); }},
+    {"out-dir", 0, "DIR", "The folder the three files go in (created if missing).",
+     [](Arguments& a, std::string_view v, const std::string& n) { store(a.outDir, v, n); }},
+    {"help", 'h', nullptr, "Print this help and exit.",
+     [](Arguments&, std::string_view, const std::string&) {}},  // helpAsked answers it first
+};
+
+std::string usageText() {
+    return "usage: glslbake --name NAME --vert FILE --frag FILE --out-dir DIR\n"
+           "\n"
+           "Compiles an OpenGL 3.3 core vertex + fragment shader pair to Vulkan 1.1 SPIR-V and "
+           "writes\n"
+           "  DIR/NAME.vert.spv  DIR/NAME.frag.spv  DIR/NAME.reflect (crystals-reflection 2 text)\n"
+           "Exit status: 0 on success, 1 on a compile or I/O error, 2 on a usage error.\n"
+           "\nOptions:\n" +
+           crystals::optionHelp(kOptions);
+}
 
 struct IoError {
     std::string message;
 };
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError{path + ": cannot open for reading"};
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw IoError{path + ": read error"};
-    return text;
-}
-
 // Through files::Output (the programs' one policy, docs/architecture.md#file-outputs): a
 // temporary file renamed over PATH, so readers never see a partial file.
-void writeAtomically(const std::filesystem::path& path, const void* data, size_t size) {
+void writeAtomically(const std::filesystem::path& path, const std::vector<std::byte>& bytes) {
     try {
         files::Output out(path);
-        out.write({static_cast<const std::byte*>(data), size});
+        out.write(bytes);
         out.commit();
     } catch (const files::Error& e) {
         throw IoError{e.what()};
     }
 }
 
-void writeSpirv(const std::filesystem::path& path, const std::vector<uint32_t>& words) {
-    writeAtomically(path, words.data(), words.size() * sizeof(uint32_t));
+Arguments parse(std::span<const std::string_view> args) {
+    Arguments a;
+    crystals::parseOptions(kOptions, args, a);
+    if (a.name.empty() || a.vert.empty() || a.frag.empty() || a.outDir.empty())
+        throw UsageError("--name, --vert, --frag and --out-dir are all required");
+    if (const std::string problem = bake::nameProblem(a.name); !problem.empty())
+        throw UsageError("--name: " + problem);
+    return a;
 }
 
-int usage(const std::string& message) {
-    std::cerr << "glslbake: " << message << "\n" << kUsage;
-    return 2;
+int bakeInto(const Arguments& a) {
+    const bake::BakedProgram baked = bake::bakeProgram(a.name, {a.vert, bake::readSource(a.vert)},
+                                                       {a.frag, bake::readSource(a.frag)});
+    for (const std::string& w : baked.program.warnings) std::cerr << w << "\n";
+    const std::filesystem::path dir(a.outDir);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw IoError{a.outDir + ": cannot create directory: " + ec.message()};
+    for (const bake::BakedFile& file : baked.files) writeAtomically(dir / file.name, file.bytes);
+    return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string name, vert, frag, outDir;
-    for (int i = 1; i < argc; ++i) {
-        const std::string_view arg = argv[i];
-        if (arg == "--help" || arg == "-h") {
-            std::cout << kUsage;
-            return 0;
-        }
-        std::string* target = nullptr;
-        if (arg == "--name") target = &name;
-        if (arg == "--vert") target = &vert;
-        if (arg == "--frag") target = &frag;
-        if (arg == "--out-dir") target = &outDir;
-        if (!target) return usage("unknown argument '" + std::string(arg) + "'");
-        if (i + 1 >= argc) return usage(std::string(arg) + " needs a value");
-        if (!target->empty()) return usage(std::string(arg) + " given twice");
-        *target = argv[++i];
-        if (target->empty()) return usage(std::string(arg) + " needs a non-empty value");
+    const std::vector<std::string_view> args(argv + (argc > 0 ? 1 : 0), argv + argc);
+    if (crystals::helpAsked(args)) {
+        std::cout << usageText();
+        return 0;
     }
-    if (name.empty() || vert.empty() || frag.empty() || outDir.empty())
-        return usage("--name, --vert, --frag and --out-dir are all required");
-    if (name.find('/') != std::string::npos) return usage("--name must not contain '/'");
-
+    Arguments arguments;
     try {
-        const glsl::Source vs{vert, readFile(vert)};
-        const glsl::Source fs{frag, readFile(frag)};
-        const glsl::Program program = glsl::compileProgram(vs, fs);
-        for (const std::string& w : program.warnings) std::cerr << w << "\n";
-
-        const std::filesystem::path dir(outDir);
-        std::error_code ec;
-        std::filesystem::create_directories(dir, ec);
-        if (ec) throw IoError{outDir + ": cannot create directory: " + ec.message()};
-        writeSpirv(dir / (name + ".vert.spv"), program.vertexSpirv);
-        writeSpirv(dir / (name + ".frag.spv"), program.fragmentSpirv);
-        const std::string reflection = glsl::serializeReflection(program.reflection);
-        writeAtomically(dir / (name + ".reflect"), reflection.data(), reflection.size());
+        arguments = parse(args);
+    } catch (const UsageError& e) {
+        std::cerr << "glslbake: " << e.what() << "\n" << usageText();
+        return 2;
+    }
+    try {
+        return bakeInto(arguments);
     } catch (const glsl::CompileError& e) {
         std::cerr << e.what() << "\n";
-        return 1;
     } catch (const IoError& e) {
         std::cerr << "glslbake: " << e.message << "\n";
-        return 1;
     } catch (const std::exception& e) {
         std::cerr << "glslbake: " << e.what() << "\n";
-        return 1;
     }
-    return 0;
+    return 1;
 }
