@@ -1,24 +1,25 @@
-// The resgen command line: one table of commands, each with its synopsis and help text, and
-// the conventions they share (exit 1 for data errors, 2 for usage errors).
+// The resgen command line: one table of commands, each with its synopsis, help text and option
+// table (core/command_line.hpp, as crystals' and glslbake's), and the conventions they share (exit
+// 1 for data errors, 2 for usage errors).
 #pragma once
 
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "core/command_line.hpp"
 
 namespace resgen {
 
 inline constexpr int exitData = 1;
 inline constexpr int exitUsage = 2;
 
-// Thrown for a bad command line: main prints it with the command's synopsis, exits 2.
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// Thrown for a bad command line (by each command's option table too, core/command_line.hpp):
+// main prints it with the command's synopsis, exits 2.
+using crystals::UsageError;
 
 using Args = std::span<const std::string_view>;
 
@@ -26,7 +27,8 @@ struct Command {
     std::string_view name;      // first argument selecting it; empty for packing
     std::string_view synopsis;  // "resgen list ARCHIVE"
     std::string_view summary;   // a line for the command list of resgen --help ("lists ...")
-    std::string_view help;      // what it does, its options
+    std::string_view help;      // what it does
+    std::string (*options)();   // its option table's help lines; nullptr: it takes none
     int (*run)(Args args);      // args after the command name
 };
 
@@ -41,7 +43,11 @@ int runUnpack(Args args);
 int runVerify(Args args);
 int runBake(Args args);
 
-bool wantsHelp(Args args);  // --help or -h anywhere before "--"
+// The help lines of each command's option table (in the command's own file).
+std::string packOptionHelp();
+std::string extractOptionHelp();
+std::string unpackOptionHelp();
+std::string bakeOptionHelp();
 
 // Writes through `write(fd, label)` to OUT: atomically when OUT is new or a regular file (a
 // symbolic link's target is replaced), in place when it is anything else (a device, a FIFO),

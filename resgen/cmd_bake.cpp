@@ -7,6 +7,7 @@
 
 #include "bake/baked_program.hpp"
 #include "cli.hpp"
+#include "core/command_line.hpp"
 #include "fullscreen_vert.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "glsl/program.hpp"
@@ -14,27 +15,37 @@
 #include "res/writer.hpp"
 
 namespace resgen {
+namespace {
 
-int runBake(Args args) {
+struct BakeArguments {
     std::optional<std::string> name, frag, vert;
     std::optional<std::filesystem::path> out;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        auto value = [&]() {
-            if (i + 1 >= args.size()) throw UsageError(std::string(a) + " needs a value");
-            return std::string(args[++i]);
-        };
-        if (a == "--name")
-            name = value();
-        else if (a == "--frag")
-            frag = value();
-        else if (a == "--vert")
-            vert = value();
-        else if (a == "-o")
-            out = value();
-        else
-            throw UsageError("unexpected argument " + std::string(a));
-    }
+};
+
+const crystals::OptionRow<BakeArguments> kBakeOptions[] = {
+    {"name", 0, "NAME",
+     "The program's name: letters, digits, '_', '-' or '.' (glslbake's rule); crystals "
+     "--effects NAME runs it.",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.name = v; }},
+    {"frag", 0, "FILE", "The fragment shader's source.",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.frag = v; }},
+    {"vert", 0, "FILE", "The vertex shader's source (default: the engine's fullscreen.vert).",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.vert = v; }},
+    {nullptr, 'o', "OUT",
+     "Write the archive to OUT (- is standard output) instead of standard output.",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.out = v; }},
+};
+
+}  // namespace
+
+std::string bakeOptionHelp() {
+    return crystals::optionHelp(kBakeOptions);
+}
+
+int runBake(Args args) {
+    BakeArguments b;
+    crystals::parseOptions(kBakeOptions, args, b);
+    const auto& [name, frag, vert, out] = b;
     if (!name || !frag) throw UsageError("--name and --frag are required");
     if (const std::string problem = bake::nameProblem(*name); !problem.empty())
         throw UsageError("--name: " + problem);

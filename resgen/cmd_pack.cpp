@@ -2,6 +2,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "cli.hpp"
 #include "res/entry_name.hpp"
@@ -35,67 +36,69 @@ void checkEntryName(const std::string& name, std::string_view file) {
                      hint + ")");
 }
 
-}  // namespace
+struct Input {
+    std::string name;
+    std::filesystem::path path;
+    std::string origin;
+};
 
-int runPack(Args args) {
+struct PackArguments {
     res::WriteOptions options;
     bool allowEmpty = false;
     std::optional<std::filesystem::path> out;
-    std::optional<std::filesystem::path> dir;
-    struct Input {
-        std::string name;
-        std::filesystem::path path;
-        std::string origin;
-    };
+    std::optional<std::filesystem::path> dir;  // the last -C: the FILEs after it are in it
     std::vector<Input> inputs;
-    bool optionsDone = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        auto value = [&](std::string_view option) {
-            if (i + 1 >= args.size()) throw UsageError(std::string(option) + " needs a value");
-            return std::filesystem::path(args[++i]);
-        };
-        if (!optionsDone && a == "--") {
-            optionsDone = true;
-        } else if (!optionsDone && a == "--replace") {
-            options.replace = true;
-        } else if (!optionsDone && a == "--allow-empty") {
-            allowEmpty = true;
-        } else if (!optionsDone && a == "--no-checksums") {
-            options.checksums = false;
-        } else if (!optionsDone && a == "-o") {
-            out = value(a);
-        } else if (!optionsDone && a == "-C") {
-            dir = value(a);
-        } else if (!optionsDone && a.size() > 1 && a[0] == '-') {
-            throw UsageError("unknown option " + std::string(a));
-        } else {
-            Input in{entryName(a), std::filesystem::path(a), std::string(a)};
-            if (in.name.empty())
-                throw UsageError(a.empty() ? std::string("empty FILE argument")
-                                           : std::string(a) + ": a FILE names no entry");
-            checkEntryName(in.name, a);
-            if (dir) {
-                if (in.path.is_absolute())
-                    throw UsageError(in.name + ": an absolute FILE after -C " + dir->string() +
-                                     ": name it relative to that folder");
-                in.path = *dir / in.path;
-                in.origin = in.path.string();
-            }
-            inputs.push_back(std::move(in));
-        }
+};
+
+void addFile(PackArguments& p, std::string_view a) {
+    Input in{entryName(a), std::filesystem::path(a), std::string(a)};
+    if (in.name.empty())
+        throw UsageError(a.empty() ? std::string("empty FILE argument")
+                                   : std::string(a) + ": a FILE names no entry");
+    checkEntryName(in.name, a);
+    if (p.dir) {
+        if (in.path.is_absolute())
+            throw UsageError(in.name + ": an absolute FILE after -C " + p.dir->string() +
+                             ": name it relative to that folder");
+        in.path = *p.dir / in.path;
+        in.origin = in.path.string();
     }
+    p.inputs.push_back(std::move(in));
+}
+
+const crystals::OptionRow<PackArguments> kPackOptions[] = {
+    {"replace", 0, nullptr, "A name given twice keeps its last FILE (else an error).",
+     [](PackArguments& p, std::string_view, const std::string&) { p.options.replace = true; }},
+    {"no-checksums", 0, nullptr, "No .res-checksums entry (a 2014-style archive).",
+     [](PackArguments& p, std::string_view, const std::string&) { p.options.checksums = false; }},
+    {"allow-empty", 0, nullptr, "Without any FILE, write an empty archive (else exit status 2).",
+     [](PackArguments& p, std::string_view, const std::string&) { p.allowEmpty = true; }},
+    {nullptr, 'o', "OUT", "Write to OUT (- is standard output) instead of standard output.",
+     [](PackArguments& p, std::string_view v, const std::string&) { p.out = v; }},
+    {nullptr, 'C', "DIR", "Read the FILEs after it relative to DIR, and name them so.",
+     [](PackArguments& p, std::string_view v, const std::string&) { p.dir = v; }},
+};
+
+}  // namespace
+
+std::string packOptionHelp() {
+    return crystals::optionHelp(kPackOptions);
+}
+
+int runPack(Args args) {
+    PackArguments p;
+    crystals::parseOptions(kPackOptions, args, p, addFile);
     // An empty list is most often an empty $(find ...): writing an empty archive would destroy
     // the old one.
-    if (inputs.empty() && !allowEmpty)
+    if (p.inputs.empty() && !p.allowEmpty)
         throw UsageError(
             "no input FILEs given: refusing to write an empty archive (pass --allow-empty "
             "to write one)");
     // Plan first (stat the files, read RES inputs' tables), then stream.
-    res::Writer writer(options);
-    for (Input& in : inputs) writer.addInput(std::move(in.name), in.path, in.origin);
+    res::Writer writer(p.options);
+    for (Input& in : p.inputs) writer.addInput(std::move(in.name), in.path, in.origin);
     writer.archiveSize();
-    writeOutput(out, [&](int fd, const std::string& label) { writer.write(fd, label); });
+    writeOutput(p.out, [&](int fd, const std::string& label) { writer.write(fd, label); });
     return 0;
 }
 

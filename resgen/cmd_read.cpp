@@ -10,42 +10,53 @@
 namespace resgen {
 namespace {
 
-std::vector<std::string_view> positional(Args args, std::optional<std::filesystem::path>* out) {
-    std::vector<std::string_view> pos;
-    bool optionsDone = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (!optionsDone && a == "--") {
-            optionsDone = true;
-        } else if (!optionsDone && out && a == "-o") {
-            if (i + 1 >= args.size()) throw UsageError("-o needs a value");
-            *out = std::filesystem::path(args[++i]);
-        } else if (!optionsDone && a.size() > 1 && a[0] == '-') {
-            throw UsageError("unknown option " + std::string(a));
-        } else {
-            pos.push_back(a);
-        }
-    }
-    return pos;
+struct ReadArguments {
+    std::vector<std::string_view> positional;
+    std::optional<std::filesystem::path> out;
+};
+
+void addPositional(ReadArguments& r, std::string_view a) {
+    r.positional.push_back(a);
+}
+
+const crystals::OptionRow<ReadArguments> kExtractOptions[] = {
+    {nullptr, 'o', "FILE", "Write to FILE (- is standard output) instead of standard output.",
+     [](ReadArguments& r, std::string_view v, const std::string&) { r.out = v; }},
+};
+
+// list, verify and resread take no option.
+std::vector<std::string_view> positional(Args args) {
+    ReadArguments r;
+    crystals::parseOptions(std::span<const crystals::OptionRow<ReadArguments>>(), args, r,
+                           addPositional);
+    return r.positional;
 }
 
 int extract(Args args, bool allowOutput) {
-    std::optional<std::filesystem::path> out;
-    const auto pos = positional(args, allowOutput ? &out : nullptr);
+    ReadArguments r;
+    if (allowOutput)
+        crystals::parseOptions(kExtractOptions, args, r, addPositional);
+    else
+        r.positional = positional(args);
+    const auto& pos = r.positional;
     if (pos.size() != 2) throw UsageError("expected ARCHIVE NAME");
     const res::Archive a = res::Archive::openTable(
         std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
     const res::EntryView* e = a.find(pos[1]);
     if (!e) throw res::Error(a.label() + ": no entry named \"" + std::string(pos[1]) + "\"");
     const auto index = static_cast<std::size_t>(e - a.entries().data());
-    writeOutput(out, [&](int fd, const std::string& label) { copyEntry(a, index, fd, label); });
+    writeOutput(r.out, [&](int fd, const std::string& label) { copyEntry(a, index, fd, label); });
     return 0;
 }
 
 }  // namespace
 
+std::string extractOptionHelp() {
+    return crystals::optionHelp(kExtractOptions);
+}
+
 int runList(Args args) {
-    const auto pos = positional(args, nullptr);
+    const auto pos = positional(args);
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
     const res::Archive a = res::Archive::openTable(
         std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
@@ -66,7 +77,7 @@ int runResread(Args args) {
 }
 
 int runVerify(Args args) {
-    const auto pos = positional(args, nullptr);
+    const auto pos = positional(args);
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
     const res::Archive a = res::Archive::openTable(
         std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);

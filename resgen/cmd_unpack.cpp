@@ -29,21 +29,29 @@ std::string progress(const res::Archive& a, std::size_t done, const std::filesys
     return s;
 }
 
+struct UnpackArguments {
+    std::filesystem::path dir = ".";
+    std::vector<std::string_view> positional;
+};
+
+const crystals::OptionRow<UnpackArguments> kUnpackOptions[] = {
+    {nullptr, 'C', "DIR", "Unpack under DIR (default: the current folder).",
+     [](UnpackArguments& u, std::string_view v, const std::string&) { u.dir = v; }},
+};
+
 }  // namespace
 
+std::string unpackOptionHelp() {
+    return crystals::optionHelp(kUnpackOptions);
+}
+
 int runUnpack(Args args) {
-    std::filesystem::path dir = ".";
-    std::vector<std::string_view> pos;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "-C") {
-            if (i + 1 >= args.size()) throw UsageError("-C needs a value");
-            dir = std::filesystem::path(args[++i]);
-        } else if (args[i].size() > 1 && args[i][0] == '-') {
-            throw UsageError("unknown option " + std::string(args[i]));
-        } else {
-            pos.push_back(args[i]);
-        }
-    }
+    UnpackArguments u;
+    crystals::parseOptions(kUnpackOptions, args, u, [](UnpackArguments& to, std::string_view a) {
+        to.positional.push_back(a);
+    });
+    const std::filesystem::path& dir = u.dir;
+    const std::vector<std::string_view>& pos = u.positional;
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
     const res::Archive a = res::Archive::openTable(
         std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);

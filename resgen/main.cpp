@@ -18,7 +18,8 @@ namespace resgen {
 namespace {
 
 constexpr Command packCommand{
-    "", "resgen [--replace] [--no-checksums] [--allow-empty] [-o OUT] [-C DIR] FILE...",
+    "",
+    "resgen [--replace] [--no-checksums] [--allow-empty] [-o OUT] [-C DIR] FILE...",
     "packs FILEs into an archive",
     "Packs the FILEs into a RES v1 archive, written to standard output or, with -o, to OUT\n"
     "(atomically: a temporary file in OUT's folder, renamed over OUT when complete).\n"
@@ -37,18 +38,19 @@ constexpr Command packCommand{
     "component, not ending in '/'. A FILE that would name an entry otherwise (../a.txt,\n"
     "/tmp/a.txt) is a usage error, nothing written: name it relative to a folder with -C\n"
     "(resgen -C /tmp a.txt); such a name in an archive merged is an error (exit status 1).",
+    packOptionHelp,
     runPack};
 
 constexpr Command table[] = {
     {"list", "resgen list ARCHIVE", "lists the entries",
      "Prints one line per entry: name, size and data offset, separated by tabs.\n"
      "The reserved .res-checksums entry is not listed.",
-     runList},
+     nullptr, runList},
     {"extract", "resgen extract ARCHIVE NAME [-o FILE]", "writes one entry's bytes",
      "Writes the entry NAME's bytes to standard output, or to FILE as packing's -o does\n"
      "(atomically; devices and FIFOs in place; - is standard output).\n"
      "Its checksum is checked when the archive has one.",
-     runExtract},
+     extractOptionHelp, runExtract},
     {"unpack", "resgen unpack ARCHIVE [-C DIR]", "writes every entry as a file",
      "Writes every entry as a file under DIR (default: the current folder), creating\n"
      "folders. Absolute names and names with \"..\" components are refused before anything\n"
@@ -57,11 +59,11 @@ constexpr Command table[] = {
      "renamed over any old one: a link there is replaced, never written through, and an\n"
      "entry that fails (a checksum mismatch) leaves the old file untouched. On failure the\n"
      "message says which entries were already unpacked.",
-     runUnpack},
+     unpackOptionHelp, runUnpack},
     {"verify", "resgen verify ARCHIVE", "checks the structure and the checksums",
      "Checks the archive's structure and, when it has them, every checksum.\n"
      "Exit status 0 when valid, 1 otherwise.",
-     runVerify},
+     nullptr, runVerify},
     {"bake", "resgen bake --name NAME --frag FILE [--vert FILE] [-o OUT]",
      "compiles a GL program into an archive",
      "Compiles a GL 3.3 program (the vertex stage defaults to the engine's full-screen\n"
@@ -69,12 +71,15 @@ constexpr Command table[] = {
      "programs are: programs/NAME.vert.spv, programs/NAME.frag.spv, programs/NAME.reflect.\n"
      "crystals --assets OUT --effects NAME then runs it without compiling. Compile errors\n"
      "print as FILE:LINE: message; exit status 1.",
-     runBake},
+     bakeOptionHelp, runBake},
 };
 
-constexpr Command resreadCommand{"resread", "resread ARCHIVE NAME", "writes one entry's bytes",
+constexpr Command resreadCommand{"resread",
+                                 "resread ARCHIVE NAME",
+                                 "writes one entry's bytes",
                                  "Writes the entry NAME's bytes to standard output (the 2014 "
                                  "tool's extract mode).",
+                                 nullptr,
                                  runResread};
 
 // "list, extract, unpack, verify, bake": the commands, for messages.
@@ -94,7 +99,7 @@ bool looksLikeACommand(std::string_view first) {
 }
 
 int dispatch(const Command& c, Args args) {
-    if (wantsHelp(args)) {
+    if (crystals::helpAsked(args)) {
         printHelp(c);
         return 0;
     }
@@ -114,6 +119,7 @@ std::span<const Command> commands() {
 
 void printHelp(const Command& c) {
     std::printf("usage: %s\n\n%s\n", std::string(c.synopsis).c_str(), std::string(c.help).c_str());
+    if (c.options) std::printf("\nOptions:\n%s", c.options().c_str());
     if (!c.name.empty()) return;
     // One line each, the synopsis and its summary two spaces apart at least: help2man makes
     // each such line an entry of its own in the man page.
@@ -122,14 +128,6 @@ void printHelp(const Command& c) {
         std::printf("  %-38s  %s\n", std::string(other.synopsis).c_str(),
                     std::string(other.summary).c_str());
     std::printf("  %-38s  %s\n", "resgen --version", "prints the version");
-}
-
-bool wantsHelp(Args args) {
-    for (std::string_view a : args) {
-        if (a == "--") return false;
-        if (a == "--help" || a == "-h") return true;
-    }
-    return false;
 }
 
 }  // namespace resgen
@@ -150,7 +148,7 @@ int main(int argc, char** argv) {
                 std::printf("resgen " CRYSTALS_VERSION "\n");
                 return 0;
             }
-            if (looksLikeACommand(args[0]) && !wantsHelp(args)) {
+            if (looksLikeACommand(args[0]) && !crystals::helpAsked(args)) {
                 std::fprintf(stderr,
                              "resgen: unknown command '%s' (commands: %s; or files to pack)\n"
                              "Try 'resgen --help'.\n",

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace crystals {
@@ -51,7 +52,7 @@ using PositionalFn = void (*)(State& state, std::string_view argument);
 // argument "x" (options start with - or --; see --help)`.
 template <class State>
 void parseOptions(std::span<const OptionRow<State>> table, std::span<const std::string_view> args,
-                  State& state, PositionalFn<State> positional = nullptr);
+                  State& state, std::type_identity_t<PositionalFn<State>> positional = nullptr);
 
 // Whether --help or -h comes before any "--": a program that answers it whatever else is on
 // the line (resgen, glslbake).
@@ -97,7 +98,7 @@ std::vector<OptionName> namesOf(std::span<const OptionRow<State>> table) {
 
 template <class State, std::size_t N>
 void parseOptions(const OptionRow<State> (&table)[N], std::span<const std::string_view> args,
-                  State& state, PositionalFn<State> positional = nullptr) {
+                  State& state, std::type_identity_t<PositionalFn<State>> positional = nullptr) {
     parseOptions(std::span<const OptionRow<State>>(table), args, state, positional);
 }
 
@@ -109,7 +110,7 @@ std::string optionHelp(const OptionRow<State> (&table)[N],
 
 template <class State>
 void parseOptions(std::span<const OptionRow<State>> table, std::span<const std::string_view> args,
-                  State& state, PositionalFn<State> positional) {
+                  State& state, std::type_identity_t<PositionalFn<State>> positional) {
     struct Found final : detail::ParsedArguments {
         std::span<const OptionRow<State>> table;
         State& state;
