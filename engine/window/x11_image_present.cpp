@@ -58,11 +58,10 @@ X11ImagePresenter::X11ImagePresenter(GLFWwindow* window, const Log& log, std::st
         visual->red_mask == 0xff && visual->green_mask == 0xff00 && visual->blue_mask == 0xff0000;
     int formats = 0;
     int bitsPerPixel = 0;
-    if (XPixmapFormatValues* list = XListPixmapFormats(display_, &formats)) {
+    if (const X11Allocated<XPixmapFormatValues> list{XListPixmapFormats(display_, &formats)})
         for (int i = 0; i < formats; ++i)
-            if (list[i].depth == attributes.depth) bitsPerPixel = list[i].bits_per_pixel;
-        XFree(list);
-    }
+            if (list.get()[i].depth == attributes.depth)
+                bitsPerPixel = list.get()[i].bits_per_pixel;
     if (visual->c_class != TrueColor || !(blueLow || redLow) || bitsPerPixel != 32)
         throw Error("the window's visual (depth " + std::to_string(attributes.depth) + ", " +
                     std::to_string(bitsPerPixel) +
@@ -70,22 +69,22 @@ X11ImagePresenter::X11ImagePresenter(GLFWwindow* window, const Log& log, std::st
     visual_ = attributes.visual;
     depth_ = attributes.depth;
     redFirst_ = redLow;
-    gc_ = XCreateGC(display_, window_, 0, nullptr);
-    if (plainBecause.empty())
-        shm_ = X11ShmImages::open({DisplayString(display_), window_,
-                                   XVisualIDFromVisual(attributes.visual), depth_, redFirst_},
-                                  plainBecause);
+    gc_ = X11Gc(XCreateGC(display_, window_, 0, nullptr), {display_});
+    if (!gc_) throw Error("XCreateGC failed for the window");
+    if (plainBecause.empty()) {
+        try {
+            shm_ = std::make_unique<X11ShmImages>(
+                X11ShmImages::Target{DisplayString(display_), window_,
+                                     XVisualIDFromVisual(attributes.visual), depth_, redFirst_});
+        } catch (const Error& e) {
+            plainBecause = e.what();
+        }
+    }
     log.info(shm_ ? "X11 images: MIT-SHM shared memory, two segments"
                   : "X11 images: XPutImage through the X connection (" + plainBecause + ")");
 }
 
-X11ImagePresenter::~X11ImagePresenter() {
-    if (image_) {
-        image_->data = nullptr;  // pixels_ owns it
-        XDestroyImage(image_);
-    }
-    if (gc_) XFreeGC(display_, gc_);
-}
+X11ImagePresenter::~X11ImagePresenter() = default;
 
 void X11ImagePresenter::finish() {
     if (shm_) shm_->finish();
@@ -96,31 +95,32 @@ void X11ImagePresenter::present(std::span<const uint8_t> rgba, uint32_t width, u
     if (rgba.size() < size_t(width) * height * 4)
         throw Error("X11 presentation: the frame holds fewer pixels than its size");
     if (shm_) {
-        std::string whyNot;
-        if (shm_->put(rgba, width, height, whyNot)) return;
-        shm_.reset();
-        log_->info("X11 images: XPutImage through the X connection from now on (" + whyNot + ")");
+        try {
+            shm_->put(rgba, width, height);
+            return;
+        } catch (const Error& e) {  // no segments for this size: XPutImage, the fallback
+            shm_.reset();
+            log_->info("X11 images: XPutImage through the X connection from now on (" +
+                       std::string(e.what()) + ")");
+        }
     }
     putPlain(rgba, width, height);
 }
 
 void X11ImagePresenter::putPlain(std::span<const uint8_t> rgba, uint32_t width, uint32_t height) {
     if (!image_ || uint32_t(image_->width) != width || uint32_t(image_->height) != height) {
-        if (image_) {
-            image_->data = nullptr;
-            XDestroyImage(image_);
-        }
+        image_.reset();  // before its pixels go
         pixels_.assign(size_t(width) * height, 0);
-        image_ = XCreateImage(display_, static_cast<Visual*>(visual_), depth_, ZPixmap, 0,
-                              reinterpret_cast<char*>(pixels_.data()), width, height, 32,
-                              int(width * 4));
+        image_.reset(XCreateImage(display_, static_cast<Visual*>(visual_), depth_, ZPixmap, 0,
+                                  reinterpret_cast<char*>(pixels_.data()), width, height, 32,
+                                  int(width * 4)));
         if (!image_) throw Error("X11 presentation: XCreateImage failed");
         // The words below are in this machine's byte order; Xlib swaps them for a server of
         // the other order.
         image_->byte_order = std::endian::native == std::endian::little ? LSBFirst : MSBFirst;
     }
     toX11Pixels(rgba, width, height, redFirst_, pixels_.data());
-    XPutImage(display_, window_, gc_, image_, 0, 0, 0, 0, width, height);
+    XPutImage(display_, window_, gc_.get(), image_.get(), 0, 0, 0, 0, width, height);
     XFlush(display_);
 }
 

@@ -15,10 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "window/x11_handles.hpp"
+
 struct GLFWwindow;
-struct _XDisplay;
-struct _XGC;
-struct _XImage;
 
 namespace crystals {
 
@@ -33,8 +32,9 @@ class X11ImagePresenter {
   public:
     // Throws crystals::Error saying why when the window is not an X11 window or its visual is
     // not TrueColor with 8-bit channels in 32-bit pixels. Puts through shared memory unless
-    // `plainBecause` is not empty (then with XPutImage, for that reason) or the server cannot;
-    // says which at info level in `log` (kept: said again if shared memory fails later).
+    // `plainBecause` is not empty (then with XPutImage, for that reason) or the server cannot
+    // (X11ShmImages' error, caught: XPutImage is the documented fallback); says which at info
+    // level in `log` (kept: said again if shared memory fails later, when XPutImage takes over).
     X11ImagePresenter(GLFWwindow* window, const Log& log, std::string plainBecause = {});
     ~X11ImagePresenter();
     X11ImagePresenter(const X11ImagePresenter&) = delete;
@@ -52,14 +52,14 @@ class X11ImagePresenter {
     void putPlain(std::span<const uint8_t> rgba, uint32_t width, uint32_t height);
 
     const Log* log_;
-    _XDisplay* display_ = nullptr;
+    _XDisplay* display_ = nullptr;  // GLFW's connection: not ours to close
     unsigned long window_ = 0;
-    _XGC* gc_ = nullptr;
+    X11Gc gc_;
     void* visual_ = nullptr;
     int depth_ = 0;
-    bool redFirst_ = false;  // the visual's red is the lowest byte (else blue, the usual)
-    _XImage* image_ = nullptr;
-    std::vector<uint32_t> pixels_;       // image_'s rows, top-down
+    bool redFirst_ = false;         // the visual's red is the lowest byte (else blue, the usual)
+    X11Image image_;                // its pixels are pixels_
+    std::vector<uint32_t> pixels_;  // image_'s rows, top-down
     std::unique_ptr<X11ShmImages> shm_;  // null: XPutImage
 };
 

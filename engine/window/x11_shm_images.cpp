@@ -11,6 +11,7 @@
 #include <cerrno>
 
 #include "core/errno_text.hpp"
+#include "core/error.hpp"
 #include "window/x11_pixels.hpp"
 
 namespace crystals {
@@ -56,126 +57,114 @@ class ErrorTrap {
     static inline XErrorHandler previous_ = nullptr;
 };
 
+// The segment's id, removed (IPC_RMID) when this goes: once the server has attached it, the
+// kernel frees the memory when both sides detach, even if this process crashes.
+class SegmentRemoval {
+  public:
+    explicit SegmentRemoval(int id) : id_(id) {}
+    ~SegmentRemoval() { shmctl(id_, IPC_RMID, nullptr); }
+    SegmentRemoval(const SegmentRemoval&) = delete;
+    SegmentRemoval& operator=(const SegmentRemoval&) = delete;
+
+  private:
+    int id_;
+};
+
+// Our mapping of a segment: shmdt.
+struct SegmentDetacher {
+    void operator()(char* address) const { shmdt(address); }
+};
+
+// The server's mapping of a segment: XShmDetach on its connection.
+struct ServerDetacher {
+    Display* display = nullptr;
+    void operator()(XShmSegmentInfo* info) const { XShmDetach(display, info); }
+};
+
 }  // namespace
 
-// One shared-memory image, attached by the server. Removed (IPC_RMID) as soon as the server
-// has attached it: the kernel frees it once both sides detach, even if this process crashes.
+// One shared-memory image, attached by the server; its id removed as soon as the server has
+// attached it.
 class X11ShmImages::Segment {
   public:
-    static std::unique_ptr<Segment> make(Display* display, Visual* visual, int depth,
-                                         uint32_t width, uint32_t height, std::string& whyNot) {
+    // Throws crystals::Error naming the call that failed.
+    Segment(Display* display, Visual* visual, int depth, uint32_t width, uint32_t height) {
         const size_t bytes = size_t(width) * height * 4;
         const int id = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
-        if (id < 0) {
-            whyNot = "shmget of " + std::to_string(bytes) + " bytes failed: " + errnoText(errno);
-            return nullptr;
+        if (id < 0)
+            throw Error("shmget of " + std::to_string(bytes) +
+                        " bytes failed: " + errnoText(errno));
+        {
+            const SegmentRemoval removal(id);
+            void* address = shmat(id, nullptr, 0);
+            if (address == reinterpret_cast<void*>(-1))
+                throw Error("shmat failed: " + errnoText(errno));
+            mapping_.reset(static_cast<char*>(address));
+            info_.shmid = id;
+            info_.shmaddr = mapping_.get();
+            info_.readOnly = True;  // the server only reads it
+            ErrorTrap trap(display);
+            const bool sent = XShmAttach(display, &info_);
+            const std::string error = trap.end();
+            if (!sent || !error.empty())
+                throw Error("XShmAttach failed (" + (error.empty() ? "not sent" : error) +
+                            "): the server cannot map this process's memory");
+            attachment_ = std::unique_ptr<XShmSegmentInfo, ServerDetacher>(&info_, {display});
         }
-        auto segment = std::unique_ptr<Segment>(new Segment(display));
-        void* address = shmat(id, nullptr, 0);
-        if (address == reinterpret_cast<void*>(-1)) {
-            whyNot = "shmat failed: " + errnoText(errno);
-            shmctl(id, IPC_RMID, nullptr);
-            return nullptr;
-        }
-        segment->info_.shmid = id;
-        segment->info_.shmaddr = static_cast<char*>(address);
-        segment->info_.readOnly = True;  // the server only reads it
-        ErrorTrap trap(display);
-        const bool sent = XShmAttach(display, &segment->info_);
-        const std::string error = trap.end();
-        shmctl(id, IPC_RMID, nullptr);
-        if (!sent || !error.empty()) {
-            whyNot = "XShmAttach failed (" + (error.empty() ? "not sent" : error) +
-                     "): the server cannot map this process's memory";
-            return nullptr;
-        }
-        segment->attached_ = true;
-        segment->image_ = XShmCreateImage(display, visual, depth, ZPixmap, segment->info_.shmaddr,
-                                          &segment->info_, width, height);
-        if (!segment->image_ || segment->image_->bits_per_pixel != 32 ||
-            size_t(segment->image_->bytes_per_line) != size_t(width) * 4) {
-            whyNot = "XShmCreateImage gave no image of 32-bit pixels in unpadded rows";
-            return nullptr;
-        }
-        return segment;
-    }
-    ~Segment() {
-        if (image_) {
-            image_->data = nullptr;  // the segment's memory, not Xlib's
-            XDestroyImage(image_);
-        }
-        if (attached_) XShmDetach(display_, &info_);
-        if (info_.shmaddr) shmdt(info_.shmaddr);
+        image_.reset(
+            XShmCreateImage(display, visual, depth, ZPixmap, info_.shmaddr, &info_, width, height));
+        if (!image_ || image_->bits_per_pixel != 32 ||
+            size_t(image_->bytes_per_line) != size_t(width) * 4)
+            throw Error("XShmCreateImage gave no image of 32-bit pixels in unpadded rows");
     }
     Segment(const Segment&) = delete;
     Segment& operator=(const Segment&) = delete;
 
-    XImage* image() const { return image_; }
+    XImage* image() const { return image_.get(); }
     ShmSeg id() const { return info_.shmseg; }
     bool busy = false;  // put, its ShmCompletion not yet received
 
   private:
-    explicit Segment(Display* display) : display_(display) {}
-    Display* display_;
+    // Freed in the reverse order: the image, the server's mapping, ours.
     XShmSegmentInfo info_{};
-    bool attached_ = false;
-    XImage* image_ = nullptr;
+    std::unique_ptr<char, SegmentDetacher> mapping_;
+    std::unique_ptr<XShmSegmentInfo, ServerDetacher> attachment_;
+    X11Image image_;
 };
 
-void X11ShmImages::DisplayCloser::operator()(_XDisplay* display) const {
-    XCloseDisplay(display);
-}
-
-std::unique_ptr<X11ShmImages> X11ShmImages::open(const Target& target, std::string& whyNot) {
-    std::unique_ptr<_XDisplay, DisplayCloser> display(XOpenDisplay(target.displayName));
-    if (!display) {
-        whyNot = std::string("cannot open a second connection to display ") + target.displayName;
-        return nullptr;
-    }
-    Display* d = display.get();
-    if (!XShmQueryExtension(d)) {
-        whyNot = "the X server has no MIT-SHM extension";
-        return nullptr;
-    }
+X11ShmImages::X11ShmImages(const Target& target)
+    : display_(XOpenDisplay(target.displayName)), target_(target) {
+    if (!display_)
+        throw Error(
+            std::string("XOpenDisplay failed: cannot open a second connection to display ") +
+            target.displayName);
+    Display* d = display_.get();
+    if (!XShmQueryExtension(d)) throw Error("the X server has no MIT-SHM extension");
     sockaddr_storage address{};
     socklen_t length = sizeof address;
     if (getsockname(ConnectionNumber(d), reinterpret_cast<sockaddr*>(&address), &length) != 0 ||
-        address.ss_family != AF_UNIX) {
-        whyNot = "the X server is not reached through a local socket (a remote display)";
-        return nullptr;
-    }
-    if ((ImageByteOrder(d) == LSBFirst) != (std::endian::native == std::endian::little)) {
-        whyNot = "the X server's byte order is not this machine's";
-        return nullptr;
-    }
+        address.ss_family != AF_UNIX)
+        throw Error("the X server is not reached through a local socket (a remote display)");
+    if ((ImageByteOrder(d) == LSBFirst) != (std::endian::native == std::endian::little))
+        throw Error("the X server's byte order is not this machine's");
     XVisualInfo wanted{};
     wanted.visualid = target.visualId;
     int count = 0;
-    XVisualInfo* found = XGetVisualInfo(d, VisualIDMask, &wanted, &count);
-    if (!found) {
-        whyNot = "the window's visual is not found through a second connection";
-        return nullptr;
-    }
-    Visual* visual = found->visual;
-    XFree(found);
-    if (!Segment::make(d, visual, target.depth, 1, 1, whyNot)) return nullptr;
-    const int completion = XShmGetEventBase(d) + ShmCompletion;
-    return std::unique_ptr<X11ShmImages>(
-        new X11ShmImages(display.release(), target, visual, completion));
-}
-
-X11ShmImages::X11ShmImages(_XDisplay* display, const Target& target, void* visual,
-                           int completionEvent)
-    : display_(display), target_(target), visual_(visual), completionEvent_(completionEvent) {
+    const X11Allocated<XVisualInfo> found(XGetVisualInfo(d, VisualIDMask, &wanted, &count));
+    if (!found) throw Error("XGetVisualInfo found no window's visual through a second connection");
+    visual_ = found->visual;
+    { const Segment probe(d, static_cast<Visual*>(visual_), target.depth, 1, 1); }  // dropped
+    completionEvent_ = XShmGetEventBase(d) + ShmCompletion;
     XGCValues values{};
     values.graphics_exposures = False;
-    gc_ = XCreateGC(display, target.window, GCGraphicsExposures, &values);
+    gc_ = X11Gc(XCreateGC(d, target.window, GCGraphicsExposures, &values), {d});
+    if (!gc_) throw Error("XCreateGC failed for the window");
 }
 
 X11ShmImages::~X11ShmImages() {
     finish();
     for (auto& segment : segments_) segment.reset();
-    XFreeGC(display_.get(), gc_);
+    gc_.reset();
     XSync(display_.get(), False);  // the detaches done before the connection closes
 }
 
@@ -195,36 +184,33 @@ void X11ShmImages::finish() {
         if (segment) waitFor(*segment);
 }
 
-bool X11ShmImages::makeSegments(uint32_t width, uint32_t height, std::string& whyNot) {
+void X11ShmImages::makeSegments(uint32_t width, uint32_t height) {
     finish();
     for (auto& segment : segments_) segment.reset();
-    for (auto& segment : segments_) {
-        segment = Segment::make(display_.get(), static_cast<Visual*>(visual_), target_.depth, width,
-                                height, whyNot);
-        if (!segment) {
-            for (auto& s : segments_) s.reset();
-            return false;
-        }
+    try {
+        for (auto& segment : segments_)
+            segment = std::make_unique<Segment>(display_.get(), static_cast<Visual*>(visual_),
+                                                target_.depth, width, height);
+    } catch (const Error&) {
+        for (auto& segment : segments_) segment.reset();
+        throw;
     }
     next_ = 0;
-    return true;
 }
 
-bool X11ShmImages::put(std::span<const uint8_t> rgba, uint32_t width, uint32_t height,
-                       std::string& whyNot) {
+void X11ShmImages::put(std::span<const uint8_t> rgba, uint32_t width, uint32_t height) {
     const XImage* current = segments_[0] ? segments_[0]->image() : nullptr;
     if (!current || uint32_t(current->width) != width || uint32_t(current->height) != height)
-        if (!makeSegments(width, height, whyNot)) return false;
+        makeSegments(width, height);
     Segment& segment = *segments_[next_];
     next_ = (next_ + 1) % segments_.size();
     waitFor(segment);
     toX11Pixels(rgba, width, height, target_.redFirst,
                 reinterpret_cast<uint32_t*>(segment.image()->data));
-    XShmPutImage(display_.get(), target_.window, gc_, segment.image(), 0, 0, 0, 0, width, height,
-                 True);
+    XShmPutImage(display_.get(), target_.window, gc_.get(), segment.image(), 0, 0, 0, 0, width,
+                 height, True);
     segment.busy = true;
     XFlush(display_.get());
-    return true;
 }
 
 }  // namespace crystals

@@ -12,8 +12,7 @@
 #include <span>
 #include <string>
 
-struct _XDisplay;
-struct _XGC;
+#include "window/x11_handles.hpp"
 
 namespace crystals {
 
@@ -26,34 +25,30 @@ class X11ShmImages {
         int depth;
         bool redFirst;  // the visual's red is the lowest byte
     };
-    // Shared-memory images for `target`, or null with `whyNot` saying why not: no MIT-SHM, a
-    // display not reached through a local socket, shmget, shmat or XShmAttach failing (a
-    // one-pixel segment is attached and dropped to find out).
-    static std::unique_ptr<X11ShmImages> open(const Target& target, std::string& whyNot);
+    // Shared-memory images for `target`. Throws crystals::Error naming what is missing or the
+    // call that failed: no MIT-SHM, a display not reached through a local socket, XOpenDisplay,
+    // shmget, shmat or XShmAttach (a one-pixel segment is attached and dropped to find out).
+    explicit X11ShmImages(const Target& target);
     ~X11ShmImages();
     X11ShmImages(const X11ShmImages&) = delete;
     X11ShmImages& operator=(const X11ShmImages&) = delete;
 
-    // Converts and puts one frame (window/x11_pixels.hpp). False, with `whyNot`, when new
-    // segments for a new size cannot be made (none is then held).
-    bool put(std::span<const uint8_t> rgba, uint32_t width, uint32_t height, std::string& whyNot);
+    // Converts and puts one frame (window/x11_pixels.hpp). Throws crystals::Error, naming the
+    // call, when new segments for a new size cannot be made (none is then held).
+    void put(std::span<const uint8_t> rgba, uint32_t width, uint32_t height);
     // Waits until the server has finished every put.
     void finish();
 
   private:
-    struct DisplayCloser {
-        void operator()(_XDisplay* display) const;
-    };
     class Segment;
-    X11ShmImages(_XDisplay* display, const Target& target, void* visual, int completionEvent);
-    bool makeSegments(uint32_t width, uint32_t height, std::string& whyNot);
+    void makeSegments(uint32_t width, uint32_t height);
     void waitFor(const Segment& segment);
 
-    std::unique_ptr<_XDisplay, DisplayCloser> display_;  // before the segments: outlives them
+    X11Display display_;  // before the segments and the GC: outlives them
     Target target_;
-    void* visual_;  // our connection's Visual of target_.visualId
-    _XGC* gc_ = nullptr;
-    int completionEvent_;
+    void* visual_ = nullptr;  // our connection's Visual of target_.visualId
+    int completionEvent_ = 0;
+    X11Gc gc_;
     std::array<std::unique_ptr<Segment>, 2> segments_;
     uint32_t next_ = 0;
 };
