@@ -17,3 +17,10 @@ resgen_add_archive(resgen_embed_test NAME resgen_test_data BASE_DIR ${CMAKE_CURR
                    FILES hello.txt empty.txt sub/numbers.txt)
 target_compile_definitions(resgen_embed_test PRIVATE
                            RESGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The same mistakes worded alike by every resgen command and glslbake (one option table each).
+crystals_add_gtest(resgen_option_words_test SOURCES option_words_test.cpp LIBS crystals_res
+                   res_test_support ASAN)
+target_compile_definitions(resgen_option_words_test PRIVATE RESGEN_EXE="$<TARGET_FILE:resgen>"
+                                                            GLSLBAKE_EXE="$<TARGET_FILE:glslbake>")
+add_dependencies(resgen_option_words_test resgen glslbake)
