@@ -1,8 +1,8 @@
 #include "bake/baked_program.hpp"
 
 #include <span>
-#include <stdexcept>
 
+#include "core/error.hpp"
 #include "files/read.hpp"
 #include "res/entry_name.hpp"
 
@@ -28,7 +28,7 @@ std::string nameProblem(std::string_view name) {
 BakedProgram bakeProgram(std::string_view name, const glsl::Source& vertex,
                          const glsl::Source& fragment) {
     if (const std::string problem = nameProblem(name); !problem.empty())
-        throw std::invalid_argument("program name: " + problem);
+        throw crystals::Error("program name: " + problem);
     BakedProgram baked{glsl::compileProgram(vertex, fragment), {}};
     const std::string reflection = glsl::serializeReflection(baked.program.reflection);
     const auto reflectionBytes = std::as_bytes(std::span(reflection));

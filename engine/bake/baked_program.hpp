@@ -33,7 +33,7 @@ struct BakedProgram {
 std::string nameProblem(std::string_view name);
 
 // Compiles the two stages (throws glsl::CompileError) and names the files after `name`, which
-// must keep nameProblem's rule (std::invalid_argument otherwise).
+// must keep nameProblem's rule (crystals::Error otherwise).
 BakedProgram bakeProgram(std::string_view name, const glsl::Source& vertex,
                          const glsl::Source& fragment);
 
