@@ -7,6 +7,7 @@
 // 2 usage error.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -23,26 +24,33 @@ using crystals::OptionRow;
 using crystals::UsageError;
 
 struct Arguments {
-    std::string name, vert, frag, outDir;
+    std::optional<std::string> name, vert, frag, outDir;
 };
 
-// Each option once, with a value that is not empty.
-void store(std::string& field, std::string_view value, const std::string& option) {
-    if (!field.empty()) throw UsageError(option + " given twice");
-    if (value.empty()) throw UsageError(option + " needs a non-empty value");
+// Each option once (a name is then judged by the name rule, as resgen bake's is).
+void storeOnce(std::optional<std::string>& field, std::string_view value,
+               const std::string& option) {
+    if (field) throw UsageError(option + " given twice");
     field = value;
+}
+
+// A file or a folder: once, and not empty.
+void storePath(std::optional<std::string>& field, std::string_view value,
+               const std::string& option) {
+    storeOnce(field, value, option);
+    if (value.empty()) throw UsageError(option + " needs a non-empty value");
 }
 
 const OptionRow<Arguments> kOptions[] = {
     {"name", 0, "NAME",
      "The program's name: letters, digits, '_', '-' or '.' (resgen bake's rule).",
-     [](Arguments& a, std::string_view v, const std::string& n) { store(a.name, v, n); }},
+     [](Arguments& a, std::string_view v, const std::string& n) { storeOnce(a.name, v, n); }},
     {"vert", 0, "FILE", "The vertex shader's source.",
-     [](Arguments& a, std::string_view v, const std::string& n) { store(a.vert, v, n); }},
+     [](Arguments& a, std::string_view v, const std::string& n) { storePath(a.vert, v, n); }},
     {"frag", 0, "FILE", "The fragment shader's source.",
-     [](Arguments& a, std::string_view v, const std::string& n) { store(a.frag, v, n); }},
+     [](Arguments& a, std::string_view v, const std::string& n) { storePath(a.frag, v, n); }},
     {"out-dir", 0, "DIR", "The folder the three files go in (created if missing).",
-     [](Arguments& a, std::string_view v, const std::string& n) { store(a.outDir, v, n); }},
+     [](Arguments& a, std::string_view v, const std::string& n) { storePath(a.outDir, v, n); }},
     {"help", 'h', nullptr, "Print this help and exit.",
      [](Arguments&, std::string_view, const std::string&) {}},  // helpAsked answers it first
 };
@@ -77,21 +85,21 @@ void writeAtomically(const std::filesystem::path& path, const std::vector<std::b
 Arguments parse(std::span<const std::string_view> args) {
     Arguments a;
     crystals::parseOptions(kOptions, args, a);
-    if (a.name.empty() || a.vert.empty() || a.frag.empty() || a.outDir.empty())
+    if (!a.name || !a.vert || !a.frag || !a.outDir)
         throw UsageError("--name, --vert, --frag and --out-dir are all required");
-    if (const std::string problem = bake::nameProblem(a.name); !problem.empty())
+    if (const std::string problem = bake::nameProblem(*a.name); !problem.empty())
         throw UsageError("--name: " + problem);
     return a;
 }
 
 int bakeInto(const Arguments& a) {
-    const bake::BakedProgram baked = bake::bakeProgram(a.name, {a.vert, bake::readSource(a.vert)},
-                                                       {a.frag, bake::readSource(a.frag)});
+    const bake::BakedProgram baked = bake::bakeProgram(
+        *a.name, {*a.vert, bake::readSource(*a.vert)}, {*a.frag, bake::readSource(*a.frag)});
     for (const std::string& w : baked.program.warnings) std::cerr << w << "\n";
-    const std::filesystem::path dir(a.outDir);
+    const std::filesystem::path dir(*a.outDir);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw IoError{a.outDir + ": cannot create directory: " + ec.message()};
+    if (ec) throw IoError{*a.outDir + ": cannot create directory: " + ec.message()};
     for (const bake::BakedFile& file : baked.files) writeAtomically(dir / file.name, file.bytes);
     return 0;
 }

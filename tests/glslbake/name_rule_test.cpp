@@ -20,9 +20,9 @@ struct Outcome {
 };
 
 Outcome glslbake(const std::string& name, const TempDir& dir) {
-    const auto r = run({kBake, "--name", name, "--vert", kShaders + "/post/fullscreen.vert",
-                        "--frag", kShaders + "/post/copy.frag", "--out-dir",
-                        (dir.path() / "glslbake").string()});
+    const auto r =
+        run({kBake, "--name", name, "--vert", kShaders + "/post/fullscreen.vert", "--frag",
+             kShaders + "/post/copy.frag", "--out-dir", (dir.path() / "glslbake").string()});
     return {r.exitCode, r.output};
 }
 
@@ -44,8 +44,8 @@ TEST(ProgramNames, BothBakersAcceptTheSameNames) {
 
 TEST(ProgramNames, BothBakersRefuseTheSameNamesInTheSameWords) {
     TempDir dir;
-    for (const std::string name : {"a/b", "/abs", "sp ace", "tab\t", "semi;colon", "ünï", "a\\b",
-                                   "star*", "dollar$", "new\nline"}) {
+    for (const std::string name : {"", "a/b", "/abs", "sp ace", "tab\t", "semi;colon", "ünï",
+                                   "a\\b", "star*", "dollar$", "new\nline"}) {
         const Outcome a = glslbake(name, dir);
         const Outcome b = resgenBake(name, dir);
         EXPECT_EQ(a.exitCode, 2) << name << "\n" << a.output;
