@@ -5,8 +5,9 @@
 // resgen at build time; --vert replaces it.
 #include <optional>
 
+#include "bake/baked_program.hpp"
 #include "cli.hpp"
-#include "files/read.hpp"
+#include "core/command_line.hpp"
 #include "fullscreen_vert.hpp"
 #include "glsl/gl_dialect.hpp"
 #include "glsl/program.hpp"
@@ -16,78 +17,61 @@
 namespace resgen {
 namespace {
 
-// A regular file within the engine's limit on shader sources (a FIFO would block, /dev/zero
-// never end).
-std::string readSource(const std::filesystem::path& path) {
-    const std::vector<std::byte> bytes = files::readRegularFile(path, glsl::kMaxSourceBytes);
-    return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
-}
+struct BakeArguments {
+    std::optional<std::string> name, frag, vert;
+    std::optional<std::filesystem::path> out;
+};
 
-bool validName(std::string_view name) {
-    if (name.empty()) return false;
-    for (char c : name)
-        if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-              c == '_' || c == '-' || c == '.'))
-            return false;
-    return true;
-}
-
-std::span<const std::byte> bytesOf(const std::vector<uint32_t>& words) {
-    return std::as_bytes(std::span<const uint32_t>(words));
-}
+const crystals::OptionRow<BakeArguments> kBakeOptions[] = {
+    {"name", 0, "NAME",
+     "The program's name: letters, digits, '_', '-' or '.' (glslbake's rule); crystals "
+     "--effects NAME runs it.",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.name = v; }},
+    {"frag", 0, "FILE", "The fragment shader's source.",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.frag = v; }},
+    {"vert", 0, "FILE", "The vertex shader's source (default: the engine's fullscreen.vert).",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.vert = v; }},
+    {nullptr, 'o', "OUT",
+     "Write the archive to OUT (- is standard output) instead of standard output.",
+     [](BakeArguments& b, std::string_view v, const std::string&) { b.out = v; }},
+};
 
 }  // namespace
 
-int runBake(Args args) {
-    std::optional<std::string> name, frag, vert;
-    std::optional<std::filesystem::path> out;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        auto value = [&]() {
-            if (i + 1 >= args.size()) throw UsageError(std::string(a) + " needs a value");
-            return std::string(args[++i]);
-        };
-        if (a == "--name")
-            name = value();
-        else if (a == "--frag")
-            frag = value();
-        else if (a == "--vert")
-            vert = value();
-        else if (a == "-o")
-            out = value();
-        else
-            throw UsageError("unexpected argument " + std::string(a));
-    }
-    if (!name || !frag) throw UsageError("--name and --frag are required");
-    if (!validName(*name))
-        throw UsageError("--name: expected letters, digits, '_', '-' or '.', got \"" + *name +
-                         "\"");
+std::string bakeOptionHelp() {
+    return crystals::optionHelp(kBakeOptions);
+}
 
-    const std::string fragText = readSource(*frag);
+int runBake(Args args) {
+    BakeArguments b;
+    crystals::parseOptions(kBakeOptions, args, b);
+    const auto& [name, frag, vert, out] = b;
+    if (!name || !frag) throw UsageError("--name and --frag are required");
+    if (const std::string problem = bake::nameProblem(*name); !problem.empty())
+        throw UsageError("--name: " + problem);
+
+    const std::string fragText = bake::readSource(*frag);
     glsl::Source vertex{std::string(kFullscreenVertPath),
                         glsl::fullscreenVertexFor(std::string(kFullscreenVertSource), fragText)};
-    if (vert) vertex = {*vert, readSource(*vert)};
-    glsl::Program program;
+    if (vert) vertex = {*vert, bake::readSource(*vert)};
+    std::optional<bake::BakedProgram> baked;
     try {
         if (!vert) glsl::checkGlOnlyFeatures(fragText, *frag);
-        program = glsl::compileProgram(vertex, {*frag, fragText});
+        baked = bake::bakeProgram(*name, vertex, {*frag, fragText});
     } catch (const glsl::CompileError& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return exitData;
     }
-    for (const std::string& w : program.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-    if (const std::string problem = glsl::effectVertexInputProblem(program.reflection, vertex.path);
+    for (const std::string& w : baked->program.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (const std::string problem =
+            glsl::effectVertexInputProblem(baked->program.reflection, vertex.path);
         !problem.empty()) {
         std::fprintf(stderr, "%s\n", problem.c_str());
         return exitData;
     }
-    const std::string reflection = glsl::serializeReflection(program.reflection);
-
-    const std::string base = "programs/" + *name;
     res::Writer writer;
-    writer.addBytes(base + ".vert.spv", bytesOf(program.vertexSpirv), vertex.path);
-    writer.addBytes(base + ".frag.spv", bytesOf(program.fragmentSpirv), *frag);
-    writer.addBytes(base + ".reflect", std::as_bytes(std::span(reflection)), *frag);
+    for (const bake::BakedFile& file : baked->files)
+        writer.addBytes("programs/" + file.name, file.bytes, file.origin);
     writer.archiveSize();
     writeOutput(out, [&](int fd, const std::string& label) { writer.write(fd, label); });
     return 0;

@@ -4,7 +4,7 @@
 
 # glslbake, the build's tool: one GL program to SPIR-V and its reflection (engine/glsl/).
 add_executable(glslbake glslbake/main.cpp)
-crystals_use_layers(glslbake LAYERS core files glsl)
+crystals_use_layers(glslbake LAYERS core files glsl bake)
 target_link_libraries(glslbake PRIVATE crystals_options)
 
 # crystals_program(NAME VERT FRAG): one baked program; sources relative to this directory.

@@ -8,6 +8,6 @@
 # Xext (libxext-dev): MIT-SHM, the X11 images' shared memory (x11_shm_images.cpp).
 crystals_add_layer(present
   SOURCES present_frames.cpp presentation_choice.cpp window_output.cpp wayland_frames.cpp
-          x11_image_present.cpp x11_pixels.cpp x11_shm_images.cpp x11_frames.cpp
+          x11_image_present.cpp x11_pixels.cpp x11_shm_images.cpp x11_handles.cpp x11_frames.cpp
   LAYERS core vk scene glsl io compare render window cli
   PRIVATE_LIBS glfw X11::X11 X11::Xext PkgConfig::WAYLAND_CLIENT)
