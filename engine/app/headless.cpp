@@ -161,9 +161,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frames : 0);
     const auto wanted = [&](uint32_t k) { return output && output->wants(k); };
 
-    // Hands a frame to the output (or times it) once the GPU is done with it. Slots go round in
-    // the order frames are submitted: a kept frame takes none.
-    uint32_t submitted = 0, drawn = 0, passed = 0;
+    // Hands a frame to the output (or times it) once the GPU is done with it. A kept frame
+    // takes no slot of the ring.
+    uint32_t drawn = 0, passed = 0;
     const auto pending = [&] { return output ? output->pending() : 0; };
     auto finish = [&](InFlight f) {
         auto pixels = frames.wait(f.slot);
@@ -187,8 +187,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
             continue;
         }
         const FrameState state = frameStateAt(o, scene, k, renderer, overlay ? &*overlay : nullptr);
-        const InFlight now{k, submitted++ % kFramesInFlight};
-        frames.submit(now.slot, renderer, state, wanted(k));
+        const InFlight now{k, frames.submit(renderer, state, wanted(k))};
         if (previous) finish(*previous);
         previous = now;
     }

@@ -21,6 +21,7 @@ crystals_add_layer(render
     background_compile.cpp
     effect_loader.cpp
     renderer.cpp
+    frame_ring.cpp
     frame_slot.cpp
     screenshot_pixels.cpp
     readback.cpp

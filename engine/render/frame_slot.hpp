@@ -1,8 +1,7 @@
-// One frame in flight, as every output stage runs it (render/present, render/readback and so
-// window/x11_frames): a command pool of its own with one command buffer, and the fence its last
-// submission signals. A frame waits for the slot's previous one, resets the fence and the whole
-// pool (cheaper for a driver than resetting buffers one by one, as the best-practices layer
-// advises), records, and submits.
+// One frame in flight, a slot of render/frame_ring.hpp: a command pool of its own with one
+// command buffer, and the fence its last submission signals. A frame waits for the slot's previous
+// one, resets the fence and the whole pool (cheaper for a driver than resetting buffers one by one,
+// as the best-practices layer advises), records, and submits.
 #pragma once
 
 #include "vk/commands.hpp"
@@ -38,8 +37,8 @@ class FrameSlot {
     vk::UniqueFence done_;
 };
 
-// For the output stages' destructors: waits until the device is idle (nothing may be destroyed
-// while the GPU still runs a frame); a failure is logged, not thrown.
+// For FrameRing's destructor: waits until the device is idle (nothing may be destroyed while
+// the GPU still runs a frame); a failure is logged, not thrown.
 void waitIdleLogged(const vk::Device& device) noexcept;
 
 }  // namespace crystals

@@ -6,14 +6,9 @@
 namespace crystals {
 
 PresentFrames::PresentFrames(const vk::Device& device, vk::Swapchain& swapchain)
-    : device_(&device), swapchain_(&swapchain) {
-    for (uint32_t i = 0; i < kFramesInFlight; ++i)
-        slots_.push_back({FrameSlot(device), vk::createSemaphore(device)});
+    : device_(&device), swapchain_(&swapchain), ring_(device) {
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) acquired_.push_back(vk::createSemaphore(device));
     makeRenderedSemaphores();
-}
-
-PresentFrames::~PresentFrames() {
-    waitIdleLogged(*device_);
 }
 
 void PresentFrames::makeRenderedSemaphores() {
@@ -31,26 +26,25 @@ bool PresentFrames::recreate(VkExtent2D framebuffer) {
 
 PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& state,
                                           Screenshot* shot) {
-    const uint32_t slotIndex = next_;
-    Slot& s = slots_[slotIndex];
-    s.frame.wait();  // its acquire semaphore was waited for by its last frame
-    const Acquired acquired = acquire(s);
+    const uint32_t slot = ring_.nextSlot();
+    ring_.wait(slot);  // its acquire semaphore was waited for by its last frame
+    const Acquired acquired = acquire(acquired_[slot]);
     if (acquired.result == VK_ERROR_OUT_OF_DATE_KHR) return Status::OutOfDate;
-    next_ = (next_ + 1) % kFramesInFlight;
 
-    const VkCommandBuffer cmd = s.frame.begin();
-    const VkImage image = renderer.record(cmd, slotIndex, state).image;
+    const Frame frame = ring_.begin();
+    const VkCommandBuffer cmd = frame.cmd;
+    const VkImage image = renderer.record(frame, state).image;
     const VkImage target = swapchain_->images()[acquired.image];
     recordBlit(cmd, image, target);
     const bool fromSwapchain = shot && recordScreenshot(cmd, image, target);
     recordPresentable(cmd, target, fromSwapchain);
     // The acquire semaphore is waited at the transfer stage: the blit's barriers chain after it.
     VkSemaphore rendered = rendered_[acquired.image];
-    s.frame.submit({s.acquired, VK_PIPELINE_STAGE_TRANSFER_BIT, rendered});
+    ring_.submit({acquired_[slot], VK_PIPELINE_STAGE_TRANSFER_BIT, rendered});
     const VkResult presented = present(rendered, acquired.image);
 
     if (shot) {
-        s.frame.wait();
+        ring_.wait(slot);
         *shot = screenshot(fromSwapchain);
     }
     if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR ||
@@ -63,9 +57,9 @@ PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& 
 
 // OUT_OF_DATE leaves the semaphore unsignalled (nothing to draw); SUBOPTIMAL draws, then the
 // caller recreates.
-PresentFrames::Acquired PresentFrames::acquire(const Slot& slot) const {
+PresentFrames::Acquired PresentFrames::acquire(VkSemaphore signalled) const {
     Acquired acquired{};
-    acquired.result = vkAcquireNextImageKHR(*device_, swapchain_->get(), UINT64_MAX, slot.acquired,
+    acquired.result = vkAcquireNextImageKHR(*device_, swapchain_->get(), UINT64_MAX, signalled,
                                             VK_NULL_HANDLE, &acquired.image);
     if (acquired.result != VK_SUCCESS && acquired.result != VK_SUBOPTIMAL_KHR &&
         acquired.result != VK_ERROR_OUT_OF_DATE_KHR)
@@ -74,13 +68,9 @@ PresentFrames::Acquired PresentFrames::acquire(const Slot& slot) const {
 }
 
 // The final image blitted onto the swapchain image, rows reversed (bottom-up to top-down) and
-// channels reordered by the blit's format conversion. The render pass's external dependency
-// already made the final image's writes visible to transfers.
+// channels reordered by the blit's format conversion.
 void PresentFrames::recordBlit(VkCommandBuffer cmd, VkImage image, VkImage target) const {
-    vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                        {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                         VK_PIPELINE_STAGE_TRANSFER_BIT, 0, VK_ACCESS_TRANSFER_READ_BIT});
+    vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, vk::kRenderedToTransferSrc);
     // The acquire semaphore is waited at the transfer stage: this barrier chains after it.
     vk::transitionImage(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT,
                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,

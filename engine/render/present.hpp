@@ -1,5 +1,5 @@
-// The window's output stage: two frames in flight (render/frame_slot.hpp), each with its acquire
-// semaphore, and one render-finished semaphore per swapchain image (an image's semaphore is
+// The window's output stage: two frames in flight (render/frame_ring.hpp), each slot with its
+// acquire semaphore, and one render-finished semaphore per swapchain image (an image's semaphore is
 // free again once that image is acquired again). The renderer's final image is blitted to the
 // swapchain image with Y reversed (images hold rows bottom-up, as in GL; see
 // gl_conventions.hpp) and the channel order converted, then presented. A screenshot reads back
@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "render/frame_slot.hpp"
+#include "render/frame_ring.hpp"
 #include "render/renderer.hpp"
 #include "render/screenshot_pixels.hpp"
 #include "vk/memory.hpp"
@@ -18,10 +18,9 @@ namespace crystals {
 
 class PresentFrames {
   public:
-    // `swapchain` is made already (recreate() succeeded once).
+    // `swapchain` is made already (recreate() succeeded once). Destroyed, it waits for the
+    // frames still in flight.
     PresentFrames(const vk::Device& device, vk::Swapchain& swapchain);
-    // Waits for the frames still in flight.
-    ~PresentFrames();
     PresentFrames(const PresentFrames&) = delete;
     PresentFrames& operator=(const PresentFrames&) = delete;
 
@@ -39,15 +38,11 @@ class PresentFrames {
     bool recreate(VkExtent2D framebuffer);
 
   private:
-    struct Slot {
-        FrameSlot frame;
-        vk::UniqueSemaphore acquired;
-    };
     struct Acquired {
         VkResult result;  // VK_SUCCESS, VK_SUBOPTIMAL_KHR or VK_ERROR_OUT_OF_DATE_KHR
         uint32_t image = 0;
     };
-    Acquired acquire(const Slot& slot) const;
+    Acquired acquire(VkSemaphore signalled) const;
     void recordBlit(VkCommandBuffer cmd, VkImage image, VkImage target) const;
     bool recordScreenshot(VkCommandBuffer cmd, VkImage image, VkImage target);
     void recordReadback(VkCommandBuffer cmd, VkImage source, VkImageLayout layout);
@@ -58,10 +53,10 @@ class PresentFrames {
 
     const vk::Device* device_;
     vk::Swapchain* swapchain_;
-    std::vector<Slot> slots_;                    // kFramesInFlight
+    std::vector<vk::UniqueSemaphore> acquired_;  // per slot of the ring
     std::vector<vk::UniqueSemaphore> rendered_;  // per swapchain image
     vk::Buffer readback_;                        // grown on demand, for screenshots
-    uint32_t next_ = 0;                          // the slot of the next frame
+    FrameRing ring_;  // last: destroyed first, it waits for the frames using the above
 };
 
 }  // namespace crystals

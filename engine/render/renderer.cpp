@@ -261,9 +261,10 @@ void Renderer::reloadChangedShaders() {
     if (rebind) post_.bindTargets(targets_, ring_);
 }
 
-const vk::Image& Renderer::record(VkCommandBuffer cmd, uint32_t slot, const FrameState& state) {
+const vk::Image& Renderer::record(const Frame& frame, const FrameState& state) {
     if (loader_.watching()) reloadChangedShaders();
-    ring_.beginFrame(slot);
+    const VkCommandBuffer cmd = frame.cmd;
+    ring_.beginFrame(frame.slot);
 
     recordScene(cmd, state);
 
@@ -272,7 +273,7 @@ const vk::Image& Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Fram
 
     // The overlay over the result: effects never touch it.
     if (overlay_ && state.overlay)
-        overlay_->record(cmd, slot, ring_, image, targets_.extent, *state.overlay);
+        overlay_->record(cmd, frame.slot, ring_, image, targets_.extent, *state.overlay);
     return image;
 }
 

@@ -12,6 +12,7 @@
 #include "render/descriptors.hpp"
 #include "render/device_limits.hpp"
 #include "render/effect_loader.hpp"
+#include "render/frame_ring.hpp"
 #include "render/mesh_buffers.hpp"
 #include "render/overlay_pass.hpp"
 #include "render/post_chain.hpp"
@@ -24,8 +25,6 @@
 namespace crystals {
 
 class Log;
-
-inline constexpr uint32_t kFramesInFlight = 2;
 
 struct RendererConfig {
     VkExtent2D extent{};
@@ -43,10 +42,10 @@ class Renderer {
   public:
     Renderer(const vk::Device& device, const AssetSource& assets, const RendererConfig& config);
 
-    // Records the frame into `cmd` using uniform region `slot` (< kFramesInFlight; the caller
-    // waits until the GPU is done with that slot's previous frame). Returns the final image,
-    // left in SHADER_READ_ONLY_OPTIMAL layout.
-    const vk::Image& record(VkCommandBuffer cmd, uint32_t slot, const FrameState& state);
+    // Records the frame into `frame.cmd`, with the per-frame parts of `frame.slot` (begun by a
+    // FrameRing, which waited for that slot's previous frame). Returns the final image, left
+    // in SHADER_READ_ONLY_OPTIMAL layout.
+    const vk::Image& record(const Frame& frame, const FrameState& state);
     // New target size (waits for the frames in flight).
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }

@@ -47,6 +47,15 @@ inline constexpr ImageTransition kTransferDstToShaderRead{
     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
     VK_PIPELINE_STAGE_TRANSFER_BIT,       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
     VK_ACCESS_TRANSFER_WRITE_BIT,         VK_ACCESS_SHADER_READ_BIT};
+// A colour image a render pass wrote and left for sampling, for a transfer to read (a
+// read-back, a blit). The pass's external dependency made its writes visible to transfers
+// already: the barrier only chains after it.
+inline constexpr ImageTransition kRenderedToTransferSrc{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                        VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                                        VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                                        0,
+                                                        VK_ACCESS_TRANSFER_READ_BIT};
 
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                      const ImageTransition& t, uint32_t baseMip = 0,

@@ -14,9 +14,7 @@ void X11Frames::presentPending() {
 }
 
 void X11Frames::draw(Renderer& renderer, const FrameState& state, Screenshot* shot) {
-    const uint32_t slot = next_;
-    next_ = (next_ + 1) % kFramesInFlight;
-    frames_->submit(slot, renderer, state, true);
+    const uint32_t slot = frames_->submit(renderer, state, true);
     presentPending();
     pending_ = slot;
     if (!shot) return;

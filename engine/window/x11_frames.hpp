@@ -28,7 +28,6 @@ class X11Frames {
     X11ImagePresenter* presenter_;
     VkExtent2D extent_;
     std::optional<OffscreenFrames> frames_;
-    uint32_t next_ = 0;                // the slot of the next frame
     std::optional<uint32_t> pending_;  // the slot rendered but not yet put to the window
 };
 
