@@ -11,7 +11,6 @@
 #include "app/frame_stats.hpp"
 #include "app/interrupt.hpp"
 #include "app/overlay.hpp"
-#include "app/pipeline_cache_file.hpp"
 #include "app/progress.hpp"
 #include "app/provenance.hpp"
 #include "app/render_setup.hpp"
@@ -34,23 +33,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0, Clock::time_point t1) {
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
-}
-
-// Window-only options given to a headless run: said once, not an error.
-void warnWindowOnly(const Options& o, const Log& log) {
-    if (o.windowOnly.empty()) return;
-    std::string names;
-    for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
-    log.warning(names + ": for the window; ignored off screen");
-}
-
-// The device of the run, named in the log, and the window-only options it ignores.
-const vk::GpuInfo& announceGpu(const Options& o, const std::vector<vk::GpuInfo>& gpus,
-                               const Log& log) {
-    const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
-    log.info(std::string("device: ") + gpu.properties.deviceName);
-    warnWindowOnly(o, log);
-    return gpu;
 }
 
 // The overlay's frame time on the fixed clock.
@@ -126,12 +108,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     const ExistingFrames existing(o, log);  // --skip-existing: the frames not drawn again
 
     vk::Instance instance = createInstanceFor(o, {}, log, report);
-    const auto gpus = vk::listGpus(instance);
-    const vk::GpuInfo& gpu = announceGpu(o, gpus, log);
-    const PipelineCacheFile pipelineCache(o.pipelineCache, gpu.properties, log);
-    vk::Device device(gpu, VK_NULL_HANDLE, log, pipelineCache.initialData());
-    releaseStartUpPages(log, StartUpMoment::DeviceMade);
-    const PipelineCacheSave savedAtExit(pipelineCache, device);
+    const RunDevice run(o, instance, VK_NULL_HANDLE, log);
+    const vk::GpuInfo& gpu = run.gpu();
+    const vk::Device& device = run;
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
 
@@ -141,7 +120,8 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     // (goldens, --self-check), and the name carries the driver's version ("LLVM 15.0.6"). The
     // PNG's crystals.device text names it.
     if (o.overlay) overlay.emplace(o, "device: named in the PNG's text", false);
-    Renderer renderer = createRenderer(o, extent, device, assets, log,
+    std::optional<Renderer> made;
+    Renderer& renderer = startRenderer(made, o, extent, device, assets, log,
                                        overlay ? std::optional(overlay->atlas()) : std::nullopt);
     if (output) output->setProvenance(provenanceFields(o, gpu, renderer.samples()));
     OffscreenFrames frames(device, extent);

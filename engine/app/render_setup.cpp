@@ -2,10 +2,40 @@
 
 #include <string>
 
+#include "app/resident_pages.hpp"
 #include "cli/option_wording.hpp"
 #include "core/log.hpp"
 
 namespace crystals {
+namespace {
+
+// Window-only options given to a headless run: said once, not an error.
+void warnWindowOnly(const Options& o, const Log& log) {
+    if (o.windowOnly.empty()) return;
+    std::string names;
+    for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
+    log.warning(names + ": for the window; ignored off screen");
+}
+
+// The device of the run, named in the log, and off screen the window-only options it ignores.
+vk::GpuInfo announceGpu(const Options& o, const vk::Instance& instance, bool headless,
+                        const Log& log) {
+    const vk::GpuInfo gpu = chooseGpuFor(o, vk::listGpus(instance));
+    log.info(std::string("device: ") + gpu.properties.deviceName);
+    if (headless) warnWindowOnly(o, log);
+    return gpu;
+}
+
+}  // namespace
+
+RunDevice::RunDevice(const Options& o, const vk::Instance& instance, VkSurfaceKHR surface,
+                     const Log& log)
+    : gpu_(announceGpu(o, instance, surface == VK_NULL_HANDLE, log)),
+      pipelineCache_(o.pipelineCache, gpu_.properties, log),
+      device_(gpu_, surface, log, pipelineCache_.initialData()),
+      savedAtExit_(pipelineCache_, device_) {
+    releaseStartUpPages(log, StartUpMoment::DeviceMade);
+}
 
 RendererConfig rendererConfig(const Options& o, VkExtent2D extent, const vk::Device& device,
                               const Log& log) {
@@ -31,12 +61,13 @@ SceneState startScene(const Options& o) {
     return scene;
 }
 
-Renderer createRenderer(const Options& o, VkExtent2D extent, const vk::Device& device,
-                        const AssetSource& assets, const Log& log,
+Renderer& startRenderer(std::optional<Renderer>& renderer, const Options& o, VkExtent2D extent,
+                        const vk::Device& device, const AssetSource& assets, const Log& log,
                         std::optional<OverlayAtlas> overlay) {
     RendererConfig config = rendererConfig(o, extent, device, log);
     config.overlayAtlas = std::move(overlay);
-    return wordedAsChainOptions([&] { return Renderer(device, assets, config); });
+    return wordedAsChainOptions(
+        [&]() -> Renderer& { return renderer.emplace(device, assets, config); });
 }
 
 AssetSource openAssets(const Options& o) {

@@ -21,28 +21,22 @@ WindowApp::WindowApp(const Options& o, const Log& log, vk::ValidationReport& rep
       window_(glfw_, {o.width, o.height, kWindowTitle, o.fullscreen}),
       instance_(createInstanceFor(o, glfw_.surfaceExtensions(), log, report)),
       surface_(instance_, window_),
-      gpu_(chooseGpuFor(o, vk::listGpus(instance_))),
-      pipelineCache_(o.pipelineCache, gpu_.properties, log),
-      device_(gpu_, surface_, log, pipelineCache_.initialData()),
+      run_(o, instance_, surface_, log),
       assets_(openAssets(o)),
-      overlay_(o, gpu_.properties.deviceName, true),
+      overlay_(o, run_.gpu().properties.deviceName, true),
       scene_(startScene(o)),
       events_(o.events),
       script_(o.script, window_.handle(), *this, input_),
       motion_(o.sensitivity),
       title_(window_) {
-    log.info(std::string("device: ") + gpu_.properties.deviceName);
-    releaseStartUpPages(log, StartUpMoment::DeviceMade);
     if (o.outGiven) {
         out_.emplace(o.out, o.framesGiven ? std::optional(o.frames) : std::nullopt, log);
         out_->checkWritable();  // before any frame, as headless
     }
-    output_.emplace(o, gpu_, device_, surface_, window_, log);
+    output_.emplace(o, run_.gpu(), run_, surface_, window_, log);
     overlay_.setVsync(output_->vsync(), output_->vsyncLocked());
-    RendererConfig config = rendererConfig(o, output_->extent(), device_, log);
-    config.overlayAtlas = overlay_.atlas();
-    wordedAsChainOptions([&] { renderer_.emplace(device_, assets_, config); });
-    provenance_ = provenanceFields(o, gpu_, renderer_->samples());
+    startRenderer(renderer_, o, output_->extent(), run_, assets_, log, overlay_.atlas());
+    provenance_ = provenanceFields(o, run_.gpu(), renderer_->samples());
     if (out_) out_->setProvenance(provenance_);
     forwardInput(window_.handle(), *this);
 }

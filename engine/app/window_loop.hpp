@@ -13,7 +13,7 @@
 #include "app/frame_output.hpp"
 #include "app/glfw_callbacks.hpp"
 #include "app/overlay.hpp"
-#include "app/pipeline_cache_file.hpp"
+#include "app/render_setup.hpp"
 #include "app/script_playback.hpp"
 #include "app/simulation.hpp"
 #include "app/window_output.hpp"
@@ -61,10 +61,7 @@ class WindowApp final : public InputHandler {
     WaylandFrames wayland_{window_.handle()};  // frame callbacks, the compositor's connection
     vk::Instance instance_;
     Surface surface_;
-    vk::GpuInfo gpu_;
-    PipelineCacheFile pipelineCache_;
-    vk::Device device_;
-    PipelineCacheSave savedAtExit_{pipelineCache_, device_};
+    RunDevice run_;  // the GPU, its pipeline cache and the device (app/render_setup.hpp)
     AssetSource assets_;
     Overlay overlay_;  // before the renderer, which takes its font
     std::optional<Renderer> renderer_;
