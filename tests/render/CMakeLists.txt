@@ -41,3 +41,8 @@ add_dependencies(render_memory_test crystals)
 add_test(NAME render_memory_test COMMAND render_memory_test --gtest_brief=1)
 set_tests_properties(render_memory_test PROPERTIES COST 20 LABELS render TIMEOUT 300 WORKING_DIRECTORY
                                                    ${CMAKE_CURRENT_BINARY_DIR})
+
+# The frames in flight on lavapipe, under the validation layer (engine/render/frame_ring).
+# Not under ASAN: the drivers are not built for it.
+crystals_add_gtest(render_frame_ring_test SOURCES frame_ring_test.cpp LIBS crystals_render
+                   LABELS vulkan)
