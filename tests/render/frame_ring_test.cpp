@@ -43,11 +43,12 @@ class FrameRingTest : public testing::Test {
         vkCmdPipelineBarrier(frame.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
                              0, 0, nullptr, 1, &toHost, 0, nullptr);
     }
+    // What was logged (read once, at the end: reading moves the file's position).
     std::string logged() const {
         std::fflush(file_);
+        std::string text(size_t(std::ftell(file_)), '\0');
         std::rewind(file_);
-        std::string text;
-        for (int c; (c = std::fgetc(file_)) != EOF;) text += char(c);
+        text.resize(std::fread(text.data(), 1, text.size(), file_));
         return text;
     }
 
