@@ -21,6 +21,7 @@ crystals_add_layer(render
     programs/background_compile.cpp
     programs/program_loader.cpp
     renderer.cpp
+    frame_ring.cpp
     frame_slot.cpp
     screenshot_pixels.cpp
     offscreen_frames.cpp

@@ -11,7 +11,6 @@
 #include "app/shared/frame_stats.hpp"
 #include "app/shared/interrupt.hpp"
 #include "app/overlay/overlay.hpp"
-#include "app/shared/pipeline_cache_file.hpp"
 #include "app/headless/progress.hpp"
 #include "app/shared/provenance.hpp"
 #include "app/shared/render_setup.hpp"
@@ -33,21 +32,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Window-only options given to a headless run: said once, not an error.
-void warnWindowOnly(const Options& o, const Log& log) {
-    if (o.windowOnly.empty()) return;
-    std::string names;
-    for (const std::string& n : o.windowOnly) names += (names.empty() ? "" : ", ") + n;
-    log.warning(names + ": for the window; ignored off screen");
-}
-
-// The device of the run, named in the log, and the window-only options it ignores.
-const vk::GpuInfo& announceGpu(const Options& o, const std::vector<vk::GpuInfo>& gpus,
-                               const Log& log) {
-    const vk::GpuInfo& gpu = chooseGpuFor(o, gpus);
-    log.info(std::string("device: ") + gpu.properties.deviceName);
-    warnWindowOnly(o, log);
-    return gpu;
 }
 
 // The overlay's frame time on the fixed clock.
@@ -123,12 +107,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     const ExistingFrames existing(o, log);  // --skip-existing: the frames not drawn again
 
     vk::Instance instance = createInstanceFor(o, {}, log, report);
-    const auto gpus = vk::listGpus(instance);
-    const vk::GpuInfo& gpu = announceGpu(o, gpus, log);
-    const PipelineCacheFile pipelineCache(o.pipelineCache, gpu.properties, log);
-    vk::Device device(gpu, VK_NULL_HANDLE, log, pipelineCache.initialData());
-    releaseStartUpPages(log, StartUpMoment::DeviceMade);
-    const PipelineCacheSave savedAtExit(pipelineCache, device);
+    const RunDevice run(o, instance, VK_NULL_HANDLE, log);
+    const vk::GpuInfo& gpu = run.gpu();
+    const vk::Device& device = run;
     const VkExtent2D extent{o.width, o.height};
     checkSize(o, device);
 
@@ -138,7 +119,8 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     // (goldens, --self-check), and the name carries the driver's version ("LLVM 15.0.6"). The
     // PNG's crystals.device text names it.
     if (o.overlay) overlay.emplace(o, "device: named in the PNG's text", false);
-    Renderer renderer = createRenderer(o, extent, device, assets, log,
+    std::optional<Renderer> made;
+    Renderer& renderer = startRenderer(made, o, extent, device, assets, log,
                                        overlay ? std::optional(overlay->atlas()) : std::nullopt);
     if (output) output->setProvenance(provenanceFields(o, gpu, renderer.samples()));
     OffscreenFrames frames(device, extent);
@@ -159,9 +141,9 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
     FrameTimes times(0.0, o.benchmark, o.benchmark ? o.frameCount() : 0);
     const auto wanted = [&](uint32_t k) { return output && output->wants(k); };
 
-    // Hands a frame to the output (or times it) once the GPU is done with it. Slots go round in
-    // the order frames are submitted: a kept frame takes none.
-    uint32_t submitted = 0, drawn = 0, passed = 0;
+    // Hands a frame to the output (or times it) once the GPU is done with it. A kept frame
+    // takes no slot of the ring.
+    uint32_t drawn = 0, passed = 0;
     const auto pending = [&] { return output ? output->pending() : 0; };
     auto finish = [&](InFlight f) {
         auto pixels = frames.wait(f.slot);
@@ -185,8 +167,7 @@ int runHeadless(const Options& o, const Log& log, vk::ValidationReport& report) 
             continue;
         }
         const FrameState state = frameStateAt(o, scene, k, renderer, overlay ? &*overlay : nullptr);
-        const InFlight now{k, submitted++ % kFramesInFlight};
-        frames.submit(now.slot, renderer, state, wanted(k));
+        const InFlight now{k, frames.submit(renderer, state, wanted(k))};
         if (previous) finish(*previous);
         previous = now;
     }

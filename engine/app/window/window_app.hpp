@@ -13,7 +13,7 @@
 #include "app/headless/frame_output.hpp"
 #include "app/input/glfw_callbacks.hpp"
 #include "app/overlay/overlay.hpp"
-#include "app/shared/pipeline_cache_file.hpp"
+#include "app/shared/render_setup.hpp"
 #include "app/input/script_playback.hpp"
 #include "app/shared/simulation.hpp"
 #include "present/window_output.hpp"
@@ -61,10 +61,7 @@ class WindowApp final : public InputHandler {
     WaylandFrames wayland_{window_.handle()};  // frame callbacks, the compositor's connection
     vk::Instance instance_;
     Surface surface_;
-    vk::GpuInfo gpu_;
-    PipelineCacheFile pipelineCache_;
-    vk::Device device_;
-    PipelineCacheSave savedAtExit_{pipelineCache_, device_};
+    RunDevice run_;  // the GPU, its pipeline cache and the device (app/shared/render_setup.hpp)
     AssetSource assets_;
     Overlay overlay_;  // before the renderer, which takes its font
     std::optional<Renderer> renderer_;
