@@ -6,8 +6,8 @@
 #include <string>
 
 #include "app/checks/compare_command.hpp"
-#include "app/headless/headless.hpp"
 #include "app/checks/self_check.hpp"
+#include "app/headless/headless.hpp"
 #include "app/window/run_window.hpp"
 #include "assets/asset_export.hpp"
 #include "cli/option_wording.hpp"

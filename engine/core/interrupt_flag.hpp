@@ -1,6 +1,6 @@
 // The signal (SIGINT, SIGTERM) that asked a run to stop: recorded by the handler that
-// app/shared/interrupt installs, read by every wait that could last, in whatever layer it is (a FIFO
-// that has no reader, a pipe that is full, an encoder that does not exit), so that no wait
+// app/shared/interrupt installs, read by every wait that could last, in whatever layer it is (a
+// FIFO that has no reader, a pipe that is full, an encoder that does not exit), so that no wait
 // holds a signal off. Without a handler installed it stays 0 and such waits wait as before.
 #pragma once
 

@@ -3,8 +3,8 @@
 #include <cstdlib>
 
 #include "core/error.hpp"
-#include "vk/physical_device.hpp"
 #include "present/x11_image_present.hpp"
+#include "vk/physical_device.hpp"
 
 namespace crystals {
 

@@ -5,12 +5,12 @@
 
 #include <optional>
 
-#include "present/presentation_choice.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "render/targets.hpp"
+#include "present/presentation_choice.hpp"
 #include "present/x11_frames.hpp"
 #include "present/x11_image_present.hpp"
+#include "render/targets.hpp"
 
 namespace crystals {
 

@@ -1,13 +1,13 @@
 // The window's output stage without a swapchain, for present/x11_image_present.hpp: two frames
-// in flight, each rendered and read back (render/offscreen_frames.hpp); the frame before is put to the
-// window while the next one renders, so readback, conversion and sending overlap rendering.
+// in flight, each rendered and read back (render/offscreen_frames.hpp); the frame before is put to
+// the window while the next one renders, so readback, conversion and sending overlap rendering.
 #pragma once
 
 #include <optional>
 
+#include "present/x11_image_present.hpp"
 #include "render/offscreen_frames.hpp"
 #include "render/screenshot_pixels.hpp"
-#include "present/x11_image_present.hpp"
 
 namespace crystals {
 

@@ -1,9 +1,9 @@
 // The frames in flight, as vkguide's FrameData: kFramesInFlight slots (render/frame_slot.hpp,
 // each with its command pool, buffer and fence) and the index of the slot the next frame
-// takes, advanced in one place (submit). Every output stage (present/present_frames, render/offscreen_frames
-// and so present/x11_frames and the headless run) draws through one; the renderer takes the
-// Frame it hands out, whose slot picks the renderer's per-frame parts (its uniform ring's
-// region, the overlay's geometry): the slot's fence guards them.
+// takes, advanced in one place (submit). Every output stage (present/present_frames,
+// render/offscreen_frames and so present/x11_frames and the headless run) draws through one; the
+// renderer takes the Frame it hands out, whose slot picks the renderer's per-frame parts (its
+// uniform ring's region, the overlay's geometry): the slot's fence guards them.
 #pragma once
 
 #include <cstdint>

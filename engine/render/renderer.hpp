@@ -11,7 +11,6 @@
 #include "render/cubemap.hpp"
 #include "render/descriptors.hpp"
 #include "render/device_limits.hpp"
-#include "render/programs/program_loader.hpp"
 #include "render/frame_ring.hpp"
 #include "render/mesh_buffers.hpp"
 #include "render/passes/overlay_pass.hpp"
@@ -19,6 +18,7 @@
 #include "render/passes/scene_draws.hpp"
 #include "render/passes/scene_pass.hpp"
 #include "render/passes/sky_cache.hpp"
+#include "render/programs/program_loader.hpp"
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
 

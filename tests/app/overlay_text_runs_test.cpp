@@ -1,5 +1,5 @@
-// The overlay's text runs (app/overlay/overlay_text_runs): text drawn as one quad per run must put the
-// same pixels on screen as ImGui's quad per glyph. Both are drawn here by a reference that
+// The overlay's text runs (app/overlay/overlay_text_runs): text drawn as one quad per run must put
+// the same pixels on screen as ImGui's quad per glyph. Both are drawn here by a reference that
 // samples the atlas as the overlay's pipeline does (nearest texel, tinted, "over").
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The pure side of progress (app/headless/progress_line.hpp): the text of the lines for logs and of the
-// terminal's line, the rate and time left (kept frames excluded), and when a line is due, by
+// The pure side of progress (app/headless/progress_line.hpp): the text of the lines for logs and of
+// the terminal's line, the rate and time left (kept frames excluded), and when a line is due, by
 // frames and by seconds into the run, fed as values (no clock).
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The overlay's edits of the post chain (render/programs/chain_edit): which ones apply to a chain, and
-// what a move or a removal does to the entries kept per effect.
+// The overlay's edits of the post chain (render/programs/chain_edit): which ones apply to a chain,
+// and what a move or a removal does to the entries kept per effect.
 #include <gtest/gtest.h>
 
 #include <string>

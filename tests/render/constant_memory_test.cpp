@@ -5,8 +5,9 @@
 // memory at the last frame seen must be within 256 KiB of that at frame 2,000. (Sampling by
 // frame number rather than by time: the start-up, of unknown length, does not blur which frame
 // a sample is. Anonymous memory, not VmRSS: the program gives its code's pages back after the
-// first frame (app/shared/resident_pages), and code the run reaches later, its last frame's PNG write
-// among it, maps some again from the files: 0.8 MiB of VmRSS over this run that nothing keeps.)
+// first frame (app/shared/resident_pages), and code the run reaches later, its last frame's PNG
+// write among it, maps some again from the files: 0.8 MiB of VmRSS over this run that nothing
+// keeps.)
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>

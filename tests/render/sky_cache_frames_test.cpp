@@ -1,5 +1,5 @@
-// The sky cache end to end (render/passes/sky_cache): the frames of one run, whose sky is drawn once
-// and then copied into each frame, are the frames that runs of one frame each draw, sky and
+// The sky cache end to end (render/passes/sky_cache): the frames of one run, whose sky is drawn
+// once and then copied into each frame, are the frames that runs of one frame each draw, sky and
 // crystals together, while the crystals move.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The sky cache's choice per frame (render/passes/sky_cache): drawn as before until a sky comes twice
-// in a row, then built once and reused while it stays the same; any change draws it again.
+// The sky cache's choice per frame (render/passes/sky_cache): drawn as before until a sky comes
+// twice in a row, then built once and reused while it stays the same; any change draws it again.
 #include "render/passes/sky_cache.hpp"
 
 #include <gtest/gtest.h>

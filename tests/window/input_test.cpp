@@ -6,8 +6,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "cli/script_keys.hpp"
 #include "app/input/input.hpp"
+#include "cli/script_keys.hpp"
 
 namespace {
 

@@ -20,8 +20,8 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "test_display.hpp"
 #include "present/x11_image_present.hpp"
+#include "test_display.hpp"
 
 namespace {
 

@@ -1,6 +1,7 @@
 // A child program fed on its standard input (ffmpeg encoding a video): its standard error kept
 // in memory to quote when it fails, every write and every wait bounded by the interrupt flag
-// (app/shared/interrupt.hpp), so that an encoder that stops reading or never exits cannot hold a run.
+// (app/shared/interrupt.hpp), so that an encoder that stops reading or never exits cannot hold a
+// run.
 #pragma once
 
 #include <sys/types.h>

@@ -31,8 +31,8 @@ class FrameOutput {
     FrameOutput(const OutputTarget& target, std::optional<uint32_t> frames, const Log& log,
                 uint32_t firstFrame = 0);
 
-    // What drew the frames (app/shared/provenance.hpp), before the first write(): each PNG carries it
-    // with its frame's number and size.
+    // What drew the frames (app/shared/provenance.hpp), before the first write(): each PNG carries
+    // it with its frame's number and size.
     void setProvenance(std::vector<PngTextField> fields) { provenance_ = std::move(fields); }
     // Whether frame `frame` is written.
     bool wants(uint32_t frame) const;

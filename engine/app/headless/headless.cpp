@@ -5,17 +5,18 @@
 #include <iostream>
 #include <optional>
 
+#include "app/headless/existing_frames.hpp"
+#include "app/headless/progress.hpp"
+#include "app/headless/sequence_output.hpp"
+#include "app/input/input.hpp"
+#include "app/overlay/overlay.hpp"
 #include "app/shared/benchmark_report.hpp"
 #include "app/shared/event_playback.hpp"
-#include "app/headless/existing_frames.hpp"
 #include "app/shared/frame_stats.hpp"
 #include "app/shared/interrupt.hpp"
-#include "app/overlay/overlay.hpp"
-#include "app/headless/progress.hpp"
 #include "app/shared/provenance.hpp"
 #include "app/shared/render_setup.hpp"
 #include "app/shared/resident_pages.hpp"
-#include "app/headless/sequence_output.hpp"
 #include "app/shared/simulation.hpp"
 #include "assets/asset_source.hpp"
 #include "cli/option_wording.hpp"
@@ -25,14 +26,11 @@
 #include "render/offscreen_frames.hpp"
 #include "vk/device.hpp"
 #include "vk/instance.hpp"
-#include "app/input/input.hpp"
 
 namespace crystals {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-}
 
 // The overlay's frame time on the fixed clock.
 constexpr float kFrameMs = float(1000.0 / kFixedFrameRate);

@@ -5,8 +5,8 @@
 
 #include "app/headless/encoder_queue.hpp"
 #include "app/headless/frame_output.hpp"
-#include "app/shared/interrupt.hpp"
 #include "app/headless/video_output.hpp"
+#include "app/shared/interrupt.hpp"
 #include "cli/options.hpp"
 #include "core/log.hpp"
 #include "render/gl_conventions.hpp"

@@ -3,8 +3,8 @@
 // gamepad sensitivity (-s).
 #pragma once
 
-#include "scene/camera.hpp"
 #include "app/input/input.hpp"
+#include "scene/camera.hpp"
 
 namespace crystals {
 

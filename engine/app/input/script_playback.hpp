@@ -6,8 +6,8 @@
 #include <span>
 
 #include "app/input/glfw_callbacks.hpp"
-#include "cli/script_language.hpp"
 #include "app/input/input.hpp"
+#include "cli/script_language.hpp"
 
 namespace crystals {
 

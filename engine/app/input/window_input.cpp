@@ -1,7 +1,7 @@
 // The window's input: keys, the mouse (the camera's drag, the overlay's panel) and what the
 // overlay's controls ask for.
-#include "app/window/window_controls.hpp"
 #include "app/window/window_app.hpp"
+#include "app/window/window_controls.hpp"
 #include "scene/scene.hpp"
 
 namespace crystals {

@@ -14,8 +14,8 @@
 #include "app/overlay/overlay_data.hpp"
 #include "app/overlay/overlay_font.hpp"
 #include "app/overlay/overlay_text_runs.hpp"
-#include "render/programs/chain_edit.hpp"
 #include "render/overlay_frame.hpp"
+#include "render/programs/chain_edit.hpp"
 
 struct ImGuiContext;
 struct ImDrawData;

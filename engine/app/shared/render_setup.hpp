@@ -1,7 +1,7 @@
 // The set-up sequence both modes run, headless (app/headless/headless.cpp) and in the window
-// (app/window/window_app.cpp), each adding only what differs (the window's surface and output stage,
-// the headless --size check, the overlay's device line): the device (RunDevice: the GPU named
-// in the log, its pipeline cache read, the device made with it, the start-up pages released),
+// (app/window/window_app.cpp), each adding only what differs (the window's surface and output
+// stage, the headless --size check, the overlay's device line): the device (RunDevice: the GPU
+// named in the log, its pipeline cache read, the device made with it, the start-up pages released),
 // the assets (openAssets), the renderer (startRenderer), the scene at frame 0 (startScene).
 #pragma once
 

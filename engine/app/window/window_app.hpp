@@ -8,25 +8,25 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/input/camera_motion.hpp"
-#include "app/shared/event_playback.hpp"
 #include "app/headless/frame_output.hpp"
+#include "app/input/camera_motion.hpp"
 #include "app/input/glfw_callbacks.hpp"
-#include "app/overlay/overlay.hpp"
-#include "app/shared/render_setup.hpp"
+#include "app/input/input.hpp"
 #include "app/input/script_playback.hpp"
+#include "app/overlay/overlay.hpp"
+#include "app/shared/event_playback.hpp"
+#include "app/shared/render_setup.hpp"
 #include "app/shared/simulation.hpp"
-#include "present/window_output.hpp"
 #include "app/window/window_stats.hpp"
 #include "assets/asset_source.hpp"
 #include "cli/options.hpp"
 #include "core/log.hpp"
+#include "present/wayland_frames.hpp"
+#include "present/window_output.hpp"
 #include "render/renderer.hpp"
 #include "vk/device.hpp"
 #include "vk/instance.hpp"
 #include "vk/physical_device.hpp"
-#include "app/input/input.hpp"
-#include "present/wayland_frames.hpp"
 #include "window/window.hpp"
 
 namespace crystals {

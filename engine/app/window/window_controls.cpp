@@ -5,10 +5,10 @@
 #include <string>
 
 #include "app/overlay/overlay.hpp"
-#include "present/window_output.hpp"
 #include "app/window/window_stats.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "present/window_output.hpp"
 #include "render/renderer.hpp"
 
 namespace crystals {

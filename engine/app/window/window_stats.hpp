@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "app/shared/frame_stats.hpp"
 #include "app/overlay/overlay_data.hpp"
+#include "app/shared/frame_stats.hpp"
 #include "render/renderer.hpp"
 #include "window/window.hpp"
 

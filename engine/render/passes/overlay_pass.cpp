@@ -7,8 +7,8 @@
 #include <imgui.h>
 
 #include "core/error.hpp"
-#include "render/passes/color_pass.hpp"
 #include "render/gl_conventions.hpp"
+#include "render/passes/color_pass.hpp"
 #include "vk/check.hpp"
 #include "vk/pipeline.hpp"
 #include "vk/sampler.hpp"

@@ -11,9 +11,9 @@
 #include "render/descriptors.hpp"
 #include "render/overlay_frame.hpp"
 #include "render/programs/gpu_program.hpp"
+#include "render/programs/uniforms.hpp"
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
-#include "render/programs/uniforms.hpp"
 #include "vk/commands.hpp"
 #include "vk/memory.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "render/passes/color_pass.hpp"
 #include "render/gl_conventions.hpp"
+#include "render/passes/color_pass.hpp"
 #include "vk/check.hpp"
 #include "vk/pipeline.hpp"
 #include "vk/sampler.hpp"

@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "render/programs/chain_edit.hpp"
 #include "render/descriptors.hpp"
-#include "render/programs/effect_uniforms.hpp"
 #include "render/frame_state.hpp"
+#include "render/programs/chain_edit.hpp"
+#include "render/programs/effect_uniforms.hpp"
 #include "render/programs/gpu_program.hpp"
+#include "render/programs/uniforms.hpp"
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
-#include "render/programs/uniforms.hpp"
 #include "vk/commands.hpp"
 
 namespace crystals {
@@ -32,8 +32,8 @@ struct ChainEffect {
 class PostChain {
   public:
     // One effect per entry, in chain order; where the programs come from (archives, run-time
-    // compiles) is decided by the caller (render/programs/program_loader). `uploads` clears the black
-    // textures bound to samplers the engine does not know.
+    // compiles) is decided by the caller (render/programs/program_loader). `uploads` clears the
+    // black textures bound to samplers the engine does not know.
     PostChain(const vk::Device& device, std::vector<ChainEffect> effects, DescriptorPool& pool,
               vk::CommandPool& uploads);
 

@@ -14,8 +14,8 @@
 #include "render/frame_state.hpp"
 #include "render/mesh_buffers.hpp"
 #include "render/programs/gpu_program.hpp"
-#include "render/uniform_ring.hpp"
 #include "render/programs/uniforms.hpp"
+#include "render/uniform_ring.hpp"
 
 namespace crystals {
 
@@ -39,8 +39,8 @@ class SceneDraws {
                         const FrameState& state);
     void recordSky(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
                    const FrameState& state);
-    // Everything the sky's pixels depend on in `state`'s frame (render/passes/sky_cache): its program
-    // and pipeline, counted, and its uniform values. Valid until the next call.
+    // Everything the sky's pixels depend on in `state`'s frame (render/passes/sky_cache): its
+    // program and pipeline, counted, and its uniform values. Valid until the next call.
     std::span<const std::byte> skyKey(const FrameState& state);
 
   private:

@@ -135,7 +135,8 @@ std::vector<VkAttachmentDescription> sceneAttachments(VkFormat depthFormat,
 
 constexpr VkSubpassDependency kSceneDependencies[2] = {
     // The previous frame's reads of these images (post chain, readback) finish before we
-    // write them again; the cached sky's copy into the colour (render/passes/sky_cache) before it is
+    // write them again; the cached sky's copy into the colour (render/passes/sky_cache) before it
+    // is
     // loaded. One set for every variant: compatible render passes have the same dependencies.
     {VK_SUBPASS_EXTERNAL, 0,
      VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |

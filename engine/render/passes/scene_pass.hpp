@@ -1,7 +1,7 @@
 // Render pass 1, the scene: crystals and skybox into colour and depth, multisampled and
 // resolved when MSAA is on. The scene colour ends ready to be sampled by the post chain.
-// Without MSAA the pass has two variants for the sky cache (render/passes/sky_cache): one that draws
-// the sky alone into the cache image, one that draws the crystals over the cached sky.
+// Without MSAA the pass has two variants for the sky cache (render/passes/sky_cache): one that
+// draws the sky alone into the cache image, one that draws the crystals over the cached sky.
 #pragma once
 
 #include "render/targets.hpp"

@@ -1,6 +1,6 @@
 // An effect's own uniforms: the members of its block the engine does not fill (see
-// render/programs/engine_uniforms.hpp). Those of type float and vec2 to vec4, not arrays, take values
-// from --uniform and the overlay's sliders; any other stays zero.
+// render/programs/engine_uniforms.hpp). Those of type float and vec2 to vec4, not arrays, take
+// values from --uniform and the overlay's sliders; any other stays zero.
 #pragma once
 
 #include <array>
@@ -35,8 +35,8 @@ std::vector<OwnUniform> ownUniformsOf(const glsl::Reflection& reflection);
 std::vector<OwnUniform> carryOver(const std::vector<OwnUniform>& old,
                                   const glsl::Reflection& reflection);
 // The uniforms and samplers of `reflection` that nothing fills: not the engine
-// (render/programs/engine_uniforms.hpp), not a --uniform of `own`; "float gain, sampler2D noise", empty
-// when none. Those that `before` (the version a reload replaces) declared alike are left out,
+// (render/programs/engine_uniforms.hpp), not a --uniform of `own`; "float gain, sampler2D noise",
+// empty when none. Those that `before` (the version a reload replaces) declared alike are left out,
 // so that each is reported once.
 std::string unfilledOf(const glsl::Reflection& reflection, const std::vector<OwnUniform>& own,
                        const glsl::Reflection* before = nullptr);
