@@ -9,15 +9,12 @@
 #include <cstring>
 #include <system_error>
 
+#include "core/errno_text.hpp"
 #include "files/replacement.hpp"
 #include "res/archive.hpp"
 
 namespace resgen {
 namespace {
-
-std::string errorText(int err) {
-    return std::strerror(err);
-}
 
 // `name`'s components before the last; "" and "." ones (as in "a//b", "./a") are skipped, as
 // the file system would. Names with ".." were refused earlier.
@@ -50,7 +47,8 @@ UnpackTree::UnpackTree(std::filesystem::path root, bool create)
     // The root is the caller's choice: a link there is followed.
     const int fd = ::open(root_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0 && (create_ || errno != ENOENT))
-        throw res::Error(root_.string() + ": cannot open the folder: " + errorText(errno));
+        throw res::Error(root_.string() +
+                         ": cannot open the folder: " + crystals::errnoText(errno));
     rootFd_ = files::FileDescriptor(fd);
 }
 
@@ -64,7 +62,8 @@ files::FileDescriptor UnpackTree::openFolder(int parent, const std::string& comp
         if (err == ENOENT) {
             if (!create_) return {};
             if (::mkdirat(parent, component.c_str(), 0777) != 0 && errno != EEXIST)
-                throw res::Error(path.string() + ": cannot create the folder: " + errorText(errno));
+                throw res::Error(path.string() +
+                                 ": cannot create the folder: " + crystals::errnoText(errno));
             continue;  // made (or made by someone else): open it
         }
         struct stat st {};
@@ -75,7 +74,7 @@ files::FileDescriptor UnpackTree::openFolder(int parent, const std::string& comp
             if (!S_ISDIR(st.st_mode))
                 throw res::Error(path.string() + ": exists and is not a folder");
         }
-        throw res::Error(path.string() + ": cannot open the folder: " + errorText(err));
+        throw res::Error(path.string() + ": cannot open the folder: " + crystals::errnoText(err));
     }
     throw res::Error(path.string() + ": cannot create the folder: it keeps disappearing");
 }

@@ -5,6 +5,8 @@
 
 #include <cstring>
 
+#include "core/errno_text.hpp"
+
 namespace crystals {
 namespace {
 
@@ -52,8 +54,8 @@ std::optional<std::string> WaylandFrames::connectionError(bool probe) const {
     if (probe && wl_display_get_error(display_) == 0) wl_display_roundtrip(display_);
     const int code = wl_display_get_error(display_);
     if (code == 0) return std::nullopt;
-    return std::string("the connection to the Wayland compositor was lost (") +
-           std::strerror(code) + ")";
+    return std::string("the connection to the Wayland compositor was lost (") + errnoText(code) +
+           ")";
 }
 
 void WaylandFrames::done(void* self, wl_callback* callback, uint32_t) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/errno_text.hpp"
 #include "core/error.hpp"
 
 extern char** environ;
@@ -30,11 +31,10 @@ int runSelf(const std::vector<std::string>& args, const std::filesystem::path& l
     const int started =
         posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, pointers.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
-    if (started != 0)
-        throw Error(std::string("cannot run crystals again: ") + std::strerror(started));
+    if (started != 0) throw Error(std::string("cannot run crystals again: ") + errnoText(started));
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) throw Error(std::string("waitpid: ") + std::strerror(errno));
+        if (errno != EINTR) throw Error(std::string("waitpid: ") + errnoText(errno));
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 

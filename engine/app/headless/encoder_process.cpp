@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "app/shared/interrupt.hpp"
+#include "core/errno_text.hpp"
 #include "core/error.hpp"
 
 extern char** environ;
@@ -51,11 +52,11 @@ std::optional<int> exited(pid_t pid) {
 EncoderProcess::EncoderProcess(const std::vector<std::string>& argv) {
     const std::string& program = argv.at(0);
     errors_ = ::memfd_create("encoder-stderr", MFD_CLOEXEC);
-    if (errors_ < 0) failToStart(program, std::string("memfd_create: ") + std::strerror(errno));
+    if (errors_ < 0) failToStart(program, std::string("memfd_create: ") + errnoText(errno));
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) {
         ::close(errors_);
-        failToStart(program, std::string("pipe2: ") + std::strerror(errno));
+        failToStart(program, std::string("pipe2: ") + errnoText(errno));
     }
     std::vector<std::string> args = argv;
     std::vector<char*> pointers;
@@ -81,7 +82,7 @@ EncoderProcess::EncoderProcess(const std::vector<std::string>& argv) {
         ::close(fds[1]);
         ::close(errors_);
         pid_ = -1;
-        failToStart(program, std::strerror(error));
+        failToStart(program, errnoText(error));
     }
     input_ = fds[1];
     // Writes never block: feed() polls, so that a signal is seen while the child does not read.

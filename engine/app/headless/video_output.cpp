@@ -9,6 +9,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/errno_text.hpp"
 #include "core/error.hpp"
 #include "files/output.hpp"
 
@@ -104,7 +105,7 @@ void VideoOutput::fail(const std::string& what, int status) {
 void VideoOutput::write(std::span<const uint8_t> rgba) {
     if (const int error = ffmpeg_->feed(rgba); error != 0)
         fail(std::string("ffmpeg ended before the video was complete (writing to it: ") +
-                 std::strerror(error) + ")",
+                 errnoText(error) + ")",
              ffmpeg_->finish());
 }
 
