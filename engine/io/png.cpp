@@ -61,9 +61,11 @@ void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& b
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
-    std::vector<uint8_t> encoded;
+    // Kept from one call to the next on this thread (a sequence's encoder threads): only its
+    // first frames allocate.
+    thread_local std::vector<uint8_t> encoded;
     try {
-        encoded = encodePng(width, height, rgba, bottomUp);
+        encodePng(width, height, rgba, bottomUp, encoded);
         addTextChunks(encoded, text);
     } catch (const Error& e) {
         fail(path.string(), e.what());

@@ -3,6 +3,7 @@
 #include <libdeflate.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstring>
 #include <memory>
@@ -58,9 +59,17 @@ void subFilteredRow(const uint8_t* src, uint8_t* dst, uint32_t width, uint8_t* d
     if constexpr (Channels == 4) {
         std::memcpy(dst, diff, bytes);
     } else {
-        // Each copy's fourth byte is overwritten by the next pixel; `dst` has room for the
-        // last one's (the caller's buffer ends a byte later).
-        for (size_t x = 0; x < width; ++x) std::memcpy(dst + x * 3, diff + x * 4, 4);
+        // Two pixels a step: their six bytes joined in one word, stored as eight, the last two
+        // overwritten by the next step; `dst` has room for the last step's (the caller's
+        // buffer ends two bytes later).
+        size_t x = 0;
+        for (; x + 2 <= width; x += 2) {
+            uint64_t two;
+            std::memcpy(&two, diff + x * 4, 8);
+            const uint64_t packed = (two & 0xffffffu) | ((two >> 8) & 0xffffff000000u);
+            std::memcpy(dst + x * 3, &packed, 8);
+        }
+        if (x < width) std::memcpy(dst + x * 3, diff + x * 4, 4);
     }
 }
 
@@ -83,37 +92,50 @@ class Scratch {
 };
 
 // The zlib stream of the filtered rows, in this thread's scratch memory (valid until its next
-// call). Rows are filtered a block at a time (about 128 KiB, whole rows) into one small
-// buffer and coded from there while it is in the cache, a Huffman code per block: no buffer
-// of the whole filtered image, whose trips to memory cost as much as the coding.
+// call), as one deflate block with one literal code. The code comes first from the counts of
+// every kSampleRowEvery-th row, filtered on their own: building a code's tables costs about
+// as much as coding 40,000 bytes, so one for the whole picture rather than one per block. Then
+// the rows are filtered a block at a time (about 128 KiB, whole rows) into one small buffer
+// and coded from there while it is in the cache: no buffer of the whole filtered image,
+// whose trips to memory cost as much as the coding.
 std::span<const uint8_t> filteredStream(uint32_t width, uint32_t height,
                                         std::span<const uint8_t> rgba, bool bottomUp, bool rgb) {
     constexpr size_t kBlockBytes = 128 * 1024;
+    constexpr uint32_t kSampleRowEvery = 4;
     const size_t srcRow = size_t{width} * 4, row = 1 + size_t{width} * (rgb ? 3 : 4);
     const uint32_t rowsPerBlock = static_cast<uint32_t>(std::max<size_t>(1, kBlockBytes / row));
-    const size_t blocks = (height + rowsPerBlock - 1) / rowsPerBlock;
     thread_local Scratch stream, rows, diff;
-    uint8_t* const out = stream.get(deflate::ZlibWriter::bound(row * height, blocks));
-    uint8_t* const block = rows.get(row * rowsPerBlock + 1);
+    uint8_t* const out = stream.get(deflate::ZlibWriter::bound(row * height, 1));
+    uint8_t* const block = rows.get(row * rowsPerBlock + 2);
     uint8_t* const differences = diff.get(srcRow);
+    const auto filter = [&](uint32_t y, uint8_t* dst) {
+        const uint8_t* src = rowFromTop(rgba, srcRow, height, y, bottomUp).data();
+        rgb ? subFilteredRow<3>(src, dst, width, differences)
+            : subFilteredRow<4>(src, dst, width, differences);
+    };
+    std::array<uint32_t, 256> counts{};
+    for (uint32_t y = 0; y < height; y += kSampleRowEvery) {
+        filter(y, block);
+        deflate::countBytes({block, row}, counts);
+    }
+    // Every byte value gets a code: those not in the sample, the longest.
+    for (uint32_t& c : counts) c = c * kSampleRowEvery + 1;
+    const deflate::LiteralCode code(counts);
     deflate::ZlibWriter writer(out);
+    writer.begin(code, true);
     for (uint32_t y0 = 0; y0 < height; y0 += rowsPerBlock) {
         const uint32_t n = std::min(rowsPerBlock, height - y0);
-        for (uint32_t y = y0; y < y0 + n; ++y) {
-            const uint8_t* src = rowFromTop(rgba, srcRow, height, y, bottomUp).data();
-            uint8_t* dst = block + size_t{y - y0} * row;
-            rgb ? subFilteredRow<3>(src, dst, width, differences)
-                : subFilteredRow<4>(src, dst, width, differences);
-        }
-        writer.block({block, n * row}, y0 + n == height);
+        for (uint32_t y = y0; y < y0 + n; ++y) filter(y, block + size_t{y - y0} * row);
+        writer.literals({block, n * row});
     }
+    writer.end();
     return {out, writer.finish()};
 }
 
 }  // namespace
 
-std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
-                               bool bottomUp) {
+void encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, bool bottomUp,
+               std::vector<uint8_t>& png) {
     if (width == 0 || height == 0 || width > 65535 || height > 65535)
         throw Error("invalid image size " + std::to_string(width) + "x" + std::to_string(height));
     const size_t expected = size_t{width} * 4 * height;
@@ -127,7 +149,7 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const 
     const bool rgb = opaque(rgba);
     const std::span<const uint8_t> idat = filteredStream(width, height, rgba, bottomUp, rgb);
 
-    std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    png.assign({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
     png.reserve(idat.size() + 64);
     std::vector<uint8_t> header;
     putU32(header, width);
@@ -137,6 +159,12 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const 
     putChunk(png, "IHDR", header.data(), header.size());
     putChunk(png, "IDAT", idat.data(), idat.size());
     putChunk(png, "IEND", nullptr, 0);
+}
+
+std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
+                               bool bottomUp) {
+    std::vector<uint8_t> png;
+    encodePng(width, height, rgba, bottomUp, png);
     return png;
 }
 

@@ -1,7 +1,8 @@
 // PNG encoding into memory, chosen by measurement for frame sequences (1280x720 frames of the
-// scene, one core; figures in docs/rendering.md): every row with the Sub filter, deflated as
-// Huffman-coded literals (io/zlib_literals), and RGB when every pixel is opaque. Twice as fast
-// as libdeflate's level 1 for 13% more bytes, ten times as fast as stb_image_write.
+// scene, one core; figures in docs/rendering.md and docs/performance.md): every row with the
+// Sub filter, deflated as Huffman-coded literals with one code for the picture
+// (io/zlib_literals), and RGB when every pixel is opaque. Faster than libdeflate's level 1 by
+// more than twice for some 15% more bytes, ten times as fast as stb_image_write.
 #pragma once
 
 #include <cstdint>
@@ -15,5 +16,9 @@ namespace crystals {
 // Thread-safe: each call uses its own compressor.
 std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
                                bool bottomUp);
+// The same into `png` (its bytes replaced, its capacity kept): a caller that encodes frame
+// after frame into one vector spares each frame a fresh megabyte of pages.
+void encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, bool bottomUp,
+               std::vector<uint8_t>& png);
 
 }  // namespace crystals

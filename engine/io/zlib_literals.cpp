@@ -15,24 +15,28 @@ namespace {
 
 constexpr unsigned kEndOfBlock = 256;
 constexpr unsigned kLiteralCodes = 257;  // the 256 bytes and the end of block
-// Deflate's limit. Three codes and the 7 bits left over from the last store fit one 64-bit
-// word, so that the coding loop stores once per three bytes. (A limit of 12 bits, for four
-// codes a store, was no faster and 3% larger: a frame's blocks have many rare differences.)
-constexpr unsigned kMaxCodeBits = 15;
-constexpr size_t kCodesPerStore = 3;
+// Under deflate's limit of 15: two bytes are coded with one lookup of their joined code
+// (LiteralCode::pairs), and two such pairs and the 7 bits left over from the last store fit one
+// 64-bit word, so that the coding loop looks up twice and stores once per four bytes, where
+// it looked up three times a store before. The table of 65,536 pairs is 512 KiB, mostly in the
+// cache: a frame's differences are few values. 14 bits cost a frame 1.5% of its size against
+// 15, 13 bits 3.5% (a frame has many rare differences).
+constexpr unsigned kMaxCodeBits = 14;
+constexpr unsigned kPairLengthShift = 32;
+constexpr uint64_t kPairCodeMask = (uint64_t{1} << kPairLengthShift) - 1;
 constexpr unsigned kMaxLengthCodeBits = 7;
 // The order in which a dynamic block sends the code lengths of its code-length code.
 constexpr std::array<uint8_t, 19> kLengthCodeOrder = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
                                                       11, 4,  12, 3, 13, 2, 14, 1, 15};
-// Large blocks count one run of bytes in kSampleEvery (literalLengths).
+// Large blocks count one run of bytes in kSampleEvery (literalCounts).
 constexpr size_t kSampleRun = 4096, kSampleEvery = 4;
 // A block's header and end of block: 17 + 19 * 3 + 259 * 7 + 12 bits, under 256 bytes.
 constexpr size_t kBlockOverhead = 256;
 // The stream's header and Adler-32, and the 8 bytes every store writes past the last bit.
 constexpr size_t kStreamOverhead = 2 + 4 + 8;
 
-static_assert(7 + kCodesPerStore * kMaxCodeBits <= 64,
-              "the codes and the bits left over fill one store");
+static_assert(7 + 4 * kMaxCodeBits <= 64, "two pairs and the bits left over fill one store");
+static_assert(2 * kMaxCodeBits < kPairLengthShift, "a pair's code stays below its length");
 static_assert(std::endian::native == std::endian::little,
               "Bits stores 64-bit words as deflate's little-endian bytes");
 
@@ -59,9 +63,6 @@ struct Bits {
     }
 };
 
-// Each byte's code and its length, as one word (code | length << 16): one load a byte.
-using CodeTable = std::array<uint32_t, kLiteralCodes>;
-
 // The block's header: its type and the code lengths of its literal code, themselves coded.
 void putHeader(Bits& bits, const std::vector<uint8_t>& lengths, bool last) {
     // The code lengths of the 257 literal codes and of two distance codes (never used; two
@@ -86,8 +87,73 @@ void putHeader(Bits& bits, const std::vector<uint8_t>& lengths, bool last) {
     for (uint8_t len : allLengths) bits.put(lengthCodes[len], lengthLengths[len]);
 }
 
+// The counts of `data`'s bytes. Counting is half the coding's time, so a large block counts
+// one run of kSampleRun bytes in kSampleEvery (the same runs every time: the stream depends
+// only on the data); every byte value then gets a code, the ones not seen the longest, which
+// costs a frame 0.3% of its size.
+std::array<uint32_t, 256> literalCounts(std::span<const uint8_t> data) {
+    std::array<uint32_t, 256> counts{};
+    if (data.size() < kSampleRun * kSampleEvery * 4) {
+        countBytes(data, counts);
+    } else {
+        for (size_t at = 0; at < data.size(); at += kSampleRun * kSampleEvery)
+            countBytes(data.subspan(at, std::min(kSampleRun, data.size() - at)), counts);
+        for (uint32_t& c : counts) c = c * kSampleEvery + 1;
+    }
+    return counts;
+}
+
+// The literals. Each group of four bytes is joined first from two pair lookups, apart from the
+// stream's bit count (groups do not wait on each other), then put with one shift, one store.
+void putLiterals(Bits& bits, std::span<const uint8_t> data, const LiteralCode& code) {
+    uint8_t* out = bits.out;
+    uint64_t acc = bits.acc;
+    unsigned count = bits.count;
+    const uint64_t* pairs = code.pairs();
+    const uint8_t* d = data.data();
+    size_t k = 0;
+    for (; pairs && k + 4 <= data.size(); k += 4) {
+        uint32_t four;
+        std::memcpy(&four, d + k, 4);
+        const uint64_t first = pairs[four & 0xffffu], second = pairs[four >> 16];
+        const unsigned firstBits = first >> kPairLengthShift;
+        const uint64_t group = (first & kPairCodeMask) | (second & kPairCodeMask) << firstBits;
+        acc |= group << count;
+        count += firstBits + (second >> kPairLengthShift);
+        std::memcpy(out, &acc, 8);
+        out += count >> 3;
+        acc >>= count & ~7u;
+        count &= 7;
+    }
+    bits = {out, acc, count};
+    for (; k < data.size(); ++k) {
+        const uint32_t e = code.single(d[k]);
+        bits.put(e & 0xffffu, e >> 16);
+    }
+}
+
+}  // namespace
+
+LiteralCode::LiteralCode(std::span<const uint32_t, 256> counts, bool pairs) {
+    std::array<uint32_t, kLiteralCodes> all{};
+    std::copy(counts.begin(), counts.end(), all.begin());
+    all[kEndOfBlock] = 1;
+    lengths_ = huffmanLengths(all, kMaxCodeBits);
+    const std::vector<uint16_t> codes = canonicalCodes(lengths_);
+    singles_.resize(kLiteralCodes);
+    for (unsigned s = 0; s < kLiteralCodes; ++s)
+        singles_[s] = codes[s] | uint32_t{lengths_[s]} << 16;
+    if (!pairs) return;
+    pairs_.resize(256 * 256);
+    for (unsigned second = 0; second < 256; ++second)
+        for (unsigned first = 0; first < 256; ++first)
+            pairs_[first | second << 8] =
+                (codes[first] | uint64_t{codes[second]} << lengths_[first]) |
+                uint64_t(lengths_[first] + lengths_[second]) << kPairLengthShift;
+}
+
 // Four histograms, summed, so that consecutive equal bytes do not wait on each other.
-void countBytes(std::span<const uint8_t> data, std::array<uint32_t, kLiteralCodes>& counts) {
+void countBytes(std::span<const uint8_t> data, std::span<uint32_t, 256> counts) {
     std::array<std::array<uint32_t, 256>, 4> partial{};
     size_t i = 0;
     for (; i + 4 <= data.size(); i += 4)
@@ -96,54 +162,6 @@ void countBytes(std::span<const uint8_t> data, std::array<uint32_t, kLiteralCode
     for (unsigned s = 0; s < 256; ++s)
         counts[s] += partial[0][s] + partial[1][s] + partial[2][s] + partial[3][s];
 }
-
-// The literal code of `data`, from how often each byte occurs in it. Counting is half the
-// coding's time, so a large block counts one run of kSampleRun bytes in kSampleEvery (the
-// same runs every time: the stream depends only on the data); every byte value then gets a
-// code, the ones not seen the longest, which costs a frame 0.3% of its size.
-std::vector<uint8_t> literalLengths(std::span<const uint8_t> data) {
-    std::array<uint32_t, kLiteralCodes> counts{};
-    if (data.size() < kSampleRun * kSampleEvery * 4) {
-        countBytes(data, counts);
-    } else {
-        for (size_t at = 0; at < data.size(); at += kSampleRun * kSampleEvery)
-            countBytes(data.subspan(at, std::min(kSampleRun, data.size() - at)), counts);
-        for (unsigned s = 0; s < 256; ++s) counts[s] = counts[s] * kSampleEvery + 1;
-    }
-    counts[kEndOfBlock] = 1;
-    return huffmanLengths(counts, kMaxCodeBits);
-}
-
-// The literals, then the end of block. Each group of kCodesPerStore codes is joined first,
-// apart from the stream's bit count (groups do not wait on each other), then put with one
-// shift, one store: the dependent chain is two steps a group instead of two a byte.
-void putLiterals(Bits& bits, std::span<const uint8_t> data, const CodeTable& table) {
-    uint8_t* out = bits.out;
-    uint64_t acc = bits.acc;
-    unsigned count = bits.count;
-    const uint8_t* d = data.data();
-    size_t k = 0;
-    for (; k + kCodesPerStore <= data.size(); k += kCodesPerStore) {
-        uint64_t group = 0;
-        unsigned groupBits = 0;
-        for (size_t j = 0; j < kCodesPerStore; ++j) {
-            const uint32_t e = table[d[k + j]];
-            group |= uint64_t{e & 0xffffu} << groupBits;
-            groupBits += e >> 16;
-        }
-        acc |= group << count;
-        count += groupBits;
-        std::memcpy(out, &acc, 8);
-        out += count >> 3;
-        acc >>= count & ~7u;
-        count &= 7;
-    }
-    bits = {out, acc, count};
-    for (; k < data.size(); ++k) bits.put(table[d[k]] & 0xffffu, table[d[k]] >> 16);
-    bits.put(table[kEndOfBlock] & 0xffffu, table[kEndOfBlock] >> 16);
-}
-
-}  // namespace
 
 size_t ZlibWriter::bound(size_t bytes, size_t blocks) {
     return bytes * kMaxCodeBits / 8 + 1 + std::max<size_t>(blocks, 1) * kBlockOverhead +
@@ -156,17 +174,39 @@ ZlibWriter::ZlibWriter(uint8_t* out) : out_(out + 2) {
 }
 
 void ZlibWriter::block(std::span<const uint8_t> data, bool last) {
-    const std::vector<uint8_t> lengths = literalLengths(data);
-    const std::vector<uint16_t> codes = canonicalCodes(lengths);
-    CodeTable table{};
-    for (unsigned s = 0; s < kLiteralCodes; ++s) table[s] = codes[s] | uint32_t{lengths[s]} << 16;
+    // The table of pairs costs about as much as coding 40,000 bytes.
+    const LiteralCode code(literalCounts(data), data.size() >= 64 * 1024);
+    begin(code, last);
+    literals(data);
+    end();
+}
+
+void ZlibWriter::begin(const LiteralCode& code, bool last) {
+    code_ = &code;
     Bits bits{out_, acc_, count_};
-    putHeader(bits, lengths, last);
-    putLiterals(bits, data, table);
+    putHeader(bits, code.lengths(), last);
+    out_ = bits.out;
+    acc_ = bits.acc;
+    count_ = bits.count;
+}
+
+void ZlibWriter::literals(std::span<const uint8_t> data) {
+    Bits bits{out_, acc_, count_};
+    putLiterals(bits, data, *code_);
     out_ = bits.out;
     acc_ = bits.acc;
     count_ = bits.count;
     adler_ = libdeflate_adler32(adler_, data.data(), data.size());
+}
+
+void ZlibWriter::end() {
+    Bits bits{out_, acc_, count_};
+    const uint32_t e = code_->single(kEndOfBlock);
+    bits.put(e & 0xffffu, e >> 16);
+    out_ = bits.out;
+    acc_ = bits.acc;
+    count_ = bits.count;
+    code_ = nullptr;
 }
 
 uint8_t* ZlibWriter::finish() {

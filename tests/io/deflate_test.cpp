@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <array>
 #include <numeric>
 #include <random>
 
@@ -110,6 +111,29 @@ TEST(ZlibWriter, BlocksWrittenInPiecesMakeOneStream) {
     out.resize(size_t(writer.finish() - out.data()));
     EXPECT_EQ(out, zlibLiterals(data, 50000));
     EXPECT_EQ(inflated(out, data.size()), data);
+}
+
+// A code made by the caller from a sample (every value counted at least once, as the PNG
+// encoder makes it), used for literals in pieces of odd sizes: the pairs' table and the
+// bytes coded one by one at each piece's end make one stream that zlib reads back.
+TEST(ZlibWriter, OneCodeForLiteralsInPiecesOfAnySize) {
+    std::mt19937 random(17);
+    std::vector<uint8_t> data(150001);
+    std::geometric_distribution<int> geometric(0.2);
+    for (uint8_t& b : data) b = uint8_t(std::min(geometric(random), 255));
+    std::array<uint32_t, 256> counts{};
+    countBytes(std::span(data).first(1000), counts);
+    for (uint32_t& c : counts) c = c + 1;
+    const LiteralCode code(counts);
+    std::vector<uint8_t> out(ZlibWriter::bound(data.size(), 1));
+    ZlibWriter writer(out.data());
+    writer.begin(code, true);
+    for (size_t at = 0, piece = 1; at < data.size(); at += piece, piece = piece * 3 + 1)
+        writer.literals(std::span(data).subspan(at, std::min(piece, data.size() - at)));
+    writer.end();
+    out.resize(size_t(writer.finish() - out.data()));
+    EXPECT_EQ(inflated(out, data.size()), data);
+    EXPECT_LT(out.size(), data.size() * 55 / 100);  // entropy 3.6 bits a byte, a rough code
 }
 
 TEST(ZlibLiterals, CompressesSkewedBytesAndBarelyGrowsNoise) {
