@@ -20,8 +20,11 @@ void runInBackground() {
 
 }  // namespace
 
-EncoderQueue::EncoderQueue(unsigned threads, size_t capacity, Encode encode, Priority priority)
-    : encode_(std::move(encode)), capacity_(std::max<size_t>(capacity, 1)) {
+EncoderQueue::EncoderQueue(unsigned threads, size_t capacity, Encode encode, Priority priority,
+                           Prepare prepare)
+    : encode_(std::move(encode)),
+      prepare_(std::move(prepare)),
+      capacity_(std::max<size_t>(capacity, 1)) {
     for (unsigned i = 0; i < std::max(threads, 1u); ++i)
         threads_.emplace_back([this, priority] { work(priority); });
 }
@@ -50,7 +53,17 @@ void EncoderQueue::push(uint32_t frame, std::span<const uint8_t> rgba) {
         spare_.pop_back();
     }
     lock.unlock();
-    buffer.assign(rgba.begin(), rgba.end());  // outside the lock: the encoders go on meanwhile
+    // Outside the lock: the encoders go on meanwhile.
+    try {
+        if (prepare_)
+            prepare_(rgba, buffer);
+        else
+            buffer.assign(rgba.begin(), rgba.end());
+    } catch (...) {
+        lock.lock();
+        spare_.push_back(std::move(buffer));
+        throw;
+    }
     lock.lock();
     waiting_.push_back({frame, std::move(buffer)});
     wake_.notify_all();
@@ -88,7 +101,7 @@ void EncoderQueue::work(Priority priority) {
         --inHand_;
         if (error && !failure_) failure_ = error;
         if (failure_) waiting_.clear();  // nothing more is written after a failure
-        spare_.push_back(std::move(job.rgba));
+        spare_.push_back(std::move(job.bytes));
         wake_.notify_all();
     }
 }

@@ -18,24 +18,29 @@ namespace crystals {
 
 struct QueuedFrame {
     uint32_t frame;
-    std::vector<uint8_t> rgba;
+    std::vector<uint8_t> bytes;  // the pixels pushed, or what the queue's Prepare made of them
 };
 
 class EncoderQueue {
   public:
     using Encode = std::function<void(const QueuedFrame&)>;
+    // What push() keeps of the pixels, made on the pushing thread into a buffer of the queue
+    // (its bytes replaced, its capacity kept): by default a copy. A PNG sequence filters the
+    // rows there instead, in the one pass that reads the read-back frame anyway.
+    using Prepare = std::function<void(std::span<const uint8_t> rgba, std::vector<uint8_t>& into)>;
     enum class Priority { Normal, Background };
     // `capacity` frames waiting at most (>= 1); `encode` runs on `threads` threads (>= 1).
     // Background threads run below the render loop's priority (Linux): they take the time the
     // renderer leaves idle first, and the bounded queue still makes them keep up.
     EncoderQueue(unsigned threads, size_t capacity, Encode encode,
-                 Priority priority = Priority::Normal);
+                 Priority priority = Priority::Normal, Prepare prepare = nullptr);
     // Discards the frames still waiting, lets the threads finish the one in hand, joins them.
     ~EncoderQueue();
     EncoderQueue(const EncoderQueue&) = delete;
     EncoderQueue& operator=(const EncoderQueue&) = delete;
 
-    // Queues a copy of `rgba`; waits while the queue is full. Rethrows the first encoder error.
+    // Queues a copy of `rgba` (or what Prepare makes of it); waits while the queue is full.
+    // Rethrows the first encoder error, or what Prepare throws.
     void push(uint32_t frame, std::span<const uint8_t> rgba);
     // Waits until every queued frame is encoded; rethrows the first encoder error.
     void drain();
@@ -47,6 +52,7 @@ class EncoderQueue {
     void rethrowFailure();  // with mutex_ held
 
     Encode encode_;
+    Prepare prepare_;
     size_t capacity_;
     mutable std::mutex mutex_;
     std::condition_variable wake_;  // workers: a frame or stop; push and drain: room or done

@@ -37,6 +37,13 @@ void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
     if (target_.kind != OutputKind::PngPattern) log_->normal("wrote " + path);
 }
 
+void FrameOutput::writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
+                                std::span<const uint8_t> filtered) const {
+    const std::string path = pathOf(frame);
+    writeFilteredPng(path, width, height, filtered, frameFields(provenance_, frame, width, height));
+    if (target_.kind != OutputKind::PngPattern) log_->normal("wrote " + path);
+}
+
 void FrameOutput::finish(uint32_t framesDrawn) const {
     if (target_.kind == OutputKind::PngPattern && framesDrawn > 0)
         log_->normal("wrote " + frameCount(framesDrawn) + " as " + target_.path);

@@ -37,6 +37,9 @@ class FrameOutput {
     // Frame `frame`'s PNG, renamed into place (and logged) only once it is complete.
     void write(uint32_t frame, uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
                bool bottomUp) const;
+    // The same of rows filtered by io/png_encode's filterPngRows.
+    void writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
+                       std::span<const uint8_t> filtered) const;
     // After `framesDrawn` frames: a pattern's summary line.
     void finish(uint32_t framesDrawn) const;
 

@@ -3,6 +3,7 @@
 #include "app/interrupt.hpp"
 #include "cli/options.hpp"
 #include "core/log.hpp"
+#include "io/png_encode.hpp"
 #include "render/gl_conventions.hpp"
 
 namespace crystals {
@@ -14,7 +15,7 @@ SequenceOutput::SequenceOutput(const Options& o, const Log& log)
         case OutputKind::Video:
             video_ = std::make_unique<VideoOutput>(o.out.path, o.out.container, o.width, o.height);
             queue_.emplace(1, queueCapacity(frameBytes, 1),
-                           [this](const QueuedFrame& f) { video_->write(f.rgba); });
+                           [this](const QueuedFrame& f) { video_->write(f.bytes); });
             return;
         case OutputKind::PngPattern: {
             files_.emplace(o.out, o.firstFrame + o.frames, log);
@@ -23,9 +24,12 @@ SequenceOutput::SequenceOutput(const Options& o, const Log& log)
             queue_.emplace(
                 threads, queueCapacity(frameBytes, threads),
                 [this](const QueuedFrame& f) {
-                    files_->write(f.frame, width_, height_, f.rgba, gl::kImagesBottomUp);
+                    files_->writeFiltered(f.frame, width_, height_, f.bytes);
                 },
-                EncoderQueue::Priority::Background);
+                EncoderQueue::Priority::Background,
+                [this](std::span<const uint8_t> rgba, std::vector<uint8_t>& into) {
+                    filterPngRows(width_, height_, rgba, gl::kImagesBottomUp, into);
+                });
             return;
         }
         case OutputKind::PngFile:

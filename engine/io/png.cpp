@@ -57,20 +57,35 @@ void writeBytes(const std::filesystem::path& path, const std::vector<uint8_t>& b
     }
 }
 
-}  // namespace
-
-void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
-              std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
-    // Kept from one call to the next on this thread (a sequence's encoder threads): only its
-    // first frames allocate.
+// The PNG that `encode` makes, with `text`, written to `path`. The bytes are kept from one call
+// to the next on this thread (a sequence's encoder threads): only its first frames allocate.
+template <typename Encode>
+void encodeAndWrite(const std::filesystem::path& path, std::span<const PngTextField> text,
+                    Encode encode) {
     thread_local std::vector<uint8_t> encoded;
     try {
-        encodePng(width, height, rgba, bottomUp, encoded);
+        encode(encoded);
         addTextChunks(encoded, text);
     } catch (const Error& e) {
         fail(path.string(), e.what());
     }
     writeBytes(path, encoded);
+}
+
+}  // namespace
+
+void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+              std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
+    encodeAndWrite(path, text, [&](std::vector<uint8_t>& png) {
+        encodePng(width, height, rgba, bottomUp, png);
+    });
+}
+
+void writeFilteredPng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+                      std::span<const uint8_t> filtered, std::span<const PngTextField> text) {
+    encodeAndWrite(path, text, [&](std::vector<uint8_t>& png) {
+        encodeFilteredPng(width, height, filtered, png);
+    });
 }
 
 // The destination resolved as writePng will; a replaced file's folder must take a new file

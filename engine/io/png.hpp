@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <span>
 
-#include "io/png_text.hpp"
 #include "core/error.hpp"
+#include "io/png_text.hpp"
 
 namespace crystals {
 
@@ -18,6 +18,10 @@ namespace crystals {
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp,
               std::span<const PngTextField> text = {});
+
+// The same of rows already filtered by io/png_encode's filterPngRows.
+void writeFilteredPng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+                      std::span<const uint8_t> filtered, std::span<const PngTextField> text = {});
 
 // A PNG refused because its destination is a terminal: how the output was named, not what the
 // files allow (the app words it as a usage error).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -91,6 +92,21 @@ class Scratch {
     size_t size_ = 0;
 };
 
+// The literal code is made from the counts of every kSampleRowEvery-th row (from the top).
+constexpr uint32_t kSampleRowEvery = 4;
+
+// Those counts scaled to the whole picture; every byte value gets a code, those not in the
+// sample the longest.
+std::array<uint32_t, 256> sampledCounts(std::array<uint32_t, 256> counts) {
+    for (uint32_t& c : counts)
+        c = uint32_t(std::min<uint64_t>(uint64_t{c} * kSampleRowEvery + 1, UINT32_MAX));
+    return counts;
+}
+
+size_t filteredRowBytes(uint32_t width, bool rgb) {
+    return 1 + size_t{width} * (rgb ? 3 : 4);
+}
+
 // The zlib stream of the filtered rows, in this thread's scratch memory (valid until its next
 // call), as one deflate block with one literal code. The code comes first from the counts of
 // every kSampleRowEvery-th row, filtered on their own: building a code's tables costs about
@@ -101,7 +117,6 @@ class Scratch {
 std::span<const uint8_t> filteredStream(uint32_t width, uint32_t height,
                                         std::span<const uint8_t> rgba, bool bottomUp, bool rgb) {
     constexpr size_t kBlockBytes = 128 * 1024;
-    constexpr uint32_t kSampleRowEvery = 4;
     const size_t srcRow = size_t{width} * 4, row = 1 + size_t{width} * (rgb ? 3 : 4);
     const uint32_t rowsPerBlock = static_cast<uint32_t>(std::max<size_t>(1, kBlockBytes / row));
     thread_local Scratch stream, rows, diff;
@@ -118,9 +133,7 @@ std::span<const uint8_t> filteredStream(uint32_t width, uint32_t height,
         filter(y, block);
         deflate::countBytes({block, row}, counts);
     }
-    // Every byte value gets a code: those not in the sample, the longest.
-    for (uint32_t& c : counts) c = c * kSampleRowEvery + 1;
-    const deflate::LiteralCode code(counts);
+    const deflate::LiteralCode code(sampledCounts(counts));
     deflate::ZlibWriter writer(out);
     writer.begin(code, true);
     for (uint32_t y0 = 0; y0 < height; y0 += rowsPerBlock) {
@@ -132,23 +145,21 @@ std::span<const uint8_t> filteredStream(uint32_t width, uint32_t height,
     return {out, writer.finish()};
 }
 
-}  // namespace
-
-void encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, bool bottomUp,
-               std::vector<uint8_t>& png) {
+// Throws crystals::Error for a size of 0 or over 65535, or a buffer of the wrong size.
+void checkSize(uint32_t width, uint32_t height, size_t rgbaBytes) {
     if (width == 0 || height == 0 || width > 65535 || height > 65535)
         throw Error("invalid image size " + std::to_string(width) + "x" + std::to_string(height));
     const size_t expected = size_t{width} * 4 * height;
-    if (rgba.size() != expected) {
+    if (rgbaBytes != expected) {
         throw Error("expected " + std::to_string(expected) + " bytes of RGBA for " +
                     std::to_string(width) + "x" + std::to_string(height) + ", got " +
-                    std::to_string(rgba.size()));
+                    std::to_string(rgbaBytes));
     }
-    // An opaque image (every frame of the scene) is stored as RGB: a quarter less to deflate,
-    // 2.5 times faster and 16% smaller than RGBA; any other alpha is kept.
-    const bool rgb = opaque(rgba);
-    const std::span<const uint8_t> idat = filteredStream(width, height, rgba, bottomUp, rgb);
+}
 
+// The PNG file of the zlib stream `idat` into `png`, its bytes replaced, its capacity kept.
+void assemble(uint32_t width, uint32_t height, bool rgb, std::span<const uint8_t> idat,
+              std::vector<uint8_t>& png) {
     png.assign({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
     png.reserve(idat.size() + 64);
     std::vector<uint8_t> header;
@@ -159,6 +170,56 @@ void encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, b
     putChunk(png, "IHDR", header.data(), header.size());
     putChunk(png, "IDAT", idat.data(), idat.size());
     putChunk(png, "IEND", nullptr, 0);
+}
+
+}  // namespace
+
+void encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, bool bottomUp,
+               std::vector<uint8_t>& png) {
+    checkSize(width, height, rgba.size());
+    // An opaque image (every frame of the scene) is stored as RGB: a quarter less to deflate,
+    // 2.5 times faster and 16% smaller than RGBA; any other alpha is kept.
+    const bool rgb = opaque(rgba);
+    assemble(width, height, rgb, filteredStream(width, height, rgba, bottomUp, rgb), png);
+}
+
+void filterPngRows(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, bool bottomUp,
+                   std::vector<uint8_t>& filtered) {
+    checkSize(width, height, rgba.size());
+    const bool rgb = opaque(rgba);
+    const size_t srcRow = size_t{width} * 4, row = filteredRowBytes(width, rgb);
+    thread_local Scratch diff;
+    uint8_t* const differences = diff.get(srcRow);
+    filtered.resize(row * height + 2);  // room for the last row's wider store
+    for (uint32_t y = 0; y < height; ++y) {
+        const uint8_t* src = rowFromTop(rgba, srcRow, height, y, bottomUp).data();
+        uint8_t* dst = filtered.data() + size_t{y} * row;
+        rgb ? subFilteredRow<3>(src, dst, width, differences)
+            : subFilteredRow<4>(src, dst, width, differences);
+    }
+    filtered.resize(row * height);
+}
+
+void encodeFilteredPng(uint32_t width, uint32_t height, std::span<const uint8_t> filtered,
+                       std::vector<uint8_t>& png) {
+    checkSize(width, height, size_t{width} * 4 * height);
+    const bool rgb = filtered.size() == filteredRowBytes(width, true) * height;
+    const size_t row = filteredRowBytes(width, rgb);
+    if (filtered.size() != row * height)
+        throw Error("expected " + std::to_string(row * height) + " bytes of filtered rows for " +
+                    std::to_string(width) + "x" + std::to_string(height) + ", got " +
+                    std::to_string(filtered.size()));
+    std::array<uint32_t, 256> counts{};
+    for (uint32_t y = 0; y < height; y += kSampleRowEvery)
+        deflate::countBytes(filtered.subspan(size_t{y} * row, row), counts);
+    const deflate::LiteralCode code(sampledCounts(counts));
+    thread_local Scratch stream;
+    uint8_t* const out = stream.get(deflate::ZlibWriter::bound(filtered.size(), 1));
+    deflate::ZlibWriter writer(out);
+    writer.begin(code, true);
+    writer.literals(filtered);
+    writer.end();
+    assemble(width, height, rgb, {out, writer.finish()}, png);
 }
 
 std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba,

@@ -21,4 +21,14 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, std::span<const 
 void encodePng(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, bool bottomUp,
                std::vector<uint8_t>& png);
 
+// The same in two halves, for a caller that filters the rows in one place and deflates them in
+// another (a sequence filters each frame as it takes it from the read-back buffer, in place
+// of a copy, and its encoder threads deflate): the rows as PNG filters them (each one's filter
+// byte first; RGB when every pixel is opaque) into `filtered`, its bytes replaced, its capacity
+// kept; then the PNG of those rows, the same bytes as encodePng's.
+void filterPngRows(uint32_t width, uint32_t height, std::span<const uint8_t> rgba, bool bottomUp,
+                   std::vector<uint8_t>& filtered);
+void encodeFilteredPng(uint32_t width, uint32_t height, std::span<const uint8_t> filtered,
+                       std::vector<uint8_t>& png);
+
 }  // namespace crystals

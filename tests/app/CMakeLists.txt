@@ -26,6 +26,7 @@ set_tests_properties(app_sequence_test PROPERTIES COST 40 LABELS app TIMEOUT 600
                                                   ${CMAKE_CURRENT_BINARY_DIR})
 
 crystals_add_gtest(app_encoder_queue_test SOURCES encoder_queue_test.cpp LIBS crystals_app ASAN)
+crystals_add_gtest(app_encoder_queue_prepare_test SOURCES encoder_queue_prepare_test.cpp LIBS crystals_app ASAN)
 
 # The app's modules without a GPU: the overlay's data and text runs, frame statistics, the scene
 # over time, --events.

@@ -21,7 +21,7 @@ const std::vector<uint8_t> kPixels = {1, 2, 3, 4};
 TEST(EncoderQueue, OneThreadEncodesInPushOrder) {
     std::vector<uint32_t> order;
     EncoderQueue queue(1, 2, [&](const QueuedFrame& f) {
-        EXPECT_EQ(f.rgba, kPixels);
+        EXPECT_EQ(f.bytes, kPixels);
         order.push_back(f.frame);
     });
     for (uint32_t k = 10; k < 40; ++k) queue.push(k, kPixels);

@@ -5,6 +5,8 @@ target_include_directories(io_png_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # s
 crystals_add_gtest(io_image_decode_test SOURCES image_decode_test.cpp LIBS crystals_io ASAN)
 crystals_add_gtest(io_image_rows_test SOURCES image_rows_test.cpp LIBS crystals_io ASAN)
 crystals_add_gtest(io_deflate_test SOURCES deflate_test.cpp LIBS crystals_io ZLIB::ZLIB ASAN)  # zlib inflates what we deflate
+# The encoder in two halves (a sequence's filter on push, deflate on its threads) against one call.
+crystals_add_gtest(io_png_filtered_test SOURCES png_filtered_test.cpp LIBS crystals_io ASAN)
 # The poller of hot reload, without a GPU.
 crystals_add_gtest(io_file_watch_test SOURCES file_watch_test.cpp LIBS crystals_io)
 # --skip-existing's check of a frame on disk, against the encoder's output and libspng.
