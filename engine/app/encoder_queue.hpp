@@ -1,7 +1,8 @@
 // Read-back frames handed from the render loop to encoder threads through a bounded queue:
-// push() copies a frame and returns at once while there is room, and waits while the queue is
-// full, so memory stays bounded (queue + one frame per thread) whatever the frame count. With
-// one thread, frames are encoded in push order; with several, in any order.
+// push() copies a frame (or what Prepare makes of it) and returns at once while there is room,
+// and waits while the queue is full, so memory stays bounded (queue + one frame per thread)
+// whatever the frame count. With one thread, frames are encoded in push order; with several,
+// in any order.
 #pragma once
 
 #include <condition_variable>
