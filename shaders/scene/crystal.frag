@@ -18,17 +18,7 @@ void main() {
     vec3 L = normalize(lightPosition - worldPosition);
     vec3 V = normalize(eyePosition - worldPosition);
     vec3 R = reflect(-L, N);
-    // The highlight's power 128 as seven squarings: llvmpipe makes pow() an exp2 of a log2,
-    // several times the instructions (2.5% of a turning frame's CPU time; the same pixels).
-    float highlight = max(dot(V, R), 0.0);
-    highlight *= highlight;  // ^2
-    highlight *= highlight;  // ^4
-    highlight *= highlight;  // ^8
-    highlight *= highlight;  // ^16
-    highlight *= highlight;  // ^32
-    highlight *= highlight;  // ^64
-    highlight *= highlight;  // ^128
-    vec3 lit = ambient + 0.5 * max(dot(N, L), 0.0) + 0.5 * highlight;
+    vec3 lit = ambient + 0.5 * max(dot(N, L), 0.0) + 0.5 * pow(max(dot(V, R), 0.0), 128.0);
 
     // Incident ray from the eye to the surface.
     vec3 I = normalize(worldPosition - eyePosition);
