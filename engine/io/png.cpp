@@ -36,19 +36,6 @@ void refuseTerminal(const files::Output& out) {
     throw TerminalRefused(message);
 }
 
-// `label`: what a failure names, the path as given.
-std::vector<uint8_t> encoded(const std::string& label, uint32_t width, uint32_t height,
-                             std::span<const uint8_t> rgba, bool bottomUp,
-                             std::span<const PngTextField> text) {
-    try {
-        std::vector<uint8_t> bytes = encodePng(width, height, rgba, bottomUp);
-        addTextChunks(bytes, text);
-        return bytes;
-    } catch (const Error& e) {
-        fail(label, e.what());
-    }
-}
-
 files::Destination resolved(const std::filesystem::path& path) {
     try {
         return files::resolveDestination(path);
@@ -68,17 +55,45 @@ void writeBytes(const files::Destination& destination, const std::vector<uint8_t
     }
 }
 
+// The PNG that `encode` makes, with `text`; `label` names the output in a failure. The bytes
+// are kept from one call to the next on this thread (a sequence's encoder threads): only its
+// first frames allocate.
+template <typename Encode>
+const std::vector<uint8_t>& encodedWith(const std::string& label,
+                                        std::span<const PngTextField> text, Encode encode) {
+    thread_local std::vector<uint8_t> png;
+    try {
+        encode(png);
+        addTextChunks(png, text);
+    } catch (const Error& e) {
+        fail(label, e.what());
+    }
+    return png;
+}
+
 }  // namespace
 
 void writePng(const std::filesystem::path& path, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
-    const std::vector<uint8_t> bytes = encoded(path.string(), width, height, rgba, bottomUp, text);
+    const auto& bytes = encodedWith(path.string(), text, [&](std::vector<uint8_t>& png) {
+        encodePng(width, height, rgba, bottomUp, png);
+    });
     writeBytes(resolved(path), bytes);
 }
 
 void writePng(const files::Destination& destination, uint32_t width, uint32_t height,
               std::span<const uint8_t> rgba, bool bottomUp, std::span<const PngTextField> text) {
-    writeBytes(destination, encoded(destination.label, width, height, rgba, bottomUp, text));
+    writeBytes(destination, encodedWith(destination.label, text, [&](std::vector<uint8_t>& png) {
+                   encodePng(width, height, rgba, bottomUp, png);
+               }));
+}
+
+void writeFilteredPng(const std::filesystem::path& path, uint32_t width, uint32_t height,
+                      std::span<const uint8_t> filtered, std::span<const PngTextField> text) {
+    const auto& bytes = encodedWith(path.string(), text, [&](std::vector<uint8_t>& png) {
+        encodeFilteredPng(width, height, filtered, png);
+    });
+    writeBytes(resolved(path), bytes);
 }
 
 // The destination resolved as writePng will; a replaced file's folder must take a new file

@@ -1,5 +1,7 @@
 #include "app/headless/frame_output.hpp"
 
+#include <stdexcept>
+
 #include "app/shared/provenance.hpp"
 #include "cli/frame_pattern.hpp"
 #include "cli/option_wording.hpp"
@@ -49,6 +51,15 @@ void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
         writePng(framePath(std::get<EveryFrame>(files_).pattern, frame), width, height, rgba,
                  bottomUp, text);
     }
+}
+
+void FrameOutput::writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
+                                std::span<const uint8_t> filtered) const {
+    const std::vector<PngTextField> text = frameFields(provenance_, frame, width, height);
+    if (std::holds_alternative<LastFrame>(files_))  // the sequence's encoder threads only
+        throw std::logic_error("FrameOutput::writeFiltered: not a pattern's output");
+    writeFilteredPng(framePath(std::get<EveryFrame>(files_).pattern, frame), width, height,
+                     filtered, text);
 }
 
 void FrameOutput::finish(uint32_t framesDrawn) const {

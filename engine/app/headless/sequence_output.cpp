@@ -9,6 +9,7 @@
 #include "app/shared/interrupt.hpp"
 #include "cli/options.hpp"
 #include "core/log.hpp"
+#include "io/png_encode.hpp"
 #include "render/gl_conventions.hpp"
 
 namespace crystals {
@@ -63,9 +64,12 @@ class PngSequence final : public SequenceOutput::Kind {
           queue_(
               encoderThreads(), queueCapacity(size_t{o.width} * o.height * 4, encoderThreads()),
               [this](const QueuedFrame& f) {
-                  files_.write(f.frame, width_, height_, f.rgba, gl::kImagesBottomUp);
+                  files_.writeFiltered(f.frame, width_, height_, f.bytes);
               },
-              EncoderQueue::Priority::Background) {}
+              EncoderQueue::Priority::Background,
+              [this](std::span<const uint8_t> rgba, std::vector<uint8_t>& into) {
+                  filterPngRows(width_, height_, rgba, gl::kImagesBottomUp, into);
+              }) {}
     void setProvenance(std::vector<PngTextField> fields) override {
         files_.setProvenance(std::move(fields));
     }
@@ -97,7 +101,7 @@ class Video final : public SequenceOutput::Kind {
           path_(o.output().path),
           video_(std::in_place, o.output().path, o.output().container, o.width, o.height),
           queue_(std::in_place, 1, queueCapacity(size_t{o.width} * o.height * 4, 1),
-                 [this](const QueuedFrame& f) { video_->write(f.rgba); }) {}
+                 [this](const QueuedFrame& f) { video_->write(f.bytes); }) {}
     bool wants(uint32_t) const override { return true; }
     void take(uint32_t frame, std::span<const uint8_t> rgba) override { queue_->push(frame, rgba); }
     size_t pending() const override { return queue_->pending(); }
