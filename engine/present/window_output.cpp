@@ -111,8 +111,10 @@ class SwapchainOutput final : public WindowOutput::Kind {
 };
 
 X11ImagePresenter presenterFor(const Window& window, const Log& log) {
+    // Outside the try: a bad CRYSTALS_X11_SHM is the variable's error, not --present's.
+    const std::string plainBecause = x11PlainBecause();
     try {
-        return X11ImagePresenter(window.handle(), log, x11PlainBecause());
+        return X11ImagePresenter(window.handle(), log, plainBecause);
     } catch (const Error& e) {  // the window layer states the fact; this is the option's
         throw Error("--present x11: " + std::string(e.what()) + " (use --present swapchain)");
     }
