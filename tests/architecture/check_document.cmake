@@ -2,7 +2,7 @@
 # docs/architecture.md against the code: its table of layers names, for every layer, exactly the
 # layers the build lets it use (links.txt, written by engine/CMakeLists.txt); its table of
 # folders has a row for every folder of engine/ (rooms included) and of tests/, and no row for a
-# folder that is gone; and no folder of engine/ holds more than 40 files.
+# folder that is gone; and no folder of engine/ or tests/ holds more than 40 files.
 cmake_minimum_required(VERSION 3.25)
 file(STRINGS ${LINKS} link_lines)
 file(STRINGS ${DOC} doc_lines)
@@ -57,14 +57,13 @@ foreach(entry IN LISTS test_entries)
   endif()
 endforeach()
 list(REMOVE_DUPLICATES code_folders)
-# A folder of the engine holds at most 40 files (the document's rule for rooms).
+# A folder of sources holds at most 40 files (the document's rule for rooms), the engine's and
+# the tests'.
 foreach(folder IN LISTS code_folders)
-  if(folder MATCHES "^engine/")
-    file(GLOB entries LIST_DIRECTORIES false ${SOURCE_DIR}/${folder}/*)
-    list(LENGTH entries count)
-    if(count GREATER 40)
-      list(APPEND failures "folder ${folder}/ holds ${count} files, more than 40: split it into rooms")
-    endif()
+  file(GLOB entries LIST_DIRECTORIES false ${SOURCE_DIR}/${folder}/*)
+  list(LENGTH entries count)
+  if(count GREATER 40)
+    list(APPEND failures "folder ${folder}/ holds ${count} files, more than 40: split it into rooms")
   endif()
 endforeach()
 foreach(folder IN LISTS code_folders)
