@@ -13,10 +13,10 @@
 #   (ANIM_ROUNDS=2, ANIM_FRAMES=600 (a multiple of 4), ANIM_LONG_FRAMES=6000;
 #   ANIM_ONLY=resume runs only the last part)
 set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
 build_dir=${1:?usage: bench-anim.sh BUILD_DIR}
-bin="$build_dir/engine/crystals"
-[ -x "$bin" ] || { echo "bench-anim: $bin not found: build the crystals target" >&2; exit 2; }
+bin=$(built_program "bench-anim" "$build_dir" engine/crystals crystals)
 rounds=${ANIM_ROUNDS:-2}
 long=${ANIM_LONG_FRAMES:-6000}
 frames=${ANIM_FRAMES:-600}

@@ -13,6 +13,7 @@
 # Usage: bash scripts/lib/bench-compare.sh BUILD_DIR REV [ROUNDS] [FRAMES]
 #   (defaults: 3 rounds of 600 frames; BENCH_COMPARE_ROUNDS, BENCH_COMPARE_FRAMES)
 set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
 usage="usage: scripts/bench compare REV [ROUNDS] [FRAMES]"
 build_dir=${1:?usage: bench-compare.sh BUILD_DIR REV [ROUNDS] [FRAMES]}
@@ -22,8 +23,7 @@ frames=${4:-${BENCH_COMPARE_FRAMES:-600}}
 for n in "$rounds" "$frames"; do
     [[ $n =~ ^[1-9][0-9]*$ ]] || { echo "bench compare: '$n' is not a positive count; $usage" >&2; exit 2; }
 done
-current="$build_dir/engine/crystals"
-[ -x "$current" ] || { echo "bench compare: $current not found: build the crystals target" >&2; exit 2; }
+current=$(built_program "bench compare" "$build_dir" engine/crystals crystals)
 root=$(cd "$(dirname "$0")/../.." && pwd)
 commit=$(git -C "$root" rev-parse --verify --quiet "$rev^{commit}") ||
     { echo "bench compare: '$rev' is not a commit of $root; $usage" >&2; exit 2; }

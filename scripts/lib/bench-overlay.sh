@@ -6,12 +6,12 @@
 # then their median. Target: at most 1 ms a frame.
 # Usage: bash scripts/lib/bench-overlay.sh BUILD_DIR [ROUNDS] [FRAMES]
 set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
 build_dir=${1:?usage: bench-overlay.sh BUILD_DIR [ROUNDS] [FRAMES]}
 rounds=${2:-${OVERLAY_BENCH_ROUNDS:-5}}
 frames=${3:-${OVERLAY_BENCH_FRAMES:-300}}
-bin="$build_dir/engine/crystals"
-[ -x "$bin" ] || { echo "bench-overlay: $bin not found: build the crystals target" >&2; exit 2; }
+bin=$(built_program "bench-overlay" "$build_dir" engine/crystals crystals)
 
 source "$(dirname "$0")/xvfb.sh"
 

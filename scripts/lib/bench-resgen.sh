@@ -4,10 +4,10 @@
 # memory (maximum resident set size). Usage: bash scripts/lib/bench-resgen.sh BUILD_DIR
 # Targets: packing within 1.5x the time of cat; peak memory under 64 MiB.
 set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
 build_dir=${1:?usage: bench-resgen.sh BUILD_DIR}
-resgen="$build_dir/resgen/resgen"
-[ -x "$resgen" ] || { echo "bench-resgen: $resgen not found: build the resgen target" >&2; exit 2; }
+resgen=$(built_program "bench-resgen" "$build_dir" resgen/resgen resgen)
 files=${RESGEN_BENCH_FILES:-1000}
 total=${RESGEN_BENCH_BYTES:-1073741824}
 runs=${RESGEN_BENCH_RUNS:-5}

@@ -12,10 +12,10 @@
 # Target: below 1 KiB per frame in each run. SOAK_SAMPLES=DIR keeps the samples (TIME KIB).
 # Usage: bash scripts/lib/bench-soak.sh BUILD_DIR
 set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
 build_dir=${1:?usage: bench-soak.sh BUILD_DIR}
-bin="$build_dir/engine/crystals"
-[ -x "$bin" ] || { echo "bench-soak: $bin not found: build the crystals target" >&2; exit 2; }
+bin=$(built_program "bench-soak" "$build_dir" engine/crystals crystals)
 headless_frames=${SOAK_HEADLESS_FRAMES:-6000}
 window_frames=${SOAK_WINDOW_FRAMES:-3000}
 resizes=${SOAK_RESIZES:-200}

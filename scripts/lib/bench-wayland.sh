@@ -8,15 +8,15 @@
 # Usage: bash scripts/lib/bench-wayland.sh BUILD_DIR [FRAMES [X11_BLUR_FPS X11_NONE_FPS]]
 # Given the X11 image path's frames/s, checks that Wayland keeps at least 0.9x of each.
 set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
 build_dir=${1:?usage: bench-wayland.sh BUILD_DIR [FRAMES [X11_BLUR_FPS X11_NONE_FPS]]}
 frames=${2:-300}
 x11_blur=${3:-}
 x11_none=${4:-}
 root=$(cd "$(dirname "$0")/../.." && pwd)
-bin="$build_dir/engine/crystals"
+bin=$(built_program "bench-wayland" "$build_dir" engine/crystals crystals)
 glfw="$root/build/wayland-glfw/lib"
-[ -x "$bin" ] || { echo "bench-wayland: $bin not found: build the crystals target" >&2; exit 2; }
 # GLFW 3.4 (Debian 13): the installed libglfw3 has Wayland, nothing unpacked.
 source "$root/scripts/lib/common.sh"
 if crystals_glfw_has_wayland; then glfw=; fi

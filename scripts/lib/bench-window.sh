@@ -12,11 +12,11 @@
 # frame of crystals and Weston), which must keep >= 0.9x the X11 images' frames/s.
 # Usage: bash scripts/lib/bench-window.sh BUILD_DIR [FRAMES]
 set -euo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
 build_dir=${1:?usage: bench-window.sh BUILD_DIR [FRAMES]}
 frames=${2:-${WINDOW_BENCH_FRAMES:-600}}
-bin="$build_dir/engine/crystals"
-[ -x "$bin" ] || { echo "bench-window: $bin not found: build the crystals target" >&2; exit 2; }
+bin=$(built_program "bench-window" "$build_dir" engine/crystals crystals)
 
 source "$(dirname "$0")/xvfb.sh"
 
