@@ -6,6 +6,8 @@
 # the loader then sends a warning through the debug messenger, which --validate counts.
 add_library(VkLayer_crystals_fault MODULE fault_layer.cpp)
 target_link_libraries(VkLayer_crystals_fault PRIVATE crystals_options Vulkan::Headers)
+# support/layer_chain.hpp: the loader chain both test layers walk.
+target_include_directories(VkLayer_crystals_fault PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set(fault_layer_home ${CMAKE_CURRENT_BINARY_DIR}/xdg)
 file(GENERATE OUTPUT ${fault_layer_home}/vulkan/implicit_layer.d/VkLayer_crystals_fault.json CONTENT [[
 {

@@ -20,6 +20,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "support/layer_chain.hpp"
+
 namespace {
 
 struct Fault {
@@ -99,25 +101,12 @@ VkResult result() {
     return state().fault.result;
 }
 
-template <typename Info, VkStructureType type>
-Info* linkInfo(const void* pNext) {
-    for (auto* p = static_cast<const VkBaseInStructure*>(pNext); p; p = p->pNext) {
-        auto* info = reinterpret_cast<Info*>(const_cast<VkBaseInStructure*>(p));
-        if (p->sType == type && info->function == VK_LAYER_LINK_INFO) return info;
-    }
-    return nullptr;
-}
-
 VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* info,
                                               const VkAllocationCallbacks* allocator,
                                               VkInstance* instance) {
-    auto* link = linkInfo<VkLayerInstanceCreateInfo, VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO>(
-        info->pNext);
-    if (!link) return VK_ERROR_INITIALIZATION_FAILED;
-    const PFN_vkGetInstanceProcAddr next = link->u.pLayerInfo->pfnNextGetInstanceProcAddr;
-    link->u.pLayerInfo = link->u.pLayerInfo->pNext;  // the next layer's turn
-    auto create = reinterpret_cast<PFN_vkCreateInstance>(next(VK_NULL_HANDLE, "vkCreateInstance"));
-    const VkResult r = create(info, allocator, instance);
+    const PFN_vkGetInstanceProcAddr next = layer_chain::takeNext(info);
+    if (!next) return VK_ERROR_INITIALIZATION_FAILED;
+    const VkResult r = layer_chain::createInstance(next, info, allocator, instance);
     if (r != VK_SUCCESS) return r;
     InstanceNext n{next,
                    reinterpret_cast<PFN_vkDestroyInstance>(next(*instance, "vkDestroyInstance")),
@@ -142,11 +131,8 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateDevice(VkPhysicalDevice physical,
                                             const VkDeviceCreateInfo* info,
                                             const VkAllocationCallbacks* allocator,
                                             VkDevice* device) {
-    auto* link =
-        linkInfo<VkLayerDeviceCreateInfo, VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO>(info->pNext);
-    if (!link) return VK_ERROR_INITIALIZATION_FAILED;
-    const PFN_vkGetDeviceProcAddr next = link->u.pLayerInfo->pfnNextGetDeviceProcAddr;
-    link->u.pLayerInfo = link->u.pLayerInfo->pNext;
+    const PFN_vkGetDeviceProcAddr next = layer_chain::takeNext(info);
+    if (!next) return VK_ERROR_INITIALIZATION_FAILED;
     InstanceNext in;
     {
         std::lock_guard lock(state().mutex);

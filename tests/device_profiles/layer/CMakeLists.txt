@@ -11,6 +11,8 @@ add_library(VkLayer_crystals_device_profile MODULE
             memory_calls.cpp physical_queries.cpp pipeline_calls.cpp profile_fields.cpp queue_calls.cpp
             profile_parse.cpp surface_queries.cpp cache_calls.cpp)
 target_link_libraries(VkLayer_crystals_device_profile PRIVATE crystals_options Vulkan::Headers)
+# support/layer_chain.hpp: the loader chain both test layers walk.
+target_include_directories(VkLayer_crystals_device_profile PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set(device_profile_layer_home ${CMAKE_CURRENT_BINARY_DIR}/xdg PARENT_SCOPE)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/xdg/vulkan/explicit_layer.d/VkLayer_crystals_device_profile.json CONTENT [[
 {

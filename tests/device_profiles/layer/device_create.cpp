@@ -5,18 +5,10 @@
 #include <cstring>
 
 #include "layer_calls.hpp"
+#include "support/layer_chain.hpp"
 
 namespace device_profile {
 namespace {
-
-template <typename Info, VkStructureType type>
-Info* linkInfo(const void* pNext) {
-    for (auto* p = static_cast<const VkBaseInStructure*>(pNext); p; p = p->pNext) {
-        auto* info = reinterpret_cast<Info*>(const_cast<VkBaseInStructure*>(p));
-        if (p->sType == type && info->function == VK_LAYER_LINK_INFO) return info;
-    }
-    return nullptr;
-}
 
 std::vector<std::string> offeredExtensions(VkPhysicalDevice physical) {
     uint32_t count = 0;
@@ -123,17 +115,14 @@ VkResult createOnDriver(VkPhysicalDevice physical, const VkDeviceCreateInfo& inf
 
 VkResult CreateDevice(VkPhysicalDevice physical, const VkDeviceCreateInfo* info,
                       const VkAllocationCallbacks* allocator, VkDevice* device) {
-    auto* link =
-        linkInfo<VkLayerDeviceCreateInfo, VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO>(info->pNext);
-    if (!link) return VK_ERROR_INITIALIZATION_FAILED;
-    const PFN_vkGetDeviceProcAddr next = link->u.pLayerInfo->pfnNextGetDeviceProcAddr;
+    const PFN_vkGetDeviceProcAddr next = layer_chain::takeNext(info);
+    if (!next) return VK_ERROR_INITIALIZATION_FAILED;
     const bool emulated = emulates(physical);
     VkPhysicalDeviceFeatures enabled{};
     if (emulated) {
         const VkResult r = checkRequest(physical, *info, enabled);
         if (r != VK_SUCCESS) return r;
     }
-    link->u.pLayerInfo = link->u.pLayerInfo->pNext;
     const VkResult r =
         emulated ? createOnDriver(physical, *info, allocator, device)
                  : instanceNext(key(physical)).CreateDevice(physical, info, allocator, device);

@@ -8,18 +8,10 @@
 
 #include "layer_calls.hpp"
 #include "layer_state.hpp"
+#include "support/layer_chain.hpp"
 
 namespace device_profile {
 namespace {
-
-template <typename Info, VkStructureType type>
-Info* linkInfo(const void* pNext) {
-    for (auto* p = static_cast<const VkBaseInStructure*>(pNext); p; p = p->pNext) {
-        auto* info = reinterpret_cast<Info*>(const_cast<VkBaseInStructure*>(p));
-        if (p->sType == type && info->function == VK_LAYER_LINK_INFO) return info;
-    }
-    return nullptr;
-}
 
 bool loadProfile() {
     State& s = state();
@@ -42,14 +34,10 @@ bool loadProfile() {
 VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* info,
                                               const VkAllocationCallbacks* allocator,
                                               VkInstance* instance) {
-    auto* link = linkInfo<VkLayerInstanceCreateInfo, VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO>(
-        info->pNext);
-    if (!link) return VK_ERROR_INITIALIZATION_FAILED;
+    const PFN_vkGetInstanceProcAddr next = layer_chain::takeNext(info);
+    if (!next) return VK_ERROR_INITIALIZATION_FAILED;
     if (!loadProfile()) return VK_ERROR_INITIALIZATION_FAILED;
-    const PFN_vkGetInstanceProcAddr next = link->u.pLayerInfo->pfnNextGetInstanceProcAddr;
-    link->u.pLayerInfo = link->u.pLayerInfo->pNext;
-    auto create = reinterpret_cast<PFN_vkCreateInstance>(next(VK_NULL_HANDLE, "vkCreateInstance"));
-    const VkResult r = create(info, allocator, instance);
+    const VkResult r = layer_chain::createInstance(next, info, allocator, instance);
     if (r != VK_SUCCESS) return r;
     InstanceNext n;
     n.GetInstanceProcAddr = next;
