@@ -17,7 +17,9 @@ target_link_libraries(x11_grab PRIVATE crystals_options X11::X11)
 add_executable(x11_resources x11_resources.cpp)
 target_link_libraries(x11_resources PRIVATE crystals_options X11::X11)
 
-add_executable(window_test window_test.cpp test_display.cpp)
+add_executable(window_test window_test.cpp window_frames_test.cpp window_sizes_test.cpp
+                           window_x11_input_test.cpp window_overlay_test.cpp
+                           window_options_test.cpp test_display.cpp)
 target_link_libraries(window_test PRIVATE crystals_options crystals_test_support
                                           crystals_test_process GTest::gtest)
 target_compile_definitions(window_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"

@@ -5,16 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "x11_tool.hpp"
+
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: x11_close WINDOW_ID\n");
-        return 2;
-    }
-    Display* display = XOpenDisplay(nullptr);
-    if (!display) {
-        std::fprintf(stderr, "x11_close: cannot open the display\n");
-        return 1;
-    }
+    int status = 0;
+    Display* display = x11_tool::openDisplay("x11_close", "WINDOW_ID", argc, 1, status);
+    if (!display) return status;
     const Window window = std::strtoul(argv[1], nullptr, 0);
     XEvent event{};
     event.xclient.type = ClientMessage;

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "x11_tool.hpp"
+
 namespace {
 
 // The lowest bit of a channel mask, to shift the channel down to bit 0.
@@ -23,15 +25,9 @@ int shiftOf(unsigned long mask) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: x11_grab WINDOW_ID OUT\n");
-        return 2;
-    }
-    Display* display = XOpenDisplay(nullptr);
-    if (!display) {
-        std::fprintf(stderr, "x11_grab: cannot open the display\n");
-        return 1;
-    }
+    int status = 0;
+    Display* display = x11_tool::openDisplay("x11_grab", "WINDOW_ID OUT", argc, 2, status);
+    if (!display) return status;
     const Window window = std::strtoul(argv[1], nullptr, 0);
     XWindowAttributes attributes{};
     if (!XGetWindowAttributes(display, window, &attributes)) {

@@ -8,16 +8,12 @@
 #include <cstdio>
 #include <cstring>
 
+#include "x11_tool.hpp"
+
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: x11_resources RESOURCES\n");
-        return 2;
-    }
-    Display* display = XOpenDisplay(nullptr);
-    if (!display) {
-        std::fprintf(stderr, "x11_resources: cannot open the display\n");
-        return 1;
-    }
+    int status = 0;
+    Display* display = x11_tool::openDisplay("x11_resources", "RESOURCES", argc, 1, status);
+    if (!display) return status;
     const char* resources = argv[1];
     XChangeProperty(display, RootWindow(display, 0), XA_RESOURCE_MANAGER, XA_STRING, 8,
                     PropModeReplace, reinterpret_cast<const unsigned char*>(resources),

@@ -16,6 +16,7 @@
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 #include "test_display.hpp"
+#include "x11_grab_image.hpp"
 
 namespace fs = std::filesystem;
 namespace t = crystals::test;
@@ -25,17 +26,7 @@ namespace {
 constexpr const char* kSize = "480x270";
 using Env = std::map<std::string, std::optional<std::string>>;
 
-// x11_grab's output: "W H\n", then RGBA rows top-down.
-t::Image readGrab(const fs::path& path) {
-    const std::string bytes = t::readFile(path);
-    t::Image image;
-    std::istringstream header(bytes.substr(0, bytes.find('\n')));
-    header >> image.width >> image.height;
-    const size_t start = bytes.find('\n') + 1;
-    if (start == 0 || bytes.size() - start != size_t(image.width) * image.height * 4) return {};
-    image.rgba.assign(bytes.begin() + start, bytes.end());
-    return image;
-}
+using t::readGrab;
 
 class X11ShmWindow : public testing::Test {
   protected:

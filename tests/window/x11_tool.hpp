@@ -1,0 +1,29 @@
+// What the X11 helper programs (x11_close, x11_grab, x11_resources) share: their arguments
+// counted and the display of $DISPLAY opened, each failure a line on stderr and an exit status.
+#pragma once
+
+#include <X11/Xlib.h>
+
+#include <cstdio>
+
+namespace x11_tool {
+
+// The display for `tool`, run with `argc` arguments where `usage` names the `wanted` ones;
+// nullptr with `status` set to the exit status when the count is wrong (2) or the display
+// cannot be opened (1).
+inline Display* openDisplay(const char* tool, const char* usage, int argc, int wanted,
+                            int& status) {
+    if (argc != wanted + 1) {
+        std::fprintf(stderr, "usage: %s %s\n", tool, usage);
+        status = 2;
+        return nullptr;
+    }
+    Display* display = XOpenDisplay(nullptr);
+    if (!display) {
+        std::fprintf(stderr, "%s: cannot open the display\n", tool);
+        status = 1;
+    }
+    return display;
+}
+
+}  // namespace x11_tool
