@@ -1,5 +1,6 @@
 # The crystals program on the command line: bad inputs, exit codes, outputs.
-add_executable(app_cli_test cli_test.cpp contract_test.cpp)
+add_executable(app_cli_test cli_test.cpp cli_assets_test.cpp cli_output_test.cpp cli_benchmark_test.cpp
+                            cli_devices_test.cpp contract_test.cpp)
 target_link_libraries(app_cli_test PRIVATE crystals_options crystals_test_process
                                            crystals_test_support ZLIB::ZLIB GTest::gtest
                                            GTest::gtest_main ${CMAKE_DL_LIBS})
@@ -13,7 +14,8 @@ set_tests_properties(app_cli_test PROPERTIES COST 17 LABELS app WORKING_DIRECTOR
 # (Debian packages parallel and ffmpeg), real signals; outputs that cannot be completed (a full
 # disk through sh's ulimit -f, an ffmpeg that stops reading), outputs that block (FIFOs, pipes)
 # until a real signal ends the run.
-add_executable(app_sequence_test sequence_test.cpp video_test.cpp progress_log_test.cpp resume_test.cpp
+add_executable(app_sequence_test sequence_test.cpp sequence_video_test.cpp sequence_signals_test.cpp
+                                 video_test.cpp progress_log_test.cpp resume_test.cpp
                                  blocking_output_test.cpp)
 target_link_libraries(app_sequence_test PRIVATE crystals_options crystals_test_process
                                                 crystals_test_support GTest::gtest GTest::gtest_main)

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "sequence_support.hpp"
+#include "support/logged_runs.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -27,10 +28,8 @@ using namespace crystals::test;
 
 namespace {
 
-class BlockingOutput : public testing::Test {
+class BlockingOutput : public LoggedRuns {
   protected:
-    const fs::path& work() const { return dir_.path(); }
-
     void makeFifo(const std::string& name) const {
         ASSERT_EQ(::mkfifo((work() / name).c_str(), 0600), 0) << std::strerror(errno);
     }
@@ -75,8 +74,6 @@ class BlockingOutput : public testing::Test {
         struct stat st {};
         return ::lstat((work() / name).c_str(), &st) == 0 && S_ISFIFO(st.st_mode);
     }
-
-    TempDir dir_;
 };
 
 // --out one.png, a FIFO without a reader: the last frame waits for one; SIGINT ends it.

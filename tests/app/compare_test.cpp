@@ -8,6 +8,7 @@
 
 #include "io/png.hpp"
 #include "io/png_text.hpp"
+#include "support/expect_contains.hpp"
 #include "support/image_compare.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
@@ -16,9 +17,6 @@ namespace fs = std::filesystem;
 using namespace crystals::test;
 
 namespace {
-
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 const fs::path kGoldens = CRYSTALS_GOLDEN_DIR;
 

@@ -14,40 +14,27 @@
 #include <string>
 #include <vector>
 
+#include "support/logged_runs.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using crystals::test::readFile;
+using crystals::test::Result;
 
 namespace {
 
-struct Result {
-    int status;
-    std::string output;  // stdout and stderr
-};
-
-class Contract : public testing::Test {
+class Contract : public crystals::test::LoggedRuns {
   protected:
-    const fs::path& work() const { return dir_.path(); }
-
     // crystals ARGS in the test's folder, with `env` changes, its output in a file.
     Result run(std::vector<std::string> args, crystals::test::SpawnOptions options = {}) {
         args.insert(args.begin(), CRYSTALS_BIN);
-        const fs::path log = work() / ("run" + std::to_string(runs_++) + ".log");
-        options.cwd = work();
-        options.log = log;
-        const int status = crystals::test::run(args, options);
-        return {status, readFile(log)};
+        return runLogged(args, options);
     }
     static std::vector<std::string> headless(std::vector<std::string> args) {
         args.insert(args.begin(), {"--headless", "--validate", "--gpu", "llvmpipe"});
         return args;
     }
-
-  private:
-    crystals::test::TempDir dir_;
-    int runs_ = 0;
 };
 
 #define EXPECT_HOLDS(text, part) \

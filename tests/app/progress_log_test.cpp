@@ -19,6 +19,7 @@
 
 #include "sequence_support.hpp"
 #include "support/process.hpp"
+#include "support/pseudo_terminal.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -224,16 +225,7 @@ TEST_F(ProgressLog, AskedOnATerminalTheLinesReplaceTheRedrawnLine) {
                .log = dir_.path() / "stdout.log",
                .errors = ptsname(master),
                .env = unset()});
-    std::string seen;
-    std::optional<int> status;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!(status = waitFor(pid, 0.0)) && std::chrono::steady_clock::now() < deadline) {
-        pollfd p{master, POLLIN, 0};
-        if (poll(&p, 1, 100) <= 0) continue;
-        char buf[4096];
-        const ssize_t n = read(master, buf, sizeof buf);
-        if (n > 0) seen.append(buf, size_t(n));
-    }
+    const auto [status, seen] = readTerminalUntilExit(master, pid, 120.0);
     ::close(master);
     if (!status) kill(pid);
     ASSERT_TRUE(status) << "no end within 120 s";

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "support/expect_contains.hpp"
 #include "support/image_compare.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
@@ -16,9 +17,6 @@ namespace fs = std::filesystem;
 using namespace crystals::test;
 
 namespace {
-
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 // chromium headless, a profile of its own in the test's folder; root needs --no-sandbox.
 std::vector<std::string> chromium(const fs::path& work, std::vector<std::string> args) {

@@ -18,43 +18,23 @@
 #include <vector>
 
 #include "sequence_support.hpp"
+#include "support/expect_contains.hpp"
+#include "support/frame_names.hpp"
+#include "support/logged_runs.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_search.hpp"
 
 namespace fs = std::filesystem;
 using namespace crystals::test;
 
 namespace {
 
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
-
-struct Result {
-    int status;
-    std::string output;  // stdout and stderr
-};
-
-std::string pngName(int frame) {
-    char name[32];
-    std::snprintf(name, sizeof name, "f-%04d.png", frame);
-    return name;
-}
-
-size_t occurrences(const std::string& text, const std::string& what) {
-    size_t n = 0;
-    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-}
-
-class Resume : public testing::Test {
+class Resume : public LoggedRuns {
   protected:
-    const fs::path& work() const { return dir_.path(); }
-
     Result run(const std::vector<std::string>& argv,
                std::map<std::string, std::optional<std::string>> env = {}) {
-        const fs::path log = work() / ("run" + std::to_string(runs_++) + ".log");
-        const int status = crystals::test::run(argv, {.cwd = work(), .log = log, .env = env});
-        return {status, readFile(log)};
+        return runLogged(argv, {.env = env});
     }
 
     // Frames first .. first + count - 1 into `folder`/f-%04d.png, with --skip-existing when
@@ -76,10 +56,6 @@ class Resume : public testing::Test {
             files[pngName(k)] = readFile(work() / folder / pngName(k));
         return files;
     }
-
-  private:
-    TempDir dir_;
-    int runs_ = 0;
 };
 
 // The farm's case: a piece preempted with SIGKILL (no handler runs), requeued with the same

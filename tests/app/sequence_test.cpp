@@ -1,89 +1,11 @@
 // Frame sequences of the real program on lavapipe, under validation: PNG patterns written by the
-// encoder threads, --first-frame pieces of one sequence, videos through the real ffmpeg (read
-// back with ffprobe), and runs stopped by real signals or by ffmpeg killed half-way. Each test
-// runs in a temporary folder of its own (kept when the test fails).
-#include <fcntl.h>
-#include <gtest/gtest.h>
-#include <poll.h>
-#include <signal.h>
-#include <stdlib.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <optional>
-#include <set>
-#include <sstream>
-#include <thread>
-
-#include "sequence_support.hpp"
-#include "support/image_compare.hpp"
-#include "support/process.hpp"
-#include "support/temp_dir.hpp"
-
-namespace fs = std::filesystem;
-using namespace crystals::test;
+// encoder threads, --first-frame pieces of one sequence and their progress on a terminal.
+// Videos are in sequence_video_test.cpp, runs stopped by signals in sequence_signals_test.cpp.
+#include "sequence_fixture.hpp"
 
 namespace {
 
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
-
-struct Result {
-    int status;
-    std::string output;  // stdout and stderr
-};
-
-class Sequence : public testing::Test {
-  protected:
-    const fs::path& work() const { return dir_.path(); }
-
-    static std::vector<std::string> command(const std::vector<std::string>& args,
-                                            const std::string& size = "160x90") {
-        return headlessCommand(args, size);
-    }
-
-    Result run(const std::vector<std::string>& argv,
-               std::map<std::string, std::optional<std::string>> env = {}) {
-        const fs::path log = work() / ("run" + std::to_string(runs_++) + ".log");
-        const int status = crystals::test::run(argv, {.cwd = work(), .log = log, .env = env});
-        return {status, readFile(log)};
-    }
-
-    Result headless(const std::vector<std::string>& args) { return run(command(args)); }
-
-    // ffprobe's value of `entry` for the first video stream (after counting frames).
-    static std::string probe(const fs::path& video, const std::string& entry) {
-        std::string value = output(
-            {"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-             "stream=" + entry, "-of", "default=noprint_wrappers=1:nokey=1", video.string()},
-            60.0);
-        while (!value.empty() && (value.back() == '\n' || value.back() == '\r')) value.pop_back();
-        return value;
-    }
-
-    // Frame `index` of `video` decoded by ffmpeg to a PNG.
-    fs::path decodedFrame(const fs::path& video, int index) {
-        const fs::path png = work() / ("decoded-" + std::to_string(index) + ".png");
-        const Result r = run({"ffmpeg", "-v", "error", "-i", video.string(), "-vf",
-                              "select=eq(n\\," + std::to_string(index) + ")", "-frames:v", "1",
-                              "-y", png.string()});
-        EXPECT_EQ(r.status, 0) << r.output;
-        return png;
-    }
-
-  private:
-    TempDir dir_;
-    int runs_ = 0;
-};
-
-std::string pngName(int frame) {
-    char name[32];
-    std::snprintf(name, sizeof name, "f-%04d.png", frame);
-    return name;
-}
+using namespace sequence_tests;
 
 // A piece that cannot write names the file of its own first frame, not frame 0's.
 TEST_F(Sequence, AMissingFolderIsNamedWithThePiecesFirstFrame) {
@@ -204,131 +126,6 @@ TEST_F(Sequence, OverlayPieceMatchesOneRun) {
     }
 }
 
-TEST_F(Sequence, Mp4HoldsEveryFrameAt60PerSecond) {
-    const Result r = headless({"--frames", "30", "--out", "anim.mp4"});
-    ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_CONTAINS(r.output, "wrote 30 frames to anim.mp4");
-    const fs::path video = work() / "anim.mp4";
-    EXPECT_EQ(probe(video, "codec_name"), "h264");
-    EXPECT_EQ(probe(video, "nb_read_frames"), "30");
-    EXPECT_EQ(probe(video, "width"), "160");
-    EXPECT_EQ(probe(video, "height"), "90");
-    EXPECT_EQ(probe(video, "r_frame_rate"), "60/1");
-    EXPECT_TRUE(temporariesIn(work()).empty());
-
-    // Frame 20 decoded against the PNG of frame 20: H.264 at CRF 18 in 4:2:0 is lossy, so
-    // the tolerance is a codec's (PSNR >= 30 dB, a few percent of pixels over 24 levels),
-    // which a wrong frame (frame 10: the crystals elsewhere) or a flipped picture fails.
-    const Result png = headless({"--first-frame", "20", "--frames", "1", "--out", "p-%d.png"});
-    ASSERT_EQ(png.status, 0) << png.output;
-    const crystals::test::Tolerance lossy{24, 0.05, 30.0};
-    const Image decoded = loadPng(decodedFrame(video, 20));
-    const CompareResult same = compareImages(decoded, loadPng(work() / "p-20.png"), lossy);
-    EXPECT_TRUE(same.passed) << same.summary;
-    const Image other = loadPng(decodedFrame(video, 0));
-    EXPECT_FALSE(compareImages(other, loadPng(work() / "p-20.png"), lossy).passed);
-}
-
-TEST_F(Sequence, WebmAndGifHoldEveryFrame) {
-    Result r = headless({"--frames", "12", "--out", "anim.webm"});
-    ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_EQ(probe(work() / "anim.webm", "codec_name"), "vp9");
-    EXPECT_EQ(probe(work() / "anim.webm", "nb_read_frames"), "12");
-    EXPECT_EQ(probe(work() / "anim.webm", "width"), "160");
-    EXPECT_EQ(probe(work() / "anim.webm", "r_frame_rate"), "60/1");
-    r = headless({"--frames", "12", "--out", "anim.gif"});
-    ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_EQ(probe(work() / "anim.gif", "codec_name"), "gif");
-    // 12 frames at 60 frames/s are 0.2 s: 10 frames at 50 frames/s, a GIF's nearest rate.
-    EXPECT_EQ(probe(work() / "anim.gif", "nb_read_frames"), "10");
-    EXPECT_EQ(probe(work() / "anim.gif", "avg_frame_rate"), "50/1");
-    EXPECT_EQ(probe(work() / "anim.gif", "height"), "90");
-    EXPECT_TRUE(temporariesIn(work()).empty());
-}
-
-TEST_F(Sequence, VideoWithoutFfmpegFailsAtOnceNamingThePackage) {
-    const Result r = run(command({"--frames", "3", "--out", "anim.mp4"}),
-                         {{"PATH", (work() / "no-programs-here").string()}});
-    EXPECT_EQ(r.status, 1);
-    EXPECT_CONTAINS(r.output, "ffmpeg");
-    EXPECT_CONTAINS(r.output, "Debian package ffmpeg");
-    EXPECT_EQ(namesIn(work()), std::set<std::string>{"run0.log"});
-}
-
-// Options that do not go together: a usage error (exit 2).
-TEST_F(Sequence, OddSizeMp4IsRefusedBeforeRendering) {
-    const Result r = run(command({"--out", "anim.mp4"}, "161x90"));
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "even width and height");
-    EXPECT_FALSE(fs::exists(work() / "anim.mp4"));
-}
-
-// ffmpeg killed while frames stream to it: an error naming ffmpeg, exit 1, soon; no video and
-// no temporary left.
-TEST_F(Sequence, FfmpegKilledHalfWayIsAnError) {
-    const fs::path log = work() / "killed.log";
-    const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.mp4"}, "64x36"),
-                            {.cwd = work(), .log = log});
-    const pid_t ffmpeg = streamingFfmpeg(pid, work());
-    ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n"
-                         << readFile(log);  // frames are flowing
-    ASSERT_EQ(::kill(ffmpeg, SIGKILL), 0);
-    const std::optional<int> status = waitFor(pid, 30);
-    if (!status) kill(pid);
-    ASSERT_TRUE(status) << "crystals did not end after ffmpeg was killed";
-    EXPECT_EQ(*status, 1) << readFile(log);
-    EXPECT_CONTAINS(readFile(log), "ffmpeg ended before the video was complete");
-    EXPECT_CONTAINS(readFile(log), "killed by signal 9");
-    EXPECT_FALSE(fs::exists(work() / "anim.mp4"));
-    EXPECT_TRUE(temporariesIn(work()).empty());
-}
-
-// SIGINT during a PNG sequence: the frames queued are finished, exit 130, only whole files
-// (frames 0..n-1, each a complete PNG), no temporary.
-TEST_F(Sequence, SigintLeavesOnlyCompletePngs) {
-    const fs::path log = work() / "interrupted.log";
-    fs::create_directories(work() / "frames");
-    const pid_t pid = spawn(command({"--frames", "1000000", "--out", "frames/f-%04d.png"}, "64x36"),
-                            {.cwd = work(), .log = log});
-    ASSERT_TRUE(waitUntil([&] { return namesIn(work() / "frames").size() >= 5; }, 60))
-        << readFile(log);
-    ASSERT_EQ(::kill(pid, SIGINT), 0);
-    const std::optional<int> status = waitFor(pid, 30);
-    if (!status) kill(pid);
-    ASSERT_TRUE(status);
-    EXPECT_EQ(*status, 130) << readFile(log);
-    EXPECT_CONTAINS(readFile(log), "Interrupt");
-    const std::set<std::string> names = namesIn(work() / "frames");
-    EXPECT_TRUE(temporariesIn(work() / "frames").empty());
-    int k = 0;
-    for (const std::string& name : names) {
-        EXPECT_EQ(name, pngName(k)) << "frames missing before " << name;
-        EXPECT_NO_THROW(loadPng(work() / "frames" / name)) << name;
-        ++k;
-    }
-}
-
-// SIGTERM during a video: exit 143, no video at the destination (it would be cut short), no
-// temporary, ffmpeg gone.
-TEST_F(Sequence, SigtermLeavesNoHalfVideo) {
-    const fs::path log = work() / "terminated.log";
-    const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.webm"}, "64x36"),
-                            {.cwd = work(), .log = log});
-    const pid_t ffmpeg = streamingFfmpeg(pid, work());
-    ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n" << readFile(log);
-    ASSERT_EQ(::kill(pid, SIGTERM), 0);
-    const std::optional<int> status = waitFor(pid, 30);
-    if (!status) kill(pid);
-    ASSERT_TRUE(status);
-    EXPECT_EQ(*status, 143) << readFile(log);
-    EXPECT_FALSE(fs::exists(work() / "anim.webm"));
-    EXPECT_TRUE(temporariesIn(work()).empty());
-    EXPECT_FALSE(fs::exists("/proc/" + std::to_string(ffmpeg) + "/cmdline") &&
-                 readFile("/proc/" + std::to_string(ffmpeg) + "/cmdline").find("ffmpeg") !=
-                     std::string::npos)
-        << "ffmpeg still runs";
-}
-
 // On a terminal, progress counts frames within the range: a piece of 6 frames from frame 30
 // shows "frame 6/6", never an absolute frame number.
 TEST_F(Sequence, ProgressCountsWithinTheRange) {
@@ -339,16 +136,7 @@ TEST_F(Sequence, ProgressCountsWithinTheRange) {
     const pid_t pid =
         spawn(command({"--first-frame", "30", "--frames", "6", "--out", "f-%d.png"}),
               {.cwd = work(), .log = work() / "stdout.log", .errors = ptsname(master)});
-    std::string seen;
-    std::optional<int> status;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!(status = waitFor(pid, 0.0)) && std::chrono::steady_clock::now() < deadline) {
-        pollfd p{master, POLLIN, 0};
-        if (poll(&p, 1, 100) <= 0) continue;
-        char buf[4096];
-        const ssize_t n = read(master, buf, sizeof buf);
-        if (n > 0) seen.append(buf, size_t(n));
-    }
+    const auto [status, seen] = readTerminalUntilExit(master, pid, 120.0);
     ::close(master);
     if (!status) kill(pid);
     ASSERT_TRUE(status) << "no end within 120 s";

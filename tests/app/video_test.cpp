@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "sequence_support.hpp"
+#include "support/expect_contains.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -28,9 +29,6 @@ using namespace crystals::test;
 namespace {
 
 using Env = std::map<std::string, std::optional<std::string>>;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 // ffmpeg's files may grow to 4 KiB: far less than any video below.
 constexpr const char* kFileLimitBlocks = "8";  // of 512 bytes, as ulimit -f counts
