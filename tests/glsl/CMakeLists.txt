@@ -11,6 +11,7 @@ target_compile_definitions(glsl_test_support PUBLIC
     CRYSTALS_SHADER_SOURCE_DIR="${CRYSTALS_SHADER_SOURCE_DIR}"
     SPIRV_VAL_EXECUTABLE="${SPIRV_VAL_EXECUTABLE}" SPIRV_DIS_EXECUTABLE="${SPIRV_DIS_EXECUTABLE}")
 
-foreach(module compile layout reflection_text reflection_check)
+foreach(module compile compile_errors varyings uniforms spirv_problem layout bindings_and_locations
+               reflection_text reflection_check)
   crystals_add_gtest(glsl_${module}_test SOURCES ${module}_test.cpp LIBS glsl_test_support ASAN)
 endforeach()
