@@ -8,25 +8,13 @@
 #include <vector>
 
 #include "cli/options.hpp"
+#include "support/parse_options.hpp"
 
 namespace crystals {
 namespace {
 
-Options parse(std::initializer_list<const char*> args) {
-    const std::vector<const char*> list(args);
-    return parseOptions(list);
-}
-
-std::string errorOf(std::initializer_list<const char*> args) {
-    const std::vector<const char*> list(args);
-    try {
-        parseOptions(list);
-    } catch (const UsageError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "accepted: " << ::testing::PrintToString(list);
-    return {};
-}
+using test::errorOf;
+using test::parse;
 
 constexpr const char* kExpected =
     "expected a period: seconds as 10s or 0.5s (more than 0, at most 86400) or frames as 50f "
