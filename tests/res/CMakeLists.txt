@@ -5,6 +5,6 @@ target_link_libraries(res_test_support PUBLIC crystals_options crystals_test_pro
 target_include_directories(res_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}  # support.hpp, golden.hpp
                                                    ${PROJECT_SOURCE_DIR}/tests)  # support/
 
-foreach(module crc32c reader writer)
+foreach(module crc32c reader malformed_archive writer checksums)
   crystals_add_gtest(res_${module}_test SOURCES ${module}_test.cpp LIBS crystals_res res_test_support ASAN)
 endforeach()

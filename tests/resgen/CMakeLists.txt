@@ -1,8 +1,12 @@
 # Tests of the resgen tool and resgen_add_archive; their support is tests/res's.
-crystals_add_gtest(resgen_cli_test SOURCES cli_test.cpp LIBS crystals_res res_test_support ASAN)
-target_compile_definitions(resgen_cli_test PRIVATE RESGEN_EXE="$<TARGET_FILE:resgen>"
-                                                   RESREAD_EXE="$<TARGET_FILE_DIR:resgen>/resread")
-add_dependencies(resgen_cli_test resgen)
+# The commands on a source tree (source_tree.hpp): packing and reading, what is refused, usage,
+# verify, atomic output.
+foreach(t cli inputs usage verify atomic_output)
+  crystals_add_gtest(resgen_${t}_test SOURCES ${t}_test.cpp LIBS crystals_res res_test_support ASAN)
+  target_compile_definitions(resgen_${t}_test PRIVATE RESGEN_EXE="$<TARGET_FILE:resgen>"
+                                                      RESREAD_EXE="$<TARGET_FILE_DIR:resgen>/resread")
+  add_dependencies(resgen_${t}_test resgen)
+endforeach()
 
 # Special -o destinations (FIFOs, devices, descriptors, links); unpack into a prepared folder.
 foreach(t output unpack)

@@ -14,5 +14,8 @@ using restest::TempDir;
 using restest::writeFile;
 
 inline const std::string resgen = RESGEN_EXE;
+#ifdef RESREAD_EXE
+inline const std::string resread = RESREAD_EXE;
+#endif
 
 }  // namespace resgentest
