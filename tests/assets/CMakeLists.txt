@@ -12,6 +12,8 @@ crystals_add_gtest(assets_mesh_test
   LIBS glm::glm tinyobjloader::tinyobjloader crystals_scene
   ASAN
 )
+# The engine's OBJ reader on texts of the test's own.
+crystals_add_gtest(assets_obj_reader_test SOURCES obj_reader_test.cpp LIBS crystals_scene ASAN)
 crystals_add_gtest(assets_skybox_test
   SOURCES skybox_test.cpp
   LIBS glm::glm stb

@@ -2,7 +2,8 @@
 add_subdirectory(layer)
 
 # The layer's own tests: direct Vulkan calls through it on lavapipe (layer_test.profile).
-add_executable(device_profiles_layer_test layer_test.cpp layer_fixture.cpp)
+add_executable(device_profiles_layer_test layer_test.cpp layer_memory_test.cpp layer_devices_test.cpp
+                                          layer_fixture.cpp)
 target_include_directories(device_profiles_layer_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(device_profiles_layer_test PRIVATE crystals_options Vulkan::Vulkan
                                                          GTest::gtest GTest::gtest_main)

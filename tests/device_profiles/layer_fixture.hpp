@@ -49,4 +49,9 @@ std::string layerStderr(Call&& call) {
     return testing::internal::GetCapturedStderr();
 }
 
+// Whether `text` (a layer's or validation's lines) holds `part`.
+inline bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
 }  // namespace crystals::test

@@ -12,22 +12,15 @@
 
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_search.hpp"
 
 namespace fs = std::filesystem;
 namespace t = crystals::test;
 
 namespace {
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-size_t occurrences(const std::string& text, const std::string& what) {
-    size_t n = 0;
-    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-}
+using t::occurrences;
+using t::readFile;
 
 class CacheAcrossDevices : public testing::Test {
   protected:

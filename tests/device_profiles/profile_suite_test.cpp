@@ -50,10 +50,7 @@ t::SpawnOptions profileEnv(const fs::path& dir) {
     return o;
 }
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
+using crystals::test::readFile;
 
 // The present modes the profile offers (its present-mode lines).
 std::vector<int> profilePresentModes() {

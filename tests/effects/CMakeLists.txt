@@ -1,6 +1,7 @@
 # User effects (--effect), hot reload, baked effects (resgen bake): the real crystals binary on
 # lavapipe under validation, checked against CPU references of a --effects none render.
-add_executable(effects_user_test user_effects_test.cpp hot_reload_test.cpp program_checks_test.cpp
+add_executable(effects_user_test user_effects_test.cpp hot_reload_test.cpp slow_compile_reload_test.cpp
+                                 program_checks_test.cpp
                                  effect_limits_test.cpp asset_limits_test.cpp vertex_stage_test.cpp
                                  uniform_option_test.cpp
                                  effects_support.cpp

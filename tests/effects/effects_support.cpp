@@ -1,5 +1,8 @@
 #include "effects_support.hpp"
 
+#include <algorithm>
+#include <fstream>
+
 #include "headless_run.hpp"
 
 namespace fs = std::filesystem;
@@ -27,6 +30,25 @@ void EffectsTest::expectMatch(const Image& actual, const Image& expected, const 
     const CompareResult r = compareImages(actual, expected, t);
     if (!r.passed) writeFailureImages(workDir(), name, actual, expected);
     EXPECT_TRUE(r.passed) << name << ": " << r.summary;
+}
+
+void saveAtomically(const fs::path& path, const std::string& text) {
+    const fs::path temp = path.string() + ".tmp";
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out << text;
+    }
+    fs::rename(temp, path);
+}
+
+int lastFrame(const fs::path& dir) {
+    int last = -1;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        if (n.size() == 11 && n[0] == 'f' && n.substr(7) == ".png")
+            last = std::max(last, std::stoi(n.substr(1, 6)));
+    }
+    return last;
 }
 
 }  // namespace crystals::test

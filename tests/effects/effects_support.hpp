@@ -8,13 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "support/expect_contains.hpp"
 #include "support/image_compare.hpp"
 #include "support/temp_dir.hpp"
-
-// EXPECTs `text` holds `part`, showing both when it does not.
-#define EXPECT_CONTAINS(text, part)                            \
-    EXPECT_NE(std::string(text).find(part), std::string::npos) \
-        << "\"" << (text) << "\" lacks \"" << (part) << "\""
 
 namespace crystals::test {
 
@@ -71,5 +67,11 @@ class EffectsTest : public testing::Test {
   private:
     TempDir dir_;
 };
+
+// What the tests of a running program share: an effect file saved as editors save (a temporary
+// file renamed over it), and the frames the run has written so far.
+void saveAtomically(const std::filesystem::path& path, const std::string& text);
+// The highest frame of DIR/f%06d.png written so far; -1 before any.
+int lastFrame(const std::filesystem::path& dir);
 
 }  // namespace crystals::test

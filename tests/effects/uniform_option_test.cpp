@@ -94,12 +94,6 @@ TEST_F(UniformOption, TheWarningListsOnlyWhatNothingFills) {
     EXPECT_EQ(r.log.find("does not fill"), std::string::npos) << r.log;
 }
 
-void save(const fs::path& path, const std::string& text) {
-    const fs::path temp = path.string() + ".tmp";
-    std::ofstream(temp, std::ios::binary) << text;
-    fs::rename(temp, path);  // as editors save
-}
-
 // Waits up to 60 s for `part` in `log`.
 bool logShows(const fs::path& log, const std::string& part) {
     for (int i = 0; i < 3000; ++i) {
@@ -107,17 +101,6 @@ bool logShows(const fs::path& log, const std::string& part) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return false;
-}
-
-// The highest frame of DIR/f%06d.png written so far; -1 before any.
-int lastFrame(const fs::path& dir) {
-    int last = -1;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        const std::string n = e.path().filename().string();
-        if (n.size() == 11 && n[0] == 'f' && n.substr(7) == ".png")
-            last = std::max(last, std::stoi(n.substr(1, 6)));
-    }
-    return last;
 }
 
 // Waits up to 60 s for frame `k` or a later one; the later frame's first pixel, red to blue.
@@ -147,14 +130,16 @@ TEST_F(UniformOption, AReloadThatWouldDropAValueIsRefused) {
     const fs::path frames = workDir() / "frames";
     fs::create_directories(frames);
     const std::string head = "#version 330 core\nout vec4 FragColor;\nuniform float gain;\n";
-    save(fx, head + "uniform vec3 tint;\nvoid main() { FragColor = vec4(tint * gain, 1.0); }\n");
+    saveAtomically(
+        fx, head + "uniform vec3 tint;\nvoid main() { FragColor = vec4(tint * gain, 1.0); }\n");
     Running run{spawn({CRYSTALS_BIN, "--headless", "--validate", "--gpu", "llvmpipe", "--size",
                        "32x18", "--frames", "1000000", "--out", (frames / "f%06d.png").string(),
                        "--effect", fx.string(), "--uniform", "tint=1,0,0", "--uniform", "gain=1"},
                       {.cwd = workDir(), .log = log})};
     ASSERT_EQ(firstPixelFrom(frames, 0), (std::array<int, 3>{255, 0, 0})) << readFile(log);
     EXPECT_EQ(readFile(log).find("does not fill"), std::string::npos) << readFile(log);
-    save(fx, head + "uniform vec2 tint;\nvoid main() { FragColor = vec4(tint * gain, 0, 1); }\n");
+    saveAtomically(
+        fx, head + "uniform vec2 tint;\nvoid main() { FragColor = vec4(tint * gain, 0, 1); }\n");
     ASSERT_TRUE(logShows(log, "[error] effect " + fx.string() +
                                   ": --uniform tint=1,0,0 sets a vec3, and the reloaded program "
                                   "declares vec2 tint: a reload keeps every --uniform value"))
@@ -162,9 +147,9 @@ TEST_F(UniformOption, AReloadThatWouldDropAValueIsRefused) {
     EXPECT_TRUE(logShows(log, "; the last good version keeps running")) << readFile(log);
     // Frames well past the encoders' queue at the refusal: still red.
     EXPECT_EQ(firstPixelFrom(frames, lastFrame(frames) + 40), (std::array<int, 3>{255, 0, 0}));
-    save(fx, head +
-                 "uniform vec3 tint;\nuniform float extra;\n"
-                 "void main() { FragColor = vec4(tint * gain + extra, 1.0); }\n");
+    saveAtomically(fx, head +
+                           "uniform vec3 tint;\nuniform float extra;\n"
+                           "void main() { FragColor = vec4(tint * gain + extra, 1.0); }\n");
     ASSERT_TRUE(logShows(log, "reloaded ")) << readFile(log);
     EXPECT_TRUE(logShows(log, "does not fill float extra (")) << readFile(log);
     EXPECT_TRUE(stop(run.pid, 10.0)) << "it did not end on SIGTERM";
