@@ -4,12 +4,10 @@
 
 #include "compare/report.hpp"
 #include "compare/report_text.hpp"
+#include "support/expect_contains.hpp"
 
 namespace crystals::compare {
 namespace {
-
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 ReportRow row(const std::string& name, Verdict v, double psnr = 50.0) {
     ReportRow r;

@@ -22,14 +22,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-using filestest::namesIn;
-using filestest::readAll;
+using namespace filestest;
 using Names = std::vector<std::string>;
 using Kind = files::Destination::Kind;
-
-std::span<const std::byte> bytes(const std::string& s) {
-    return std::as_bytes(std::span(s.data(), s.size()));
-}
 
 std::string drain(int fd) {
     std::string got;

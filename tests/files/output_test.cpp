@@ -19,16 +19,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-using filestest::failure;
-using filestest::namesIn;
-using filestest::readAll;
-using filestest::writeAll;
+using namespace filestest;
 using Names = std::vector<std::string>;
 using Kind = files::Destination::Kind;
-
-std::span<const std::byte> bytes(const std::string& s) {
-    return std::as_bytes(std::span(s.data(), s.size()));
-}
 
 ino_t inode(const fs::path& p) {
     struct stat st {};

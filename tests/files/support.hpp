@@ -1,8 +1,10 @@
 // Small helpers of the files layer's tests: whole files, a folder's names, a child process.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,10 @@
 
 namespace filestest {
 
+// The bytes of `s`, as Output::write takes them.
+inline std::span<const std::byte> bytes(const std::string& s) {
+    return std::as_bytes(std::span(s.data(), s.size()));
+}
 std::string readAll(const std::filesystem::path& path);
 void writeAll(const std::filesystem::path& path, const std::string& text);
 // The names in `folder`, sorted (a leftover temporary shows here).

@@ -11,11 +11,14 @@
 #include "support/image_compare.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/text_search.hpp"
 
 namespace fs = std::filesystem;
 namespace t = crystals::test;
 
 namespace {
+
+using t::occurrences;
 
 // The crystals translated, scaled and turned from frame 0 on, seen by a camera turned from
 // the default, so that the cached sky is not the default view's.
@@ -35,12 +38,6 @@ Result render(const fs::path& dir, const std::string& name, std::vector<std::str
     const fs::path log = dir / (name + ".log");
     const int status = t::run(command, {.cwd = dir, .log = log});
     return {status, t::readFile(log)};
-}
-
-size_t occurrences(const std::string& text, const std::string& what) {
-    size_t n = 0;
-    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
 }
 
 class SkyCacheFrames : public testing::TestWithParam<std::string> {};

@@ -22,6 +22,7 @@
 #include "render/programs/program_loader.hpp"
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
+#include "support/captured_log.hpp"
 #include "support/temp_dir.hpp"
 #include "vk/commands.hpp"
 #include "vk/device.hpp"
@@ -32,29 +33,7 @@ namespace {
 
 using namespace crystals;
 
-// The log's lines, collected in memory: validation messages are logged, and counted in the
-// report.
-class CapturedLog {
-  public:
-    CapturedLog() : file_(open_memstream(&text_, &size_)), log_(LogLevel::Warning, file_) {}
-    ~CapturedLog() {
-        std::fclose(file_);
-        std::free(text_);
-    }
-    CapturedLog(const CapturedLog&) = delete;
-    CapturedLog& operator=(const CapturedLog&) = delete;
-    const Log& log() const { return log_; }
-    std::string text() const {
-        std::fflush(file_);
-        return std::string(text_, size_);
-    }
-
-  private:
-    char* text_ = nullptr;
-    size_t size_ = 0;
-    std::FILE* file_;
-    Log log_;
-};
+using test::CapturedLog;
 
 // The engine's instance with validation, its device on lavapipe (no surface), and what the
 // scene draws and the post chain take.

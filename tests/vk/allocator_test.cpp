@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/log.hpp"
+#include "support/captured_log.hpp"
 #include "vk/device.hpp"
 #include "vk/instance.hpp"
 #include "vk/memory.hpp"
@@ -20,28 +21,7 @@ namespace {
 
 using namespace crystals;
 
-// The log's lines in memory: validation messages are logged there, and counted in the report.
-class CapturedLog {
-  public:
-    CapturedLog() : file_(open_memstream(&text_, &size_)), log_(LogLevel::Warning, file_) {}
-    ~CapturedLog() {
-        std::fclose(file_);
-        std::free(text_);
-    }
-    CapturedLog(const CapturedLog&) = delete;
-    CapturedLog& operator=(const CapturedLog&) = delete;
-    const Log& log() const { return log_; }
-    std::string text() const {
-        std::fflush(file_);
-        return std::string(text_, size_);
-    }
-
-  private:
-    char* text_ = nullptr;
-    size_t size_ = 0;
-    std::FILE* file_;
-    Log log_;
-};
+using test::CapturedLog;
 
 struct Engine {
     explicit Engine(const Log& log)
