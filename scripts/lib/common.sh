@@ -35,7 +35,7 @@ CRYSTALS_RUN_PACKAGES=(
 CRYSTALS_TEST_PACKAGES=(
     vulkan-validationlayers                  # --validate, on in every test
     libtinyobjloader-dev                     # tests/assets/mesh_test (engine/scene reads OBJ itself)
-    zlib1g-dev                               # tests/app/cli_test: zlib streams of its PNGs
+    zlib1g-dev                               # tests/app/cli_assets_test: zlib streams of its PNGs
     libpng-dev                               # tests/io/png_readers_test: libpng reads our PNGs
     libgtest-dev                             # tests/
     xvfb xdotool                             # tests/window: an X server and its input
