@@ -20,6 +20,16 @@ VkResult copyOut(const std::vector<T>& items, uint32_t* count, T* out) {
     return n < items.size() ? VK_INCOMPLETE : VK_SUCCESS;
 }
 
+// What the driver lists through `call` (a Vulkan enumeration: the count, then the items).
+template <typename T, typename Call>
+VkResult driverList(std::vector<T>& items, Call&& call) {
+    uint32_t count = 0;
+    const VkResult r = call(&count, nullptr);
+    if (r != VK_SUCCESS) return r;
+    items.resize(count);
+    return call(&count, items.data());
+}
+
 }  // namespace
 
 VkResult GetPhysicalDeviceSurfaceSupportKHR(VkPhysicalDevice physical, uint32_t family,
@@ -61,11 +71,10 @@ VkResult GetPhysicalDeviceSurfaceFormatsKHR(VkPhysicalDevice physical, VkSurface
     const InstanceNext& n = instanceNext(key(physical));
     if (!emulates(physical) || profile().surface.formats.empty())
         return n.GetPhysicalDeviceSurfaceFormatsKHR(physical, surface, count, out);
-    uint32_t realCount = 0;
-    VkResult r = n.GetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &realCount, nullptr);
-    if (r != VK_SUCCESS) return r;
-    std::vector<VkSurfaceFormatKHR> real(realCount);
-    r = n.GetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &realCount, real.data());
+    std::vector<VkSurfaceFormatKHR> real;
+    const VkResult r = driverList(real, [&](uint32_t* c, VkSurfaceFormatKHR* items) {
+        return n.GetPhysicalDeviceSurfaceFormatsKHR(physical, surface, c, items);
+    });
     if (r != VK_SUCCESS) return r;
     std::vector<VkSurfaceFormatKHR> offered;
     for (const VkSurfaceFormatKHR& f : profile().surface.formats)
@@ -81,11 +90,10 @@ VkResult GetPhysicalDeviceSurfacePresentModesKHR(VkPhysicalDevice physical, VkSu
     const InstanceNext& n = instanceNext(key(physical));
     if (!emulates(physical) || profile().surface.presentModes.empty())
         return n.GetPhysicalDeviceSurfacePresentModesKHR(physical, surface, count, out);
-    uint32_t realCount = 0;
-    VkResult r = n.GetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &realCount, nullptr);
-    if (r != VK_SUCCESS) return r;
-    std::vector<VkPresentModeKHR> real(realCount);
-    r = n.GetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &realCount, real.data());
+    std::vector<VkPresentModeKHR> real;
+    const VkResult r = driverList(real, [&](uint32_t* c, VkPresentModeKHR* items) {
+        return n.GetPhysicalDeviceSurfacePresentModesKHR(physical, surface, c, items);
+    });
     if (r != VK_SUCCESS) return r;
     std::vector<VkPresentModeKHR> offered;
     for (VkPresentModeKHR m : profile().surface.presentModes)
