@@ -17,7 +17,6 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-
 namespace {
 
 struct Face {
