@@ -2,12 +2,12 @@
 // 60,000 frames at 64x36 (--effects none, no validation, to keep it quick); its stderr is a
 // pseudo-terminal, so that it prints its progress line ("frame K/N") after each frame, and
 // the test samples the child's /proc/PID/status RssAnon as each line arrives: the anonymous
-// memory at the last frame seen must be within 256 KiB of that at frame 2,000. (Sampling by
-// frame number rather than by time: the start-up, of unknown length, does not blur which frame
-// a sample is. Anonymous memory, not VmRSS: the program gives its code's pages back after the
-// first frame (app/shared/resident_pages), and code the run reaches later, its last frame's PNG
-// write among it, maps some again from the files: 0.8 MiB of VmRSS over this run that nothing
-// keeps.)
+// memory at the last frame seen (up to 1,000 frames before the end) must be within 256 KiB of
+// that at frame 2,000. (Sampling by frame number rather than by time: the start-up, of unknown
+// length, does not blur which frame a sample is. Anonymous memory, not VmRSS: the program gives
+// its code's pages back after the first frame (app/shared/resident_pages), and code the run
+// reaches later, its last frame's PNG write among it, maps some again from the files: 0.8 MiB
+// of VmRSS over this run that nothing keeps.)
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -28,6 +28,10 @@ namespace {
 
 constexpr long kFrames = 60000;
 constexpr long kBaselineFrame = 2000;
+// The samples end this many frames before the last: the last frame's PNG write allocates the
+// encoder's tables once (half a MiB of code pairs), which is not memory kept per frame, and a
+// sample is read a few frames after its line was written.
+constexpr long kEndFrames = 1000;
 constexpr long kAllowedGrowthKiB = 256;
 
 // RssAnon in KiB; nullopt once the process is gone (or a zombie).
@@ -83,6 +87,7 @@ TEST(ConstantMemory, LongHeadlessRunHoldsItsMemory) {
             baseFrame = k;
             baseKiB = *rss;
         }
+        if (k > kFrames - kEndFrames) continue;  // the last frame's PNG write, below
         lastFrame = k;
         lastKiB = *rss;
     }
