@@ -116,15 +116,17 @@ TEST_F(FrameRingTest, AFramesSemaphoresChainItToTheNext) {
 }
 
 TEST_F(FrameRingTest, TheRingGoesOnlyAfterItsFrames) {
-    const vk::Buffer written = word();
+    // A word per frame: frames in flight together never write the same memory.
+    std::vector<vk::Buffer> written;
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) written.push_back(word());
     {
         FrameRing ring(device_);
         for (uint32_t i = 0; i < kFramesInFlight; ++i) {
-            recordWrite(ring.begin(), written, 40 + i);
+            recordWrite(ring.begin(), written[i], 40 + i);
             ring.submit();
         }
     }  // its pools and fences destroyed: validation reports one still in use
-    EXPECT_EQ(read(written), 40 + kFramesInFlight - 1);
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) EXPECT_EQ(read(written[i]), 40 + i);
 }
 
 }  // namespace
