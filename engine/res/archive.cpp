@@ -20,7 +20,7 @@ Archive::~Archive() = default;
 
 Archive Archive::open(const std::filesystem::path& path, Check check) {
     Archive a;
-    a.bytes_ = a.storage_.emplace<Mapped>(std::make_unique<MappedFile>(path)).file->bytes();
+    a.bytes_ = a.storage_.emplace<Mapped>(Mapped{std::make_unique<MappedFile>(path)}).file->bytes();
     a.fileSize_ = a.bytes_.size();
     a.label_ = path.string();
     a.parse(check);
@@ -29,7 +29,7 @@ Archive Archive::open(const std::filesystem::path& path, Check check) {
 
 Archive Archive::read(const std::filesystem::path& path, std::uint64_t maxBytes, Check check) {
     Archive a;
-    a.bytes_ = a.storage_.emplace<Copied>(files::readRegularFile(path, maxBytes)).bytes;
+    a.bytes_ = a.storage_.emplace<Copied>(Copied{files::readRegularFile(path, maxBytes)}).bytes;
     a.fileSize_ = a.bytes_.size();
     a.label_ = path.string();
     a.parse(check);
@@ -40,8 +40,9 @@ Archive Archive::openTable(const std::filesystem::path& path, std::uint64_t tabl
                            Check check) {
     Archive a;
     std::uint64_t size = 0;
-    TableOnly& stored = a.storage_.emplace<TableOnly>(std::make_unique<files::FileDescriptor>(
-        files::openRegularFile(path, std::numeric_limits<std::uint64_t>::max(), size)));
+    TableOnly& stored =
+        a.storage_.emplace<TableOnly>(TableOnly{std::make_unique<files::FileDescriptor>(
+            files::openRegularFile(path, std::numeric_limits<std::uint64_t>::max(), size))});
     a.label_ = path.string();
     a.fileSize_ = size;
     stored.table = detail::readTable(stored.file->get(), a.label_, size, tableLimit);
