@@ -5,7 +5,6 @@ crystals_add_layer(cli
   SOURCES
     compare_options.cpp
     crystal_keys.cpp
-    frame_pattern.cpp
     option_parser.cpp
     option_rules.cpp
     option_values.cpp

@@ -4,9 +4,9 @@
 
 #include <optional>
 
-#include "cli/frame_pattern.hpp"
 #include "cli/usage_error.hpp"
 #include "files/descriptor_name.hpp"
+#include "files/frame_pattern.hpp"
 
 namespace crystals {
 namespace {
@@ -26,12 +26,12 @@ bool isExistingStream(const std::string& path) {
 
 OutputTarget patternTarget(const std::string& value, const std::string& option) {
     // One file per frame: none of them can be standard output or a descriptor.
-    if (value.starts_with("-") || files::namedDescriptor(framePath(value, 0)))
+    if (value.starts_with("-") || files::namedDescriptor(files::framePath(value, 0)))
         failExpected(option,
                      "a pattern naming files (- is standard output, for one PNG, not a "
                      "pattern)",
                      value);
-    if (outputExtension(value) != "png")
+    if (files::outputExtension(value) != "png")
         failExpected(option,
                      "a pattern ending in .png (one PNG per frame; a video is one file, named "
                      "without a %d conversion)",
@@ -43,18 +43,18 @@ OutputTarget patternTarget(const std::string& value, const std::string& option) 
 
 OutputTarget parseOutputTarget(std::string_view given, const std::string& option) {
     const std::string text(given);
-    if (!isValidOutput(text))
+    if (!files::isValidOutput(text))
         failExpected(option,
                      "a PNG path, or a pattern with exactly one integer conversion such as "
                      "frame-%04d.png (%% for a literal %)",
                      text);
-    if (isFramePattern(text)) return patternTarget(text, option);
+    if (files::isFramePattern(text)) return patternTarget(text, option);
     // Not a pattern: the name with each %% as the one % it stands for, as a pattern's files
     // have it ("f-%%.png" writes f-%.png).
-    const std::string value = framePath(text, 0);
+    const std::string value = files::framePath(text, 0);
     if (files::namedDescriptor(value))
         return {value == "-" ? OutputKind::StandardOutput : OutputKind::Descriptor, value};
-    const std::string extension = outputExtension(value);
+    const std::string extension = files::outputExtension(value);
     if (extension == "png") return {OutputKind::PngFile, value};
     if (const auto container = containerOf(extension))
         return {OutputKind::Video, value, *container};

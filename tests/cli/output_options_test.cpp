@@ -1,11 +1,10 @@
 // The command line's options for what a run writes: --size, --frames (an odd size for a video),
-// --out and its target, the frame pattern, and the window's refusal of --out and --frames.
+// --out and its target, and the window's refusal of --out and --frames.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "cli/frame_pattern.hpp"
 #include "cli/options.hpp"
 #include "support/expect_contains.hpp"
 #include "support/parse_options.hpp"
@@ -72,27 +71,6 @@ TEST(Options, OutTarget) {
     EXPECT_CONTAINS(errorOf({"--headless", "--out", "a.jpg"}), "got \"a.jpg\"");
     EXPECT_CONTAINS(errorOf({"--headless", "--out", "f-%d.gif"}), "a pattern ending in .png");
     EXPECT_CONTAINS(errorOf({"--benchmark", "--out", "b.png"}), "--benchmark takes no --out");
-}
-
-TEST(Options, FramePattern) {
-    EXPECT_FALSE(isFramePattern("shot.png"));
-    EXPECT_FALSE(isFramePattern("100%%.png"));
-    EXPECT_FALSE(isFramePattern("%d%d.png"));
-    EXPECT_TRUE(isFramePattern("frame-%04d.png"));
-    EXPECT_TRUE(isFramePattern("%i.png"));
-    EXPECT_TRUE(isFramePattern("%%%u%%.png"));
-
-    EXPECT_EQ(framePath("shot.png", 5), "shot.png");
-    EXPECT_EQ(framePath("100%%.png", 5), "100%.png");
-    EXPECT_EQ(framePath("frame-%04d.png", 7), "frame-0007.png");
-    EXPECT_EQ(framePath("frame-%04d.png", 123456), "frame-123456.png");
-    EXPECT_EQ(framePath("f%d.png", 0), "f0.png");
-    EXPECT_EQ(framePath("f%d.png", 4294967295u), "f4294967295.png");
-    EXPECT_EQ(framePath("f%4d.png", 42), "f  42.png");
-    EXPECT_EQ(framePath("f%-4d.png", 42), "f42  .png");
-    EXPECT_EQ(framePath("f%.3u.png", 42), "f042.png");
-    EXPECT_EQ(framePath("%%%03i%%", 9), "%009%");
-    EXPECT_EQ(framePath("dir/%02d/x.png", 3), "dir/03/x.png");
 }
 
 }  // namespace

@@ -11,10 +11,10 @@
 #include <thread>
 
 #include "app/headless/encoder_queue.hpp"
-#include "cli/frame_pattern.hpp"
 #include "cli/options.hpp"
 #include "core/log.hpp"
 #include "files/error.hpp"
+#include "files/frame_pattern.hpp"
 #include "files/read.hpp"
 #include "files/temporary_sweep.hpp"
 #include "io/png_check.hpp"
@@ -49,8 +49,8 @@ std::vector<Verdict> checkRange(const Options& o, unsigned threads) {
     std::atomic<uint32_t> next{0};
     const auto work = [&] {
         for (uint32_t i; (i = next++) < o.frameCount();)
-            verdicts[i] =
-                checkFrame(framePath(o.output().path, o.firstFrameNumber() + i), o.width, o.height);
+            verdicts[i] = checkFrame(files::framePath(o.output().path, o.firstFrameNumber() + i),
+                                     o.width, o.height);
     };
     std::vector<std::thread> pool;
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -62,7 +62,7 @@ std::vector<Verdict> checkRange(const Options& o, unsigned threads) {
 void removeStaleTemporaries(const Options& o, const Log& log) {
     std::vector<std::filesystem::path> destinations;
     for (uint32_t i = 0; i < o.frameCount(); ++i)
-        destinations.emplace_back(framePath(o.output().path, o.firstFrameNumber() + i));
+        destinations.emplace_back(files::framePath(o.output().path, o.firstFrameNumber() + i));
     const files::TemporarySweep sweep = files::sweepTemporaries(destinations);
     if (sweep.removed > 0)
         log.info("--skip-existing: removed " + std::to_string(sweep.removed) +
@@ -87,7 +87,7 @@ ExistingFrames::ExistingFrames(const Options& o, const Log& log) : first_(o.firs
         kept_[i] = v.exists && !v.problem;
         count_ += kept_[i] ? 1 : 0;
         if (v.problem)
-            log.warning(framePath(o.output().path, o.firstFrameNumber() + i) +
+            log.warning(files::framePath(o.output().path, o.firstFrameNumber() + i) +
                         " is not a complete frame (" + *v.problem + "): rendering it again");
     }
     log.normal("--skip-existing: kept " + std::to_string(count_) + " of " +

@@ -3,9 +3,9 @@
 #include <stdexcept>
 
 #include "app/shared/provenance.hpp"
-#include "cli/frame_pattern.hpp"
 #include "cli/option_wording.hpp"
 #include "core/log.hpp"
+#include "files/frame_pattern.hpp"
 #include "io/png.hpp"
 
 namespace crystals {
@@ -31,7 +31,7 @@ FrameOutput::Files FrameOutput::filesFor(const OutputTarget& target, std::option
                                          uint32_t firstFrame) {
     if (target.kind != OutputKind::PngPattern)
         return LastFrame{target.path, checkedFirst(target.path), frames};
-    checkedFirst(framePath(target.path, firstFrame));  // the others when they are written
+    checkedFirst(files::framePath(target.path, firstFrame));  // the others when they are written
     return EveryFrame{target.path};
 }
 
@@ -48,7 +48,7 @@ void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
         writePng(last->destination, width, height, rgba, bottomUp, text);
         log_->normal("wrote " + last->path);
     } else {
-        writePng(framePath(std::get<EveryFrame>(files_).pattern, frame), width, height, rgba,
+        writePng(files::framePath(std::get<EveryFrame>(files_).pattern, frame), width, height, rgba,
                  bottomUp, text);
     }
 }
@@ -58,7 +58,7 @@ void FrameOutput::writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
     const std::vector<PngTextField> text = frameFields(provenance_, frame, width, height);
     if (std::holds_alternative<LastFrame>(files_))  // the sequence's encoder threads only
         throw std::logic_error("FrameOutput::writeFiltered: not a pattern's output");
-    writeFilteredPng(framePath(std::get<EveryFrame>(files_).pattern, frame), width, height,
+    writeFilteredPng(files::framePath(std::get<EveryFrame>(files_).pattern, frame), width, height,
                      filtered, text);
 }
 

@@ -1,9 +1,9 @@
-#include "cli/frame_pattern.hpp"
+#include "files/frame_pattern.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace crystals {
+namespace files {
 namespace {
 
 // Where the conversion of a frame pattern lies; a valid --out has at most one.
@@ -118,4 +118,4 @@ bool isVideoPath(const std::string& out) {
     return ext == "mp4" || ext == "webm" || ext == "gif";
 }
 
-}  // namespace crystals
+}  // namespace files

@@ -1,13 +1,14 @@
-// --out names: a video (.mp4, .webm, .gif), one PNG path, or a printf-style pattern with one
-// integer conversion (%d, %04u,
-// %-5i ...) that numbers every frame; %% is a literal %.
+// The names of the files a run writes: a video (.mp4, .webm, .gif), one PNG path, or a
+// printf-style pattern with one integer conversion (%d, %04u, %-5i ...) that numbers every
+// frame; %% is a literal %. Beside files::Output, which writes them: the command line checks an
+// --out with it, the headless outputs name each frame's file with it.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-namespace crystals {
+namespace files {
 
 // True for a non-empty name with at most one integer conversion and no other % use.
 bool isValidOutput(std::string_view out);
@@ -20,4 +21,4 @@ std::string outputExtension(const std::string& out);
 // True for a name ending in .mp4, .webm or .gif (any case).
 bool isVideoPath(const std::string& out);
 
-}  // namespace crystals
+}  // namespace files
