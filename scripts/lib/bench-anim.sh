@@ -15,12 +15,11 @@
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
-build_dir=${1:?usage: bench-anim.sh BUILD_DIR}
-bin=$(built_program "bench-anim" "$build_dir" engine/crystals crystals)
 rounds=${ANIM_ROUNDS:-2}
 long=${ANIM_LONG_FRAMES:-6000}
 frames=${ANIM_FRAMES:-600}
 quarter=$((frames / 4))
+bin=$(benchmark_program bench-anim engine/crystals crystals "$@")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 scene=(--headless --size 1280x720 --effects blur --events "F@0,G@30,H@60" -l 3)

@@ -6,11 +6,10 @@
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
-build_dir=${1:?usage: bench-resgen.sh BUILD_DIR}
-resgen=$(built_program "bench-resgen" "$build_dir" resgen/resgen resgen)
 files=${RESGEN_BENCH_FILES:-1000}
 total=${RESGEN_BENCH_BYTES:-1073741824}
 runs=${RESGEN_BENCH_RUNS:-5}
+resgen=$(benchmark_program bench-resgen resgen/resgen resgen "$@")
 
 work=$(mktemp -d /tmp/resgen-bench.XXXXXX)
 cleanup() { rm -rf "$work"; }

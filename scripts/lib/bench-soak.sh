@@ -14,13 +14,12 @@
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/bench-common.sh"
 
-build_dir=${1:?usage: bench-soak.sh BUILD_DIR}
-bin=$(built_program "bench-soak" "$build_dir" engine/crystals crystals)
 headless_frames=${SOAK_HEADLESS_FRAMES:-6000}
 window_frames=${SOAK_WINDOW_FRAMES:-3000}
 resizes=${SOAK_RESIZES:-200}
 interval=${SOAK_INTERVAL:-0.2}
 warmup=${SOAK_WARMUP:-20}
+bin=$(benchmark_program bench-soak engine/crystals crystals "$@")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 scene=(--gpu llvmpipe --size 1280x720 --effects blur)  # the window logs its figures at level 1
