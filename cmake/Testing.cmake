@@ -1,13 +1,38 @@
-# crystals_add_gtest(NAME SOURCES src... [LIBS lib...] [LABELS label...] [ASAN])
-# One GoogleTest executable registered with ctest; ASAN also runs it under the sanitizers
-# (crystals_run_under_sanitizers).
+# crystals_add_gtest(NAME SOURCES src... [LIBS lib...] [LABELS label...] [RUNS program...]
+#                    [DEPENDS target...] [DEFINITIONS def...] [COST n] [TIMEOUT s]
+#                    [PROPERTIES prop value...] [ASAN])
+# One GoogleTest executable registered with ctest, run in its build folder. RUNS: programs of
+# the build that the test runs, each built first and named to it as <PROGRAM>_BIN (crystals:
+# CRYSTALS_BIN="$<TARGET_FILE:crystals>"); DEPENDS: other targets built first (a layer);
+# DEFINITIONS: its other compile definitions; COST, TIMEOUT, PROPERTIES: its ctest properties.
+# ASAN also runs it under the sanitizers (crystals_run_under_sanitizers).
 function(crystals_add_gtest name)
-  cmake_parse_arguments(ARG "ASAN" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "ASAN" "COST;TIMEOUT"
+                        "SOURCES;LIBS;LABELS;RUNS;DEPENDS;DEFINITIONS;PROPERTIES" ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "crystals_add_gtest(${name}): unexpected arguments: ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE crystals_options GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  foreach(program IN LISTS ARG_RUNS)
+    string(TOUPPER ${program} upper)
+    target_compile_definitions(${name} PRIVATE ${upper}_BIN="$<TARGET_FILE:${program}>")
+  endforeach()
+  if(ARG_DEFINITIONS)
+    target_compile_definitions(${name} PRIVATE ${ARG_DEFINITIONS})
+  endif()
+  if(ARG_RUNS OR ARG_DEPENDS)
+    add_dependencies(${name} ${ARG_RUNS} ${ARG_DEPENDS})
+  endif()
   add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" WORKING_DIRECTORY
-                                          ${CMAKE_CURRENT_BINARY_DIR})
+                                          ${CMAKE_CURRENT_BINARY_DIR} ${ARG_PROPERTIES})
+  if(DEFINED ARG_COST)
+    set_tests_properties(${name} PROPERTIES COST ${ARG_COST})
+  endif()
+  if(DEFINED ARG_TIMEOUT)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  endif()
   if(ARG_ASAN)
     crystals_run_under_sanitizers(${name} TESTS ${name})
   endif()

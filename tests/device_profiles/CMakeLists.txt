@@ -2,14 +2,13 @@
 add_subdirectory(layer)
 
 # The layer's own tests: direct Vulkan calls through it on lavapipe (layer_test.profile).
-add_executable(device_profiles_layer_test layer_test.cpp layer_memory_test.cpp layer_devices_test.cpp
-                                          layer_fixture.cpp)
+crystals_add_gtest(device_profiles_layer_test
+                   SOURCES layer_test.cpp layer_memory_test.cpp layer_devices_test.cpp
+                           layer_fixture.cpp
+                   LIBS Vulkan::Vulkan DEPENDS VkLayer_crystals_device_profile
+                   LABELS render)
 target_include_directories(device_profiles_layer_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(device_profiles_layer_test PRIVATE crystals_options Vulkan::Vulkan
-                                                         GTest::gtest GTest::gtest_main)
-add_dependencies(device_profiles_layer_test VkLayer_crystals_device_profile)
-add_test(NAME device_profiles_layer_test COMMAND device_profiles_layer_test --gtest_brief=1)
-set_tests_properties(device_profiles_layer_test PROPERTIES LABELS "render" ENVIRONMENT
+set_tests_properties(device_profiles_layer_test PROPERTIES ENVIRONMENT
   "XDG_DATA_HOME=${device_profile_layer_home};CRYSTALS_DEVICE_PROFILE=${CMAKE_CURRENT_SOURCE_DIR}/layer_test.profile")
 
 # The suite under each profile (profiles/*.profile): one ctest test per profile,
@@ -35,16 +34,11 @@ endforeach()
 # device_profile_program(NAME SOURCE): a test program that runs crystals under profiles of its
 # choosing (CRYSTALS_PROFILES), as ctest test NAME, label render.
 function(device_profile_program name source)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE crystals_test_process crystals_test_support GTest::gtest
-                                        GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    CRYSTALS_BIN="$<TARGET_FILE:crystals>"
-    CRYSTALS_PROFILES="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
-    CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}")
-  add_dependencies(${name} crystals VkLayer_crystals_device_profile)
-  add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
-  set_tests_properties(${name} PROPERTIES LABELS "render")
+  crystals_add_gtest(${name} SOURCES ${source} LIBS crystals_test_process crystals_test_support
+                     RUNS crystals DEPENDS VkLayer_crystals_device_profile
+                     DEFINITIONS CRYSTALS_PROFILES="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
+                                 CRYSTALS_PROFILE_LAYER_HOME="${device_profile_layer_home}"
+                     LABELS render)
 endfunction()
 
 # The pipeline cache under two emulated devices with different pipelineCacheUUIDs.

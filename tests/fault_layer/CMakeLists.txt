@@ -25,12 +25,8 @@ file(GENERATE OUTPUT ${fault_layer_home}/vulkan/implicit_layer.d/VkLayer_crystal
 }
 ]])
 
-add_executable(fault_test fault_test.cpp ../window/test_display.cpp)
-target_link_libraries(fault_test PRIVATE crystals_options crystals_test_process crystals_test_support
-                                         GTest::gtest GTest::gtest_main)
-target_compile_definitions(fault_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>"
-                                              CRYSTALS_FAULT_LAYER_HOME="${fault_layer_home}")
-add_dependencies(fault_test crystals VkLayer_crystals_fault)
-add_test(NAME fault_test COMMAND fault_test --gtest_brief=1)
-set_tests_properties(fault_test PROPERTIES LABELS "render;window" WORKING_DIRECTORY
-                                            ${CMAKE_CURRENT_BINARY_DIR})
+crystals_add_gtest(fault_test SOURCES fault_test.cpp ../window/test_display.cpp
+                   LIBS crystals_test_process crystals_test_support
+                   RUNS crystals DEPENDS VkLayer_crystals_fault
+                   DEFINITIONS CRYSTALS_FAULT_LAYER_HOME="${fault_layer_home}"
+                   LABELS render window)

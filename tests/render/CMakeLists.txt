@@ -22,25 +22,13 @@ crystals_add_gtest(render_unit_test
                            sky_cache_test.cpp
                    LIBS crystals_render ASAN)
 
-add_executable(render_effects_test effects_test.cpp headless_run.cpp)
-target_link_libraries(render_effects_test PRIVATE crystals_options crystals_test_support
-                                                  crystals_test_process GTest::gtest GTest::gtest_main)
-target_compile_definitions(render_effects_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
-add_dependencies(render_effects_test crystals)
-add_test(NAME render_effects_test COMMAND render_effects_test --gtest_brief=1)
-set_tests_properties(render_effects_test PROPERTIES LABELS render WORKING_DIRECTORY
-                                                    ${CMAKE_CURRENT_BINARY_DIR})
-crystals_run_under_sanitizers(render_effects_test TESTS render_effects_test)
+crystals_add_gtest(render_effects_test SOURCES effects_test.cpp headless_run.cpp
+                   LIBS crystals_test_support crystals_test_process RUNS crystals LABELS render ASAN)
 
 # A long headless run's resident memory, sampled from /proc while it runs.
-add_executable(render_memory_test constant_memory_test.cpp)
-target_link_libraries(render_memory_test PRIVATE crystals_options crystals_test_support
-                                                 crystals_test_process GTest::gtest GTest::gtest_main)
-target_compile_definitions(render_memory_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
-add_dependencies(render_memory_test crystals)
-add_test(NAME render_memory_test COMMAND render_memory_test --gtest_brief=1)
-set_tests_properties(render_memory_test PROPERTIES COST 20 LABELS render TIMEOUT 300 WORKING_DIRECTORY
-                                                   ${CMAKE_CURRENT_BINARY_DIR})
+crystals_add_gtest(render_memory_test SOURCES constant_memory_test.cpp
+                   LIBS crystals_test_support crystals_test_process RUNS crystals
+                   LABELS render COST 20 TIMEOUT 300)
 
 # The frames in flight on lavapipe, under the validation layer (engine/render/frame_ring).
 # Not under ASAN: the drivers are not built for it.

@@ -56,26 +56,14 @@ set_tests_properties(window_x11_shm_test PROPERTIES LABELS "window;render" TIMEO
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
 
 # A minimised window needs a window manager: twm on a private Xvfb.
-add_executable(window_minimise_test minimise_test.cpp managed_display.cpp test_display.cpp)
-target_link_libraries(window_minimise_test PRIVATE crystals_options crystals_test_process
-                                                   GTest::gtest_main X11::X11)
-target_compile_definitions(window_minimise_test PRIVATE CRYSTALS_BIN="$<TARGET_FILE:crystals>")
-add_dependencies(window_minimise_test crystals)
-add_test(NAME window_minimise_test COMMAND window_minimise_test --gtest_brief=1)
-set_tests_properties(window_minimise_test PROPERTIES LABELS "window;render" TIMEOUT 300
-                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+crystals_add_gtest(window_minimise_test SOURCES minimise_test.cpp managed_display.cpp test_display.cpp
+                   LIBS crystals_test_process X11::X11 RUNS crystals
+                   LABELS window render TIMEOUT 300 PROPERTIES RUN_SERIAL TRUE)
 
 # The overlay's panel at a content scale of 2 (Xft.dpi on a private Xvfb) and after a resize.
-add_executable(window_overlay_scale_test overlay_scale_test.cpp test_display.cpp)
-target_link_libraries(window_overlay_scale_test PRIVATE crystals_options crystals_test_support
-                                                        crystals_test_process GTest::gtest_main)
-target_compile_definitions(window_overlay_scale_test PRIVATE
-                           CRYSTALS_BIN="$<TARGET_FILE:crystals>"
-                           X11_RESOURCES_BIN="$<TARGET_FILE:x11_resources>")
-add_dependencies(window_overlay_scale_test crystals x11_resources)
-add_test(NAME window_overlay_scale_test COMMAND window_overlay_scale_test --gtest_brief=1)
-set_tests_properties(window_overlay_scale_test PROPERTIES LABELS "window;render" TIMEOUT 300
-                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
+crystals_add_gtest(window_overlay_scale_test SOURCES overlay_scale_test.cpp test_display.cpp
+                   LIBS crystals_test_support crystals_test_process RUNS crystals x11_resources
+                   LABELS window render TIMEOUT 300 PROPERTIES RUN_SERIAL TRUE)
 
 # Under the sanitizers too (preset sanitize, label asan): every window test, with the allowance
 # of tests/support/sanitizer_allowance.hpp for exits and a paused window's CPU.
