@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "core/non_copyable.hpp"
 #include "render/frame_ring.hpp"
 #include "render/renderer.hpp"
 #include "render/screenshot_pixels.hpp"
@@ -16,13 +17,11 @@
 
 namespace crystals {
 
-class PresentFrames {
+class PresentFrames : NonMovable {
   public:
     // `swapchain` is made already (recreate() succeeded once). Destroyed, it waits for the
     // frames still in flight.
     PresentFrames(const vk::Device& device, vk::Swapchain& swapchain);
-    PresentFrames(const PresentFrames&) = delete;
-    PresentFrames& operator=(const PresentFrames&) = delete;
 
     enum class Status {
         Presented,

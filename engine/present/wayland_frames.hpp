@@ -12,6 +12,8 @@
 #include <optional>
 #include <string>
 
+#include "core/non_copyable.hpp"
+
 struct GLFWwindow;
 struct wl_callback;
 struct wl_display;
@@ -19,7 +21,7 @@ struct wl_surface;
 
 namespace crystals {
 
-class WaylandFrames {
+class WaylandFrames : NonMovable {
   public:
     // Seconds without a frame callback after a presented frame before the surface counts as
     // not shown: many refreshes, so a busy compositor does not pause a visible window.
@@ -27,8 +29,6 @@ class WaylandFrames {
 
     explicit WaylandFrames(GLFWwindow* window);
     ~WaylandFrames();
-    WaylandFrames(const WaylandFrames&) = delete;
-    WaylandFrames& operator=(const WaylandFrames&) = delete;
 
     // Before a frame is presented: asks for a callback when the compositor next shows the
     // surface, unless one is pending (the request goes with the swapchain's next commit).

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/options.hpp"
+#include "core/non_copyable.hpp"
 #include "present/present_frames.hpp"
 #include "vk/swapchain.hpp"
 #include "window/window.hpp"
@@ -16,13 +17,11 @@ namespace crystals {
 
 class Log;
 
-class WindowOutput {
+class WindowOutput : NonMovable {
   public:
     WindowOutput(const Options& o, const vk::GpuInfo& gpu, const vk::Device& device,
                  const Surface& surface, const Window& window, const Log& log);
     ~WindowOutput();
-    WindowOutput(const WindowOutput&) = delete;
-    WindowOutput& operator=(const WindowOutput&) = delete;
 
     // The size frames are drawn at; the renderer is made for it.
     VkExtent2D extent() const;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/non_copyable.hpp"
 #include "present/x11_handles.hpp"
 
 struct GLFWwindow;
@@ -28,7 +29,7 @@ class X11ShmImages;
 // puts whole frames); false on other X servers and other window systems.
 bool x11ServerLacksDri3(GLFWwindow* window);
 
-class X11ImagePresenter {
+class X11ImagePresenter : NonMovable {
   public:
     // Throws crystals::Error saying why when the window is not an X11 window or its visual is
     // not TrueColor with 8-bit channels in 32-bit pixels. Puts through shared memory unless
@@ -37,8 +38,6 @@ class X11ImagePresenter {
     // level in `log` (kept: said again if shared memory fails later, when XPutImage takes over).
     X11ImagePresenter(GLFWwindow* window, const Log& log, std::string plainBecause = {});
     ~X11ImagePresenter();
-    X11ImagePresenter(const X11ImagePresenter&) = delete;
-    X11ImagePresenter& operator=(const X11ImagePresenter&) = delete;
 
     // Puts one frame of width x height RGBA pixels, rows bottom-up (GL order; see
     // render/gl_conventions.hpp), at the window's top left; returns once it is sent.

@@ -12,6 +12,7 @@
 
 #include "core/errno_text.hpp"
 #include "core/error.hpp"
+#include "core/non_copyable.hpp"
 #include "present/x11_pixels.hpp"
 
 namespace crystals {
@@ -20,7 +21,7 @@ namespace {
 // X errors of one connection caught between construction and end() (XShmAttach's, which
 // Xlib's default handler would turn into an exit); other connections' go to the handler
 // that was set before.
-class ErrorTrap {
+class ErrorTrap : NonMovable {
   public:
     explicit ErrorTrap(Display* display) {
         XSync(display, False);
@@ -29,8 +30,6 @@ class ErrorTrap {
         previous_ = XSetErrorHandler(handler);
     }
     ~ErrorTrap() { end(); }
-    ErrorTrap(const ErrorTrap&) = delete;
-    ErrorTrap& operator=(const ErrorTrap&) = delete;
     // The first error's text, empty when none came.
     std::string end() {
         if (!display_) return {};
@@ -59,12 +58,10 @@ class ErrorTrap {
 
 // The segment's id, removed (IPC_RMID) when this goes: once the server has attached it, the
 // kernel frees the memory when both sides detach, even if this process crashes.
-class SegmentRemoval {
+class SegmentRemoval : NonMovable {
   public:
     explicit SegmentRemoval(int id) : id_(id) {}
     ~SegmentRemoval() { shmctl(id_, IPC_RMID, nullptr); }
-    SegmentRemoval(const SegmentRemoval&) = delete;
-    SegmentRemoval& operator=(const SegmentRemoval&) = delete;
 
   private:
     int id_;
@@ -85,7 +82,7 @@ struct ServerDetacher {
 
 // One shared-memory image, attached by the server; its id removed as soon as the server has
 // attached it.
-class X11ShmImages::Segment {
+class X11ShmImages::Segment : NonMovable {
   public:
     // Throws crystals::Error naming the call that failed.
     Segment(Display* display, Visual* visual, int depth, uint32_t width, uint32_t height) {
@@ -117,8 +114,6 @@ class X11ShmImages::Segment {
             size_t(image_->bytes_per_line) != size_t(width) * 4)
             throw Error("XShmCreateImage gave no image of 32-bit pixels in unpadded rows");
     }
-    Segment(const Segment&) = delete;
-    Segment& operator=(const Segment&) = delete;
 
     XImage* image() const { return image_.get(); }
     ShmSeg id() const { return info_.shmseg; }

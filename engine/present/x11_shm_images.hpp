@@ -12,11 +12,12 @@
 #include <span>
 #include <string>
 
+#include "core/non_copyable.hpp"
 #include "present/x11_handles.hpp"
 
 namespace crystals {
 
-class X11ShmImages {
+class X11ShmImages : NonMovable {
   public:
     struct Target {
         const char* displayName;  // DisplayString of the window's connection
@@ -30,8 +31,6 @@ class X11ShmImages {
     // shmget, shmat or XShmAttach (a one-pixel segment is attached and dropped to find out).
     explicit X11ShmImages(const Target& target);
     ~X11ShmImages();
-    X11ShmImages(const X11ShmImages&) = delete;
-    X11ShmImages& operator=(const X11ShmImages&) = delete;
 
     // Converts and puts one frame (present/x11_pixels.hpp). Throws crystals::Error, naming the
     // call, when new segments for a new size cannot be made (none is then held).

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/non_copyable.hpp"
 
 namespace files {
 class FileDescriptor;
@@ -40,7 +41,8 @@ struct EntryTable;
 // The largest entry table (with the header) openTable() reads into memory.
 inline constexpr std::uint64_t maxTableBytes = 16ull << 20;
 
-class Archive {  // move-only; read-only views into a mapping or into caller memory
+class Archive
+    : crystals::NonCopyable {  // move-only; read-only views into a mapping or into caller memory
   public:
     // What open() and view() check before returning. The structure (every field, every bound)
     // is always checked, and so is the table checksum when the archive has one; `full` also
@@ -65,8 +67,6 @@ class Archive {  // move-only; read-only views into a mapping or into caller mem
 
     Archive(Archive&&) noexcept;
     Archive& operator=(Archive&&) noexcept;
-    Archive(const Archive&) = delete;
-    Archive& operator=(const Archive&) = delete;
     ~Archive();
 
     std::span<const EntryView> entries() const { return entries_; }  // user entries, table order

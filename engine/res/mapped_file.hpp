@@ -6,17 +6,16 @@
 #include <filesystem>
 #include <span>
 
+#include "core/non_copyable.hpp"
 #include "files/descriptor.hpp"
 
 namespace res {
 
-class MappedFile {
+class MappedFile : crystals::NonCopyable {
   public:
     explicit MappedFile(const std::filesystem::path& path);  // throws res::Error
     MappedFile(MappedFile&& other) noexcept;
     MappedFile& operator=(MappedFile&& other) noexcept;
-    MappedFile(const MappedFile&) = delete;
-    MappedFile& operator=(const MappedFile&) = delete;
     ~MappedFile();
 
     std::span<const std::byte> bytes() const { return {data_, size_}; }

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <vector>
 
+#include "core/non_copyable.hpp"
 #include "vk/loader.hpp"
 
 namespace crystals::vk {
@@ -25,13 +26,11 @@ enum class ResourceKind { Buffer, Image };
 // A range of a block, owned: given back to its block when destroyed or replaced (destroy the
 // resource bound to it first). An empty block is freed, but for one kept per memory type and
 // kind, which the next resource (a target recreated on resize) reuses.
-class Allocation {
+class Allocation : NonCopyable {
   public:
     Allocation() = default;
     Allocation(Allocation&& other) noexcept;
     Allocation& operator=(Allocation&& other) noexcept;
-    Allocation(const Allocation&) = delete;
-    Allocation& operator=(const Allocation&) = delete;
     ~Allocation() { reset(); }
 
     void reset() noexcept;
@@ -53,13 +52,11 @@ class Allocation {
     VkDeviceSize size_ = 0;
 };
 
-class Allocator {
+class Allocator : NonMovable {
   public:
     // `processMemory`: the device's memory is the process's own (a CPU device).
     Allocator(VkDevice device, const VkPhysicalDeviceMemoryProperties& memory,
               const VkPhysicalDeviceLimits& limits, bool processMemory);
-    Allocator(const Allocator&) = delete;
-    Allocator& operator=(const Allocator&) = delete;
     ~Allocator();
 
     // `requirements.size` bytes of memory type `type` at the required alignment.

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/non_copyable.hpp"
 #include "vk/allocator.hpp"
 #include "vk/handle.hpp"
 #include "vk/physical_device.hpp"
@@ -19,7 +20,7 @@ class Log;
 
 namespace crystals::vk {
 
-class Device {
+class Device : NonMovable {
   public:
     // `surface` may be VK_NULL_HANDLE (headless): then no swapchain extension is enabled.
     // `log` outlives the device: failures in destructors, which must not throw, go there.
@@ -27,8 +28,6 @@ class Device {
     // (empty: an empty cache); nullopt: no cache.
     Device(const GpuInfo& gpu, VkSurfaceKHR surface, const Log& log,
            std::optional<std::span<const std::byte>> pipelineCache = std::nullopt);
-    Device(const Device&) = delete;
-    Device& operator=(const Device&) = delete;
 
     VkDevice get() const { return device_; }
     operator VkDevice() const { return device_; }  // NOLINT

@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "core/non_copyable.hpp"
 #include "vk/loader.hpp"
 
 namespace crystals::vk {
@@ -13,7 +14,7 @@ namespace crystals::vk {
 // Owns `Handle` and what releasing it needs (`Parent`: the device it came from, say), and
 // releases it with `Release(parent, handle)` when it is reset, replaced or destroyed.
 template <typename Handle, typename Parent, auto Release>
-class Unique {
+class Unique : NonCopyable {
   public:
     Unique() = default;
     Unique(Parent parent, Handle handle) : parent_(parent), handle_(handle) {}
@@ -29,8 +30,6 @@ class Unique {
         }
         return *this;
     }
-    Unique(const Unique&) = delete;
-    Unique& operator=(const Unique&) = delete;
     ~Unique() { reset(); }
 
     void reset() noexcept {

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/non_copyable.hpp"
 #include "vk/check.hpp"
 #include "vk/validation_allowlist.hpp"
 
@@ -119,7 +120,7 @@ void requestValidation(const std::vector<VkExtensionProperties>& available,
 // synchronization validation (hazards between commands) and best practices (docs/validation.md
 // lists the warnings allowed, and why), then the messenger, so that instance creation and
 // destruction are validated too. Filled in place: the chain points into it.
-struct ValidationChain {
+struct ValidationChain : NonMovable {
     VkDebugUtilsMessengerCreateInfoEXT messenger;
     VkValidationFeatureEnableEXT enables[2] = {
         VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT,
@@ -134,8 +135,6 @@ struct ValidationChain {
 #endif
 
     explicit ValidationChain(const VkDebugUtilsMessengerCreateInfoEXT& info) : messenger(info) {}
-    ValidationChain(const ValidationChain&) = delete;
-    ValidationChain& operator=(const ValidationChain&) = delete;
 
     // The chain's head for `request`.
     const void* head(const InstanceRequest& request) {

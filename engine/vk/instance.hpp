@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/non_copyable.hpp"
 #include "vk/handle.hpp"
 
 namespace crystals {
@@ -33,12 +34,10 @@ struct ValidationReport {
     uint32_t messages = 0;  // warnings and errors
 };
 
-class Instance {
+class Instance : NonMovable {
   public:
     // Throws ValidationUnavailable when `config.validation` cannot be honoured.
     Instance(const InstanceConfig& config, const Log& log, ValidationReport& report);
-    Instance(const Instance&) = delete;
-    Instance& operator=(const Instance&) = delete;
 
     VkInstance get() const { return instance_; }
     operator VkInstance() const { return instance_; }  // NOLINT

@@ -6,17 +6,16 @@
 #include <map>
 #include <optional>
 
+#include "core/non_copyable.hpp"
 #include "vk/handle.hpp"
 
 namespace crystals::vk {
 
-class MemoryBlock {
+class MemoryBlock : NonMovable {
   public:
     // Allocates `size` bytes of memory type `type`, mapped for good when `map` (a host-visible
     // type: every resource placed in it finds its bytes at mapped() + offset).
     MemoryBlock(VkDevice device, uint32_t type, VkDeviceSize size, bool map);
-    MemoryBlock(const MemoryBlock&) = delete;
-    MemoryBlock& operator=(const MemoryBlock&) = delete;
 
     // The offset of `size` free bytes aligned to `alignment` (a power of two), now taken;
     // nullopt when no free range holds them.

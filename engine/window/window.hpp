@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/non_copyable.hpp"
 #include "vk/handle.hpp"
 
 struct GLFWwindow;
@@ -21,12 +22,10 @@ class NoWindowError : public Error {
 };
 
 // glfwInit and glfwTerminate. Throws NoWindowError naming GLFW's own reason.
-class GlfwLibrary {
+class GlfwLibrary : NonMovable {
   public:
     GlfwLibrary();
     ~GlfwLibrary();
-    GlfwLibrary(const GlfwLibrary&) = delete;
-    GlfwLibrary& operator=(const GlfwLibrary&) = delete;
 
     // The instance extensions a window surface needs on this platform (X11 or Wayland).
     std::vector<std::string> surfaceExtensions() const;
@@ -38,12 +37,10 @@ struct WindowConfig {
     bool fullscreen = false;
 };
 
-class Window {
+class Window : NonMovable {
   public:
     Window(const GlfwLibrary& glfw, const WindowConfig& config);
     ~Window();
-    Window(const Window&) = delete;
-    Window& operator=(const Window&) = delete;
 
     GLFWwindow* handle() const { return window_; }
     // Pixels of the framebuffer; 0x0 while minimised.

@@ -2,10 +2,11 @@
 add_subdirectory(layer)
 
 # The layer's own tests: direct Vulkan calls through it on lavapipe (layer_test.profile).
+# crystals_core: layer_fixture.hpp's NonMovable.
 crystals_add_gtest(device_profiles_layer_test
                    SOURCES layer_test.cpp layer_memory_test.cpp layer_devices_test.cpp
                            layer_fixture.cpp
-                   LIBS Vulkan::Vulkan DEPENDS VkLayer_crystals_device_profile
+                   LIBS Vulkan::Vulkan crystals_core DEPENDS VkLayer_crystals_device_profile
                    LABELS render)
 target_include_directories(device_profiles_layer_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 set_tests_properties(device_profiles_layer_test PROPERTIES ENVIRONMENT

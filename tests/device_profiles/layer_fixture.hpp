@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "core/non_copyable.hpp"
+
 namespace crystals::test {
 
-struct LayerInstance {
+struct LayerInstance : NonMovable {
     explicit LayerInstance(bool validation);
     ~LayerInstance();
-    LayerInstance(const LayerInstance&) = delete;
-    LayerInstance& operator=(const LayerInstance&) = delete;
 
     VkInstance instance = VK_NULL_HANDLE;
     VkPhysicalDevice physical = VK_NULL_HANDLE;

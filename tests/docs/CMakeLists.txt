@@ -9,10 +9,11 @@ crystals_add_gtest(docs_extractor_test SOURCES extractor_test.cpp LIBS crystals_
                    LABELS docs ASAN)
 
 # readme_assets_test: docs/usage.md's --assets table against what --export-assets writes.
+# crystals_core: test_display.hpp's NonMovable.
 crystals_add_gtest(docs_examples_test
                    SOURCES examples_test.cpp readme_assets_test.cpp
                            ${PROJECT_SOURCE_DIR}/tests/window/test_display.cpp
-                   LIBS crystals_doc_examples crystals_test_process
+                   LIBS crystals_doc_examples crystals_test_process crystals_core
                    RUNS crystals resgen
                    DEFINITIONS CRYSTALS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                RESREAD_BIN="$<TARGET_FILE_DIR:resgen>/resread"

@@ -13,16 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "core/non_copyable.hpp"
+
 namespace crystals::test {
 
 // A process started in the foreground, stopped (SIGTERM, then SIGKILL) and reaped by its PID.
-class Daemon {
+class Daemon : NonMovable {
   public:
     Daemon(std::string name, const std::vector<std::string>& argv,
            const std::map<std::string, std::optional<std::string>>& env, std::filesystem::path log);
     ~Daemon();
-    Daemon(const Daemon&) = delete;
-    Daemon& operator=(const Daemon&) = delete;
 
     // False once it has exited (it is reaped then).
     bool running();
@@ -35,7 +35,7 @@ class Daemon {
     pid_t pid_ = -1;
 };
 
-class OneNodeSlurm {
+class OneNodeSlurm : NonMovable {
   public:
     // Starts munged, slurmctld and slurmd in `folder` (an existing folder, which it makes
     // searchable by all for munged: 0711) and waits for the node to be idle.
@@ -44,8 +44,6 @@ class OneNodeSlurm {
     explicit OneNodeSlurm(const std::filesystem::path& folder);
     // Cancels what is left of the jobs, then stops slurmd, slurmctld and munged.
     ~OneNodeSlurm();
-    OneNodeSlurm(const OneNodeSlurm&) = delete;
-    OneNodeSlurm& operator=(const OneNodeSlurm&) = delete;
 
     const std::string& skipReason() const { return skip_; }
     const std::string& failure() const { return failure_; }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "core/non_copyable.hpp"
 #include "window/test_display.hpp"
 
 namespace crystals::test {
@@ -21,12 +22,10 @@ struct WestonConfig {
     bool outputs = true;  // false: no output at all, so no surface gets frame callbacks
 };
 
-class WestonSession {
+class WestonSession : NonMovable {
   public:
     WestonSession(const std::filesystem::path& dir, const WestonConfig& config = {});
     ~WestonSession();
-    WestonSession(const WestonSession&) = delete;
-    WestonSession& operator=(const WestonSession&) = delete;
 
     // Empty once Weston runs; else why it did not start.
     const std::string& skipReason() const { return skipReason_; }

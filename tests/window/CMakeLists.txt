@@ -56,8 +56,9 @@ set_tests_properties(window_x11_shm_test PROPERTIES LABELS "window;render" TIMEO
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RUN_SERIAL TRUE)
 
 # A minimised window needs a window manager: twm on a private Xvfb.
+# crystals_core: managed_display.hpp's NonMovable.
 crystals_add_gtest(window_minimise_test SOURCES minimise_test.cpp managed_display.cpp test_display.cpp
-                   LIBS crystals_test_process X11::X11 RUNS crystals
+                   LIBS crystals_test_process X11::X11 crystals_core RUNS crystals
                    LABELS window render TIMEOUT 300 PROPERTIES RUN_SERIAL TRUE)
 
 # The overlay's panel at a content scale of 2 (Xft.dpi on a private Xvfb) and after a resize.

@@ -5,18 +5,17 @@
 #include <filesystem>
 #include <string>
 
+#include "core/non_copyable.hpp"
 #include "test_display.hpp"
 
 namespace crystals::test {
 
-class ManagedDisplay {
+class ManagedDisplay : NonMovable {
   public:
     // Starts Xvfb and twm (configuration written into `dir`) and waits until twm manages the
     // screen. Throws std::runtime_error naming what failed.
     explicit ManagedDisplay(const std::filesystem::path& dir);
     ~ManagedDisplay();
-    ManagedDisplay(const ManagedDisplay&) = delete;
-    ManagedDisplay& operator=(const ManagedDisplay&) = delete;
     const std::string& name() const { return xvfb_.name; }
 
   private:

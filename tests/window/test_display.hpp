@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "core/non_copyable.hpp"
+
 namespace crystals::test {
 
 struct PrivateXvfb {
@@ -17,12 +19,10 @@ PrivateXvfb startXvfb();
 
 // A display for the tests: $DISPLAY when set, else a private Xvfb started on a free number
 // (stopped by the destructor).
-class TestDisplay {
+class TestDisplay : NonMovable {
   public:
     TestDisplay();
     ~TestDisplay();
-    TestDisplay(const TestDisplay&) = delete;
-    TestDisplay& operator=(const TestDisplay&) = delete;
     const std::string& name() const { return name_; }
 
   private:

@@ -11,17 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "core/non_copyable.hpp"
+
 namespace crystals {
 
-class EncoderProcess {
+class EncoderProcess : NonMovable {
   public:
     // Starts argv[0] (a path) in a process group of its own, standard output to /dev/null.
     // Throws crystals::Error naming the program.
     explicit EncoderProcess(const std::vector<std::string>& argv);
     // Unless finished: stop().
     ~EncoderProcess();
-    EncoderProcess(const EncoderProcess&) = delete;
-    EncoderProcess& operator=(const EncoderProcess&) = delete;
 
     // Writes all of `bytes`; 0, or the errno when the child stopped reading (EPIPE: it
     // ended). Throws Interrupted on SIGINT or SIGTERM.

@@ -15,6 +15,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/non_copyable.hpp"
+
 namespace crystals {
 
 struct QueuedFrame {
@@ -22,7 +24,7 @@ struct QueuedFrame {
     std::vector<uint8_t> bytes;  // the pixels pushed, or what the queue's Prepare made of them
 };
 
-class EncoderQueue {
+class EncoderQueue : NonMovable {
   public:
     using Encode = std::function<void(const QueuedFrame&)>;
     // What push() keeps of the pixels, made on the pushing thread into a buffer of the queue
@@ -37,8 +39,6 @@ class EncoderQueue {
                  Priority priority = Priority::Normal, Prepare prepare = nullptr);
     // Discards the frames still waiting, lets the threads finish the one in hand, joins them.
     ~EncoderQueue();
-    EncoderQueue(const EncoderQueue&) = delete;
-    EncoderQueue& operator=(const EncoderQueue&) = delete;
 
     // Queues a copy of `rgba` (or what Prepare makes of it); waits while the queue is full.
     // Rethrows the first encoder error, or what Prepare throws.

@@ -13,18 +13,17 @@
 
 #include "app/headless/progress_line.hpp"
 #include "cli/progress_option.hpp"
+#include "core/non_copyable.hpp"
 
 namespace crystals {
 
 class SequenceOutput;
 
-class Progress {
+class Progress : NonMovable {
   public:
     Progress(uint32_t total, std::optional<ProgressPeriod> period);
     // Not closed by end() or stop(): an error ends the run, the closing line says "failed".
     ~Progress();
-    Progress(const Progress&) = delete;
-    Progress& operator=(const Progress&) = delete;
 
     // `done` frames of the range passed (drawn or kept); the encoders hold `encoding`.
     void update(uint32_t done, size_t encoding);

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "core/non_copyable.hpp"
 #include "io/png_text.hpp"
 
 namespace crystals {
@@ -16,14 +17,12 @@ namespace crystals {
 class Log;
 struct Options;
 
-class SequenceOutput {
+class SequenceOutput : NonMovable {
   public:
     // Fails (crystals::Error) before any rendering when the output cannot be written or
     // ffmpeg is missing.
     SequenceOutput(const Options& o, const Log& log);
     ~SequenceOutput();
-    SequenceOutput(const SequenceOutput&) = delete;
-    SequenceOutput& operator=(const SequenceOutput&) = delete;
 
     // What drew the frames (app/shared/provenance.hpp), before the first take(); a video has none.
     void setProvenance(std::vector<PngTextField> fields);

@@ -13,6 +13,7 @@
 
 #include "app/headless/encoder_process.hpp"
 #include "cli/output_target.hpp"
+#include "core/non_copyable.hpp"
 
 namespace files {
 class Output;
@@ -20,15 +21,13 @@ class Output;
 
 namespace crystals {
 
-class VideoOutput {
+class VideoOutput : NonMovable {
   public:
     // Starts ffmpeg; throws crystals::Error naming the Debian package when it is not in PATH,
     // and for a destination that cannot be written. mp4 and webm need an even width and height.
     VideoOutput(const std::string& path, VideoContainer container, uint32_t width, uint32_t height);
     // Unless finished: ffmpeg stopped, the temporary removed.
     ~VideoOutput();
-    VideoOutput(const VideoOutput&) = delete;
-    VideoOutput& operator=(const VideoOutput&) = delete;
 
     // One frame, rows bottom-up (GL order). Throws crystals::Error quoting ffmpeg when it
     // ended, Interrupted when a signal came while ffmpeg did not read.

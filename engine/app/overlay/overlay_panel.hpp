@@ -14,6 +14,7 @@
 #include "app/overlay/overlay_data.hpp"
 #include "app/overlay/overlay_font.hpp"
 #include "app/overlay/overlay_text_runs.hpp"
+#include "core/non_copyable.hpp"
 #include "render/overlay_frame.hpp"
 #include "render/programs/chain_edit.hpp"
 
@@ -50,12 +51,10 @@ struct PanelControl {
     glm::vec2 min, max;
 };
 
-class OverlayPanel {
+class OverlayPanel : NonMovable {
   public:
     OverlayPanel();
     ~OverlayPanel();
-    OverlayPanel(const OverlayPanel&) = delete;
-    OverlayPanel& operator=(const OverlayPanel&) = delete;
 
     // The font atlas for the renderer (RendererConfig::overlayAtlas).
     const OverlayAtlas& atlas() const { return font_.atlas; }

@@ -7,16 +7,15 @@
 #pragma once
 
 #include "core/interrupt_flag.hpp"  // interruptReceived(), Interrupted
+#include "core/non_copyable.hpp"
 
 namespace crystals {
 
-class InterruptWatch {
+class InterruptWatch : NonMovable {
   public:
     // Installs the handlers; the destructor restores the previous ones.
     InterruptWatch();
     ~InterruptWatch();
-    InterruptWatch(const InterruptWatch&) = delete;
-    InterruptWatch& operator=(const InterruptWatch&) = delete;
 
     // The signal received since construction, or 0.
     int received() const;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/log.hpp"
+#include "core/non_copyable.hpp"
 #include "vk/device.hpp"
 
 namespace crystals {
@@ -57,12 +58,10 @@ class PipelineCacheFile {
 
 // Saves `file` from `device` when it goes out of scope, unless an exception is on its way: a
 // run that ended, by its end or by a signal, keeps what it compiled. Made after the device.
-class PipelineCacheSave {
+class PipelineCacheSave : NonMovable {
   public:
     PipelineCacheSave(const PipelineCacheFile& file, const vk::Device& device)
         : file_(file), device_(device) {}
-    PipelineCacheSave(const PipelineCacheSave&) = delete;
-    PipelineCacheSave& operator=(const PipelineCacheSave&) = delete;
     ~PipelineCacheSave() {
         if (std::uncaught_exceptions() == exceptions_) file_.save(device_);
     }

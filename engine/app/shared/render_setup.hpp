@@ -12,6 +12,7 @@
 #include "assets/asset_source.hpp"
 #include "cli/option_wording.hpp"
 #include "cli/options.hpp"
+#include "core/non_copyable.hpp"
 #include "render/renderer.hpp"
 #include "vk/device.hpp"
 #include "vk/instance.hpp"
@@ -26,11 +27,9 @@ class Log;
 // `surface` (a headless run), the GPU's pipeline cache read, the device made with it
 // (presenting to `surface` unless it is null), the start-up pages released. The cache is
 // written when it goes, unless an exception is on its way (PipelineCacheSave).
-class RunDevice {
+class RunDevice : NonMovable {
   public:
     RunDevice(const Options& o, const vk::Instance& instance, VkSurfaceKHR surface, const Log& log);
-    RunDevice(const RunDevice&) = delete;
-    RunDevice& operator=(const RunDevice&) = delete;
 
     const vk::GpuInfo& gpu() const { return gpu_; }
     const vk::Device& device() const { return device_; }
