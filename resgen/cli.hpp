@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "core/command_line.hpp"
 
@@ -22,6 +23,17 @@ inline constexpr int exitUsage = 2;
 using crystals::UsageError;
 
 using Args = std::span<const std::string_view>;
+
+// A command's arguments: its option table applied to `args`; `positional` takes, in order
+// among the options, the arguments that are none (without it, each is a usage error).
+template <class Arguments, std::size_t N>
+Arguments parseArguments(
+    const crystals::OptionRow<Arguments> (&table)[N], Args args,
+    std::type_identity_t<crystals::PositionalFn<Arguments>> positional = nullptr) {
+    Arguments parsed;
+    crystals::parseOptions(table, args, parsed, positional);
+    return parsed;
+}
 
 struct Command {
     std::string_view name;      // first argument selecting it; empty for packing

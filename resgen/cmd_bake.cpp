@@ -43,9 +43,7 @@ std::string bakeOptionHelp() {
 }
 
 int runBake(Args args) {
-    BakeArguments b;
-    crystals::parseOptions(kBakeOptions, args, b);
-    const auto& [name, frag, vert, out] = b;
+    const auto [name, frag, vert, out] = parseArguments(kBakeOptions, args);
     if (!name || !frag) throw UsageError("--name and --frag are required");
     if (const std::string problem = bake::nameProblem(*name); !problem.empty())
         throw UsageError("--name: " + problem);

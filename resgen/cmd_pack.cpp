@@ -86,8 +86,7 @@ std::string packOptionHelp() {
 }
 
 int runPack(Args args) {
-    PackArguments p;
-    crystals::parseOptions(kPackOptions, args, p, addFile);
+    PackArguments p = parseArguments(kPackOptions, args, addFile);
     // An empty list is most often an empty $(find ...): writing an empty archive would destroy
     // the old one.
     if (p.inputs.empty() && !p.allowEmpty)

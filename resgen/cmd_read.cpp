@@ -40,8 +40,7 @@ int extract(Args args, bool allowOutput) {
         r.positional = positional(args);
     const auto& pos = r.positional;
     if (pos.size() != 2) throw UsageError("expected ARCHIVE NAME");
-    const res::Archive a = res::Archive::openTable(
-        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
+    const res::Archive a = openArchive(pos[0]);
     const res::EntryView* e = a.find(pos[1]);
     if (!e) throw res::Error(a.label() + ": no entry named \"" + std::string(pos[1]) + "\"");
     const auto index = static_cast<std::size_t>(e - a.entries().data());
@@ -58,8 +57,7 @@ std::string extractOptionHelp() {
 int runList(Args args) {
     const auto pos = positional(args);
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
-    const res::Archive a = res::Archive::openTable(
-        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
+    const res::Archive a = openArchive(pos[0]);
     for (std::size_t i = 0; i < a.entries().size(); ++i) {
         const res::EntryView& e = a.entries()[i];
         std::fwrite(e.name.data(), 1, e.name.size(), stdout);
@@ -79,8 +77,7 @@ int runResread(Args args) {
 int runVerify(Args args) {
     const auto pos = positional(args);
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
-    const res::Archive a = res::Archive::openTable(
-        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
+    const res::Archive a = openArchive(pos[0]);
     a.verify();
     std::printf("%s: %zu entries, %s\n", a.label().c_str(), a.entries().size(),
                 a.hasChecksums() ? "structure and CRC-32C checksums OK"

@@ -46,15 +46,13 @@ std::string unpackOptionHelp() {
 }
 
 int runUnpack(Args args) {
-    UnpackArguments u;
-    crystals::parseOptions(kUnpackOptions, args, u, [](UnpackArguments& to, std::string_view a) {
-        to.positional.push_back(a);
-    });
+    const UnpackArguments u =
+        parseArguments(kUnpackOptions, args,
+                       [](UnpackArguments& to, std::string_view a) { to.positional.push_back(a); });
     const std::filesystem::path& dir = u.dir;
     const std::vector<std::string_view>& pos = u.positional;
     if (pos.size() != 1) throw UsageError("expected one ARCHIVE");
-    const res::Archive a = res::Archive::openTable(
-        std::filesystem::path(pos[0]), res::maxTableBytes, res::Archive::Check::structure);
+    const res::Archive a = openArchive(pos[0]);
     const auto refuse = [&](std::size_t i, const std::string& why) {
         const std::string_view name = a.entries()[i].name;
         return res::Error(

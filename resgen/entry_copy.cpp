@@ -1,12 +1,18 @@
-// Chunked entry copy with checksum check.
+// Opening an archive to read it; chunked entry copy with checksum check.
 #include "entry_copy.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "res/crc32c.hpp"
 #include "res/output_sink.hpp"
 
 namespace resgen {
+
+res::Archive openArchive(std::string_view path) {
+    return res::Archive::openTable(std::filesystem::path(path), res::maxTableBytes,
+                                   res::Archive::Check::structure);
+}
 
 void copyEntry(const res::Archive& archive, std::size_t index, int fd, const std::string& label) {
     const res::EntryView& e = archive.entries()[index];
