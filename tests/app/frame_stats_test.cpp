@@ -20,45 +20,39 @@ std::vector<double> shuffledOneTo(int n) {
     return v;
 }
 
+// All five statistics of `samples`.
+struct Expected {
+    double total, mean, median, p95, p99;
+};
+void expectStats(const std::vector<double>& samples, const Expected& e) {
+    const FrameTimeStats s = frameTimeStats(samples);
+    EXPECT_EQ(s.total, e.total);
+    EXPECT_EQ(s.mean, e.mean);
+    EXPECT_EQ(s.median, e.median);
+    EXPECT_EQ(s.p95, e.p95);
+    EXPECT_EQ(s.p99, e.p99);
+}
+
 TEST(FrameTimeStats, EmptyIsAllZero) {
-    const FrameTimeStats s = frameTimeStats({});
-    EXPECT_EQ(s.total, 0.0);
-    EXPECT_EQ(s.mean, 0.0);
-    EXPECT_EQ(s.median, 0.0);
-    EXPECT_EQ(s.p95, 0.0);
-    EXPECT_EQ(s.p99, 0.0);
+    expectStats({}, {.total = 0.0, .mean = 0.0, .median = 0.0, .p95 = 0.0, .p99 = 0.0});
 }
 
 TEST(FrameTimeStats, OneSampleIsEveryStatistic) {
-    const std::vector<double> one{0.016};
-    const FrameTimeStats s = frameTimeStats(one);
-    EXPECT_EQ(s.total, 0.016);
-    EXPECT_EQ(s.mean, 0.016);
-    EXPECT_EQ(s.median, 0.016);
-    EXPECT_EQ(s.p95, 0.016);
-    EXPECT_EQ(s.p99, 0.016);
+    expectStats({0.016},
+                {.total = 0.016, .mean = 0.016, .median = 0.016, .p95 = 0.016, .p99 = 0.016});
 }
 
 TEST(FrameTimeStats, HundredAndOneSamplesHitTheirRanksExactly) {
     // 0..100: index round(p * 100) holds the value p * 100.
     std::vector<double> v = shuffledOneTo(101);
     for (double& x : v) x -= 1.0;
-    const FrameTimeStats s = frameTimeStats(v);
-    EXPECT_EQ(s.total, 5050.0);
-    EXPECT_EQ(s.mean, 50.0);
-    EXPECT_EQ(s.median, 50.0);
-    EXPECT_EQ(s.p95, 95.0);
-    EXPECT_EQ(s.p99, 99.0);
+    expectStats(v, {.total = 5050.0, .mean = 50.0, .median = 50.0, .p95 = 95.0, .p99 = 99.0});
 }
 
 TEST(FrameTimeStats, EvenSizedSetRoundsTheRankUp) {
     // 20 samples 1..20: median index round(9.5) = 10, p95 round(18.05) = 18, p99 round(18.81) = 19.
-    const FrameTimeStats s = frameTimeStats(shuffledOneTo(20));
-    EXPECT_EQ(s.total, 210.0);
-    EXPECT_EQ(s.mean, 10.5);
-    EXPECT_EQ(s.median, 11.0);
-    EXPECT_EQ(s.p95, 19.0);
-    EXPECT_EQ(s.p99, 20.0);
+    expectStats(shuffledOneTo(20),
+                {.total = 210.0, .mean = 10.5, .median = 11.0, .p95 = 19.0, .p99 = 20.0});
 }
 
 TEST(FrameTimeStats, SmallSets) {

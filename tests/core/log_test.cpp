@@ -6,7 +6,10 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <initializer_list>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,29 +41,48 @@ std::string contents(std::FILE* file) {
     return text;
 }
 
+// A temporary file, closed on destruction (the base FileLog's Log is built after).
+struct TemporaryFile {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file{std::tmpfile(), std::fclose};
+    TemporaryFile() {
+        if (!file) throw std::runtime_error("tmpfile failed");
+    }
+};
+
+// A log at `threshold` writing to a temporary file; text(): what it wrote so far.
+class FileLog : TemporaryFile, public Log {
+  public:
+    explicit FileLog(LogLevel threshold) : Log(threshold, file.get()) {}
+    std::string text() const { return contents(file.get()); }
+};
+
+// `text` holds none of `absent` and each of `present`.
+void expectParts(const std::string& text, std::initializer_list<std::string_view> absent,
+                 std::initializer_list<std::string_view> present) {
+    for (std::string_view part : absent)
+        EXPECT_EQ(text.find(part), std::string::npos) << part << " in: " << text;
+    for (std::string_view part : present)
+        EXPECT_NE(text.find(part), std::string::npos) << part << " not in: " << text;
+}
+
 TEST(Log, LineFormat) {
-    std::FILE* file = std::tmpfile();
-    ASSERT_NE(file, nullptr);
-    const Log log(LogLevel::Debug, file);
+    const FileLog log(LogLevel::Debug);
     log.warning("disk almost full");
-    const std::string text = contents(file);
+    const std::string text = log.text();
     EXPECT_TRUE(hasTimeStamp(text)) << text;
     EXPECT_EQ(text.substr(13), "[warning] disk almost full\n") << text;
     EXPECT_EQ(text.find('\x1b'), std::string::npos);  // not a terminal: no colour
-    std::fclose(file);
 }
 
 TEST(Log, LevelNames) {
-    std::FILE* file = std::tmpfile();
-    ASSERT_NE(file, nullptr);
-    const Log log(LogLevel::Debug, file);
+    const FileLog log(LogLevel::Debug);
     log.debug("a");
     log.normal("b");
     log.info("c");
     log.warning("d");
     log.error("e");
     log.write(LogLevel::Critical, "f");
-    const std::string text = contents(file);
+    const std::string text = log.text();
     std::vector<std::string> levels, messages;
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);) {
@@ -74,13 +96,10 @@ TEST(Log, LevelNames) {
     EXPECT_EQ(levels, (std::vector<std::string>{"debug", "normal", "info", "warning", "error",
                                                 "critical"}));
     EXPECT_EQ(messages, (std::vector<std::string>{"a", "b", "c", "d", "e", "f"}));
-    std::fclose(file);
 }
 
 TEST(Log, Threshold) {
-    std::FILE* file = std::tmpfile();
-    ASSERT_NE(file, nullptr);
-    const Log log(LogLevel::Warning, file);
+    const FileLog log(LogLevel::Warning);
     EXPECT_EQ(log.threshold(), LogLevel::Warning);
     EXPECT_FALSE(log.enabled(LogLevel::Info));
     EXPECT_TRUE(log.enabled(LogLevel::Warning));
@@ -90,26 +109,16 @@ TEST(Log, Threshold) {
     log.info("hidden-info");
     log.warning("shown-warning");
     log.error("shown-error");
-    const std::string text = contents(file);
-    EXPECT_EQ(text.find("hidden"), std::string::npos) << text;
-    EXPECT_NE(text.find("[warning] shown-warning"), std::string::npos) << text;
-    EXPECT_NE(text.find("[error] shown-error"), std::string::npos) << text;
-    std::fclose(file);
+    expectParts(log.text(), {"hidden"}, {"[warning] shown-warning", "[error] shown-error"});
 }
 
 TEST(Log, DefaultThresholdShowsAllButDebug) {
-    std::FILE* file = std::tmpfile();
-    ASSERT_NE(file, nullptr);
-    const Log log(LogLevel::Info, file);
+    const FileLog log(LogLevel::Info);
     log.debug("x");
     log.info("y");
     log.normal("z");
-    const std::string text = contents(file);
-    EXPECT_EQ(text.find("[debug]"), std::string::npos) << text;
-    EXPECT_NE(text.find("[info] y"), std::string::npos) << text;
-    EXPECT_NE(text.find("[normal] z"), std::string::npos) << text;
+    expectParts(log.text(), {"[debug]"}, {"[info] y", "[normal] z"});
     EXPECT_EQ(Log().threshold(), LogLevel::Info);
-    std::fclose(file);
 }
 
 // The numbers read by severity: info (details) is below normal (results), so -l 2 keeps the
@@ -119,15 +128,10 @@ TEST(Log, LevelsAscendBySeverity) {
     EXPECT_EQ(int(LogLevel::Info), 1);
     EXPECT_EQ(int(LogLevel::Normal), 2);
     EXPECT_EQ(int(LogLevel::Warning), 3);
-    std::FILE* file = std::tmpfile();
-    ASSERT_NE(file, nullptr);
-    const Log log(LogLevel::Normal, file);
+    const FileLog log(LogLevel::Normal);
     log.info("detail");
     log.normal("wrote x.png");
-    const std::string text = contents(file);
-    EXPECT_EQ(text.find("detail"), std::string::npos) << text;
-    EXPECT_NE(text.find("[normal] wrote x.png"), std::string::npos) << text;
-    std::fclose(file);
+    expectParts(log.text(), {"detail"}, {"[normal] wrote x.png"});
 }
 
 TEST(Log, ColouredOnATerminal) {
