@@ -1,6 +1,8 @@
 // The --script language: each kind of step, frame order, and the message of a bad item.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -24,19 +26,22 @@ std::string errorOf(std::string_view script) {
 
 TEST(ScriptLanguage, KeysTapPressAndRelease) {
     const auto steps = parseScript("F@10,+Left@11,-Left@20,Escape@41", "--script");
-    ASSERT_EQ(steps.size(), 4u);
-    EXPECT_EQ(steps[0].kind, Kind::Tap);
-    EXPECT_EQ(steps[0].key, "F");
-    EXPECT_EQ(steps[0].frame, 10u);
-    EXPECT_EQ(steps[1].kind, Kind::Press);
-    EXPECT_EQ(steps[1].key, "Left");
-    EXPECT_EQ(steps[1].frame, 11u);
-    EXPECT_EQ(steps[2].kind, Kind::Release);
-    EXPECT_EQ(steps[2].key, "Left");
-    EXPECT_EQ(steps[2].frame, 20u);
-    EXPECT_EQ(steps[3].kind, Kind::Tap);
-    EXPECT_EQ(steps[3].key, "Escape");
-    EXPECT_EQ(steps[3].frame, 41u);
+    struct Expected {
+        Kind kind;
+        const char* key;
+        uint32_t frame;
+    };
+    const Expected expected[] = {{Kind::Tap, "F", 10},
+                                 {Kind::Press, "Left", 11},
+                                 {Kind::Release, "Left", 20},
+                                 {Kind::Tap, "Escape", 41}};
+    ASSERT_EQ(steps.size(), std::size(expected));
+    for (size_t i = 0; i < steps.size(); ++i) {
+        SCOPED_TRACE("step " + std::to_string(i));
+        EXPECT_EQ(steps[i].kind, expected[i].kind);
+        EXPECT_EQ(steps[i].key, expected[i].key);
+        EXPECT_EQ(steps[i].frame, expected[i].frame);
+    }
 }
 
 TEST(ScriptLanguage, SizeDragAndWindowActions) {

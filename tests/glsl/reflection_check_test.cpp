@@ -54,6 +54,12 @@ std::string listed(const std::vector<std::string>& found) {
             << "lacks \"" << (message) << "\"; found:" << listed(all);                \
     } while (0)
 
+// The mismatches of the program's reflection with `from` replaced by `to` hold `message`.
+void expectEditCaught(const glsl::Program& p, const std::string& from, const std::string& to,
+                      const std::string& message) {
+    EXPECT_HOLDS(lies(p, edited(p, from, to)), message);
+}
+
 TEST(ReflectionCheck, TheCompilersOwnReflectionAgrees) {
     EXPECT_TRUE(lies(crystal(), crystal().reflection).empty());
     EXPECT_TRUE(lies(copy(), copy().reflection).empty());
@@ -70,74 +76,60 @@ TEST(ReflectionCheck, NoBlockForModulesThatUseOne) {
 }
 
 TEST(ReflectionCheck, AMemberLeftOut) {
-    const Reflection r = edited(crystal(), "uniform refractionMix float 288 4 1 0\n", "");
-    EXPECT_HOLDS(lies(crystal(), r),
-                 ("uniform 'refractionMix': in the SPIR-V's uniform block (offset 288), not "
-                  "in the reflection"));
+    expectEditCaught(crystal(), "uniform refractionMix float 288 4 1 0\n", "",
+                     "uniform 'refractionMix': in the SPIR-V's uniform block (offset 288), not "
+                     "in the reflection");
 }
 
 TEST(ReflectionCheck, AMemberThatIsNotThere) {
-    const Reflection r =
-        edited(crystal(), "uniform refractionMix float 288 4 1 0\n",
-               "uniform refractionMix float 288 4 1 0\nuniform gain float 292 4 1 0\n");
-    EXPECT_HOLDS(lies(crystal(), r), ("uniform 'gain': not in the SPIR-V's uniform block"));
+    expectEditCaught(crystal(), "uniform refractionMix float 288 4 1 0\n",
+                     "uniform refractionMix float 288 4 1 0\nuniform gain float 292 4 1 0\n",
+                     "uniform 'gain': not in the SPIR-V's uniform block");
 }
 
 TEST(ReflectionCheck, ABlockThatIsNotThere) {
-    const Reflection r = edited(copy(), "block 0 0\n", "block 0 16\nuniform gain float 0 4 1 0\n");
-    EXPECT_HOLDS(lies(copy(), r),
-                 ("uniform block: the reflection declares one of 16 bytes, the SPIR-V none"));
+    expectEditCaught(copy(), "block 0 0\n", "block 0 16\nuniform gain float 0 4 1 0\n",
+                     "uniform block: the reflection declares one of 16 bytes, the SPIR-V none");
 }
 
 TEST(ReflectionCheck, TheBlocksSizeAndBinding) {
-    const Reflection size = edited(crystal(), "block 0 304\n", "block 0 320\n");
-    EXPECT_HOLDS(lies(crystal(), size),
-                 ("uniform block: size 320 in the reflection, 304 from the SPIR-V's members"));
-    const Reflection binding = edited(crystal(), "block 0 304\n", "block 3 304\n");
-    EXPECT_HOLDS(lies(crystal(), binding),
-                 ("uniform block: binding 3 in the reflection, set 0 binding 0 in the SPIR-V"));
+    expectEditCaught(crystal(), "block 0 304\n", "block 0 320\n",
+                     "uniform block: size 320 in the reflection, 304 from the SPIR-V's members");
+    expectEditCaught(crystal(), "block 0 304\n", "block 3 304\n",
+                     "uniform block: binding 3 in the reflection, set 0 binding 0 in the SPIR-V");
 }
 
 TEST(ReflectionCheck, AMembersType) {
-    const Reflection type = edited(crystal(), "uniform refractionMix float 288 4 1 0\n",
-                                   "uniform refractionMix int 288 4 1 0\n");
-    EXPECT_HOLDS(lies(crystal(), type),
-                 ("uniform 'refractionMix': type int in the reflection, float in the SPIR-V"));
+    expectEditCaught(crystal(), "uniform refractionMix float 288 4 1 0\n",
+                     "uniform refractionMix int 288 4 1 0\n",
+                     "uniform 'refractionMix': type int in the reflection, float in the SPIR-V");
 }
 
 TEST(ReflectionCheck, SamplersBothWays) {
-    const Reflection missing = edited(copy(), "sampler screenTexture sampler2D 1\n", "");
-    EXPECT_HOLDS(lies(copy(), missing),
-                 ("sampler 'screenTexture': in the SPIR-V (binding 1), not in the reflection"));
-    const Reflection extra =
-        edited(copy(), "sampler screenTexture sampler2D 1\n",
-               "sampler screenTexture sampler2D 1\nsampler noise sampler2D 2\n");
-    EXPECT_HOLDS(lies(copy(), extra), ("sampler 'noise': in the reflection, not in the SPIR-V"));
-    const Reflection kind =
-        edited(crystal(), "sampler skybox samplerCube 1\n", "sampler skybox sampler2D 1\n");
-    EXPECT_HOLDS(lies(crystal(), kind),
-                 ("sampler 'skybox': sampler2D in the reflection, samplerCube in the SPIR-V"));
-    const Reflection binding =
-        edited(crystal(), "sampler skybox samplerCube 1\n", "sampler skybox samplerCube 2\n");
-    EXPECT_HOLDS(lies(crystal(), binding),
-                 ("sampler 'skybox': binding 2 in the reflection, set 0 binding 1 in the SPIR-V"));
+    expectEditCaught(copy(), "sampler screenTexture sampler2D 1\n", "",
+                     "sampler 'screenTexture': in the SPIR-V (binding 1), not in the reflection");
+    expectEditCaught(copy(), "sampler screenTexture sampler2D 1\n",
+                     "sampler screenTexture sampler2D 1\nsampler noise sampler2D 2\n",
+                     "sampler 'noise': in the reflection, not in the SPIR-V");
+    expectEditCaught(crystal(), "sampler skybox samplerCube 1\n", "sampler skybox sampler2D 1\n",
+                     "sampler 'skybox': sampler2D in the reflection, samplerCube in the SPIR-V");
+    expectEditCaught(
+        crystal(), "sampler skybox samplerCube 1\n", "sampler skybox samplerCube 2\n",
+        "sampler 'skybox': binding 2 in the reflection, set 0 binding 1 in the SPIR-V");
 }
 
 TEST(ReflectionCheck, VertexInputsBothWaysWithTheirTypes) {
-    const Reflection type = edited(crystal(), "input texCoord 1 vec2\n", "input texCoord 1 vec4\n");
-    EXPECT_HOLDS(lies(crystal(), type),
-                 ("vertex input 'texCoord': type vec4 in the reflection, vec2 in the SPIR-V"));
-    const Reflection missing = edited(crystal(), "input texCoord 1 vec2\n", "");
-    EXPECT_HOLDS(lies(crystal(), missing),
-                 ("vertex input 'texCoord': in the SPIR-V, not in the reflection"));
-    const Reflection extra = edited(copy(), "outputs 1\n", "input corner 0 vec2\noutputs 1\n");
-    EXPECT_HOLDS(lies(copy(), extra),
-                 ("vertex input 'corner': in the reflection, not in the SPIR-V"));
+    expectEditCaught(crystal(), "input texCoord 1 vec2\n", "input texCoord 1 vec4\n",
+                     "vertex input 'texCoord': type vec4 in the reflection, vec2 in the SPIR-V");
+    expectEditCaught(crystal(), "input texCoord 1 vec2\n", "",
+                     "vertex input 'texCoord': in the SPIR-V, not in the reflection");
+    expectEditCaught(copy(), "outputs 1\n", "input corner 0 vec2\noutputs 1\n",
+                     "vertex input 'corner': in the reflection, not in the SPIR-V");
 }
 
 TEST(ReflectionCheck, FragmentOutputs) {
-    const Reflection none = edited(copy(), "outputs 1\n", "outputs 0\n");
-    EXPECT_HOLDS(lies(copy(), none), ("fragment outputs: 0 in the reflection, 1 in the SPIR-V"));
+    expectEditCaught(copy(), "outputs 1\n", "outputs 0\n",
+                     "fragment outputs: 0 in the reflection, 1 in the SPIR-V");
 }
 
 // Stages of two programs: the fragment stage reads what the vertex stage does not write there.

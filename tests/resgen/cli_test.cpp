@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "golden.hpp"
 #include "res/archive.hpp"
@@ -15,6 +17,13 @@
 namespace {
 
 using namespace resgentest;
+
+// The names of `a`'s entries, in table order.
+std::vector<std::string> entryNames(const res::Archive& a) {
+    std::vector<std::string> names;
+    for (const res::EntryView& e : a.entries()) names.emplace_back(e.name);
+    return names;
+}
 
 TEST_F(Fixture, PacksToStdoutAndOutTheSame) {
     // The 2014 usage: resgen FILE... > out.res
@@ -31,10 +40,7 @@ TEST_F(Fixture, DashCNamesRelativeToTheFolder) {
     const auto r = pack({"-o", "c.res", "-C", "in", "a.txt", "sub/b.bin", "empty"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto a = res::Archive::open(dir / "c.res");
-    ASSERT_EQ(a.entries().size(), 3u);
-    EXPECT_EQ(a.entries()[0].name, "a.txt");
-    EXPECT_EQ(a.entries()[1].name, "empty");
-    EXPECT_EQ(a.entries()[2].name, "sub/b.bin");
+    ASSERT_EQ(entryNames(a), (std::vector<std::string>{"a.txt", "empty", "sub/b.bin"}));
     const auto b = readFile(dir / "in/sub/b.bin");
     EXPECT_TRUE(std::equal(b.begin(), b.end(), a.find("sub/b.bin")->data.begin(),
                            a.find("sub/b.bin")->data.end()));
@@ -115,10 +121,7 @@ TEST_F(Fixture, LeadingDotSlashIsNotPartOfTheName) {
     const auto r = pack({"-o", "dot.res", "-C", "in", "./a.txt", "./sub/b.bin", ".//empty"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto a = res::Archive::open(dir / "dot.res");
-    ASSERT_EQ(a.entries().size(), 3u);
-    EXPECT_EQ(a.entries()[0].name, "a.txt");
-    EXPECT_EQ(a.entries()[1].name, "empty");
-    EXPECT_EQ(a.entries()[2].name, "sub/b.bin");
+    ASSERT_EQ(entryNames(a), (std::vector<std::string>{"a.txt", "empty", "sub/b.bin"}));
     ASSERT_EQ(pack({"-o", "plain.res", "-C", "in", "a.txt", "sub/b.bin", "empty"}).exitCode, 0);
     EXPECT_EQ(readFile(dir / "dot.res"), readFile(dir / "plain.res"));
     EXPECT_EQ(pack({"-o", "none.res", "./"}).exitCode, 2);
