@@ -64,6 +64,13 @@ class AssetLimits : public EffectsTest {
         EXPECT_EQ(run(args, {.cwd = workDir(), .log = log}), 0) << readFile(log);
         return workDir() / "override.res";
     }
+    // An archive of `name` holding `bytes` is refused, the message naming the archive's path
+    // and the entry: "ARCHIVE:NAME: what".
+    void expectEntryRefused(const std::string& name, const std::string& bytes,
+                            const std::string& what) const {
+        const fs::path archive = pack({{name, bytes}});
+        EXPECT_CONTAINS(refused(archive), archive.string() + ":" + name + ": " + what);
+    }
     std::string refused(const fs::path& archive) const {
         const RunResult r = runCrystals("refused", {"--assets", archive.string()});
         EXPECT_EQ(r.status, 1) << r.log;
@@ -73,31 +80,23 @@ class AssetLimits : public EffectsTest {
 };
 
 TEST_F(AssetLimits, SkyboxFaceThatIsNotSquareIsRefused) {
-    const fs::path archive = pack({{"textures/skybox/top.png", pngHeader(64, 32)}});
-    EXPECT_CONTAINS(refused(archive), archive.string() +
-                                          ":textures/skybox/top.png: skybox face of 64x32 is "
-                                          "not square; expected six square faces of one size");
+    expectEntryRefused("textures/skybox/top.png", pngHeader(64, 32),
+                       "skybox face of 64x32 is not square; expected six square faces of one size");
 }
 
 TEST_F(AssetLimits, SkyboxFaceOfAnotherSizeIsRefused) {
-    const fs::path archive = pack({{"textures/skybox/back.png", pngHeader(512, 512)}});
-    EXPECT_CONTAINS(refused(archive), archive.string() +
-                                          ":textures/skybox/back.png: skybox face of 512x512 is "
-                                          "not of the size of textures/skybox/right.png");
+    expectEntryRefused("textures/skybox/back.png", pngHeader(512, 512),
+                       "skybox face of 512x512 is not of the size of textures/skybox/right.png");
 }
 
 TEST_F(AssetLimits, SkyboxFaceBeyondThePixelBudgetIsRefused) {
-    const fs::path archive = pack({{"textures/skybox/right.png", pngHeader(16000, 16000)}});
-    EXPECT_CONTAINS(refused(archive), archive.string() +
-                                          ":textures/skybox/right.png: skybox face of "
-                                          "16000x16000 is beyond the limit of 4096x4096");
+    expectEntryRefused("textures/skybox/right.png", pngHeader(16000, 16000),
+                       "skybox face of 16000x16000 is beyond the limit of 4096x4096");
 }
 
 TEST_F(AssetLimits, MeshWithAFacePastItsVerticesIsRefused) {
-    const fs::path archive = pack({{"meshes/emerald.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"}});
-    EXPECT_CONTAINS(refused(archive), archive.string() +
-                                          ":meshes/emerald.obj: line 4: face refers to position "
-                                          "4, but 3 are defined so far");
+    expectEntryRefused("meshes/emerald.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
+                       "line 4: face refers to position 4, but 3 are defined so far");
 }
 
 // Truncated to nothing after the first frame is out: the run goes on and ends normally (the

@@ -34,7 +34,17 @@ class UserEffects : public EffectsTest {
 TempDir* UserEffects::suiteDir_ = nullptr;
 Image* UserEffects::plain_ = nullptr;
 
-class UserEffectErrors : public EffectsTest {};
+class UserEffectErrors : public EffectsTest {
+  protected:
+    // A run named `name` of --effect FILE (in tests/effects/shaders) fails, its log holding
+    // each of `parts`.
+    void expectEffectRefused(const std::string& name, const std::string& file,
+                             const std::vector<std::string>& parts) const {
+        const RunResult run = runCrystals(name, {"--effect", effect(file)});
+        EXPECT_NE(run.status, 0);
+        for (const std::string& part : parts) EXPECT_CONTAINS(run.log, part);
+    }
+};
 
 void sepia(double* c, uint32_t, uint32_t) {
     const double r = c[0], g = c[1], b = c[2];
@@ -212,34 +222,28 @@ TEST_F(UserEffects, UnusedUniformsAreAllowed) {
 }
 
 TEST_F(UserEffectErrors, SyntaxErrorGivesTheLineAndFails) {
-    const RunResult run = runCrystals("syntax_error", {"--effect", effect("syntax_error.frag")});
-    EXPECT_NE(run.status, 0);
-    EXPECT_CONTAINS(run.log, effect("syntax_error.frag") + ":6: ");
-    EXPECT_CONTAINS(run.log, "syntax error");
+    expectEffectRefused("syntax_error", "syntax_error.frag",
+                        {effect("syntax_error.frag") + ":6: ", "syntax error"});
 }
 
 TEST_F(UserEffectErrors, MissingFileIsNamed) {
-    const RunResult run = runCrystals("missing", {"--effect", effect("no_such.frag")});
-    EXPECT_NE(run.status, 0);
-    EXPECT_CONTAINS(run.log, effect("no_such.frag") + ": cannot open: No such file or directory");
+    expectEffectRefused("missing", "no_such.frag",
+                        {effect("no_such.frag") + ": cannot open: No such file or directory"});
 }
 
 TEST_F(UserEffectErrors, TwoOutputsAreRefused) {
-    const RunResult run = runCrystals("two_outputs", {"--effect", effect("two_outputs.frag")});
-    EXPECT_NE(run.status, 0);
-    EXPECT_CONTAINS(run.log, "2 fragment outputs ('colour', 'extra'); exactly one is supported");
+    expectEffectRefused("two_outputs", "two_outputs.frag",
+                        {"2 fragment outputs ('colour', 'extra'); exactly one is supported"});
 }
 
 TEST_F(UserEffectErrors, UpperLeftOriginIsRefusedAtLoadTime) {
-    const RunResult run = runCrystals("upper_left", {"--effect", effect("upper_left.frag")});
-    EXPECT_NE(run.status, 0);
-    EXPECT_CONTAINS(run.log, effect("upper_left.frag") + ":2: layout(origin_upper_left)");
+    expectEffectRefused("upper_left", "upper_left.frag",
+                        {effect("upper_left.frag") + ":2: layout(origin_upper_left)"});
 }
 
 TEST_F(UserEffectErrors, EngineUniformOfAnotherTypeIsRefused) {
-    const RunResult run = runCrystals("wrong_type", {"--effect", effect("wrong_type.frag")});
-    EXPECT_NE(run.status, 0);
-    EXPECT_CONTAINS(run.log, "uniform time is declared as int; the engine fills it as a float");
+    expectEffectRefused("wrong_type", "wrong_type.frag",
+                        {"uniform time is declared as int; the engine fills it as a float"});
 }
 
 TEST_F(UserEffectErrors, UnknownEffectNameListsTheChoices) {
