@@ -3,7 +3,6 @@
 // that is a terminal), %% in --out as a literal %, "wrote 1 frame", --export-assets through a
 // symbolic link, and CRYSTALS_PROGRESS judged only by the runs it applies to. Each run in a
 // folder of the test's own.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -16,6 +15,7 @@
 
 #include "support/logged_runs.hpp"
 #include "support/process.hpp"
+#include "support/pseudo_terminal.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -49,9 +49,8 @@ TEST_F(Contract, OptionsThatDoNotGoTogetherExit2) {
 
 // --out - on a terminal: refused before rendering with 2, as resgen refuses one.
 TEST_F(Contract, AnOutputThatIsATerminalExits2) {
-    const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (master < 0 || ::grantpt(master) != 0 || ::unlockpt(master) != 0)
-        GTEST_SKIP() << "no pseudo-terminal";
+    const int master = crystals::test::openTerminalMaster();
+    if (master < 0) GTEST_SKIP() << "no pseudo-terminal";
     const std::string terminal = ::ptsname(master);
     const fs::path errors = work() / "terminal.log";
     std::vector<std::string> args = headless({"--size", "64x36", "--out", "-"});

@@ -13,6 +13,14 @@ using crystals::test::readFile;
 
 namespace {
 
+// The good file with byte `at` set to `value`.
+auto withByte(size_t at, char value) {
+    return [=](std::string bad) {
+        bad[at] = value;
+        return bad;
+    };
+}
+
 TEST_F(PipelineCache, FirstRunWritesTheDeviceHeader) {
     const fs::path file = firstRun();
     ASSERT_FALSE(file.empty());
@@ -48,21 +56,13 @@ TEST_F(PipelineCache, EmptyIsIgnored) {
 }
 
 TEST_F(PipelineCache, CorruptHeaderVersionIsIgnored) {
-    expectIgnoredAndReplaced(
-        [](std::string bad) {
-            bad[4] = 2;  // headerVersion 2
-            return bad;
-        },
-        "corrupt header: header version 2, expected 1");
+    expectIgnoredAndReplaced(withByte(4, 2),  // headerVersion 2
+                             "corrupt header: header version 2, expected 1");
 }
 
 TEST_F(PipelineCache, CorruptHeaderSizeIsIgnored) {
-    expectIgnoredAndReplaced(
-        [](std::string bad) {
-            bad[0] = 8;  // headerSize 8
-            return bad;
-        },
-        "corrupt header: header size 8, expected at least 32");
+    expectIgnoredAndReplaced(withByte(0, 8),  // headerSize 8
+                             "corrupt header: header size 8, expected at least 32");
 }
 
 TEST_F(PipelineCache, ForeignDeviceIsIgnored) {

@@ -1,7 +1,6 @@
 // Progress lines for logs from the real program (lavapipe, validation on), standard error to a
 // file as on a render farm: driven by frame counts (--progress Nf), never by the clock. Each
 // line is parsed whole; the counts, their order and the closing line are checked.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
@@ -215,19 +214,9 @@ TEST_F(ProgressLog, TheBenchmarkCountsItsTimedFrames) {
 // Asked on a terminal: the same lines, each a line of its own (the pty writes \r\n), instead
 // of the line redrawn in place.
 TEST_F(ProgressLog, AskedOnATerminalTheLinesReplaceTheRedrawnLine) {
-    const int master = posix_openpt(O_RDWR | O_NOCTTY);
-    ASSERT_GE(master, 0);
-    ASSERT_EQ(grantpt(master), 0);
-    ASSERT_EQ(unlockpt(master), 0);
-    const pid_t pid =
-        spawn(headlessCommand({"--frames", "5", "--progress", "2f", "--out", "f-%d.png"}, "64x36"),
-              {.cwd = dir_.path(),
-               .log = dir_.path() / "stdout.log",
-               .errors = ptsname(master),
-               .env = unset()});
-    const auto [status, seen] = readTerminalUntilExit(master, pid, 120.0);
-    ::close(master);
-    if (!status) kill(pid);
+    const auto [status, seen] = runOnTerminal(
+        headlessCommand({"--frames", "5", "--progress", "2f", "--out", "f-%d.png"}, "64x36"),
+        {.cwd = dir_.path(), .log = dir_.path() / "stdout.log", .env = unset()}, 120.0);
     ASSERT_TRUE(status) << "no end within 120 s";
     EXPECT_EQ(*status, 0) << seen;
     EXPECT_EQ(seen.find("frame 1/5"), std::string::npos) << seen;

@@ -129,16 +129,9 @@ TEST_F(Sequence, OverlayPieceMatchesOneRun) {
 // On a terminal, progress counts frames within the range: a piece of 6 frames from frame 30
 // shows "frame 6/6", never an absolute frame number.
 TEST_F(Sequence, ProgressCountsWithinTheRange) {
-    const int master = posix_openpt(O_RDWR | O_NOCTTY);
-    ASSERT_GE(master, 0);
-    ASSERT_EQ(grantpt(master), 0);
-    ASSERT_EQ(unlockpt(master), 0);
-    const pid_t pid =
-        spawn(command({"--first-frame", "30", "--frames", "6", "--out", "f-%d.png"}),
-              {.cwd = work(), .log = work() / "stdout.log", .errors = ptsname(master)});
-    const auto [status, seen] = readTerminalUntilExit(master, pid, 120.0);
-    ::close(master);
-    if (!status) kill(pid);
+    const auto [status, seen] =
+        runOnTerminal(command({"--first-frame", "30", "--frames", "6", "--out", "f-%d.png"}),
+                      {.cwd = work(), .log = work() / "stdout.log"}, 120.0);
     ASSERT_TRUE(status) << "no end within 120 s";
     EXPECT_EQ(*status, 0) << seen;
     EXPECT_CONTAINS(seen, "frame 1/6");

@@ -8,7 +8,6 @@
 // its code's pages back after the first frame (app/shared/resident_pages), and code the run
 // reaches later, its last frame's PNG write among it, maps some again from the files: 0.8 MiB
 // of VmRSS over this run that nothing keeps.)
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -20,6 +19,7 @@
 #include <string>
 
 #include "support/process.hpp"
+#include "support/pseudo_terminal.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace crystals::test;
@@ -54,10 +54,8 @@ long lastFrameIn(const std::string& text) {
 
 TEST(ConstantMemory, LongHeadlessRunHoldsItsMemory) {
     TempDir dir;
-    const int master = posix_openpt(O_RDWR | O_NOCTTY);
+    const int master = openTerminalMaster();
     ASSERT_GE(master, 0);
-    ASSERT_EQ(grantpt(master), 0);
-    ASSERT_EQ(unlockpt(master), 0);
     const std::string terminal = ptsname(master);
 
     const pid_t pid = spawn(

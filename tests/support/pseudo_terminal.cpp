@@ -1,13 +1,26 @@
 #include "support/pseudo_terminal.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <stdexcept>
 
 #include "support/process.hpp"
 
 namespace crystals::test {
+
+int openTerminalMaster() {
+    const int master = posix_openpt(O_RDWR | O_NOCTTY);
+    if (master < 0) return -1;
+    if (grantpt(master) != 0 || unlockpt(master) != 0) {
+        ::close(master);
+        return -1;
+    }
+    return master;
+}
 
 TerminalRead readTerminalUntilExit(int master, pid_t pid, double seconds) {
     TerminalRead r;
@@ -20,6 +33,24 @@ TerminalRead readTerminalUntilExit(int master, pid_t pid, double seconds) {
         if (n > 0) r.seen.append(buf, size_t(n));
     }
     return r;
+}
+
+TerminalRead runOnTerminal(const std::vector<std::string>& argv, SpawnOptions options,
+                           double seconds) {
+    const int master = openTerminalMaster();
+    if (master < 0) throw std::runtime_error("no pseudo-terminal could be opened");
+    options.errors = ptsname(master);
+    pid_t pid = -1;
+    try {
+        pid = spawn(argv, options);
+    } catch (...) {
+        ::close(master);
+        throw;
+    }
+    TerminalRead read = readTerminalUntilExit(master, pid, seconds);
+    ::close(master);
+    if (!read.status) kill(pid);
+    return read;
 }
 
 }  // namespace crystals::test
