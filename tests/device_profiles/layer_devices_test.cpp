@@ -29,14 +29,10 @@ TEST(Images, AUsageTheFormatDoesNotSupportFails) {
     const VkImageCreateInfo info =
         image(VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_SAMPLE_COUNT_1_BIT);
     VkImage img;
-    VkResult r = VK_SUCCESS;
-    const std::string err =
-        t::layerStderr([&] { r = vkCreateImage(d.device, &info, nullptr, &img); });
-    EXPECT_EQ(r, VK_ERROR_FORMAT_NOT_SUPPORTED);
-    EXPECT_TRUE(has(err,
-                    "device profile: vkCreateImage: format 37: COLOR_ATTACHMENT usage needs "
-                    "FORMAT_FEATURE_COLOR_ATTACHMENT"))
-        << err;
+    t::expectRefused([&] { return vkCreateImage(d.device, &info, nullptr, &img); },
+                     VK_ERROR_FORMAT_NOT_SUPPORTED,
+                     "device profile: vkCreateImage: format 37: COLOR_ATTACHMENT usage needs "
+                     "FORMAT_FEATURE_COLOR_ATTACHMENT");
     VkImageFormatProperties p;
     EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(
                   d.instance.physical, info.format, info.imageType, info.tiling, info.usage, 0, &p),
@@ -51,11 +47,9 @@ TEST(Images, ASampleCountAboveTheLimitFails) {
     ASSERT_EQ(vkCreateImage(d.device, &info, nullptr, &img), VK_SUCCESS);  // 1|4 allowed
     vkDestroyImage(d.device, img, nullptr);
     info.samples = VK_SAMPLE_COUNT_2_BIT;  // lavapipe cannot, the profile says no: 1|4
-    VkResult r = VK_SUCCESS;
-    const std::string err =
-        t::layerStderr([&] { r = vkCreateImage(d.device, &info, nullptr, &img); });
-    EXPECT_EQ(r, VK_ERROR_FORMAT_NOT_SUPPORTED);
-    EXPECT_TRUE(has(err, "device profile: vkCreateImage: 2 samples are above the limits")) << err;
+    t::expectRefused([&] { return vkCreateImage(d.device, &info, nullptr, &img); },
+                     VK_ERROR_FORMAT_NOT_SUPPORTED,
+                     "device profile: vkCreateImage: 2 samples are above the limits");
 }
 
 TEST(Devices, AnExtensionOrFeatureNotOfferedFails) {
@@ -69,28 +63,21 @@ TEST(Devices, AnExtensionOrFeatureNotOfferedFails) {
                         &device);
     EXPECT_EQ(r, VK_ERROR_EXTENSION_NOT_PRESENT);
     VkPhysicalDeviceFeatures wide{};
-    std::string err;
     wide.wideLines = VK_TRUE;
-    err = t::layerStderr(
-        [&] { r = t::createDevice(in.physical, {"VK_KHR_portability_subset"}, wide, &device); });
-    EXPECT_EQ(r, VK_ERROR_FEATURE_NOT_PRESENT);
-    EXPECT_TRUE(has(err,
-                    "device profile: vkCreateDevice: feature wideLines is enabled but the "
-                    "device does not offer it"))
-        << err;
+    t::expectRefused(
+        [&] { return t::createDevice(in.physical, {"VK_KHR_portability_subset"}, wide, &device); },
+        VK_ERROR_FEATURE_NOT_PRESENT,
+        "device profile: vkCreateDevice: feature wideLines is enabled but the "
+        "device does not offer it");
 }
 
 TEST(Devices, ThePortabilitySubsetMustBeEnabled) {
     const t::LayerInstance in(false);
     VkDevice device;
-    VkResult r = VK_SUCCESS;
-    const std::string err =
-        t::layerStderr([&] { r = t::createDevice(in.physical, {}, {}, &device); });
-    EXPECT_EQ(r, VK_ERROR_INITIALIZATION_FAILED);
-    EXPECT_TRUE(has(err,
-                    "device profile: vkCreateDevice: VK_KHR_portability_subset is offered, "
-                    "so it must be enabled"))
-        << err;
+    t::expectRefused([&] { return t::createDevice(in.physical, {}, {}, &device); },
+                     VK_ERROR_INITIALIZATION_FAILED,
+                     "device profile: vkCreateDevice: VK_KHR_portability_subset is offered, "
+                     "so it must be enabled");
 }
 
 TEST(Devices, PortabilityRulesHold) {
@@ -98,12 +85,9 @@ TEST(Devices, PortabilityRulesHold) {
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.components.r = VK_COMPONENT_SWIZZLE_B;  // no imageViewFormatSwizzle in the profile
     VkImageView v;
-    VkResult r = VK_SUCCESS;
-    const std::string err =
-        t::layerStderr([&] { r = vkCreateImageView(d.device, &view, nullptr, &v); });
-    EXPECT_EQ(r, VK_ERROR_FEATURE_NOT_PRESENT);
-    EXPECT_TRUE(has(err, "device profile: vkCreateImageView: a swizzle other than identity"))
-        << err;
+    t::expectRefused([&] { return vkCreateImageView(d.device, &view, nullptr, &v); },
+                     VK_ERROR_FEATURE_NOT_PRESENT,
+                     "device profile: vkCreateImageView: a swizzle other than identity");
     VkEventCreateInfo event{VK_STRUCTURE_TYPE_EVENT_CREATE_INFO};
     VkEvent e;
     ASSERT_EQ(vkCreateEvent(d.device, &event, nullptr, &e), VK_SUCCESS);  // events: offered

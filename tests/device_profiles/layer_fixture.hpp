@@ -54,4 +54,14 @@ inline bool has(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
+// `call` (a Vulkan call through the layer) returns `expected`, and the layer's lines meanwhile
+// hold `message`.
+template <typename Call>
+void expectRefused(Call&& call, VkResult expected, const std::string& message) {
+    VkResult r = VK_SUCCESS;
+    const std::string err = layerStderr([&] { r = call(); });
+    EXPECT_EQ(r, expected);
+    EXPECT_TRUE(has(err, message)) << err;
+}
+
 }  // namespace crystals::test

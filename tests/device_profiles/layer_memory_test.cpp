@@ -25,11 +25,9 @@ TEST(Memory, MappingATypeThatIsNotHostVisibleFails) {
     t::LayerDevice d;
     const VkDeviceMemory memory = d.allocate(0, 4096);
     void* data = nullptr;
-    VkResult r = VK_SUCCESS;
-    const std::string err =
-        t::layerStderr([&] { r = vkMapMemory(d.device, memory, 0, VK_WHOLE_SIZE, 0, &data); });
-    EXPECT_EQ(r, VK_ERROR_MEMORY_MAP_FAILED);
-    EXPECT_TRUE(has(err, "device profile: vkMapMemory: memory type 0 is not HOST_VISIBLE")) << err;
+    t::expectRefused([&] { return vkMapMemory(d.device, memory, 0, VK_WHOLE_SIZE, 0, &data); },
+                     VK_ERROR_MEMORY_MAP_FAILED,
+                     "device profile: vkMapMemory: memory type 0 is not HOST_VISIBLE");
     vkFreeMemory(d.device, memory, nullptr);
 }
 
@@ -39,11 +37,8 @@ TEST(Memory, AHeapHoldsNoMoreThanItsSize) {
     info.allocationSize = 2 << 20;  // heap 1 has 1 MiB
     info.memoryTypeIndex = 2;
     VkDeviceMemory memory;
-    VkResult r = VK_SUCCESS;
-    const std::string err =
-        t::layerStderr([&] { r = vkAllocateMemory(d.device, &info, nullptr, &memory); });
-    EXPECT_EQ(r, VK_ERROR_OUT_OF_DEVICE_MEMORY);
-    EXPECT_TRUE(has(err, "device profile: vkAllocateMemory: heap 1")) << err;
+    t::expectRefused([&] { return vkAllocateMemory(d.device, &info, nullptr, &memory); },
+                     VK_ERROR_OUT_OF_DEVICE_MEMORY, "device profile: vkAllocateMemory: heap 1");
 }
 
 TEST(Memory, NonCoherentWritesMustBeFlushedBeforeASubmission) {
@@ -52,24 +47,19 @@ TEST(Memory, NonCoherentWritesMustBeFlushedBeforeASubmission) {
     void* data = nullptr;
     ASSERT_EQ(vkMapMemory(d.device, memory, 0, VK_WHOLE_SIZE, 0, &data), VK_SUCCESS);
     std::memset(data, 7, 100);
-    VkResult r = VK_SUCCESS;
-    std::string err = t::layerStderr([&] { r = d.submit(); });
-    EXPECT_EQ(r, VK_ERROR_VALIDATION_FAILED_EXT);
-    EXPECT_TRUE(has(err, "device profile: vkQueueSubmit: memory type 1 is not HOST_COHERENT"))
-        << err;
+    t::expectRefused([&] { return d.submit(); }, VK_ERROR_VALIDATION_FAILED_EXT,
+                     "device profile: vkQueueSubmit: memory type 1 is not HOST_COHERENT");
 
     VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, nullptr, memory, 64, 256};
-    err = t::layerStderr([&] { r = vkFlushMappedMemoryRanges(d.device, 1, &range); });
-    EXPECT_EQ(r, VK_ERROR_VALIDATION_FAILED_EXT);
-    EXPECT_TRUE(has(err,
-                    "vkFlushMappedMemoryRanges: offset 64 is not a multiple of "
-                    "nonCoherentAtomSize 256"))
-        << err;
+    t::expectRefused([&] { return vkFlushMappedMemoryRanges(d.device, 1, &range); },
+                     VK_ERROR_VALIDATION_FAILED_EXT,
+                     "vkFlushMappedMemoryRanges: offset 64 is not a multiple of "
+                     "nonCoherentAtomSize 256");
     range.offset = 0;
     range.size = 100;
-    err = t::layerStderr([&] { r = vkFlushMappedMemoryRanges(d.device, 1, &range); });
-    EXPECT_EQ(r, VK_ERROR_VALIDATION_FAILED_EXT);
-    EXPECT_TRUE(has(err, "size 100 is not a multiple of nonCoherentAtomSize 256")) << err;
+    t::expectRefused([&] { return vkFlushMappedMemoryRanges(d.device, 1, &range); },
+                     VK_ERROR_VALIDATION_FAILED_EXT,
+                     "size 100 is not a multiple of nonCoherentAtomSize 256");
     range.size = 256;
     EXPECT_EQ(vkFlushMappedMemoryRanges(d.device, 1, &range), VK_SUCCESS);
     EXPECT_EQ(d.submit(), VK_SUCCESS);

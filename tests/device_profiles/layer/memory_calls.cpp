@@ -50,6 +50,11 @@ std::pair<size_t, size_t> covered(const Mapping& m, const VkMappedMemoryRange& r
     return {size_t(begin - m.offset), size_t(end - begin)};
 }
 
+// A resource's memory requirements as the emulated device states them: its memory types.
+void emulateTypeBits(const DeviceState& d, VkMemoryRequirements& req, bool image) {
+    if (d.emulated) req.memoryTypeBits = emulatedTypeBits(req.memoryTypeBits, image);
+}
+
 }  // namespace
 
 uint32_t emulatedTypeBits(uint32_t realBits, bool image) {
@@ -206,31 +211,27 @@ bool checkFlushed(DeviceState& d, const char* call) {
 void GetBufferMemoryRequirements(VkDevice device, VkBuffer buffer, VkMemoryRequirements* req) {
     DeviceState& d = deviceState(key(device));
     d.next.GetBufferMemoryRequirements(device, buffer, req);
-    if (d.emulated) req->memoryTypeBits = emulatedTypeBits(req->memoryTypeBits, false);
+    emulateTypeBits(d, *req, false);
 }
 
 void GetImageMemoryRequirements(VkDevice device, VkImage image, VkMemoryRequirements* req) {
     DeviceState& d = deviceState(key(device));
     d.next.GetImageMemoryRequirements(device, image, req);
-    if (d.emulated) req->memoryTypeBits = emulatedTypeBits(req->memoryTypeBits, true);
+    emulateTypeBits(d, *req, true);
 }
 
 void GetBufferMemoryRequirements2(VkDevice device, const VkBufferMemoryRequirementsInfo2* info,
                                   VkMemoryRequirements2* req) {
     DeviceState& d = deviceState(key(device));
     d.next.GetBufferMemoryRequirements2(device, info, req);
-    if (d.emulated)
-        req->memoryRequirements.memoryTypeBits =
-            emulatedTypeBits(req->memoryRequirements.memoryTypeBits, false);
+    emulateTypeBits(d, req->memoryRequirements, false);
 }
 
 void GetImageMemoryRequirements2(VkDevice device, const VkImageMemoryRequirementsInfo2* info,
                                  VkMemoryRequirements2* req) {
     DeviceState& d = deviceState(key(device));
     d.next.GetImageMemoryRequirements2(device, info, req);
-    if (d.emulated)
-        req->memoryRequirements.memoryTypeBits =
-            emulatedTypeBits(req->memoryRequirements.memoryTypeBits, true);
+    emulateTypeBits(d, req->memoryRequirements, true);
 }
 
 }  // namespace device_profile

@@ -3,10 +3,23 @@
 #include <algorithm>
 #include <cstring>
 
+#include "enumeration.hpp"
 #include "layer_calls.hpp"
 
 namespace device_profile {
 namespace {
+
+// The profile's queue families handed out (the count alone without `out`), each through `set`.
+template <typename T, typename Set>
+void copyFamilies(uint32_t* count, T* out, Set&& set) {
+    const auto& families = profile().queueFamilies;
+    if (!out) {
+        *count = static_cast<uint32_t>(families.size());
+        return;
+    }
+    *count = std::min<uint32_t>(*count, families.size());
+    for (uint32_t i = 0; i < *count; ++i) set(out[i], families[i].properties);
+}
 
 void overrideProperties(VkPhysicalDevice physical, VkPhysicalDeviceProperties& p) {
     const Profile& pr = profile();
@@ -112,14 +125,7 @@ VkResult EnumerateDeviceExtensionProperties(VkPhysicalDevice physical, const cha
         e.specVersion = version;
         offered.push_back(e);
     }
-    if (!out) {
-        *count = static_cast<uint32_t>(offered.size());
-        return VK_SUCCESS;
-    }
-    const uint32_t n2 = std::min<uint32_t>(*count, offered.size());
-    std::copy_n(offered.begin(), n2, out);
-    *count = n2;
-    return n2 < offered.size() ? VK_INCOMPLETE : VK_SUCCESS;
+    return copyOut(offered, count, out);
 }
 
 void GetPhysicalDeviceMemoryProperties(VkPhysicalDevice physical,
@@ -139,13 +145,8 @@ void GetPhysicalDeviceQueueFamilyProperties(VkPhysicalDevice physical, uint32_t*
     if (!emulates(physical))
         return instanceNext(key(physical))
             .GetPhysicalDeviceQueueFamilyProperties(physical, count, out);
-    const auto& families = profile().queueFamilies;
-    if (!out) {
-        *count = static_cast<uint32_t>(families.size());
-        return;
-    }
-    *count = std::min<uint32_t>(*count, families.size());
-    for (uint32_t i = 0; i < *count; ++i) out[i] = families[i].properties;
+    copyFamilies(count, out,
+                 [](VkQueueFamilyProperties& to, const VkQueueFamilyProperties& p) { to = p; });
 }
 
 void GetPhysicalDeviceQueueFamilyProperties2(VkPhysicalDevice physical, uint32_t* count,
@@ -153,13 +154,9 @@ void GetPhysicalDeviceQueueFamilyProperties2(VkPhysicalDevice physical, uint32_t
     if (!emulates(physical))
         return instanceNext(key(physical))
             .GetPhysicalDeviceQueueFamilyProperties2(physical, count, out);
-    const auto& families = profile().queueFamilies;
-    if (!out) {
-        *count = static_cast<uint32_t>(families.size());
-        return;
-    }
-    *count = std::min<uint32_t>(*count, families.size());
-    for (uint32_t i = 0; i < *count; ++i) out[i].queueFamilyProperties = families[i].properties;
+    copyFamilies(count, out, [](VkQueueFamilyProperties2& to, const VkQueueFamilyProperties& p) {
+        to.queueFamilyProperties = p;
+    });
 }
 
 }  // namespace device_profile

@@ -51,27 +51,31 @@ bool checkPipeline(const DeviceState& d, const VkGraphicsPipelineCreateInfo& p) 
     return true;
 }
 
+// Every attachment of a render pass (VkRenderPassCreateInfo or VkRenderPassCreateInfo2) with
+// a sample count the emulated device has for its format.
+template <class Info>
+bool attachmentsAllowed(DeviceState& d, const Info& info, const char* call) {
+    if (!d.emulated) return true;
+    for (uint32_t i = 0; i < info.attachmentCount; ++i)
+        if (!checkAttachmentSamples(d, info.pAttachments[i].format, info.pAttachments[i].samples,
+                                    call))
+            return false;
+    return true;
+}
+
 }  // namespace
 
 VkResult CreateRenderPass(VkDevice device, const VkRenderPassCreateInfo* info,
                           const VkAllocationCallbacks* allocator, VkRenderPass* pass) {
     DeviceState& d = deviceState(key(device));
-    if (d.emulated)
-        for (uint32_t i = 0; i < info->attachmentCount; ++i)
-            if (!checkAttachmentSamples(d, info->pAttachments[i].format,
-                                        info->pAttachments[i].samples, "vkCreateRenderPass"))
-                return VK_ERROR_FORMAT_NOT_SUPPORTED;
+    if (!attachmentsAllowed(d, *info, "vkCreateRenderPass")) return VK_ERROR_FORMAT_NOT_SUPPORTED;
     return d.next.CreateRenderPass(device, info, allocator, pass);
 }
 
 VkResult CreateRenderPass2(VkDevice device, const VkRenderPassCreateInfo2* info,
                            const VkAllocationCallbacks* allocator, VkRenderPass* pass) {
     DeviceState& d = deviceState(key(device));
-    if (d.emulated)
-        for (uint32_t i = 0; i < info->attachmentCount; ++i)
-            if (!checkAttachmentSamples(d, info->pAttachments[i].format,
-                                        info->pAttachments[i].samples, "vkCreateRenderPass2"))
-                return VK_ERROR_FORMAT_NOT_SUPPORTED;
+    if (!attachmentsAllowed(d, *info, "vkCreateRenderPass2")) return VK_ERROR_FORMAT_NOT_SUPPORTED;
     return d.next.CreateRenderPass2(device, info, allocator, pass);
 }
 

@@ -1,6 +1,7 @@
 // The profile's names for the fields of VkPhysicalDeviceLimits, VkPhysicalDeviceFeatures and
 // VkPhysicalDevicePortabilitySubsetFeaturesKHR (the .inc lists are generated from the headers).
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 
 #include "profile.hpp"
@@ -8,17 +9,27 @@
 namespace device_profile {
 namespace {
 
-enum class Kind { U32, I32, F32, U64, SIZE };
+template <typename T>
+void store(unsigned char* base, size_t i, double v) {
+    reinterpret_cast<T*>(base)[i] = static_cast<T>(v);
+}
+
+// Element i of a field at `base`, set to `v` as the field's C type holds it; one per kind of
+// limit_fields.inc.
+using Store = void (*)(unsigned char* base, size_t i, double v);
+constexpr Store kStoreU32 = store<uint32_t>, kStoreI32 = store<int32_t>, kStoreF32 = store<float>,
+                kStoreU64 = store<uint64_t>, kStoreSIZE = store<size_t>;
 
 struct LimitField {
     const char* name;
     size_t offset;
-    Kind kind;
+    Store store;
     size_t count;
 };
 
 constexpr LimitField kLimits[] = {
-#define LIMIT(name, kind, count) {#name, offsetof(VkPhysicalDeviceLimits, name), Kind::kind, count},
+#define LIMIT(name, kind, count) \
+    {#name, offsetof(VkPhysicalDeviceLimits, name), kStore##kind, count},
 #include "limit_fields.inc"
 #undef LIMIT
 };
@@ -28,11 +39,6 @@ constexpr const char* kFeatures[] = {
 #include "feature_fields.inc"
 #undef FEATURE
 };
-
-template <typename T>
-void store(unsigned char* base, size_t i, double v) {
-    reinterpret_cast<T*>(base)[i] = static_cast<T>(v);
-}
 
 }  // namespace
 
@@ -51,26 +57,7 @@ bool applyLimit(VkPhysicalDeviceLimits& limits, const LimitSetting& setting) {
         if (setting.name != f.name) continue;
         if (setting.values.size() != f.count) return false;
         auto* base = reinterpret_cast<unsigned char*>(&limits) + f.offset;
-        for (size_t i = 0; i < f.count; ++i) {
-            const double v = setting.values[i];
-            switch (f.kind) {
-                case Kind::U32:
-                    store<uint32_t>(base, i, v);
-                    break;
-                case Kind::I32:
-                    store<int32_t>(base, i, v);
-                    break;
-                case Kind::F32:
-                    store<float>(base, i, v);
-                    break;
-                case Kind::U64:
-                    store<uint64_t>(base, i, v);
-                    break;
-                case Kind::SIZE:
-                    store<size_t>(base, i, v);
-                    break;
-            }
-        }
+        for (size_t i = 0; i < f.count; ++i) f.store(base, i, setting.values[i]);
         return true;
     }
     return false;

@@ -2,32 +2,27 @@
 // counts, the extent (0xFFFFFFFF: the window decides), formats and present modes, each the
 // profile's within what lavapipe's swapchain can do.
 #include <algorithm>
+#include <functional>
 
+#include "enumeration.hpp"
 #include "layer_calls.hpp"
 
 namespace device_profile {
 namespace {
 
-template <typename T>
-VkResult copyOut(const std::vector<T>& items, uint32_t* count, T* out) {
-    if (!out) {
-        *count = static_cast<uint32_t>(items.size());
-        return VK_SUCCESS;
-    }
-    const uint32_t n = std::min<uint32_t>(*count, items.size());
-    std::copy_n(items.begin(), n, out);
-    *count = n;
-    return n < items.size() ? VK_INCOMPLETE : VK_SUCCESS;
-}
-
-// What the driver lists through `call` (a Vulkan enumeration: the count, then the items).
-template <typename T, typename Call>
-VkResult driverList(std::vector<T>& items, Call&& call) {
-    uint32_t count = 0;
-    const VkResult r = call(&count, nullptr);
-    if (r != VK_SUCCESS) return r;
-    items.resize(count);
-    return call(&count, items.data());
+// A list of the surface's (formats, present modes) as the emulated device has it: the
+// profile's `wanted` that the driver lists too through `query` (`same` compares two); the
+// driver's own when the device is not emulated or the profile names none.
+template <typename T, typename Query, typename Same>
+VkResult surfaceList(VkPhysicalDevice physical, VkSurfaceKHR surface, uint32_t* count, T* out,
+                     Query InstanceNext::*query, std::vector<T> SurfaceProfile::*wanted,
+                     Same&& same) {
+    const InstanceNext& n = instanceNext(key(physical));
+    const auto driver = [&](uint32_t* c, T* items) {
+        return (n.*query)(physical, surface, c, items);
+    };
+    if (!emulates(physical) || (profile().surface.*wanted).empty()) return driver(count, out);
+    return offeredByBoth(profile().surface.*wanted, driver, same, count, out);
 }
 
 }  // namespace
@@ -68,37 +63,18 @@ VkResult GetPhysicalDeviceSurfaceCapabilitiesKHR(VkPhysicalDevice physical, VkSu
 
 VkResult GetPhysicalDeviceSurfaceFormatsKHR(VkPhysicalDevice physical, VkSurfaceKHR surface,
                                             uint32_t* count, VkSurfaceFormatKHR* out) {
-    const InstanceNext& n = instanceNext(key(physical));
-    if (!emulates(physical) || profile().surface.formats.empty())
-        return n.GetPhysicalDeviceSurfaceFormatsKHR(physical, surface, count, out);
-    std::vector<VkSurfaceFormatKHR> real;
-    const VkResult r = driverList(real, [&](uint32_t* c, VkSurfaceFormatKHR* items) {
-        return n.GetPhysicalDeviceSurfaceFormatsKHR(physical, surface, c, items);
-    });
-    if (r != VK_SUCCESS) return r;
-    std::vector<VkSurfaceFormatKHR> offered;
-    for (const VkSurfaceFormatKHR& f : profile().surface.formats)
-        if (std::any_of(real.begin(), real.end(), [&](const VkSurfaceFormatKHR& g) {
-                return g.format == f.format && g.colorSpace == f.colorSpace;
-            }))
-            offered.push_back(f);
-    return copyOut(offered, count, out);
+    return surfaceList(physical, surface, count, out,
+                       &InstanceNext::GetPhysicalDeviceSurfaceFormatsKHR, &SurfaceProfile::formats,
+                       [](const VkSurfaceFormatKHR& g, const VkSurfaceFormatKHR& f) {
+                           return g.format == f.format && g.colorSpace == f.colorSpace;
+                       });
 }
 
 VkResult GetPhysicalDeviceSurfacePresentModesKHR(VkPhysicalDevice physical, VkSurfaceKHR surface,
                                                  uint32_t* count, VkPresentModeKHR* out) {
-    const InstanceNext& n = instanceNext(key(physical));
-    if (!emulates(physical) || profile().surface.presentModes.empty())
-        return n.GetPhysicalDeviceSurfacePresentModesKHR(physical, surface, count, out);
-    std::vector<VkPresentModeKHR> real;
-    const VkResult r = driverList(real, [&](uint32_t* c, VkPresentModeKHR* items) {
-        return n.GetPhysicalDeviceSurfacePresentModesKHR(physical, surface, c, items);
-    });
-    if (r != VK_SUCCESS) return r;
-    std::vector<VkPresentModeKHR> offered;
-    for (VkPresentModeKHR m : profile().surface.presentModes)
-        if (std::find(real.begin(), real.end(), m) != real.end()) offered.push_back(m);
-    return copyOut(offered, count, out);
+    return surfaceList(physical, surface, count, out,
+                       &InstanceNext::GetPhysicalDeviceSurfacePresentModesKHR,
+                       &SurfaceProfile::presentModes, std::equal_to<VkPresentModeKHR>());
 }
 
 }  // namespace device_profile
