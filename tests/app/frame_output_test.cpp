@@ -19,6 +19,7 @@
 #include "cli/output_target.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "support/captured_log.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
@@ -48,18 +49,10 @@ void write(const FrameOutput& output, uint32_t frame) {
 
 struct FrameOutputTest : testing::Test {
     crystals::test::TempDir dir;
-    std::FILE* logFile = std::tmpfile();
-    crystals::Log log{crystals::LogLevel::Info, logFile};
+    crystals::test::CapturedLog captured{crystals::LogLevel::Info};
+    const crystals::Log& log = captured.log();
 
-    ~FrameOutputTest() override { std::fclose(logFile); }
-
-    std::string logged() const {
-        std::fflush(logFile);
-        std::rewind(logFile);
-        std::string text;
-        for (int c; (c = std::fgetc(logFile)) != EOF;) text += char(c);
-        return text;
-    }
+    std::string logged() const { return captured.text(); }
 };
 
 TEST_F(FrameOutputTest, OnePngIsTheLastFrameOnly) {

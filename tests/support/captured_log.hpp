@@ -1,5 +1,6 @@
-// A Log whose lines are collected in memory, for the tests that run the engine's Vulkan layer in
-// their own process: validation messages are logged there, and the test reads them back.
+// A Log whose lines are collected in memory, for the tests that run engine code in their own
+// process (the Vulkan layer's validation messages, what an output or presenter logs) and read
+// them back.
 #pragma once
 
 #include <cstdio>
@@ -7,18 +8,18 @@
 #include <string>
 
 #include "core/log.hpp"
+#include "core/non_copyable.hpp"
 
 namespace crystals::test {
 
-class CapturedLog {
+class CapturedLog : NonMovable {
   public:
-    CapturedLog() : file_(open_memstream(&text_, &size_)), log_(LogLevel::Warning, file_) {}
+    explicit CapturedLog(LogLevel threshold = LogLevel::Warning)
+        : file_(open_memstream(&text_, &size_)), log_(threshold, file_) {}
     ~CapturedLog() {
         std::fclose(file_);
         std::free(text_);
     }
-    CapturedLog(const CapturedLog&) = delete;
-    CapturedLog& operator=(const CapturedLog&) = delete;
     const Log& log() const { return log_; }
     std::string text() const {
         std::fflush(file_);

@@ -21,28 +21,10 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "present/x11_image_present.hpp"
+#include "support/captured_log.hpp"
 #include "test_display.hpp"
 
 namespace {
-
-// A log whose lines the test reads.
-class CapturedLog {
-  public:
-    CapturedLog() : file_(std::tmpfile()), log_(crystals::LogLevel::Info, file_) {}
-    ~CapturedLog() { std::fclose(file_); }
-    const crystals::Log& log() const { return log_; }
-    std::string text() const {
-        std::fflush(file_);
-        std::rewind(file_);
-        std::string all;
-        for (int c; (c = std::fgetc(file_)) != EOF;) all += char(c);
-        return all;
-    }
-
-  private:
-    std::FILE* file_;
-    crystals::Log log_;
-};
 
 // This process's System V shared-memory segments (/proc/sysvipc/shm): their mode bits, which
 // hold SHM_DEST (01000) once removed, waiting for the last detach.
@@ -120,7 +102,7 @@ class X11Present : public testing::Test {
     static constexpr int kWidth = 64, kHeight = 32;
     static crystals::test::TestDisplay* display_;
     GLFWwindow* window_ = nullptr;
-    CapturedLog log_;
+    crystals::test::CapturedLog log_{crystals::LogLevel::Info};
 };
 crystals::test::TestDisplay* X11Present::display_ = nullptr;
 
