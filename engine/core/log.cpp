@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <iterator>
 #include <string>
 
 #include "core/local_time.hpp"
@@ -16,22 +17,16 @@ struct LevelStyle {
     const char* colour;  // ANSI SGR sequence
 };
 
+// By level, Debug (0) to Critical (5): LogLevel's values are their indices.
+constexpr LevelStyle kStyles[] = {
+    {"debug", "\x1b[90m"},   {"info", "\x1b[36m"},  {"normal", "\x1b[0m"},
+    {"warning", "\x1b[33m"}, {"error", "\x1b[31m"}, {"critical", "\x1b[1;41;97m"},
+};
+static_assert(std::size(kStyles) == static_cast<size_t>(LogLevel::Critical) + 1);
+
 LevelStyle styleOf(LogLevel level) {
-    switch (level) {
-        case LogLevel::Debug:
-            return {"debug", "\x1b[90m"};
-        case LogLevel::Info:
-            return {"info", "\x1b[36m"};
-        case LogLevel::Normal:
-            return {"normal", "\x1b[0m"};
-        case LogLevel::Warning:
-            return {"warning", "\x1b[33m"};
-        case LogLevel::Error:
-            return {"error", "\x1b[31m"};
-        case LogLevel::Critical:
-            return {"critical", "\x1b[1;41;97m"};
-    }
-    return {"?", "\x1b[0m"};
+    const auto i = static_cast<size_t>(level);
+    return i < std::size(kStyles) ? kStyles[i] : LevelStyle{"?", "\x1b[0m"};
 }
 
 std::string timeStamp() {
