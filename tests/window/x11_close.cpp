@@ -3,15 +3,13 @@
 #include <X11/Xlib.h>
 
 #include <cstdio>
-#include <cstdlib>
 
 #include "x11_tool.hpp"
 
 int main(int argc, char** argv) {
-    int status = 0;
-    Display* display = x11_tool::openDisplay("x11_close", "WINDOW_ID", argc, 1, status);
+    const auto [display, window, status] =
+        x11_tool::openWindow("x11_close", "WINDOW_ID", argc, argv, 1);
     if (!display) return status;
-    const Window window = std::strtoul(argv[1], nullptr, 0);
     XEvent event{};
     event.xclient.type = ClientMessage;
     event.xclient.window = window;

@@ -5,7 +5,6 @@
 #include <X11/Xutil.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 #include "x11_tool.hpp"
@@ -25,10 +24,9 @@ int shiftOf(unsigned long mask) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int status = 0;
-    Display* display = x11_tool::openDisplay("x11_grab", "WINDOW_ID OUT", argc, 2, status);
+    const auto [display, window, status] =
+        x11_tool::openWindow("x11_grab", "WINDOW_ID OUT", argc, argv, 2);
     if (!display) return status;
-    const Window window = std::strtoul(argv[1], nullptr, 0);
     XWindowAttributes attributes{};
     if (!XGetWindowAttributes(display, window, &attributes)) {
         std::fprintf(stderr, "x11_grab: no window %s\n", argv[1]);

@@ -1,10 +1,12 @@
 // What the X11 helper programs (x11_close, x11_grab, x11_resources) share: their arguments
-// counted and the display of $DISPLAY opened, each failure a line on stderr and an exit status.
+// counted, the display of $DISPLAY opened and the window they act on read, each failure a line
+// on stderr and an exit status.
 #pragma once
 
 #include <X11/Xlib.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace x11_tool {
 
@@ -24,6 +26,21 @@ inline Display* openDisplay(const char* tool, const char* usage, int argc, int w
         status = 1;
     }
     return display;
+}
+
+struct ToolWindow {
+    Display* display;  // nullptr: failed, the exit status in `status`
+    Window window;     // argv[1]: decimal, as xdotool prints it (or 0x hexadecimal)
+    int status;
+};
+
+// openDisplay() for a tool whose first argument is a window's id, and that window.
+inline ToolWindow openWindow(const char* tool, const char* usage, int argc, char** argv,
+                             int wanted) {
+    ToolWindow w{nullptr, 0, 0};
+    w.display = openDisplay(tool, usage, argc, wanted, w.status);
+    if (w.display) w.window = std::strtoul(argv[1], nullptr, 0);
+    return w;
 }
 
 }  // namespace x11_tool
