@@ -49,16 +49,14 @@ std::string png(const PngParts& parts, const std::string& idatForCrc) {
 }
 
 TEST_F(Cli, MissingAssetsArchiveNamesIt) {
-    auto r = headless({"--assets", "/nonexistent.res", "--out", (work() / "a.png").string()});
-    EXPECT_EQ(r.status, 1);
-    EXPECT_CONTAINS(r.output, "/nonexistent.res");
+    expectExit(headless({"--assets", "/nonexistent.res", "--out", (work() / "a.png").string()}), 1,
+               {"/nonexistent.res"});
 }
 
 TEST_F(Cli, CorruptMeshEntryNamesTheEntry) {
     auto archive = archiveWith("meshes/emerald.obj", "v 1 2 3\nf 1 2 9\n");
-    auto r = headless({"--assets", archive.string(), "--out", (work() / "b.png").string()});
-    EXPECT_EQ(r.status, 1);
-    EXPECT_CONTAINS(r.output, "meshes/emerald.obj");
+    expectExit(headless({"--assets", archive.string(), "--out", (work() / "b.png").string()}), 1,
+               {"meshes/emerald.obj"});
 }
 
 TEST_F(Cli, CrystalMeshWithoutNormalsIsRefused) {
@@ -155,9 +153,8 @@ TEST_F(Cli, CorruptProgramEntriesNameTheEntry) {
 
 TEST_F(Cli, CorruptSkyboxFaceNamesTheEntry) {
     auto archive = archiveWith("textures/skybox/top.png", "\x89PNG but not really");
-    auto r = headless({"--assets", archive.string(), "--out", (work() / "e.png").string()});
-    EXPECT_EQ(r.status, 1);
-    EXPECT_CONTAINS(r.output, "textures/skybox/top.png");
+    expectExit(headless({"--assets", archive.string(), "--out", (work() / "e.png").string()}), 1,
+               {"textures/skybox/top.png"});
 }
 
 TEST_F(Cli, SkyboxFaceWithABadChunkCrcNamesTheEntry) {

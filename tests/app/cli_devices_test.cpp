@@ -7,16 +7,12 @@ namespace {
 using namespace cli_tests;
 
 TEST_F(Cli, SizeBeyondTheDeviceLimitNamesIt) {
-    auto r = headless({"--size", "40000x40000", "--out", (work() / "huge.png").string()});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "--size 40000x40000");
-    EXPECT_CONTAINS(r.output, "up to");
+    expectExit(headless({"--size", "40000x40000", "--out", (work() / "huge.png").string()}), 2,
+               {"--size 40000x40000", "up to"});
 }
 
 TEST_F(Cli, MsaaNotAPowerOfTwoIsAUsageError) {
-    auto r = run({"--headless", "--msaa", "3"});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "--msaa");
+    expectExit(run({"--headless", "--msaa", "3"}), 2, {"--msaa"});
 }
 
 TEST_F(Cli, MsaaAboveTheMaximumWarnsAndUsesTheLargest) {
@@ -45,10 +41,9 @@ TEST_F(Cli, MsaaBetweenSupportedCountsRoundsUp) {
 TEST_F(Cli, NoDriverSaysWhichPackageProvidesOne) {
     const fs::path icd = work() / "no-driver.json";
     writeFile(icd, "{}");
-    auto r = run({"--headless", "--out", (work() / "f.png").string()},
-                 {{"VK_ICD_FILENAMES", icd.string()}, {"VK_DRIVER_FILES", icd.string()}});
-    EXPECT_EQ(r.status, 1);
-    EXPECT_CONTAINS(r.output, "mesa-vulkan-drivers");
+    expectExit(run({"--headless", "--out", (work() / "f.png").string()},
+                   {{"VK_ICD_FILENAMES", icd.string()}, {"VK_DRIVER_FILES", icd.string()}}),
+               1, {"mesa-vulkan-drivers"});
 }
 
 // Without the Vulkan loader: the program opens libvulkan.so.1 at run time, so it starts and
@@ -90,17 +85,12 @@ TEST_F(Cli, NoVulkanLoaderNamesThePackages) {
 }
 
 TEST_F(Cli, UnknownGpuIndexIsNamed) {
-    auto r = run({"--headless", "--gpu", "99", "--out", (work() / "g.png").string()});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "--gpu 99");
+    expectExit(run({"--headless", "--gpu", "99", "--out", (work() / "g.png").string()}), 2,
+               {"--gpu 99"});
 }
 
 TEST_F(Cli, ListGpusShowsLavapipe) {
-    auto r = run({"--list-gpus"});
-    EXPECT_EQ(r.status, 0);
-    EXPECT_CONTAINS(r.output, "llvmpipe");
-    EXPECT_CONTAINS(r.output, "cpu");
-    EXPECT_CONTAINS(r.output, "Vulkan 1.");
+    expectExit(run({"--list-gpus"}), 0, {"llvmpipe", "cpu", "Vulkan 1."});
 }
 
 }  // namespace

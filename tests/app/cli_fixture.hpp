@@ -57,6 +57,12 @@ class Cli : public crystals::test::LoggedRuns {
         return all;
     }
 
+    // `r` exited `status`, its output holding each of `parts`.
+    static void expectExit(const Result& r, int status, const std::vector<std::string>& parts) {
+        EXPECT_EQ(r.status, status);
+        for (const std::string& part : parts) EXPECT_CONTAINS(r.output, part);
+    }
+
     Result headless(std::vector<std::string> args) {
         std::vector<std::string> all = headlessArgs(std::move(args));
         all.erase(all.begin());

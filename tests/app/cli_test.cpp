@@ -8,25 +8,17 @@ namespace {
 using namespace cli_tests;
 
 TEST_F(Cli, UnknownOptionIsAUsageError) {
-    auto r = run({"--bogus"});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "--bogus");
+    expectExit(run({"--bogus"}), 2, {"--bogus"});
 }
 
 // A value out of range of what exists (an effect's name, a device's index or largest size) is
 // a usage error, exit 2, as the man page gives it.
 TEST_F(Cli, UnknownEffectListsTheValidOnes) {
-    auto r = headless({"--effects", "sepia"});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "sepia");
-    EXPECT_CONTAINS(r.output, "invert");
-    EXPECT_CONTAINS(r.output, "blur");
+    expectExit(headless({"--effects", "sepia"}), 2, {"sepia", "invert", "blur"});
 }
 
 TEST_F(Cli, ZeroSizeIsAUsageError) {
-    auto r = run({"--headless", "--size", "0x0"});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "--size");
+    expectExit(run({"--headless", "--size", "0x0"}), 2, {"--size"});
 }
 
 TEST_F(Cli, UnwritableOutputFailsBeforeRendering) {
@@ -66,10 +58,8 @@ TEST_F(Cli, WindowOptionsOffScreenAreNamedAsIgnored) {
 }
 
 TEST_F(Cli, WithoutDisplayTheWindowSaysSoAndHowToRenderHeadless) {
-    auto r = run({}, {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}});
-    EXPECT_EQ(r.status, 4);
-    EXPECT_CONTAINS(r.output, "no display");
-    EXPECT_CONTAINS(r.output, "--headless");
+    expectExit(run({}, {{"DISPLAY", std::nullopt}, {"WAYLAND_DISPLAY", std::nullopt}}), 4,
+               {"no display", "--headless"});
 }
 
 TEST_F(Cli, CameraStraightDownRendersAPicture) {
@@ -84,10 +74,8 @@ TEST_F(Cli, CameraStraightDownRendersAPicture) {
 }
 
 TEST_F(Cli, CameraDirectionTooShortToNormaliseIsAUsageError) {
-    const auto r = headless({"--camera", "0,0,5:1e-30,0,0", "--out", (work() / "t.png").string()});
-    EXPECT_EQ(r.status, 2);
-    EXPECT_CONTAINS(r.output, "--camera");
-    EXPECT_CONTAINS(r.output, "1e-30,0,0");
+    expectExit(headless({"--camera", "0,0,5:1e-30,0,0", "--out", (work() / "t.png").string()}), 2,
+               {"--camera", "1e-30,0,0"});
 }
 
 }  // namespace
