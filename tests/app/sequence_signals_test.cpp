@@ -35,9 +35,7 @@ TEST_F(Sequence, SigintLeavesOnlyCompletePngs) {
 // temporary, ffmpeg gone.
 TEST_F(Sequence, SigtermLeavesNoHalfVideo) {
     const fs::path log = work() / "terminated.log";
-    const pid_t pid = spawn(command({"--frames", "1000000", "--out", "anim.webm"}, "64x36"),
-                            {.cwd = work(), .log = log});
-    const pid_t ffmpeg = streamingFfmpeg(pid, work());
+    const auto [pid, ffmpeg] = startEndlessVideo("anim.webm", work(), log);
     ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n" << readFile(log);
     ASSERT_EQ(::kill(pid, SIGTERM), 0);
     const std::optional<int> status = waitFor(pid, 30);
@@ -46,10 +44,7 @@ TEST_F(Sequence, SigtermLeavesNoHalfVideo) {
     EXPECT_EQ(*status, 143) << readFile(log);
     EXPECT_FALSE(fs::exists(work() / "anim.webm"));
     EXPECT_TRUE(temporariesIn(work()).empty());
-    EXPECT_FALSE(fs::exists("/proc/" + std::to_string(ffmpeg) + "/cmdline") &&
-                 readFile("/proc/" + std::to_string(ffmpeg) + "/cmdline").find("ffmpeg") !=
-                     std::string::npos)
-        << "ffmpeg still runs";
+    EXPECT_FALSE(isFfmpeg(ffmpeg)) << "ffmpeg still runs";
 }
 
 }  // namespace

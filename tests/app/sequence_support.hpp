@@ -13,6 +13,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/process.hpp"
+
 namespace crystals::test {
 
 // `crystals` headless on lavapipe under validation at `size`, then `args`: the blur and events
@@ -83,6 +85,27 @@ inline pid_t streamingFfmpeg(pid_t crystals, const std::filesystem::path& dir) {
     if (!started) return 0;
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     return ffmpeg;
+}
+
+struct EndlessVideo {
+    pid_t crystals;
+    pid_t ffmpeg;  // 0: no frames reached an ffmpeg within 60 s
+};
+
+// `crystals` at 64x36 rendering frames without end into the video `out` in `dir` (its output in
+// `log`), and its ffmpeg once frames flow.
+inline EndlessVideo startEndlessVideo(const std::string& out, const std::filesystem::path& dir,
+                                      const std::filesystem::path& log) {
+    const pid_t pid = spawn(headlessCommand({"--frames", "1000000", "--out", out}, "64x36"),
+                            {.cwd = dir, .log = log});
+    return {pid, streamingFfmpeg(pid, dir)};
+}
+
+// Whether process `pid` is (still) an ffmpeg.
+inline bool isFfmpeg(pid_t pid) {
+    const std::filesystem::path cmdline = "/proc/" + std::to_string(pid) + "/cmdline";
+    return std::filesystem::exists(cmdline) &&
+           readFile(cmdline).find("ffmpeg") != std::string::npos;
 }
 
 }  // namespace crystals::test

@@ -141,9 +141,9 @@ TEST_F(Video, FullDiskPngsAreErrorsAndLeaveNoFrame) {
 // no temporary, and leave no ffmpeg behind.
 TEST_F(Video, SigintEndsARunWhoseFfmpegStoppedReading) {
     const fs::path log = work() / "stopped.log";
-    const pid_t pid = spawn(headlessCommand({"--frames", "1000000", "--out", "anim.mp4"}, "64x36"),
-                            {.cwd = work(), .log = log});
-    const pid_t ffmpeg = streamingFfmpeg(pid, work());
+    // Not a structured binding: the lambda below captures ffmpeg (clang 14 cannot).
+    const EndlessVideo video = startEndlessVideo("anim.mp4", work(), log);
+    const pid_t pid = video.crystals, ffmpeg = video.ffmpeg;
     ASSERT_GT(ffmpeg, 0) << "no ffmpeg writing a temporary after 60 s\n" << readFile(log);
     ASSERT_EQ(::kill(ffmpeg, SIGSTOP), 0);
     // The pipe (64 KiB, a few frames) fills, and crystals' writer then waits on it.
@@ -154,9 +154,7 @@ TEST_F(Video, SigintEndsARunWhoseFfmpegStoppedReading) {
     ASSERT_EQ(::kill(pid, SIGINT), 0);
     const std::optional<int> status = waitFor(pid, 5);
     if (!status) kill(pid);
-    if (::kill(ffmpeg, 0) == 0 &&
-        readFile("/proc/" + std::to_string(ffmpeg) + "/cmdline").find("ffmpeg") !=
-            std::string::npos) {
+    if (isFfmpeg(ffmpeg)) {
         ::kill(ffmpeg, SIGKILL);
         ADD_FAILURE() << "ffmpeg still runs";
     }
