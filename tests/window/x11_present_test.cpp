@@ -23,6 +23,7 @@
 #include "present/x11_image_present.hpp"
 #include "support/captured_log.hpp"
 #include "test_display.hpp"
+#include "x11_image_lines.hpp"
 
 namespace {
 
@@ -160,13 +161,8 @@ TEST_F(X11Present, SharedMemoryOnXvfbAndXPutImageWhenAsked) {
         EXPECT_FALSE(presenter.sharedMemory());
     }
     const std::string text = log_.text();
-    EXPECT_NE(text.find("[info] X11 images: MIT-SHM shared memory, two segments\n"),
-              std::string::npos)
-        << text;
-    EXPECT_NE(text.find("[info] X11 images: XPutImage through the X connection "
-                        "(CRYSTALS_X11_SHM=0)\n"),
-              std::string::npos)
-        << text;
+    EXPECT_NE(text.find(crystals::test::kShmLine), std::string::npos) << text;
+    EXPECT_NE(text.find(crystals::test::kForcedPutImageLine), std::string::npos) << text;
 }
 
 // Two segments, removed as soon as the server attached them (a crash leaves none behind),

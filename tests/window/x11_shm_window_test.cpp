@@ -17,6 +17,7 @@
 #include "support/temp_dir.hpp"
 #include "test_display.hpp"
 #include "x11_grab_image.hpp"
+#include "x11_image_lines.hpp"
 
 namespace fs = std::filesystem;
 namespace t = crystals::test;
@@ -94,13 +95,8 @@ TEST_F(X11ShmWindow, SharedMemoryAndForcedXPutImageShowTheSameScreen) {
     std::string shmLog, plainLog;
     const t::Image shm = grabbedWindow("shm", {{"CRYSTALS_X11_SHM", std::nullopt}}, shmLog);
     const t::Image plain = grabbedWindow("xputimage", {{"CRYSTALS_X11_SHM", "0"}}, plainLog);
-    EXPECT_NE(shmLog.find("[info] X11 images: MIT-SHM shared memory, two segments\n"),
-              std::string::npos)
-        << shmLog;
-    EXPECT_NE(plainLog.find("[info] X11 images: XPutImage through the X connection "
-                            "(CRYSTALS_X11_SHM=0)\n"),
-              std::string::npos)
-        << plainLog;
+    EXPECT_NE(shmLog.find(t::kShmLine), std::string::npos) << shmLog;
+    EXPECT_NE(plainLog.find(t::kForcedPutImageLine), std::string::npos) << plainLog;
     EXPECT_EQ(plainLog.find("MIT-SHM"), std::string::npos) << plainLog;
     const t::Image reference = headless();
     expectMatch(shm, reference, "shm_grab");
