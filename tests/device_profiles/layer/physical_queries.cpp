@@ -115,7 +115,10 @@ VkResult EnumerateDeviceExtensionProperties(VkPhysicalDevice physical, const cha
     std::vector<VkExtensionProperties> real(realCount);
     n.EnumerateDeviceExtensionProperties(physical, nullptr, &realCount, real.data());
     std::vector<VkExtensionProperties> offered;
-    for (const auto& [name, version] : profile().extensions) {
+    for (const auto& extension : profile().extensions) {
+        // Named, not a structured binding: clang 14 (Debian 12) captures none in a lambda.
+        const std::string& name = extension.first;
+        const auto version = extension.second;
         const bool below = std::any_of(real.begin(), real.end(),
                                        [&](const auto& e) { return name == e.extensionName; });
         // The portability subset is the layer's own: lavapipe has no such restrictions.
