@@ -1,7 +1,5 @@
 #include "app/headless/frame_output.hpp"
 
-#include <stdexcept>
-
 #include "app/shared/provenance.hpp"
 #include "cli/option_wording.hpp"
 #include "core/log.hpp"
@@ -23,16 +21,43 @@ std::string frameCount(uint32_t frames) {
     return std::to_string(frames) + (frames == 1 ? " frame" : " frames");
 }
 
+FramePngs::FramePngs(std::string pattern, const Log& log, uint32_t firstFrame)
+    : pattern_(std::move(pattern)), log_(&log) {
+    checkedFirst(files::framePath(pattern_, firstFrame));  // the others when they are written
+}
+
+void FramePngs::write(uint32_t frame, uint32_t width, uint32_t height,
+                      std::span<const uint8_t> rgba, bool bottomUp) const {
+    writePng(files::framePath(pattern_, frame), width, height, rgba, bottomUp,
+             frameFields(provenance_, frame, width, height));
+}
+
+void FramePngs::writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
+                              std::span<const uint8_t> filtered) const {
+    writeFilteredPng(files::framePath(pattern_, frame), width, height, filtered,
+                     frameFields(provenance_, frame, width, height));
+}
+
+void FramePngs::finish(uint32_t framesDrawn) const {
+    if (framesDrawn > 0) log_->normal("wrote " + frameCount(framesDrawn) + " as " + pattern_);
+}
+
 FrameOutput::FrameOutput(const OutputTarget& target, std::optional<uint32_t> frames, const Log& log,
                          uint32_t firstFrame)
-    : files_(filesFor(target, frames, firstFrame)), log_(&log) {}
+    : files_(filesFor(target, frames, log, firstFrame)), log_(&log) {}
 
 FrameOutput::Files FrameOutput::filesFor(const OutputTarget& target, std::optional<uint32_t> frames,
-                                         uint32_t firstFrame) {
+                                         const Log& log, uint32_t firstFrame) {
     if (target.kind != OutputKind::PngPattern)
         return LastFrame{target.path, checkedFirst(target.path), frames};
-    checkedFirst(files::framePath(target.path, firstFrame));  // the others when they are written
-    return EveryFrame{target.path};
+    return Files(std::in_place_type<FramePngs>, target.path, log, firstFrame);
+}
+
+void FrameOutput::setProvenance(std::vector<PngTextField> fields) {
+    if (auto* every = std::get_if<FramePngs>(&files_))
+        every->setProvenance(std::move(fields));
+    else
+        provenance_ = std::move(fields);
 }
 
 bool FrameOutput::wants(uint32_t frame) const {
@@ -42,29 +67,16 @@ bool FrameOutput::wants(uint32_t frame) const {
 
 void FrameOutput::write(uint32_t frame, uint32_t width, uint32_t height,
                         std::span<const uint8_t> rgba, bool bottomUp) const {
-    const std::vector<PngTextField> text = frameFields(provenance_, frame, width, height);
+    const auto* last = std::get_if<LastFrame>(&files_);
+    if (!last) return std::get<FramePngs>(files_).write(frame, width, height, rgba, bottomUp);
     // Throws before any rename when it fails.
-    if (const auto* last = std::get_if<LastFrame>(&files_)) {
-        writePng(last->destination, width, height, rgba, bottomUp, text);
-        log_->normal("wrote " + last->path);
-    } else {
-        writePng(files::framePath(std::get<EveryFrame>(files_).pattern, frame), width, height, rgba,
-                 bottomUp, text);
-    }
-}
-
-void FrameOutput::writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
-                                std::span<const uint8_t> filtered) const {
-    const std::vector<PngTextField> text = frameFields(provenance_, frame, width, height);
-    if (std::holds_alternative<LastFrame>(files_))  // the sequence's encoder threads only
-        throw std::logic_error("FrameOutput::writeFiltered: not a pattern's output");
-    writeFilteredPng(files::framePath(std::get<EveryFrame>(files_).pattern, frame), width, height,
-                     filtered, text);
+    writePng(last->destination, width, height, rgba, bottomUp,
+             frameFields(provenance_, frame, width, height));
+    log_->normal("wrote " + last->path);
 }
 
 void FrameOutput::finish(uint32_t framesDrawn) const {
-    if (const auto* every = std::get_if<EveryFrame>(&files_); every && framesDrawn > 0)
-        log_->normal("wrote " + frameCount(framesDrawn) + " as " + every->pattern);
+    if (const auto* every = std::get_if<FramePngs>(&files_)) every->finish(framesDrawn);
 }
 
 }  // namespace crystals

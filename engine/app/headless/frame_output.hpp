@@ -22,6 +22,31 @@ class Log;
 // "1 frame", "N frames": the count the lines that report outputs give.
 std::string frameCount(uint32_t frames);
 
+// A pattern's files (frame-%04d.png): every frame to a file of its own, resolved when it is
+// written, and one line for all of them at the end.
+class FramePngs {
+  public:
+    // Fails (crystals::Error naming the path) when the file of `firstFrame` cannot be created,
+    // so that a run fails before it renders.
+    FramePngs(std::string pattern, const Log& log, uint32_t firstFrame);
+
+    // What drew the frames (app/shared/provenance.hpp), before the first write.
+    void setProvenance(std::vector<PngTextField> fields) { provenance_ = std::move(fields); }
+    // Frame `frame`'s PNG, renamed into place only once it is complete.
+    void write(uint32_t frame, uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
+               bool bottomUp) const;
+    // The same of rows filtered by io/png_encode's filterPngRows (a sequence's encoder threads).
+    void writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
+                       std::span<const uint8_t> filtered) const;
+    // After `framesDrawn` frames: the summary line.
+    void finish(uint32_t framesDrawn) const;
+
+  private:
+    std::string pattern_;
+    const Log* log_;
+    std::vector<PngTextField> provenance_;
+};
+
 class FrameOutput {
   public:
     // `target`: a PNG kind (not a video). `frames`: how many frames the run draws, if known;
@@ -33,15 +58,12 @@ class FrameOutput {
 
     // What drew the frames (app/shared/provenance.hpp), before the first write(): each PNG carries
     // it with its frame's number and size.
-    void setProvenance(std::vector<PngTextField> fields) { provenance_ = std::move(fields); }
+    void setProvenance(std::vector<PngTextField> fields);
     // Whether frame `frame` is written.
     bool wants(uint32_t frame) const;
     // Frame `frame`'s PNG, renamed into place (and logged) only once it is complete.
     void write(uint32_t frame, uint32_t width, uint32_t height, std::span<const uint8_t> rgba,
                bool bottomUp) const;
-    // The same of rows filtered by io/png_encode's filterPngRows: a pattern's files only.
-    void writeFiltered(uint32_t frame, uint32_t width, uint32_t height,
-                       std::span<const uint8_t> filtered) const;
     // After `framesDrawn` frames: a pattern's summary line.
     void finish(uint32_t framesDrawn) const;
 
@@ -52,18 +74,13 @@ class FrameOutput {
         files::Destination destination;
         std::optional<uint32_t> frames;
     };
-    // Every frame, to a file of its own.
-    struct EveryFrame {
-        std::string pattern;
-    };
-
-    using Files = std::variant<LastFrame, EveryFrame>;
+    using Files = std::variant<LastFrame, FramePngs>;  // FramePngs: every frame
     static Files filesFor(const OutputTarget& target, std::optional<uint32_t> frames,
-                          uint32_t firstFrame);
+                          const Log& log, uint32_t firstFrame);
 
     Files files_;
     const Log* log_;
-    std::vector<PngTextField> provenance_;
+    std::vector<PngTextField> provenance_;  // LastFrame's; FramePngs keeps its own
 };
 
 }  // namespace crystals

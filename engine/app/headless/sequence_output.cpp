@@ -58,7 +58,7 @@ class LastPng final : public SequenceOutput::Kind {
 class PngSequence final : public SequenceOutput::Kind {
   public:
     PngSequence(const Options& o, const Log& log)
-        : files_(o.output(), o.firstFrameNumber() + o.frameCount(), log, o.firstFrameNumber()),
+        : files_(o.output().path, log, o.firstFrameNumber()),
           width_(o.width),
           height_(o.height),
           queue_(
@@ -73,7 +73,7 @@ class PngSequence final : public SequenceOutput::Kind {
     void setProvenance(std::vector<PngTextField> fields) override {
         files_.setProvenance(std::move(fields));
     }
-    bool wants(uint32_t frame) const override { return files_.wants(frame); }
+    bool wants(uint32_t) const override { return true; }
     void take(uint32_t frame, std::span<const uint8_t> rgba) override { queue_.push(frame, rgba); }
     size_t pending() const override { return queue_.pending(); }
     void complete() override { queue_.drain(); }
@@ -88,7 +88,7 @@ class PngSequence final : public SequenceOutput::Kind {
     }
 
   private:
-    FrameOutput files_;
+    FramePngs files_;
     uint32_t width_, height_;
     EncoderQueue queue_;  // after files_, which its threads write
 };
