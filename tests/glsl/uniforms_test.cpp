@@ -5,6 +5,7 @@
 
 #include <set>
 
+#include "support/effect_sources.hpp"
 #include "test_programs.hpp"
 
 namespace {
@@ -13,13 +14,7 @@ using namespace shader_test;
 
 TEST(Generators, AnEffectThatNeverSamplesHasNoSampler) {
     // Declares screenTexture without using it, as a generator effect might.
-    const std::string declared = R"(#version 330 core
-in vec2 TexCoords;
-uniform sampler2D screenTexture;
-uniform float time;
-out vec4 FragColor;
-void main() { FragColor = vec4(TexCoords, 0.5 + 0.5 * sin(time), 1.0); }
-)";
+    const std::string declared = crystals::test::kGeneratorWithUnusedSampler;
     const std::string undeclared = R"(#version 330 core
 in vec2 TexCoords;
 out vec4 FragColor;

@@ -23,6 +23,7 @@
 #include "render/targets.hpp"
 #include "render/uniform_ring.hpp"
 #include "support/captured_log.hpp"
+#include "support/effect_sources.hpp"
 #include "support/temp_dir.hpp"
 #include "vk/commands.hpp"
 #include "vk/device.hpp"
@@ -124,13 +125,7 @@ TEST_F(Pipelines, GeneratorEffectWithAnUnusedSampler) {
     // only the uniform block, and the pipeline is valid.
     const crystals::test::TempDir dir;
     const auto file = dir / "generator.frag";
-    std::ofstream(file) << R"(#version 330 core
-in vec2 TexCoords;
-uniform sampler2D screenTexture;
-uniform float time;
-out vec4 FragColor;
-void main() { FragColor = vec4(TexCoords, 0.5 + 0.5 * sin(time), 1.0); }
-)";
+    std::ofstream(file) << crystals::test::kGeneratorWithUnusedSampler;
     ProgramLoader programs = engine_.loader(true);
     std::vector<ProgramBinary> effects;
     effects.push_back(programs.loadEffect({EffectEntry::Kind::File, file.string()}).binary);
