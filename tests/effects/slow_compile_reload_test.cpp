@@ -91,6 +91,9 @@ TEST_F(HotReload, FramesKeepComingDuringASlowCompile) {
     // effect may still be in the encoders' queue, written after it was logged, so the check
     // looks at the frames that follow, up to 30 of them, for one the new program drew.
     auto solidRed = [&](int k) {
+        // Two encoder threads write frames out of order: frame k may land after k + 1, which
+        // lastFrame already counts. A frame file appears whole (renamed into place).
+        if (!waitFor([&] { return fs::exists(framePath(dir, k)); }, 30.0)) return true;
         const Image image = loadPng(framePath(dir, k));
         if (image.rgba.empty()) return true;
         for (size_t i = 0; i < image.rgba.size(); i += 4)
