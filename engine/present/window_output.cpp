@@ -147,8 +147,9 @@ class X11Output final : public WindowOutput::Kind {
     void recreate(Renderer& renderer) override {
         const VkExtent2D extent = window_->framebufferExtent();
         if (differs(extent, renderer.extent())) {
+            images_.resize(
+                extent);  // first: its pending frame may be read from the renderer's images
             renderer.resize(extent);
-            images_.resize(extent);
             extent_ = extent;
         }
         log_->info("X11 images: " + sizeText(extent));

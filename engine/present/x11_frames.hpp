@@ -17,8 +17,11 @@ class X11Frames {
 
     // Renders this frame and puts the one before. With `shot`, puts this one too and fills
     // `shot` with the pixels put (not read back from the server: another window may cover it).
+    // A frame pending from images the renderer has made again since (an MSAA switch) went with
+    // them, where the frames are read in place: it is dropped.
     void draw(Renderer& renderer, const FrameState& state, Screenshot* shot);
-    // The renderer's new size (device idle); the frame still pending is put at the old size.
+    // A new size: the frame still pending is put at the old size, so call it before the
+    // renderer's resize, whose images that frame may be read from.
     void resize(VkExtent2D extent);
 
   private:
@@ -28,7 +31,11 @@ class X11Frames {
     X11ImagePresenter* presenter_;
     VkExtent2D extent_;
     std::optional<OffscreenFrames> frames_;
-    std::optional<uint32_t> pending_;  // the slot rendered but not yet put to the window
+    struct Pending {
+        uint32_t slot;        // rendered but not yet put to the window
+        uint64_t generation;  // of the renderer's images it was rendered into
+    };
+    std::optional<Pending> pending_;
 };
 
 }  // namespace crystals

@@ -1,6 +1,7 @@
 // The output stage of headless runs: frames in flight (render/frame_ring.hpp), each rendered
-// and, when asked, its final image copied into its slot's host buffer for the PNG writer. Rows
-// come back bottom-up (GL order; see gl_conventions.hpp).
+// and, when asked, its final image made readable by the host: read in place where the renderer's
+// frame images are in the host's memory (a CPU device: render/targets.hpp), else copied into the
+// slot's host buffer. Rows come back bottom-up (GL order; see gl_conventions.hpp).
 #pragma once
 
 #include <span>
@@ -26,8 +27,12 @@ class OffscreenFrames {
     std::span<const uint8_t> wait(uint32_t slot);
 
   private:
+    const vk::Device* device_;
     VkExtent2D extent_;
-    std::vector<vk::Buffer> pixels_;  // per slot; before the ring, which waits for the frames
+    // Per slot: the pixels of its last frame read back, in place or from its buffer (made the
+    // first time the frame's image must be copied out).
+    std::vector<std::span<const uint8_t>> pixels_;
+    std::vector<vk::Buffer> buffers_;  // before the ring, which waits for the frames
     FrameRing ring_;
 };
 

@@ -105,7 +105,10 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       sceneReloadKeys_(reloadKeysOf(scene_)),
       uploadPool_(device, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT),
       ring_(device, kUniformBytesPerFrame, kFramesInFlight),
-      descriptors_(device, 64),
+      // Each effect a set per frame slot, the chain as long as the overlay lets it grow, one
+      // more effect's while a reload replaces it; the scene's and the overlay's few.
+      descriptors_(device,
+                   uint32_t(kFramesInFlight * (std::max(chain_.size(), kMaxChainEffects) + 1) + 8)),
       meshes_(device, uploadPool_, loadSceneMeshes(assets)),
       cubemap_(loadCubemap(device, uploadPool_, assets)),
       scenePass_(device, chooseDepthFormat(device, keepDepth_), config.samples, keepDepth_),
@@ -125,11 +128,11 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
     resize(config.extent);
 }
 
-void Renderer::recordScene(VkCommandBuffer cmd, const FrameState& state) {
+void Renderer::recordScene(VkCommandBuffer cmd, uint32_t slot, const FrameState& state) {
     using Use = SkyCache::Use;
     const Use sky = scenePass_.cachesSky() ? skyCache_.next(sceneDraws_.skyKey(state)) : Use::Draw;
     if (sky == Use::Draw) {  // crystals, then the skybox behind them
-        scenePass_.begin(cmd, targets_.extent);
+        scenePass_.begin(cmd, targets_.extent, slot);
         sceneDraws_.recordCrystals(cmd, ring_, meshes_, state);
         sceneDraws_.recordSky(cmd, ring_, meshes_, state);
         vkCmdEndRenderPass(cmd);
@@ -138,12 +141,12 @@ void Renderer::recordScene(VkCommandBuffer cmd, const FrameState& state) {
     if (sky == Use::Build) {
         log_->debug("sky: drawn into its cache at frame " + std::to_string(state.frame) +
                     ", copied into the frames while the camera does not turn");
-        scenePass_.begin(cmd, targets_.extent, ScenePass::Use::SkyIntoCache);
+        scenePass_.begin(cmd, targets_.extent, slot, ScenePass::Use::SkyIntoCache);
         sceneDraws_.recordSky(cmd, ring_, meshes_, state);
         vkCmdEndRenderPass(cmd);
     }
-    copyCachedSky(cmd, targets_);
-    scenePass_.begin(cmd, targets_.extent, ScenePass::Use::OverCachedSky);
+    copyCachedSky(cmd, targets_, slot);
+    scenePass_.begin(cmd, targets_.extent, slot, ScenePass::Use::OverCachedSky);
     sceneDraws_.recordCrystals(cmd, ring_, meshes_, state);
     vkCmdEndRenderPass(cmd);
 }
@@ -157,6 +160,7 @@ void Renderer::resize(VkExtent2D extent) {
     waitForFramesInFlight();  // they use the targets
     targets_ = createTargets(*device_, extent, scenePass_.samples(),
                              chooseDepthFormat(*device_, keepDepth_), keepDepth_);
+    ++imagesGeneration_;
     scenePass_.bindTargets(targets_);
     skyCache_.invalidate();
     post_.bindTargets(targets_, ring_);
@@ -263,10 +267,10 @@ const vk::Image& Renderer::record(const Frame& frame, const FrameState& state) {
     const VkCommandBuffer cmd = frame.cmd;
     ring_.beginFrame(frame.slot);
 
-    recordScene(cmd, state);
+    recordScene(cmd, frame.slot, state);
 
     // Post-processing chain, one full-screen pass per effect.
-    const vk::Image& image = post_.record(cmd, ring_, targets_, state);
+    const vk::Image& image = post_.record(cmd, ring_, targets_, frame.slot, state);
 
     // The overlay over the result: effects never touch it.
     if (overlay_ && state.overlay)

@@ -49,6 +49,9 @@ class Renderer {
     // New target size (waits for the frames in flight).
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }
+    // Changes whenever the frame images are made again (resize, setSamples): pixels read in
+    // place from a frame before it are gone (render/offscreen_frames).
+    uint64_t imagesGeneration() const { return imagesGeneration_; }
     uint32_t samples() const { return uint32_t(scenePass_.samples()); }
     // The sample counts setSamples accepts: the device's, only 1 where the chain's
     // depthTexture needs a depth resolve the device lacks.
@@ -82,8 +85,9 @@ class Renderer {
     void reloadChangedShaders();
 
   private:
-    // The scene pass, or the cached sky's copy and the crystals over it (render/passes/sky_cache).
-    void recordScene(VkCommandBuffer cmd, const FrameState& state);
+    // The scene pass, or the cached sky's copy and the crystals over it (render/passes/sky_cache),
+    // into frame slot `slot`'s colour.
+    void recordScene(VkCommandBuffer cmd, uint32_t slot, const FrameState& state);
     // The renderer's one wait: for the frames in flight, before what they use changes.
     void waitForFramesInFlight() const;
 
@@ -105,6 +109,7 @@ class Renderer {
     PostChain post_;
     std::optional<OverlayPass> overlay_;
     RenderTargets targets_;
+    uint64_t imagesGeneration_ = 0;
     SkyCache skyCache_;
 };
 

@@ -19,6 +19,33 @@ VkFormat chooseDepthFormat(const vk::Device& device, bool sampled) {
                 (sampled ? " that shaders can sample (needed by depthTexture)" : ""));
 }
 
+namespace {
+
+// Whether the frames' colour images can be linear images that the host reads: on a CPU device,
+// whose memory is the host's, where the format allows linear images with these uses and size.
+bool colorsReadInPlace(const vk::Device& device, VkExtent2D extent, VkImageUsageFlags usage) {
+    if (device.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return false;
+    VkImageFormatProperties props;
+    if (vkGetPhysicalDeviceImageFormatProperties(device.physical(), kColorFormat, VK_IMAGE_TYPE_2D,
+                                                 VK_IMAGE_TILING_LINEAR, usage, 0,
+                                                 &props) != VK_SUCCESS)
+        return false;
+    return extent.width <= props.maxExtent.width && extent.height <= props.maxExtent.height;
+}
+
+// A frame's colour image; read in place only when its rows follow each other without padding,
+// as the readers of a frame's pixels take them (else an optimal image, copied out).
+vk::Image createFrameColor(const vk::Device& device, VkExtent2D extent, VkImageUsageFlags usage) {
+    if (colorsReadInPlace(device, extent, usage)) {
+        vk::Image image = vk::createImage(
+            device, {.format = kColorFormat, .extent = extent, .usage = usage, .hostRead = true});
+        if (image.rowPitch == VkDeviceSize(extent.width) * 4) return image;
+    }
+    return vk::createImage(device, {kColorFormat, extent, usage});
+}
+
+}  // namespace
+
 RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
                             VkSampleCountFlagBits samples, VkFormat depthFormat, bool sampleDepth) {
     RenderTargets t;
@@ -50,17 +77,18 @@ RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
             device, {depthFormat, extent,
                      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                      VK_IMAGE_ASPECT_DEPTH_BIT});
-    if (msaa) {
-        t.scene = vk::createImage(device, {kColorFormat, extent, colorUsage});
-    } else {
-        // The cached sky is copied into the scene colour, then the crystals drawn over it.
-        t.scene = vk::createImage(
-            device, {kColorFormat, extent, colorUsage | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+    // Without MSAA the cached sky is copied into the scene colour, then the crystals drawn over it.
+    const VkImageUsageFlags sceneUsage =
+        colorUsage |
+        (msaa ? VkImageUsageFlags(0) : VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_DST_BIT));
+    if (!msaa)
         t.sky = vk::createImage(
             device, {kColorFormat, extent,
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    for (FrameColors& colors : t.frames) {
+        colors.scene = createFrameColor(device, extent, sceneUsage);
+        for (vk::Image& image : colors.post) image = createFrameColor(device, extent, colorUsage);
     }
-    for (auto& image : t.post) image = vk::createImage(device, {kColorFormat, extent, colorUsage});
     return t;
 }
 

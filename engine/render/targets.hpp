@@ -5,11 +5,21 @@
 
 #include <array>
 
+#include "render/frame_ring.hpp"
 #include "vk/memory.hpp"
 
 namespace crystals {
 
 inline constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+
+// The colour images that a frame slot renders into: each frame in flight has its own, so that
+// the output stage reads one frame's final image while the next frame is drawn. On a CPU
+// device they are linear images in the host's memory, read in place (render/offscreen_frames:
+// no copy into a buffer); elsewhere the final image is copied out.
+struct FrameColors {
+    vk::Image scene;  // single-sample scene colour: the resolve target under MSAA
+    std::array<vk::Image, 2> post;
+};
 
 struct RenderTargets {
     VkExtent2D extent{};
@@ -23,9 +33,8 @@ struct RenderTargets {
     VkImageView depthView() const {
         return depthResolved.view ? VkImageView(depthResolved.view) : VkImageView(depth.view);
     }
-    vk::Image scene;  // single-sample scene colour: the resolve target under MSAA
-    vk::Image sky;    // without MSAA: the sky cache (render/passes/sky_cache), copied into scene
-    std::array<vk::Image, 2> post;
+    vk::Image sky;  // without MSAA: the sky cache (render/passes/sky_cache), copied into scene
+    std::array<FrameColors, kFramesInFlight> frames;  // by frame slot
 };
 
 // `sampled`: the format must also be sampleable (an effect reads depthTexture).

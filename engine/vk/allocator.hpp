@@ -20,7 +20,8 @@ namespace crystals::vk {
 class Allocator;
 class MemoryBlock;
 
-// What a resource is, for the block it goes to: a buffer (linear) or an image (optimal tiling).
+// What a resource is, for the block it goes to: a buffer or a linear image (Buffer), or an
+// image of optimal tiling (Image).
 enum class ResourceKind { Buffer, Image };
 
 // A range of a block, owned: given back to its block when destroyed or replaced (destroy the

@@ -77,7 +77,7 @@ Image createImage(const Device& device, const ImageDesc& desc) {
     info.mipLevels = desc.mipLevels;
     info.arrayLayers = layers;
     info.samples = desc.samples;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.tiling = desc.hostRead ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -87,9 +87,20 @@ Image createImage(const Device& device, const ImageDesc& desc) {
 
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(device, image, &req);
+    // A linear image is placed beside buffers, the other linear resources.
     out.memory = device.allocator().allocate(
-        req, imageMemoryType(device, req.memoryTypeBits, desc.usage), ResourceKind::Image);
+        req,
+        desc.hostRead ? hostMemoryType(device, req.memoryTypeBits, HostAccess::Read)
+                      : imageMemoryType(device, req.memoryTypeBits, desc.usage),
+        desc.hostRead ? ResourceKind::Buffer : ResourceKind::Image);
     VK_CHECK(vkBindImageMemory(device, image, out.memory.memory(), out.memory.offset()));
+    if (desc.hostRead) {
+        const VkImageSubresource level0{desc.aspect, 0, 0};
+        VkSubresourceLayout layout;
+        vkGetImageSubresourceLayout(device, image, &level0, &layout);
+        out.mapped = static_cast<const uint8_t*>(out.memory.mapped()) + layout.offset;
+        out.rowPitch = layout.rowPitch;
+    }
 
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image;

@@ -45,6 +45,10 @@ struct ImageDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     uint32_t mipLevels = 1;
     bool cube = false;  // six layers viewed as a cube map
+    // Linear tiling in host-visible memory, mapped: the host reads the pixels in place (in the
+    // GENERAL layout, after a barrier to the host). Only where the device renders into the
+    // host's own memory (a CPU device); the caller checks that the format allows it.
+    bool hostRead = false;
 };
 
 struct Image {
@@ -52,6 +56,9 @@ struct Image {
     UniqueImage image;
     UniqueImageView view;
     ImageDesc desc{};
+    // desc.hostRead: the first byte of level 0 and the distance between its rows.
+    const uint8_t* mapped = nullptr;
+    VkDeviceSize rowPitch = 0;
 
     Image() = default;
     Image(Image&&) = default;
@@ -60,6 +67,8 @@ struct Image {
         image = std::move(other.image);
         memory = std::move(other.memory);
         desc = other.desc;
+        mapped = other.mapped;
+        rowPitch = other.rowPitch;
         return *this;
     }
 };

@@ -119,11 +119,11 @@ OverlayPass::OverlayPass(const vk::Device& device, ProgramBinary program, const 
 }
 
 void OverlayPass::bindTargets(const RenderTargets& targets) {
-    const vk::Image* images[] = {&targets.scene, &targets.post[0], &targets.post[1]};
-    for (size_t i = 0; i < targets_.size(); ++i) {
-        targets_[i] = {images[i]->image, createColorFramebuffer(*device_, renderPass_,
-                                                                images[i]->view, targets.extent)};
-    }
+    size_t i = 0;
+    for (const FrameColors& colors : targets.frames)
+        for (const vk::Image* image : {&colors.scene, &colors.post[0], &colors.post[1]})
+            targets_[i++] = {image->image, createColorFramebuffer(*device_, renderPass_,
+                                                                  image->view, targets.extent)};
 }
 
 void OverlayPass::upload(Geometry& g, const ImDrawData& data) {

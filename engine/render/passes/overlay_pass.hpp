@@ -57,7 +57,8 @@ class OverlayPass {
         VkImage image;
         vk::UniqueFramebuffer framebuffer;
     };
-    std::array<Target, 3> targets_{};  // the scene colour and the two ping-pong images
+    // Each frame slot's scene colour and two ping-pong images.
+    std::array<Target, 3 * kFramesInFlight> targets_{};
 };
 
 }  // namespace crystals

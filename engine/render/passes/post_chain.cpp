@@ -53,10 +53,11 @@ PostChain::Effect PostChain::makeEffect(ChainEffect entry) {
     desc.renderPass = renderPass_;
     desc.frontFace = gl::kFrontFace;
     vk::UniquePipeline pipeline = vk::createGraphicsPipeline(*device_, desc);
-    DescriptorSet set = pool_->allocate(program->setLayout());
+    std::array<DescriptorSet, kFramesInFlight> sets;
+    for (DescriptorSet& set : sets) set = pool_->allocate(program->setLayout());
     UniformBlock uniforms(program->reflection(), program->name());
     std::vector<OwnUniform> own = ownUniformsOf(program->reflection());
-    Effect effect{std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
+    Effect effect{std::move(program), std::move(pipeline), std::move(sets), std::move(uniforms)};
     effect.own = std::move(own);
     effect.label = std::move(entry.label);
     effect.reloadKey = entry.reloadKey;
@@ -137,30 +138,35 @@ const vk::Image& PostChain::blackTexture(glsl::SamplerKind kind) {
 }
 
 void PostChain::bindTargets(const RenderTargets& targets, const UniformRing& ring) {
-    for (size_t i = 0; i < 2; ++i) {
-        framebuffers_[i] =
-            createColorFramebuffer(*device_, renderPass_, targets.post[i].view, targets.extent);
-    }
-    // The k-th enabled effect reads the scene (k = 0) or the ping-pong image the one before wrote.
-    size_t k = 0;
-    for (Effect& effect : effects_) {
-        if (!effect.enabled) continue;
-        const vk::Image& input = k == 0 ? targets.scene : targets.post[(k - 1) % 2];
-        std::vector<SamplerBinding> samplers = {{"screenTexture", input.view, sampler_}};
-        // The scene depth, kept only when some effect declared it at start-up (the renderer).
-        if (targets.depthSampled)
-            samplers.push_back({"depthTexture", targets.depthView(), depthSampler_});
-        // Samplers the engine does not know read black (checkEffectInterface warned once).
-        for (const glsl::Sampler& s : effect.program->reflection().samplers)
-            if (s.name != "screenTexture" && s.name != "depthTexture")
-                samplers.push_back({s.name, blackTexture(s.kind).view, sampler_});
-        writeProgramSet(*device_, effect.set, *effect.program, ring.buffer(), samplers);
-        ++k;
+    for (uint32_t slot = 0; slot < kFramesInFlight; ++slot) {
+        const FrameColors& colors = targets.frames[slot];
+        for (size_t i = 0; i < 2; ++i)
+            framebuffers_[slot][i] =
+                createColorFramebuffer(*device_, renderPass_, colors.post[i].view, targets.extent);
+        // The k-th enabled effect reads the scene (k = 0) or the ping-pong image the one before
+        // wrote.
+        size_t k = 0;
+        for (Effect& effect : effects_) {
+            if (!effect.enabled) continue;
+            const vk::Image& input = k == 0 ? colors.scene : colors.post[(k - 1) % 2];
+            std::vector<SamplerBinding> samplers = {{"screenTexture", input.view, sampler_}};
+            // The scene depth, kept only when some effect declared it at start-up (the renderer).
+            if (targets.depthSampled)
+                samplers.push_back({"depthTexture", targets.depthView(), depthSampler_});
+            // Samplers the engine does not know read black (checkEffectInterface warned once).
+            for (const glsl::Sampler& s : effect.program->reflection().samplers)
+                if (s.name != "screenTexture" && s.name != "depthTexture")
+                    samplers.push_back({s.name, blackTexture(s.kind).view, sampler_});
+            writeProgramSet(*device_, effect.sets[slot], *effect.program, ring.buffer(), samplers);
+            ++k;
+        }
     }
 }
 
 const vk::Image& PostChain::record(VkCommandBuffer cmd, UniformRing& ring,
-                                   const RenderTargets& targets, const FrameState& state) {
+                                   const RenderTargets& targets, uint32_t slot,
+                                   const FrameState& state) {
+    const FrameColors& colors = targets.frames.at(slot);
     const VkExtent2D extent = targets.extent;
     const VkViewport viewport = gl::postViewport(extent);
     const VkRect2D scissor{{0, 0}, extent};
@@ -169,7 +175,7 @@ const vk::Image& PostChain::record(VkCommandBuffer cmd, UniformRing& ring,
         if (!effect.enabled) continue;
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = renderPass_;
-        begin.framebuffer = framebuffers_[k % 2];
+        begin.framebuffer = framebuffers_[slot][k % 2];
         begin.renderArea = scissor;
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
         vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -182,14 +188,14 @@ const vk::Image& PostChain::record(VkCommandBuffer cmd, UniformRing& ring,
         effect.uniforms.set("mouse", state.mouse);
         uint32_t offset = ring.push(effect.uniforms.bytes());
         const uint32_t offsets = effect.program->reflection().uniformBlockSize ? 1 : 0;
-        const VkDescriptorSet set = effect.set;
+        const VkDescriptorSet set = effect.sets[slot];
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, effect.program->layout(), 0,
                                 1, &set, offsets, &offset);
         vkCmdDraw(cmd, 3, 1, 0, 0);
         vkCmdEndRenderPass(cmd);
         ++k;
     }
-    return k == 0 ? targets.scene : targets.post[(k - 1) % 2];
+    return k == 0 ? colors.scene : colors.post[(k - 1) % 2];
 }
 
 }  // namespace crystals

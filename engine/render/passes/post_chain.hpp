@@ -39,9 +39,10 @@ class PostChain {
 
     // (Re)creates framebuffers and input bindings for new targets; the device must be idle.
     void bindTargets(const RenderTargets& targets, const UniformRing& ring);
-    // Records every effect; returns the image holding the result (SHADER_READ_ONLY layout).
+    // Records every effect over frame slot `slot`'s images; returns the image holding the
+    // result (SHADER_READ_ONLY layout).
     const vk::Image& record(VkCommandBuffer cmd, UniformRing& ring, const RenderTargets& targets,
-                            const FrameState& state);
+                            uint32_t slot, const FrameState& state);
     size_t size() const { return effects_.size(); }
     // A disabled effect is skipped: each enabled one samples the previous enabled one's output.
     // The input bindings change, so bindTargets must run again (device idle) before recording.
@@ -78,7 +79,7 @@ class PostChain {
     struct Effect {
         std::unique_ptr<GpuProgram> program;
         vk::UniquePipeline pipeline;
-        DescriptorSet set;
+        std::array<DescriptorSet, kFramesInFlight> sets;  // by frame slot: its images
         UniformBlock uniforms;
         std::string label;
         int reloadKey = -1;
@@ -96,7 +97,8 @@ class PostChain {
     vk::UniqueSampler sampler_, depthSampler_;
     std::array<vk::Image, 2> black_;  // 2D and cube, 1x1 black, created when first needed
     std::vector<Effect> effects_;
-    std::array<vk::UniqueFramebuffer, 2> framebuffers_;
+    // By frame slot, then ping-pong image.
+    std::array<std::array<vk::UniqueFramebuffer, 2>, kFramesInFlight> framebuffers_;
 };
 
 }  // namespace crystals

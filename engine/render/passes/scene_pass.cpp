@@ -201,15 +201,17 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
 }
 
 void ScenePass::bindTargets(const RenderTargets& targets) {
-    std::vector<VkImageView> views;
-    if (resolveDepth_)
-        views = {targets.sceneMsaa.view, targets.depth.view, targets.scene.view,
-                 targets.depthResolved.view};
-    else if (samples_ != VK_SAMPLE_COUNT_1_BIT)
-        views = {targets.sceneMsaa.view, targets.depth.view, targets.scene.view};
-    else
-        views = {targets.scene.view, targets.depth.view};
-    framebuffer_ = vk::createFramebuffer(*device_, renderPass_, views, targets.extent);
+    for (uint32_t slot = 0; slot < kFramesInFlight; ++slot) {
+        const VkImageView scene = targets.frames[slot].scene.view;
+        std::vector<VkImageView> views;
+        if (resolveDepth_)
+            views = {targets.sceneMsaa.view, targets.depth.view, scene, targets.depthResolved.view};
+        else if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+            views = {targets.sceneMsaa.view, targets.depth.view, scene};
+        else
+            views = {scene, targets.depth.view};
+        framebuffers_[slot] = vk::createFramebuffer(*device_, renderPass_, views, targets.extent);
+    }
     skyFramebuffer_.reset();
     if (cachesSky() && targets.sky.view) {
         const VkImageView skyViews[] = {targets.sky.view, targets.depth.view};
@@ -217,7 +219,7 @@ void ScenePass::bindTargets(const RenderTargets& targets) {
     }
 }
 
-void ScenePass::begin(VkCommandBuffer cmd, VkExtent2D extent, Use use) const {
+void ScenePass::begin(VkCommandBuffer cmd, VkExtent2D extent, uint32_t slot, Use use) const {
     VkClearValue clears[2]{};
     clears[0].color = {{0.0f, 0.0f, 0.0f, 1.0f}};
     clears[1].depthStencil = {1.0f, 0};
@@ -225,7 +227,8 @@ void ScenePass::begin(VkCommandBuffer cmd, VkExtent2D extent, Use use) const {
     info.renderPass = use == Use::Whole          ? renderPass_.get()
                       : use == Use::SkyIntoCache ? skyOnly_.get()
                                                  : overCachedSky_.get();
-    info.framebuffer = use == Use::SkyIntoCache ? skyFramebuffer_.get() : framebuffer_.get();
+    info.framebuffer =
+        use == Use::SkyIntoCache ? skyFramebuffer_.get() : framebuffers_.at(slot).get();
     info.renderArea = {{0, 0}, extent};
     info.clearValueCount = 2;
     info.pClearValues = clears;

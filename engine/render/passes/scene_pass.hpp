@@ -4,6 +4,8 @@
 // draws the sky alone into the cache image, one that draws the crystals over the cached sky.
 #pragma once
 
+#include <array>
+
 #include "render/targets.hpp"
 #include "vk/handle.hpp"
 
@@ -29,7 +31,8 @@ class ScenePass {
         OverCachedSky,  // the crystals over the colour a transfer wrote (the cached sky)
     };
     void bindTargets(const RenderTargets& targets);
-    void begin(VkCommandBuffer cmd, VkExtent2D extent, Use use = Use::Whole) const;
+    // Into frame slot `slot`'s colour (RenderTargets::frames); the sky cache is shared.
+    void begin(VkCommandBuffer cmd, VkExtent2D extent, uint32_t slot, Use use = Use::Whole) const;
 
   private:
     const vk::Device* device_;
@@ -39,8 +42,8 @@ class ScenePass {
     // Compatible with renderPass_ (only load and store operations and layouts differ), so
     // that the same pipelines and framebuffers serve them.
     vk::UniqueRenderPass skyOnly_, overCachedSky_;
-    vk::UniqueFramebuffer framebuffer_;
-    vk::UniqueFramebuffer skyFramebuffer_;  // targets.sky and the depth
+    std::array<vk::UniqueFramebuffer, kFramesInFlight> framebuffers_;  // by frame slot
+    vk::UniqueFramebuffer skyFramebuffer_;                             // targets.sky and the depth
 };
 
 }  // namespace crystals

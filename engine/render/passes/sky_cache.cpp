@@ -26,7 +26,8 @@ void SkyCache::invalidate() {
     previous_.clear();
 }
 
-void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets) {
+void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t slot) {
+    const VkImage scene = targets.frames.at(slot).scene.image;
     // The previous frames' reads of the scene colour (post chain, read-back) and writes of it
     // (scene pass, overlay, this copy) come first.
     constexpr vk::ImageTransition kSceneToCopyDst{
@@ -37,14 +38,13 @@ void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets) {
         VK_PIPELINE_STAGE_TRANSFER_BIT,
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
         VK_ACCESS_TRANSFER_WRITE_BIT};
-    vk::transitionImage(cmd, targets.scene.image, VK_IMAGE_ASPECT_COLOR_BIT, kSceneToCopyDst, 0, 1,
-                        1);
+    vk::transitionImage(cmd, scene, VK_IMAGE_ASPECT_COLOR_BIT, kSceneToCopyDst, 0, 1, 1);
     VkImageCopy region{};
     region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.dstSubresource = region.srcSubresource;
     region.extent = {targets.extent.width, targets.extent.height, 1};
-    vkCmdCopyImage(cmd, targets.sky.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                   targets.scene.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vkCmdCopyImage(cmd, targets.sky.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, scene,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 }
 
 }  // namespace crystals

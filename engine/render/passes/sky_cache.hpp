@@ -33,8 +33,8 @@ class SkyCache {
     bool valid_ = false;
 };
 
-// Records the copy of targets.sky (left TRANSFER_SRC_OPTIMAL by the sky's pass) into
-// targets.scene, left TRANSFER_DST_OPTIMAL for ScenePass::Use::OverCachedSky.
-void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets);
+// Records the copy of targets.sky (left TRANSFER_SRC_OPTIMAL by the sky's pass) into frame slot
+// `slot`'s scene colour, left TRANSFER_DST_OPTIMAL for ScenePass::Use::OverCachedSky.
+void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t slot);
 
 }  // namespace crystals
