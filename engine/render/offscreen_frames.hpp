@@ -23,7 +23,8 @@ class OffscreenFrames {
     // Waits for the next slot's previous frame, then records and submits this one; returns
     // the slot it took.
     uint32_t submit(Renderer& renderer, const FrameState& state, bool readback);
-    // Waits for the slot's frame; returns its pixels (valid until the slot is submitted again).
+    // Waits for the slot's frame; returns its pixels, valid until the slot is submitted again
+    // and, read in place, until the renderer makes its images again (Renderer::imagesGeneration).
     std::span<const uint8_t> wait(uint32_t slot);
 
   private:
