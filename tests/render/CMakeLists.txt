@@ -34,8 +34,10 @@ crystals_add_gtest(render_memory_test SOURCES constant_memory_test.cpp
 # Not under ASAN: the drivers are not built for it.
 crystals_add_gtest(render_frame_ring_test SOURCES frame_ring_test.cpp LIBS crystals_render
                    LABELS vulkan)
+target_include_directories(render_frame_ring_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 
 # The frames' colour images on lavapipe, under the validation layer (engine/render/targets): one
 # set per frame slot, read in place by the host. Not under ASAN, as above.
 crystals_add_gtest(render_frame_images_test SOURCES frame_images_test.cpp LIBS crystals_render
                    LABELS vulkan)
+target_include_directories(render_frame_images_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/

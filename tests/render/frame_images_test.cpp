@@ -5,43 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "core/log.hpp"
 #include "render/targets.hpp"
+#include "support/lavapipe_device.hpp"
 #include "vk/commands.hpp"
-#include "vk/instance.hpp"
-#include "vk/physical_device.hpp"
 
 namespace {
 
 using namespace crystals;
 
-class FrameImagesTest : public testing::Test {
-  protected:
-    ~FrameImagesTest() override {
-        EXPECT_EQ(report_.messages, 0u) << logged();
-        std::fclose(file_);
-    }
-    std::string logged() const {
-        std::fflush(file_);
-        std::string text(size_t(std::ftell(file_)), '\0');
-        std::rewind(file_);
-        text.resize(std::fread(text.data(), 1, text.size(), file_));
-        return text;
-    }
-
-    std::FILE* file_ = std::tmpfile();
-    Log log_{LogLevel::Warning, file_};
-    vk::ValidationReport report_;
-    vk::Instance instance_{{.validation = true}, log_, report_};
-    std::vector<vk::GpuInfo> gpus_ = vk::listGpus(instance_);
-    vk::Device device_{vk::chooseGpu(gpus_, "llvmpipe"), VK_NULL_HANDLE, log_};
-};
+using FrameImagesTest = test::LavapipeTest;
 
 TEST_F(FrameImagesTest, EachSlotHasItsOwnColourImagesReadInPlace) {
     ASSERT_EQ(device_.properties().deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU);

@@ -5,27 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstdio>
-#include <string>
 #include <vector>
 
-#include "core/log.hpp"
 #include "render/frame_ring.hpp"
-#include "vk/instance.hpp"
+#include "support/lavapipe_device.hpp"
 #include "vk/memory.hpp"
-#include "vk/physical_device.hpp"
 
 namespace {
 
 using namespace crystals;
 
-class FrameRingTest : public testing::Test {
+class FrameRingTest : public test::LavapipeTest {
   protected:
-    ~FrameRingTest() override {
-        EXPECT_EQ(report_.messages, 0u) << logged();
-        std::fclose(file_);
-    }
-
     // A host-readable word per frame the GPU writes, so a test sees which frames have run.
     vk::Buffer word() {
         return vk::createBuffer(device_, 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::HostAccess::Read);
@@ -43,21 +34,6 @@ class FrameRingTest : public testing::Test {
         vkCmdPipelineBarrier(frame.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
                              0, 0, nullptr, 1, &toHost, 0, nullptr);
     }
-    // What was logged (read once, at the end: reading moves the file's position).
-    std::string logged() const {
-        std::fflush(file_);
-        std::string text(size_t(std::ftell(file_)), '\0');
-        std::rewind(file_);
-        text.resize(std::fread(text.data(), 1, text.size(), file_));
-        return text;
-    }
-
-    std::FILE* file_ = std::tmpfile();
-    Log log_{LogLevel::Warning, file_};
-    vk::ValidationReport report_;  // outlives the instance: its destruction is validated too
-    vk::Instance instance_{{.validation = true}, log_, report_};
-    std::vector<vk::GpuInfo> gpus_ = vk::listGpus(instance_);
-    vk::Device device_{vk::chooseGpu(gpus_, "llvmpipe"), VK_NULL_HANDLE, log_};
 };
 
 TEST_F(FrameRingTest, SlotsAreTakenInTurnAndOnlyASubmissionAdvances) {

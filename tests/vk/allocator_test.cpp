@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/log.hpp"
-#include "support/captured_log.hpp"
+#include "support/lavapipe_device.hpp"
 #include "vk/device.hpp"
 #include "vk/instance.hpp"
 #include "vk/memory.hpp"
@@ -21,24 +21,8 @@ namespace {
 
 using namespace crystals;
 
-using test::CapturedLog;
-
-struct Engine {
-    explicit Engine(const Log& log)
-        : instance({.validation = true}, log, report),
-          gpus(vk::listGpus(instance)),
-          device(vk::chooseGpu(gpus, "llvmpipe"), VK_NULL_HANDLE, log) {}
-
-    vk::ValidationReport report;  // outlives the instance: its destruction is validated too
-    vk::Instance instance;
-    std::vector<vk::GpuInfo> gpus;
-    vk::Device device;
-};
-
-class Allocator : public testing::Test {
+class Allocator : public test::LavapipeTest {
   protected:
-    ~Allocator() override { EXPECT_EQ(engine_.report.messages, 0u) << log_.text(); }
-
     vk::Buffer buffer(VkDeviceSize size, vk::HostAccess host = vk::HostAccess::Write) {
         return vk::createBuffer(engine_.device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, host);
     }
@@ -50,9 +34,6 @@ class Allocator : public testing::Test {
     VkDeviceSize blockSize() const {
         return engine_.device.allocator().blockSize(0);  // lavapipe has one memory type
     }
-
-    CapturedLog log_;
-    Engine engine_{log_.log()};
 };
 
 TEST_F(Allocator, SmallBuffersShareOneBlockWithoutOverlapping) {
