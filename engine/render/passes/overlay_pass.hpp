@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/descriptors.hpp"
+#include "render/frame_ring.hpp"
 #include "render/overlay_frame.hpp"
 #include "render/programs/gpu_program.hpp"
 #include "render/programs/uniforms.hpp"

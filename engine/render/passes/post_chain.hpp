@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/descriptors.hpp"
+#include "render/frame_ring.hpp"
 #include "render/frame_state.hpp"
 #include "render/programs/chain_edit.hpp"
 #include "render/programs/effect_uniforms.hpp"

@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include "render/frame_ring.hpp"
 #include "render/targets.hpp"
 #include "vk/handle.hpp"
 
