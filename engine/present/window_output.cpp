@@ -147,8 +147,8 @@ class X11Output final : public WindowOutput::Kind {
     void recreate(Renderer& renderer) override {
         const VkExtent2D extent = window_->framebufferExtent();
         if (differs(extent, renderer.extent())) {
-            images_.resize(
-                extent);  // first: its pending frame may be read from the renderer's images
+            // The X11 frames first: their pending frame may be read from the renderer's images.
+            images_.resize(extent);
             renderer.resize(extent);
             extent_ = extent;
         }
