@@ -1,6 +1,7 @@
 #include "render/targets.hpp"
 
 #include "core/error.hpp"
+#include "vk/huge_pages.hpp"
 
 namespace crystals {
 
@@ -21,10 +22,11 @@ VkFormat chooseDepthFormat(const vk::Device& device, bool sampled) {
 
 namespace {
 
-// Whether the frames' colour images can be linear images that the host reads: on a CPU device,
-// whose memory is the host's, where the format allows linear images with these uses and size.
+// Whether the frames' colour images can be linear images that the host reads: where the
+// device's memory is the host's (a CPU device) and the format allows linear images with these
+// uses and size.
 bool colorsReadInPlace(const vk::Device& device, VkExtent2D extent, VkImageUsageFlags usage) {
-    if (device.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return false;
+    if (!vk::memoryIsProcessMemory(device)) return false;
     VkImageFormatProperties props;
     if (vkGetPhysicalDeviceImageFormatProperties(device.physical(), kColorFormat, VK_IMAGE_TYPE_2D,
                                                  VK_IMAGE_TILING_LINEAR, usage, 0,
@@ -33,10 +35,12 @@ bool colorsReadInPlace(const vk::Device& device, VkExtent2D extent, VkImageUsage
     return extent.width <= props.maxExtent.width && extent.height <= props.maxExtent.height;
 }
 
-// A frame's colour image; read in place only when its rows follow each other without padding,
-// as the readers of a frame's pixels take them (else an optimal image, copied out).
-vk::Image createFrameColor(const vk::Device& device, VkExtent2D extent, VkImageUsageFlags usage) {
-    if (colorsReadInPlace(device, extent, usage)) {
+// A frame's colour image; read in place (`inPlace`, colorsReadInPlace) only when its rows
+// follow each other without padding, as the readers of a frame's pixels take them (else an
+// optimal image, copied out).
+vk::Image createFrameColor(const vk::Device& device, VkExtent2D extent, VkImageUsageFlags usage,
+                           bool inPlace) {
+    if (inPlace) {
         vk::Image image = vk::createImage(
             device, {.format = kColorFormat, .extent = extent, .usage = usage, .hostRead = true});
         if (image.rowPitch == VkDeviceSize(extent.width) * 4) return image;
@@ -85,9 +89,12 @@ RenderTargets createTargets(const vk::Device& device, VkExtent2D extent,
         t.sky = vk::createImage(
             device, {kColorFormat, extent,
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    const bool sceneInPlace = colorsReadInPlace(device, extent, sceneUsage);
+    const bool postInPlace = colorsReadInPlace(device, extent, colorUsage);
     for (FrameColors& colors : t.frames) {
-        colors.scene = createFrameColor(device, extent, sceneUsage);
-        for (vk::Image& image : colors.post) image = createFrameColor(device, extent, colorUsage);
+        colors.scene = createFrameColor(device, extent, sceneUsage, sceneInPlace);
+        for (vk::Image& image : colors.post)
+            image = createFrameColor(device, extent, colorUsage, postInPlace);
     }
     return t;
 }
