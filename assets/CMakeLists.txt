@@ -13,7 +13,8 @@ add_executable(crystals-assetgen
   crystals-assetgen/obj_writer.cpp
   crystals-assetgen/output.cpp
 )
-target_link_libraries(crystals-assetgen PRIVATE crystals_options crystals_files glm::glm stb Threads::Threads)
+target_link_libraries(crystals-assetgen PRIVATE crystals_options crystals_files crystals_scene glm::glm stb
+                                                Threads::Threads)
 # The same bytes on every machine: no contraction into fused multiply-adds (which some targets
 # do by default and which rounds differently).
 target_compile_options(crystals-assetgen PRIVATE -ffp-contract=off)

@@ -59,23 +59,6 @@ constexpr float kTexelAngle = 2.0f / kSkyFaceSize;  // about, at a face's centre
 
 }  // namespace
 
-glm::vec3 cubeDirection(int face, float sc, float tc) {
-    switch (face) {
-        case 0:
-            return {1.0f, -tc, -sc};
-        case 1:
-            return {-1.0f, -tc, sc};
-        case 2:
-            return {sc, 1.0f, tc};
-        case 3:
-            return {sc, -1.0f, -tc};
-        case 4:
-            return {sc, -tc, 1.0f};
-        default:
-            return {-sc, -tc, -1.0f};
-    }
-}
-
 glm::vec3 skyColour(const glm::vec3& direction) {
     const glm::vec3 d = glm::normalize(direction);
     const float y = d.y;

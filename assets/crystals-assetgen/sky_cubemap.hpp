@@ -9,6 +9,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "scene/cube_faces.hpp"
+
 namespace assetgen {
 
 // Face order and file names: +X, -X, +Y, -Y, +Z, -Z.
@@ -16,10 +18,9 @@ inline constexpr std::array<const char*, 6> kSkyFaceNames = {"right",  "left",  
                                                              "bottom", "front", "back"};
 inline constexpr int kSkyFaceSize = 1024;
 
-// The direction (not normalised) through face `face` at sc, tc in [-1, 1], in the OpenGL and
-// Vulkan cube-map convention: texel (col, row) of an N x N face has sc = 2 (col + 0.5) / N - 1,
-// tc = 2 (row + 0.5) / N - 1, row 0 being the first row of the image.
-glm::vec3 cubeDirection(int face, float sc, float tc);
+// The direction through face `face` at sc, tc in [-1, 1]: the engine's convention
+// (scene/cube_faces.hpp), which the host's sky samples by.
+using crystals::cubeDirection;
 
 // The sky's colour along a direction (any length), each channel in [0, 1]. +Y is up.
 glm::vec3 skyColour(const glm::vec3& direction);

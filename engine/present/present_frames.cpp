@@ -38,6 +38,7 @@ PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& 
     recordBlit(cmd, image, target);
     const bool fromSwapchain = shot && recordScreenshot(cmd, image, target);
     recordPresentable(cmd, target, fromSwapchain);
+    renderer.endFrame(cmd, frame.slot, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);  // the blit's
     // The acquire semaphore is waited at the transfer stage: the blit's barriers chain after it.
     VkSemaphore rendered = rendered_[acquired.image];
     ring_.submit({acquired_[slot], VK_PIPELINE_STAGE_TRANSFER_BIT, rendered});

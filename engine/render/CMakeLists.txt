@@ -10,6 +10,8 @@ crystals_add_layer(render
     descriptors.cpp
     mesh_buffers.cpp
     cubemap.cpp
+    host_sky.cpp
+    passes/host_sky_frames.cpp
     targets.cpp
     passes/scene_pass.cpp
     passes/sky_cache.cpp

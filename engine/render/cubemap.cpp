@@ -1,5 +1,6 @@
 #include "render/cubemap.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <functional>
@@ -10,12 +11,14 @@
 #include "io/image_decode.hpp"
 #include "scene/scene.hpp"
 #include "vk/check.hpp"
+#include "vk/huge_pages.hpp"
 #include "vk/sampler.hpp"
 
 namespace crystals {
 namespace {
 
 constexpr VkFormat kFormat = VK_FORMAT_R8G8B8A8_UNORM;
+constexpr VkImageUsageFlags kUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 // The pixel budget of a face: 4096x4096 RGBA8 is 64 MiB, 85 MiB with its mip chain; two decode
 // at a time.
 constexpr uint32_t kMaxCubeFaceSide = 4096;
@@ -100,6 +103,34 @@ uint32_t checkFaceSizes(const vk::Device& device, const AssetSource& assets,
     return side;
 }
 
+// Whether the cube map can be a linear image that the host reads in place: on a CPU device, where
+// the format allows a linear cube map of this size and chain.
+bool readByHost(const vk::Device& device, uint32_t side, uint32_t levels) {
+    if (!vk::memoryIsProcessMemory(device)) return false;
+    VkImageFormatProperties props;
+    if (vkGetPhysicalDeviceImageFormatProperties(
+            device.physical(), kFormat, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_LINEAR, kUsage,
+            VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT, &props) != VK_SUCCESS)
+        return false;
+    return side <= props.maxExtent.width && levels <= props.maxMipLevels &&
+           props.maxArrayLayers >= 6;
+}
+
+std::vector<CubeLevel> hostLevels(const vk::Device& device, const vk::Image& image) {
+    std::vector<CubeLevel> levels(image.desc.mipLevels);
+    for (uint32_t l = 0; l < levels.size(); ++l) {
+        levels[l].side = std::max(1u, image.desc.extent.width >> l);
+        for (uint32_t face = 0; face < 6; ++face) {
+            const vk::HostTexels texels = vk::hostTexels(device, image, l, face);
+            if (face > 0 && size_t(texels.rowPitch) != levels[l].rowPitch)
+                return {};  // the host sky takes one pitch a level
+            levels[l].faces[face] = texels.data;
+            levels[l].rowPitch = size_t(texels.rowPitch);
+        }
+    }
+    return levels;
+}
+
 }  // namespace
 
 Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const AssetSource& assets) {
@@ -133,14 +164,23 @@ Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const Asset
     pending[1] = decodeFace(1);
 
     Cubemap out;
-    out.image =
-        vk::createImage(device, {kFormat,
-                                 {layout.side, layout.side},
-                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                 VK_IMAGE_ASPECT_COLOR_BIT,
-                                 VK_SAMPLE_COUNT_1_BIT,
-                                 levels,
-                                 true});
+    const bool hostRead = readByHost(device, layout.side, levels);
+    out.image = vk::createImage(device, {.format = kFormat,
+                                         .extent = {layout.side, layout.side},
+                                         .usage = kUsage,
+                                         .mipLevels = levels,
+                                         .cube = true,
+                                         .hostRead = hostRead});
+    // The host reads it in the GENERAL layout, the shaders sample it there too.
+    const vk::ImageTransition toSampled =
+        hostRead ? vk::ImageTransition{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                       VK_IMAGE_LAYOUT_GENERAL,
+                                       VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                                           VK_PIPELINE_STAGE_HOST_BIT,
+                                       VK_ACCESS_TRANSFER_WRITE_BIT,
+                                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_HOST_READ_BIT}
+                 : vk::kTransferDstToShaderRead;
     VkImage image = out.image.image;
     for (uint32_t i = 0; i < 6; ++i) {
         pending[i].get();
@@ -151,13 +191,15 @@ Cubemap loadCubemap(const vk::Device& device, vk::CommandPool& pool, const Asset
             const std::vector<VkBufferImageCopy> copies = faceCopies(layout, i);
             vkCmdCopyBufferToImage(cmd, staging[i % 2].buffer, image,
                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels, copies.data());
-            if (i == 5)
-                vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                                    vk::kTransferDstToShaderRead);
+            if (i == 5) vk::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, toSampled);
         });
         if (i + 2 < 6) pending[i + 2] = decodeFace(i + 2);
     }
 
+    if (hostRead) {
+        out.layout = VK_IMAGE_LAYOUT_GENERAL;
+        out.hostLevels = hostLevels(device, out.image);
+    }
     out.sampler = vk::createClampedSampler(device, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR,
                                            static_cast<float>(levels));
     return out;

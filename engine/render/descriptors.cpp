@@ -62,7 +62,7 @@ void writeProgramSet(const vk::Device& device, VkDescriptorSet set, const GpuPro
             throw Error("program " + program.name() + ": sampler " + s.name +
                         " is not provided by the engine (it provides: " + known + ")");
         }
-        images.push_back({match->sampler, match->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+        images.push_back({match->sampler, match->view, match->layout});
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstSet = set;
         w.dstBinding = s.binding;

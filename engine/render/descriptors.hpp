@@ -33,6 +33,7 @@ struct SamplerBinding {
     std::string_view name;  // the sampler uniform's name in GLSL
     VkImageView view;
     VkSampler sampler;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;  // while the shaders sample it
 };
 
 // Throws crystals::Error naming the program and the sampler when the program declares a

@@ -28,9 +28,11 @@ uint32_t OffscreenFrames::submit(Renderer& renderer, const FrameState& state, bo
     const Frame frame = ring_.begin();
     const vk::Image& image = renderer.record(frame, state);
     const size_t bytes = size_t(extent_.width) * extent_.height * 4;
+    VkImageLayout left = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     if (readback && image.mapped) {
         vk::transitionImage(frame.cmd, image.image, VK_IMAGE_ASPECT_COLOR_BIT, kRenderedToHostRead);
         pixels_[frame.slot] = {image.mapped, bytes};
+        left = VK_IMAGE_LAYOUT_GENERAL;
     } else if (readback) {
         vk::Buffer& buffer = buffers_[frame.slot];
         if (!buffer.buffer)  // the slot's previous frame was waited for (ring_.begin)
@@ -41,7 +43,9 @@ uint32_t OffscreenFrames::submit(Renderer& renderer, const FrameState& state, bo
         vk::copyImageToHost(frame.cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, extent_,
                             buffer.buffer);
         pixels_[frame.slot] = {static_cast<const uint8_t*>(buffer.mapped), bytes};
+        left = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     }
+    renderer.endFrame(frame.cmd, frame.slot, left);
     return ring_.submit();
 }
 

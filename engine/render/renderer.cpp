@@ -10,6 +10,7 @@
 #include "core/log.hpp"
 #include "scene/scene.hpp"
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 
 namespace crystals {
 namespace {
@@ -117,6 +118,11 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
       post_(device, std::move(chain_), descriptors_, uploadPool_) {
     chain_.clear();
     scene_.clear();
+    if (!cubemap_.hostLevels.empty()) {
+        hostSky_.emplace();
+        builtinSky_ = loadProgram(assets, "skybox");
+        noteSkyProgram(true);
+    }
     post_.setUniforms(config.uniforms);
     for (size_t i = 0; i < post_.size(); ++i)
         if (const std::string unfilled = post_.unfilled(i); !unfilled.empty())
@@ -128,8 +134,38 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
     resize(config.extent);
 }
 
+bool Renderer::skyOnHost(uint32_t slot) const {
+    return hostSky_ && skyIsBuiltin_ && scenePass_.cachesSky() &&
+           targets_.frames.at(slot).scene.mapped;
+}
+
+// The host's sky stands in for the built-in skybox program only: a --shader-dir's skybox.frag
+// of other code (or one edited while the window runs) is drawn by the device.
+void Renderer::noteSkyProgram(bool atStart) {
+    const bool builtin = sceneDraws_.skyProgramIs(*builtinSky_);
+    if (!atStart && builtin == skyIsBuiltin_) return;
+    skyIsBuiltin_ = builtin;
+    log_->debug(builtin ? "sky: drawn by the host (a CPU device, the built-in skybox program)"
+                        : "sky: drawn by the device (" + sceneDraws_.skyOrigin() +
+                              " is not the built-in skybox program)");
+}
+
 void Renderer::recordScene(VkCommandBuffer cmd, uint32_t slot, const FrameState& state) {
     using Use = SkyCache::Use;
+    if (skyOnHost(slot)) {
+        const Use sky = skyCache_.next(sceneDraws_.skyKey(state));
+        if (sky == Use::Build)
+            log_->debug("sky: drawn into its cache at frame " + std::to_string(state.frame) +
+                        ", by the host; copied into the frames while the camera does not turn");
+        const HostSkyView view{glm::inverse(state.projection * state.skyView),
+                               skyLevelOfDetail(cubemap_.image.desc.extent.width, state),
+                               targets_.extent.width, targets_.extent.height};
+        hostSky_->draw(sky, targets_.frames[slot].scene, cubemap_.hostLevels, view);
+        scenePass_.begin(cmd, targets_.extent, slot, ScenePass::Use::OverHostSky);
+        sceneDraws_.recordCrystals(cmd, ring_, meshes_, state);
+        vkCmdEndRenderPass(cmd);
+        return;
+    }
     const Use sky = scenePass_.cachesSky() ? skyCache_.next(sceneDraws_.skyKey(state)) : Use::Draw;
     if (sky == Use::Draw) {  // crystals, then the skybox behind them
         scenePass_.begin(cmd, targets_.extent, slot);
@@ -163,8 +199,43 @@ void Renderer::resize(VkExtent2D extent) {
     ++imagesGeneration_;
     scenePass_.bindTargets(targets_);
     skyCache_.invalidate();
+    if (skyOnHost(0)) hostSkyLayouts();
     post_.bindTargets(targets_, ring_);
     if (overlay_) overlay_->bindTargets(targets_);
+}
+
+// The frames' scene colours to the GENERAL layout, where the host draws each frame's sky into
+// them; each frame leaves its own there again (endFrame).
+void Renderer::hostSkyLayouts() {
+    constexpr vk::ImageTransition kToHostWrites{VK_IMAGE_LAYOUT_UNDEFINED,
+                                                VK_IMAGE_LAYOUT_GENERAL,
+                                                VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                                                VK_PIPELINE_STAGE_HOST_BIT,
+                                                0,
+                                                VK_ACCESS_HOST_WRITE_BIT};
+    uploadPool_.submitAndWait([&](VkCommandBuffer cmd) {
+        for (const FrameColors& f : targets_.frames)
+            if (f.scene.mapped)
+                vk::transitionImage(cmd, f.scene.image, VK_IMAGE_ASPECT_COLOR_BIT, kToHostWrites);
+    });
+}
+
+void Renderer::endFrame(VkCommandBuffer cmd, uint32_t slot, VkImageLayout finalLayout) const {
+    if (!skyOnHost(slot)) return;
+    const vk::Image& scene = targets_.frames[slot].scene;
+    // Without an enabled effect the scene colour is the final image, which the output stage
+    // left in `finalLayout`; else the post chain sampled it.
+    const VkImageLayout layout =
+        lastFinal_.at(slot) == &scene ? finalLayout : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    if (layout == VK_IMAGE_LAYOUT_GENERAL) return;
+    // After every use of it in this frame, before the host writes it again (once the slot's
+    // fence is waited for). The passes that wrote it made their writes available as they ended;
+    // the uses since are reads.
+    vk::transitionImage(cmd, scene.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                        {layout, VK_IMAGE_LAYOUT_GENERAL,
+                         VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+                             VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_PIPELINE_STAGE_HOST_BIT, 0, VK_ACCESS_HOST_WRITE_BIT});
 }
 
 void Renderer::setEffectEnabled(size_t index, bool enabled) {
@@ -232,6 +303,14 @@ void Renderer::reloadChangedShaders() {
             const auto t0 = std::chrono::steady_clock::now();
             try {
                 sceneDraws_.replaceProgram(std::move(r.binary));
+                if (hostSky_ && name == "skybox") {
+                    noteSkyProgram(false);
+                    // The frames in flight were waited for; a frame still read in place goes.
+                    if (skyOnHost(0)) {
+                        hostSkyLayouts();
+                        ++imagesGeneration_;
+                    }
+                }
             } catch (const std::exception& e) {
                 log_->error("program " + name + ": " + e.what() +
                             "; the last good version keeps running");
@@ -275,6 +354,7 @@ const vk::Image& Renderer::record(const Frame& frame, const FrameState& state) {
     // The overlay over the result: effects never touch it.
     if (overlay_ && state.overlay)
         overlay_->record(cmd, frame.slot, ring_, image, targets_.extent, *state.overlay);
+    lastFinal_.at(frame.slot) = &image;
     return image;
 }
 

@@ -3,6 +3,7 @@
 // PNG, or presentation) reads the image record() returns.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "render/device_limits.hpp"
 #include "render/frame_ring.hpp"
 #include "render/mesh_buffers.hpp"
+#include "render/passes/host_sky_frames.hpp"
 #include "render/passes/overlay_pass.hpp"
 #include "render/passes/post_chain.hpp"
 #include "render/passes/scene_draws.hpp"
@@ -46,6 +48,11 @@ class Renderer {
     // FrameRing, which waited for that slot's previous frame). Returns the final image, left
     // in SHADER_READ_ONLY_OPTIMAL layout.
     const vk::Image& record(const Frame& frame, const FrameState& state);
+    // Records, last in the frame's command buffer, what the renderer needs after the output
+    // stage's own commands, which left record()'s image in `finalLayout`: on the host sky's path
+    // (render/passes/host_sky_frames), the slot's scene colour back in the GENERAL layout, where
+    // the host draws the slot's next sky. Every output stage calls it before it submits.
+    void endFrame(VkCommandBuffer cmd, uint32_t slot, VkImageLayout finalLayout) const;
     // New target size (waits for the frames in flight).
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }
@@ -88,6 +95,11 @@ class Renderer {
     // The scene pass, or the cached sky's copy and the crystals over it (render/passes/sky_cache),
     // into frame slot `slot`'s colour.
     void recordScene(VkCommandBuffer cmd, uint32_t slot, const FrameState& state);
+    // Whether slot `slot`'s sky is the host's (render/passes/host_sky_frames): on a CPU device,
+    // single-sampled, the built-in skybox program, the scene colour in the host's memory.
+    bool skyOnHost(uint32_t slot) const;
+    void noteSkyProgram(bool atStart);
+    void hostSkyLayouts();
     // The renderer's one wait: for the frames in flight, before what they use changes.
     void waitForFramesInFlight() const;
 
@@ -111,6 +123,10 @@ class Renderer {
     RenderTargets targets_;
     uint64_t imagesGeneration_ = 0;
     SkyCache skyCache_;
+    std::optional<HostSkyFrames> hostSky_;     // a CPU device: the cube map is in the host's memory
+    std::optional<ProgramBinary> builtinSky_;  // the archive's skybox program, with hostSky_
+    bool skyIsBuiltin_ = false;                // the skybox program drawn is builtinSky_
+    std::array<const vk::Image*, kFramesInFlight> lastFinal_{};  // record()'s, by frame slot
 };
 
 }  // namespace crystals

@@ -65,6 +65,13 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
     return out;
 }
 
+HostTexels hostTexels(const Device& device, const Image& image, uint32_t level, uint32_t layer) {
+    const VkImageSubresource subresource{image.desc.aspect, level, layer};
+    VkSubresourceLayout layout;
+    vkGetImageSubresourceLayout(device, image.image, &subresource, &layout);
+    return {static_cast<uint8_t*>(image.memory.mapped()) + layout.offset, layout.rowPitch};
+}
+
 Image createImage(const Device& device, const ImageDesc& desc) {
     Image out;
     out.desc = desc;
@@ -95,11 +102,9 @@ Image createImage(const Device& device, const ImageDesc& desc) {
         desc.hostRead ? ResourceKind::Buffer : ResourceKind::Image);
     VK_CHECK(vkBindImageMemory(device, image, out.memory.memory(), out.memory.offset()));
     if (desc.hostRead) {
-        const VkImageSubresource level0{desc.aspect, 0, 0};
-        VkSubresourceLayout layout;
-        vkGetImageSubresourceLayout(device, image, &level0, &layout);
-        out.mapped = static_cast<const uint8_t*>(out.memory.mapped()) + layout.offset;
-        out.rowPitch = layout.rowPitch;
+        const HostTexels level0 = hostTexels(device, out, 0, 0);
+        out.mapped = level0.data;
+        out.rowPitch = level0.rowPitch;
     }
 
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

@@ -56,8 +56,9 @@ struct Image {
     UniqueImage image;
     UniqueImageView view;
     ImageDesc desc{};
-    // desc.hostRead: the first byte of level 0 and the distance between its rows.
-    const uint8_t* mapped = nullptr;
+    // desc.hostRead: the first byte of level 0 and the distance between its rows (written by
+    // the host too, where render/passes/host_sky_frames draws the sky).
+    uint8_t* mapped = nullptr;
     VkDeviceSize rowPitch = 0;
 
     Image() = default;
@@ -74,6 +75,14 @@ struct Image {
 };
 
 Image createImage(const Device& device, const ImageDesc& desc);
+
+// Where the host reads one level of one layer of a desc.hostRead image (its first texel and the
+// distance between its rows), by vkGetImageSubresourceLayout.
+struct HostTexels {
+    uint8_t* data = nullptr;
+    VkDeviceSize rowPitch = 0;
+};
+HostTexels hostTexels(const Device& device, const Image& image, uint32_t level, uint32_t layer);
 
 // A device-local buffer filled through a staging copy, waited for before returning.
 class CommandPool;

@@ -3,13 +3,14 @@
 include(GoogleTest)
 
 add_executable(render_golden_test golden_test.cpp msaa_test.cpp sky_cache_frames_test.cpp
-                                  golden_cases.cpp headless_run.cpp)
+                                  host_sky_frames_test.cpp golden_cases.cpp headless_run.cpp)
 target_link_libraries(render_golden_test PRIVATE crystals_options crystals_test_support
                                                  crystals_test_process GTest::gtest GTest::gtest_main)
 target_compile_definitions(render_golden_test PRIVATE
   CRYSTALS_BIN="$<TARGET_FILE:crystals>"
   CRYSTALS_GOLDEN_CASES="${CMAKE_CURRENT_SOURCE_DIR}/golden_cases.txt"
-  CRYSTALS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens")
+  CRYSTALS_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
+  CRYSTALS_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 add_dependencies(render_golden_test crystals)
 gtest_discover_tests(render_golden_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -19,7 +20,7 @@ crystals_run_under_sanitizers(render_golden_test DISCOVERED render)
 # removals and additions of effects, the effects' uniforms, the sky cache's choice per frame.
 crystals_add_gtest(render_unit_test
                    SOURCES projection_test.cpp chain_edit_test.cpp effect_uniforms_test.cpp
-                           sky_cache_test.cpp
+                           sky_cache_test.cpp host_sky_test.cpp
                    LIBS crystals_render ASAN)
 
 crystals_add_gtest(render_effects_test SOURCES effects_test.cpp headless_run.cpp

@@ -23,4 +23,11 @@ std::string testGpu();
 HeadlessRun runHeadless(const std::filesystem::path& dir, const std::string& name,
                         const std::string& size, const std::vector<std::string>& args);
 
+// A copy of the shaders `source` (the project's shaders/) in DIR/shaders whose skybox.frag keeps
+// its sample in a variable first: the same picture from other SPIR-V, so that the renderer does not
+// take it for the built-in program and the device draws the sky even on a CPU device
+// (render/passes/host_sky_frames). Given as --shader-dir.
+std::filesystem::path deviceSkyShaders(const std::filesystem::path& dir,
+                                       const std::filesystem::path& source);
+
 }  // namespace crystals::test

@@ -61,10 +61,16 @@ vk::UniquePipeline SceneDraws::makePipeline(const GpuProgram& program, bool isSk
 
 SceneDraws::Draw SceneDraws::makeDraw(ProgramBinary binary, bool isSkybox) {
     const vk::Device& device = *device_;
+    if (isSkybox) {
+        skyVertex_ = binary.vertex;
+        skyFragment_ = binary.fragment;
+        skyOrigin_ = binary.origin;
+    }
     auto program = std::make_unique<GpuProgram>(device, std::move(binary));
     vk::UniquePipeline pipeline = makePipeline(*program, isSkybox);
     DescriptorSet set = pool_->allocate(program->setLayout());
-    const SamplerBinding samplers[] = {{"skybox", cubemap_->image.view, cubemap_->sampler}};
+    const SamplerBinding samplers[] = {
+        {"skybox", cubemap_->image.view, cubemap_->sampler, cubemap_->layout}};
     writeProgramSet(device, set, *program, ring_->buffer(), samplers);
     UniformBlock uniforms(program->reflection(), program->name());
     return Draw{std::move(program), std::move(pipeline), std::move(set), std::move(uniforms)};
@@ -126,15 +132,18 @@ void SceneDraws::recordCrystals(VkCommandBuffer cmd, UniformRing& ring, const Me
     }
 }
 
+float skyLevelOfDetail(uint32_t faceSide, const FrameState& state) {
+    // Texels per pixel at the screen's centre: a face spans tan = 1; the screen's half height
+    // spans 1 / proj[1][1].
+    const float texelsPerPixel =
+        float(faceSide) / (state.projection[1][1] * float(state.resolution.y));
+    return std::max(0.0f, std::log2(texelsPerPixel));
+}
+
 void SceneDraws::setSkyUniforms(const FrameState& state) {
     skybox_.uniforms.set("view", state.skyView);
     skybox_.uniforms.set("proj", state.projection);
-    // The sky's level of detail, one for the whole screen: texels per pixel at its centre
-    // (a face spans tan = 1; the screen's half height spans 1 / proj[1][1]). Sampling with
-    // derivatives costs llvmpipe a third of the sky's time for the same picture.
-    const float texelsPerPixel = float(cubemap_->image.desc.extent.width) /
-                                 (state.projection[1][1] * float(state.resolution.y));
-    skybox_.uniforms.set("skyLod", std::max(0.0f, std::log2(texelsPerPixel)));
+    skybox_.uniforms.set("skyLod", skyLevelOfDetail(cubemap_->image.desc.extent.width, state));
 }
 
 std::span<const std::byte> SceneDraws::skyKey(const FrameState& state) {

@@ -22,6 +22,11 @@ namespace crystals {
 // Mesh indices in the MeshBuffers the scene is built with.
 inline constexpr size_t kSkyboxMeshIndex = 3;  // after the three crystals
 
+// The sky's level of detail, one for the whole screen (skybox.frag's skyLod) for faces of
+// `faceSide` texels: sampling with derivatives costs llvmpipe a third of the sky's time for the
+// same picture.
+float skyLevelOfDetail(uint32_t faceSide, const FrameState& state);
+
 class SceneDraws {
   public:
     // `crystal` and `skybox`: the two programs, loaded by the caller (archive or run-time
@@ -39,6 +44,12 @@ class SceneDraws {
                         const FrameState& state);
     void recordSky(VkCommandBuffer cmd, UniformRing& ring, const MeshBuffers& meshes,
                    const FrameState& state);
+    // Whether the skybox program drawn has the SPIR-V of `program` (render/passes/host_sky_frames
+    // stands in for the built-in one only).
+    bool skyProgramIs(const ProgramBinary& program) const {
+        return skyVertex_ == program.vertex && skyFragment_ == program.fragment;
+    }
+    const std::string& skyOrigin() const { return skyOrigin_; }
     // Everything the sky's pixels depend on in `state`'s frame (render/passes/sky_cache): its
     // program and pipeline, counted, and its uniform values. Valid until the next call.
     std::span<const std::byte> skyKey(const FrameState& state);
@@ -62,6 +73,8 @@ class SceneDraws {
     DescriptorPool* pool_;
     const UniformRing* ring_;
 
+    std::vector<uint32_t> skyVertex_, skyFragment_;  // the skybox program's SPIR-V
+    std::string skyOrigin_;
     Draw crystal_, skybox_;
     uint64_t skyGeneration_ = 0;  // counts the sky's programs and pipelines
     std::vector<std::byte> skyKey_;

@@ -136,8 +136,8 @@ std::vector<VkAttachmentDescription> sceneAttachments(VkFormat depthFormat,
 constexpr VkSubpassDependency kSceneDependencies[2] = {
     // The previous frame's reads of these images (post chain, readback) finish before we
     // write them again; the cached sky's copy into the colour (render/passes/sky_cache) before it
-    // is
-    // loaded. One set for every variant: compatible render passes have the same dependencies.
+    // is loaded (the host's sky needs nothing: a submission makes the host's writes visible).
+    // One set for every variant: compatible render passes have the same dependencies.
     {VK_SUBPASS_EXTERNAL, 0,
      VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
          VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
@@ -198,6 +198,10 @@ ScenePass::ScenePass(const vk::Device& device, VkFormat depthFormat, VkSampleCou
     over[0].loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     over[0].initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
     overCachedSky_ = vk::createRenderPass(device, over, subpass, kSceneDependencies);
+
+    // The crystals over the host's sky: written before the submission, in the GENERAL layout.
+    over[0].initialLayout = VK_IMAGE_LAYOUT_GENERAL;
+    overHostSky_ = vk::createRenderPass(device, over, subpass, kSceneDependencies);
 }
 
 void ScenePass::bindTargets(const RenderTargets& targets) {
@@ -224,9 +228,10 @@ void ScenePass::begin(VkCommandBuffer cmd, VkExtent2D extent, uint32_t slot, Use
     clears[0].color = {{0.0f, 0.0f, 0.0f, 1.0f}};
     clears[1].depthStencil = {1.0f, 0};
     VkRenderPassBeginInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    info.renderPass = use == Use::Whole          ? renderPass_.get()
-                      : use == Use::SkyIntoCache ? skyOnly_.get()
-                                                 : overCachedSky_.get();
+    info.renderPass = use == Use::Whole           ? renderPass_.get()
+                      : use == Use::SkyIntoCache  ? skyOnly_.get()
+                      : use == Use::OverCachedSky ? overCachedSky_.get()
+                                                  : overHostSky_.get();
     info.framebuffer =
         use == Use::SkyIntoCache ? skyFramebuffer_.get() : framebuffers_.at(slot).get();
     info.renderArea = {{0, 0}, extent};

@@ -1,7 +1,8 @@
 // Render pass 1, the scene: crystals and skybox into colour and depth, multisampled and
 // resolved when MSAA is on. The scene colour ends ready to be sampled by the post chain.
-// Without MSAA the pass has two variants for the sky cache (render/passes/sky_cache): one that
-// draws the sky alone into the cache image, one that draws the crystals over the cached sky.
+// Without MSAA the pass has variants for the sky cache (render/passes/sky_cache): one that
+// draws the sky alone into the cache image, one that draws the crystals over the cached sky; and
+// one that draws them over the sky the host drew (render/passes/host_sky_frames).
 #pragma once
 
 #include <array>
@@ -30,6 +31,7 @@ class ScenePass {
         Whole,          // crystals and sky, the colour cleared
         SkyIntoCache,   // the sky alone into targets.sky, left for a transfer to read
         OverCachedSky,  // the crystals over the colour a transfer wrote (the cached sky)
+        OverHostSky,  // the crystals over the colour the host wrote (render/passes/host_sky_frames)
     };
     void bindTargets(const RenderTargets& targets);
     // Into frame slot `slot`'s colour (RenderTargets::frames); the sky cache is shared.
@@ -42,7 +44,7 @@ class ScenePass {
     vk::UniqueRenderPass renderPass_;
     // Compatible with renderPass_ (only load and store operations and layouts differ), so
     // that the same pipelines and framebuffers serve them.
-    vk::UniqueRenderPass skyOnly_, overCachedSky_;
+    vk::UniqueRenderPass skyOnly_, overCachedSky_, overHostSky_;
     std::array<vk::UniqueFramebuffer, kFramesInFlight> framebuffers_;  // by frame slot
     vk::UniqueFramebuffer skyFramebuffer_;                             // targets.sky and the depth
 };
