@@ -119,7 +119,7 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
     chain_.clear();
     scene_.clear();
     if (!cubemap_.hostLevels.empty()) {
-        hostSky_.emplace();
+        hostSky_.emplace(device);
         builtinSky_ = loadProgram(assets, "skybox");
         noteSkyProgram(true);
     }
@@ -160,8 +160,9 @@ void Renderer::recordScene(VkCommandBuffer cmd, uint32_t slot, const FrameState&
         const HostSkyView view{glm::inverse(state.projection * state.skyView),
                                skyLevelOfDetail(cubemap_.image.desc.extent.width, state),
                                targets_.extent.width, targets_.extent.height};
-        hostSky_->draw(sky, targets_.frames[slot].scene, cubemap_.hostLevels, view);
-        scenePass_.begin(cmd, targets_.extent, slot, ScenePass::Use::OverHostSky);
+        const ScenePass::Use pass =
+            hostSky_->record(cmd, sky, targets_, slot, cubemap_.hostLevels, view);
+        scenePass_.begin(cmd, targets_.extent, slot, pass);
         sceneDraws_.recordCrystals(cmd, ring_, meshes_, state);
         vkCmdEndRenderPass(cmd);
         return;

@@ -26,7 +26,7 @@ void SkyCache::invalidate() {
     previous_.clear();
 }
 
-void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t slot) {
+void prepareSceneForSkyCopy(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t slot) {
     const VkImage scene = targets.frames.at(slot).scene.image;
     // The previous frames' reads of the scene colour (post chain, read-back) and writes of it
     // (scene pass, overlay, this copy) come first.
@@ -39,6 +39,11 @@ void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t s
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
         VK_ACCESS_TRANSFER_WRITE_BIT};
     vk::transitionImage(cmd, scene, VK_IMAGE_ASPECT_COLOR_BIT, kSceneToCopyDst, 0, 1, 1);
+}
+
+void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t slot) {
+    prepareSceneForSkyCopy(cmd, targets, slot);
+    const VkImage scene = targets.frames.at(slot).scene.image;
     VkImageCopy region{};
     region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.dstSubresource = region.srcSubresource;

@@ -33,6 +33,11 @@ class SkyCache {
     bool valid_ = false;
 };
 
+// Records the barrier before a sky's copy into frame slot `slot`'s scene colour (the cached
+// sky's, or the host's: render/passes/host_sky_frames): the slot's earlier reads and writes of
+// it first. Leaves it TRANSFER_DST_OPTIMAL, its contents to be replaced.
+void prepareSceneForSkyCopy(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t slot);
+
 // Records the copy of targets.sky (left TRANSFER_SRC_OPTIMAL by the sky's pass) into frame slot
 // `slot`'s scene colour, left TRANSFER_DST_OPTIMAL for ScenePass::Use::OverCachedSky.
 void copyCachedSky(VkCommandBuffer cmd, const RenderTargets& targets, uint32_t slot);
