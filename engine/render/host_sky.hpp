@@ -6,7 +6,7 @@
 // fixed point, two levels blended where the level of detail has a fraction, the faces' edges
 // filtered across as a seamless cube map's are) costs a fraction of it (docs/performance.md).
 // The picture differs from the device's by at most a level or two of a channel
-// (render_host_sky_test), within the golden tolerance.
+// (tests/render HostSkyFrames), within the golden tolerance.
 #pragma once
 
 #include <array>
@@ -32,7 +32,7 @@ struct HostSkyView {
 };
 
 // The code that draws it: the fastest this CPU runs (256-bit vectors where it has AVX2), or the
-// portable one, which gives the same bytes (render_host_sky_test).
+// portable one, which gives the same bytes (render_unit_test HostSky).
 enum class HostSkyCode { Fastest, Portable };
 
 // Rows [rowBegin, rowEnd) of the sky, bottom-up as every image of the renderer (GL's order),
