@@ -33,12 +33,13 @@ PresentFrames::Status PresentFrames::draw(Renderer& renderer, const FrameState& 
 
     const Frame frame = ring_.begin();
     const VkCommandBuffer cmd = frame.cmd;
-    const VkImage image = renderer.record(frame, state).image;
+    const vk::Image& finalImage = renderer.record(frame, state);
+    const VkImage image = finalImage.image;
     const VkImage target = swapchain_->images()[acquired.image];
     recordBlit(cmd, image, target);
     const bool fromSwapchain = shot && recordScreenshot(cmd, image, target);
     recordPresentable(cmd, target, fromSwapchain);
-    renderer.endFrame(cmd, frame.slot, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);  // the blit's
+    renderer.endFrame(cmd, frame.slot, finalImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);  // blit
     // The acquire semaphore is waited at the transfer stage: the blit's barriers chain after it.
     VkSemaphore rendered = rendered_[acquired.image];
     ring_.submit({acquired_[slot], VK_PIPELINE_STAGE_TRANSFER_BIT, rendered});

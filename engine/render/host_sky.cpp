@@ -134,7 +134,7 @@ uint32_t skyPixel(const std::vector<CubeLevel>& levels, const LevelPair& pair, c
 
 #if defined(__x86_64__)
 
-// Eight pixels at a time: the same arithmetic in 256-bit vectors, the texels gathered by their
+// Eight pixels at a time: the same arithmetic in 256-bit vectors, the texels loaded by their
 // byte offsets from the lowest face. A group with a texel beyond a face's edge is done by
 // skyPixel: the seamless edge is rare and branchy.
 struct VectorFaces {
@@ -178,7 +178,7 @@ __attribute__((target("avx2"))) inline __m256i blend8(__m256i a, __m256i b, __m2
 }
 
 // Texels `at` and their right neighbours, eight lanes of byte offsets: a texel and the next lie
-// side by side, so one 64-bit gather brings both (half the elements of two 32-bit gathers).
+// side by side, so one 64-bit load brings both (eight loads beat AVX2's gathers on this EPYC).
 __attribute__((target("avx2"))) inline __m256i loadPairs(const uint8_t* base, const int32_t* at) {
     long long q[4];
     for (int k = 0; k < 4; ++k) std::memcpy(&q[k], base + at[k], 8);
@@ -236,8 +236,8 @@ __attribute__((target("avx2"))) inline __m256 select(__m256 mask, __m256 yes, __
     return _mm256_blendv_ps(no, yes, mask);
 }
 
-// The faces of one level within 2 GiB above their lowest: the gathers' offsets are 32-bit.
-bool gatherable(const CubeLevel& level) {
+// The faces of one level within 2 GiB above their lowest: the loads' offsets are 32-bit.
+bool offsetsFit(const CubeLevel& level) {
     const uint8_t* lo = *std::min_element(level.faces.begin(), level.faces.end());
     const uint8_t* hi = *std::max_element(level.faces.begin(), level.faces.end());
     return size_t(hi - lo) + size_t(level.side) * level.rowPitch < size_t(INT32_MAX);
@@ -303,8 +303,8 @@ __attribute__((target("avx2"))) void drawRowsAvx2(const std::vector<CubeLevel>& 
 }
 
 bool useAvx2(const std::vector<CubeLevel>& levels, const LevelPair& pair) {
-    return __builtin_cpu_supports("avx2") && gatherable(levels[pair.first]) &&
-           gatherable(levels[pair.second]) && levels[pair.first].side >= 2;
+    return __builtin_cpu_supports("avx2") && offsetsFit(levels[pair.first]) &&
+           offsetsFit(levels[pair.second]);
 }
 
 #endif

@@ -45,7 +45,7 @@ uint32_t OffscreenFrames::submit(Renderer& renderer, const FrameState& state, bo
         pixels_[frame.slot] = {static_cast<const uint8_t*>(buffer.mapped), bytes};
         left = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
     }
-    renderer.endFrame(frame.cmd, frame.slot, left);
+    renderer.endFrame(frame.cmd, frame.slot, image, left);
     return ring_.submit();
 }
 

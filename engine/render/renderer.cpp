@@ -120,7 +120,8 @@ Renderer::Renderer(const vk::Device& device, const AssetSource& assets,
     scene_.clear();
     if (!cubemap_.hostLevels.empty()) {
         hostSky_.emplace(device);
-        builtinSky_ = loadProgram(assets, "skybox");
+        // Without --shader-dir the sky's program is the archive's: nothing to compare it with.
+        if (config.shaderDir) builtinSky_ = loadProgram(assets, "skybox");
         noteSkyProgram(true);
     }
     post_.setUniforms(config.uniforms);
@@ -142,7 +143,7 @@ bool Renderer::skyOnHost(uint32_t slot) const {
 // The host's sky stands in for the built-in skybox program only: a --shader-dir's skybox.frag
 // of other code (or one edited while the window runs) is drawn by the device.
 void Renderer::noteSkyProgram(bool atStart) {
-    const bool builtin = sceneDraws_.skyProgramIs(*builtinSky_);
+    const bool builtin = !builtinSky_ || sceneDraws_.skyProgramIs(*builtinSky_);
     if (!atStart && builtin == skyIsBuiltin_) return;
     skyIsBuiltin_ = builtin;
     log_->debug(builtin ? "sky: drawn by the host (a CPU device, the built-in skybox program)"
@@ -221,13 +222,14 @@ void Renderer::hostSkyLayouts() {
     });
 }
 
-void Renderer::endFrame(VkCommandBuffer cmd, uint32_t slot, VkImageLayout finalLayout) const {
+void Renderer::endFrame(VkCommandBuffer cmd, uint32_t slot, const vk::Image& finalImage,
+                        VkImageLayout finalLayout) const {
     if (!skyOnHost(slot)) return;
     const vk::Image& scene = targets_.frames[slot].scene;
     // Without an enabled effect the scene colour is the final image, which the output stage
     // left in `finalLayout`; else the post chain sampled it.
     const VkImageLayout layout =
-        lastFinal_.at(slot) == &scene ? finalLayout : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        &finalImage == &scene ? finalLayout : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     if (layout == VK_IMAGE_LAYOUT_GENERAL) return;
     // After every use of it in this frame, before the host writes it again (once the slot's
     // fence is waited for). The passes that wrote it made their writes available as they ended;
@@ -355,7 +357,6 @@ const vk::Image& Renderer::record(const Frame& frame, const FrameState& state) {
     // The overlay over the result: effects never touch it.
     if (overlay_ && state.overlay)
         overlay_->record(cmd, frame.slot, ring_, image, targets_.extent, *state.overlay);
-    lastFinal_.at(frame.slot) = &image;
     return image;
 }
 

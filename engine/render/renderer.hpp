@@ -49,10 +49,12 @@ class Renderer {
     // in SHADER_READ_ONLY_OPTIMAL layout.
     const vk::Image& record(const Frame& frame, const FrameState& state);
     // Records, last in the frame's command buffer, what the renderer needs after the output
-    // stage's own commands, which left record()'s image in `finalLayout`: on the host sky's path
-    // (render/passes/host_sky_frames), the slot's scene colour back in the GENERAL layout, where
-    // the host draws the slot's next sky. Every output stage calls it before it submits.
-    void endFrame(VkCommandBuffer cmd, uint32_t slot, VkImageLayout finalLayout) const;
+    // stage's own commands, which left record()'s image `finalImage` in `finalLayout`: on the host
+    // sky's path (render/passes/host_sky_frames), the slot's scene colour back in the GENERAL
+    // layout, where the host draws the slot's next sky. Every output stage calls it before it
+    // submits.
+    void endFrame(VkCommandBuffer cmd, uint32_t slot, const vk::Image& finalImage,
+                  VkImageLayout finalLayout) const;
     // New target size (waits for the frames in flight).
     void resize(VkExtent2D extent);
     VkExtent2D extent() const { return targets_.extent; }
@@ -124,9 +126,8 @@ class Renderer {
     uint64_t imagesGeneration_ = 0;
     SkyCache skyCache_;
     std::optional<HostSkyFrames> hostSky_;     // a CPU device: the cube map is in the host's memory
-    std::optional<ProgramBinary> builtinSky_;  // the archive's skybox program, with hostSky_
+    std::optional<ProgramBinary> builtinSky_;  // the archive's skybox program, with --shader-dir
     bool skyIsBuiltin_ = false;                // the skybox program drawn is builtinSky_
-    std::array<const vk::Image*, kFramesInFlight> lastFinal_{};  // record()'s, by frame slot
 };
 
 }  // namespace crystals
